@@ -1,0 +1,68 @@
+// A rigid solid that a cable can touch: the master side of Gauss-point-to-surface contact.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+
+#include "contact/aabb.h"
+
+namespace wiresim {
+
+// Closest point of a body's surface to a query point, all in the world frame W.
+//
+// Invariants (every body guarantees them, for every finite query point):
+//  - normal_W is a unit vector pointing OUT of the solid, also when the query point lies inside
+//    (a deep penetration pushes out, never pulls through);
+//  - signed_distance = (p_W - point_W) . normal_W; negative inside the solid;
+//  - dnormal_dp_W = d(normal_W)/d(p_W), the Hessian of the signed distance: zero on flat faces,
+//    (I - n n^T - a a^T)/rho on a cylinder of axis a at distance rho, (I - n n^T)/rho near a
+//    sphere, edge or vertex. It is symmetric. Where the signed distance is not differentiable
+//    (on the medial axis, e.g. the centre of a sphere) the body returns a finite, bounded value.
+//  - every field is finite (never NaN), also for degenerate inputs.
+struct SurfaceProjection {
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();
+  double signed_distance = 0.0;
+  Eigen::Matrix3d dnormal_dp_W = Eigen::Matrix3d::Zero();
+};
+
+// A body has its geometry in its own frame B and a world pose X_WB that may change every step
+// (it moves with a robot link). Bodies are immutable between pose updates and project() is
+// const and thread-safe.
+class ContactBody {
+ public:
+  virtual ~ContactBody() = default;
+
+  // Closest surface point to p_W, with the invariants of SurfaceProjection.
+  [[nodiscard]] virtual SurfaceProjection project(const Eigen::Vector3d& p_W) const = 0;
+
+  // Axis-aligned bounds of the solid in the world frame at the current pose. Unbounded bodies
+  // (a half-space) return a box that is infinite in the unbounded directions.
+  [[nodiscard]] virtual Aabb bounds_W() const = 0;
+
+  // The smallest radius of curvature of the body's convex features, m (a sphere's radius, a
+  // capsule's radius, a box's half of its smallest side, a mesh's smallest bounding dimension).
+  // Increment limiting uses it so a Newton step cannot carry the cable through the body.
+  [[nodiscard]] virtual double feature_size() const = 0;
+
+  // "plane", "sphere", "cylinder", "capsule", "box", "mesh".
+  [[nodiscard]] virtual std::string kind() const = 0;
+
+  void set_pose(const Eigen::Isometry3d& X_WB) { X_WB_ = X_WB; }
+  [[nodiscard]] const Eigen::Isometry3d& pose() const { return X_WB_; }
+
+  void set_name(std::string name) { name_ = std::move(name); }
+  [[nodiscard]] const std::string& name() const { return name_; }
+
+ protected:
+  ContactBody() = default;
+  ContactBody(const ContactBody&) = default;
+  ContactBody& operator=(const ContactBody&) = default;
+
+ private:
+  Eigen::Isometry3d X_WB_ = Eigen::Isometry3d::Identity();
+  std::string name_;
+};
+
+}  // namespace wiresim
