@@ -1,0 +1,149 @@
+#include "beam/beam_element.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace wiresim {
+namespace {
+
+Mat3 skew(const Vec3& v) {
+  Mat3 m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
+// r' and r'' at a point: derivatives of the Hermite interpolation.
+void centreline_derivatives(const Vec12& q, const HermiteBasis& b, Vec3& a, Vec3& c) {
+  a.setZero();
+  c.setZero();
+  for (int k = 0; k < 4; ++k) {
+    a += b.d_ds[k] * q.segment<3>(3 * k);
+    c += b.d2_ds2[k] * q.segment<3>(3 * k);
+  }
+}
+
+// Energy density W(a, b) = EA/2 (|a|-1)^2 + EI/2 |a x b|^2 / |a|^4 and its first and second
+// derivatives with respect to a = r' and b = r''. Derivation (C = |a x b|^2, A = |a|^2,
+// f = C / A^2, c = a x b):
+//   dC/da = 2 b x c,  dC/db = 2 c x a,  d(b x c)/da = -[b]^2,  d(c x a)/db = -[a]^2,
+//   d(b x c)/db = [b][a] - [c],  d(c x a)/da = [a][b] + [c]  (with [v] the cross-product matrix).
+struct DensityDerivatives {
+  double energy;
+  Vec3 w_a, w_b;
+  Mat3 w_aa, w_ab, w_bb;  // w_ab(i, j) = d2W / da_i db_j
+};
+
+DensityDerivatives density(double ea, double ei, const Vec3& a, const Vec3& b, bool hessian) {
+  DensityDerivatives d{};
+  const double norm_a = a.norm();
+  const double A = norm_a * norm_a;
+  const Vec3 c = a.cross(b);
+  const double C = c.squaredNorm();
+  const double strain = norm_a - 1.0;
+  const Vec3 b_x_c = b.cross(c);
+  const Vec3 c_x_a = c.cross(a);
+  const double inv_A = 1.0 / A;
+  const double inv_A2 = inv_A * inv_A;
+  const double inv_A3 = inv_A2 * inv_A;
+
+  d.energy = 0.5 * ea * strain * strain + 0.5 * ei * C * inv_A2;
+  const Vec3 a_hat = a / norm_a;
+  d.w_a = ea * strain * a_hat + 0.5 * ei * (2.0 * inv_A2 * b_x_c - 4.0 * C * inv_A3 * a);
+  d.w_b = 0.5 * ei * 2.0 * inv_A2 * c_x_a;
+  if (!hessian) return d;
+
+  const Mat3 I = Mat3::Identity();
+  const Mat3 aa = a_hat * a_hat.transpose();
+  const Mat3 axial = ea * (aa + (strain / norm_a) * (I - aa));
+  const Mat3 sa = skew(a);
+  const Mat3 sb = skew(b);
+  const Mat3 sc = skew(c);
+  const Mat3 f_aa = -2.0 * inv_A2 * sb * sb - 8.0 * inv_A3 * (b_x_c * a.transpose() + a * b_x_c.transpose()) +
+                    24.0 * C * inv_A3 * inv_A * (a * a.transpose()) - 4.0 * C * inv_A3 * I;
+  const Mat3 f_ab = 2.0 * inv_A2 * (sb * sa - sc) - 8.0 * inv_A3 * a * c_x_a.transpose();
+  const Mat3 f_bb = -2.0 * inv_A2 * sa * sa;
+  d.w_aa = axial + 0.5 * ei * f_aa;
+  d.w_ab = 0.5 * ei * f_ab;
+  d.w_bb = 0.5 * ei * f_bb;
+  return d;
+}
+
+}  // namespace
+
+Vec3 interpolate_position(const Vec12& q, const HermiteBasis& basis) {
+  Vec3 r = Vec3::Zero();
+  for (int k = 0; k < 4; ++k) r += basis.value[k] * q.segment<3>(3 * k);
+  return r;
+}
+
+BeamElement::BeamElement(const Section& section, double length_m, const GaussRule& rule)
+    : section_(section), length_m_(length_m), rule_(rule) {
+  if (!(length_m > 0.0)) throw std::invalid_argument("beam element: length must be positive");
+  if (rule.count < 1) throw std::invalid_argument("beam element: empty quadrature rule");
+  for (int g = 0; g < rule_.count; ++g) basis_[g] = hermite_basis(rule_.points[g], length_m_);
+}
+
+double BeamElement::energy(const Vec12& q) const {
+  const double ea = section_.axial_stiffness_N();
+  const double ei = section_.bending_stiffness_Nm2();
+  const double jacobian = 0.5 * length_m_;
+  double total = 0.0;
+  for (int g = 0; g < rule_.count; ++g) {
+    Vec3 a, b;
+    centreline_derivatives(q, basis_[g], a, b);
+    total += rule_.weights[g] * jacobian * density(ea, ei, a, b, false).energy;
+  }
+  return total;
+}
+
+void BeamElement::internal_force(const Vec12& q, Vec12& residual, Mat12* tangent) const {
+  const double ea = section_.axial_stiffness_N();
+  const double ei = section_.bending_stiffness_Nm2();
+  const double jacobian = 0.5 * length_m_;
+  residual.setZero();
+  if (tangent != nullptr) tangent->setZero();
+  for (int g = 0; g < rule_.count; ++g) {
+    const HermiteBasis& basis = basis_[g];
+    Vec3 a, b;
+    centreline_derivatives(q, basis, a, b);
+    const DensityDerivatives d = density(ea, ei, a, b, tangent != nullptr);
+    const double w = rule_.weights[g] * jacobian;
+    // r' and r'' are linear in q with scalar shape factors per nodal 3-vector, so the element
+    // matrices are assembled from 3x3 blocks.
+    for (int k = 0; k < 4; ++k) {
+      residual.segment<3>(3 * k) += w * (basis.d_ds[k] * d.w_a + basis.d2_ds2[k] * d.w_b);
+    }
+    if (tangent == nullptr) continue;
+    for (int k = 0; k < 4; ++k) {
+      for (int m = 0; m < 4; ++m) {
+        const double pk = basis.d_ds[k], qk = basis.d2_ds2[k];
+        const double pm = basis.d_ds[m], qm = basis.d2_ds2[m];
+        tangent->block<3, 3>(3 * k, 3 * m) +=
+            w * (pk * pm * d.w_aa + pk * qm * d.w_ab + qk * pm * d.w_ab.transpose() + qk * qm * d.w_bb);
+      }
+    }
+  }
+}
+
+BeamPoint BeamElement::evaluate(const Vec12& q, double xi) const {
+  const HermiteBasis basis = hermite_basis(xi, length_m_);
+  Vec3 a, b;
+  centreline_derivatives(q, basis, a, b);
+  BeamPoint p{};
+  p.position_W = interpolate_position(q, basis);
+  p.tangent_W = a;
+  const double norm_a = a.norm();
+  p.axial_strain = norm_a - 1.0;
+  p.curvature_W = a.cross(b) / (norm_a * norm_a);
+  const double kappa = p.curvature_W.norm();
+  p.axial_force_N = section_.axial_stiffness_N() * p.axial_strain;
+  p.bending_moment_Nm = section_.bending_stiffness_Nm2() * kappa;
+  p.bend_radius_m = kappa > 0.0 ? 1.0 / kappa : std::numeric_limits<double>::infinity();
+  p.axial_stress_Pa = p.axial_force_N / section_.area_m2;
+  p.bending_stress_Pa = p.bending_moment_Nm * section_.outer_radius_m / section_.second_moment_m4;
+  p.max_stress_Pa = std::abs(p.axial_stress_Pa) + p.bending_stress_Pa;
+  return p;
+}
+
+}  // namespace wiresim

@@ -1,0 +1,9 @@
+wiresim_test(test_beam
+  SOURCES
+    beam_element_test.cc
+    gauss_legendre_test.cc
+    hermite_test.cc
+    section_test.cc
+  DEPS
+    wiresim_beam
+)
