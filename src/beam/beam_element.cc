@@ -69,6 +69,11 @@ DensityDerivatives density(double ea, double ei, const Vec3& a, const Vec3& b, b
   return d;
 }
 
+// Quadratic Lagrange polynomials on the nodes xi = -1, 0, 1.
+Vec3 lagrange_quadratic(double xi) {
+  return {0.5 * xi * (xi - 1.0), 1.0 - xi * xi, 0.5 * xi * (xi + 1.0)};
+}
+
 }  // namespace
 
 Vec3 interpolate_position(const Vec12& q, const HermiteBasis& basis) {
@@ -77,15 +82,61 @@ Vec3 interpolate_position(const Vec12& q, const HermiteBasis& basis) {
   return r;
 }
 
-BeamElement::BeamElement(const Section& section, double length_m, const GaussRule& rule)
-    : section_(section), length_m_(length_m), rule_(rule) {
+BeamElement::BeamElement(const Section& section, double length_m, const GaussRule& rule,
+                         AxialStrain axial_strain)
+    : section_(section), length_m_(length_m), rule_(rule), axial_strain_(axial_strain) {
   if (!(length_m > 0.0)) throw std::invalid_argument("beam element: length must be positive");
   if (rule.count < 1) throw std::invalid_argument("beam element: empty quadrature rule");
   for (int g = 0; g < rule_.count; ++g) basis_[g] = hermite_basis(rule_.points[g], length_m_);
+  for (int c = 0; c < 3; ++c) collocation_basis_[c] = hermite_basis(c - 1.0, length_m_);
+  for (int g = 0; g < rule_.count; ++g) {
+    const Vec3 l = lagrange_quadratic(rule_.points[g]);
+    collocation_mass_ += rule_.weights[g] * 0.5 * length_m_ * l * l.transpose();
+  }
+}
+
+double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12* tangent) const {
+  const double ea = section_.axial_stiffness_N();
+  std::array<Vec3, 3> a_hat;
+  Vec3 strain, norm_a;
+  for (int c = 0; c < 3; ++c) {
+    Vec3 a, b;
+    centreline_derivatives(q, collocation_basis_[c], a, b);
+    norm_a[c] = a.norm();
+    strain[c] = norm_a[c] - 1.0;
+    a_hat[c] = a / norm_a[c];
+  }
+  // Pi_axial = EA/2 eps^T M eps, M = int L L^T ds; d eps_c / d q_k = N'_k(xi_c) a_hat_c.
+  const Vec3 force = ea * (collocation_mass_ * strain);
+  if (residual != nullptr) {
+    for (int c = 0; c < 3; ++c) {
+      for (int k = 0; k < 4; ++k) {
+        residual->segment<3>(3 * k) += force[c] * collocation_basis_[c].d_ds[k] * a_hat[c];
+      }
+    }
+  }
+  if (tangent != nullptr) {
+    for (int c = 0; c < 3; ++c) {
+      const Mat3 geometric = force[c] / norm_a[c] * (Mat3::Identity() - a_hat[c] * a_hat[c].transpose());
+      for (int d = 0; d < 3; ++d) {
+        const Mat3 material = ea * collocation_mass_(c, d) * a_hat[c] * a_hat[d].transpose();
+        for (int k = 0; k < 4; ++k) {
+          for (int m = 0; m < 4; ++m) {
+            const double nk = collocation_basis_[c].d_ds[k];
+            const double nm = collocation_basis_[d].d_ds[m];
+            tangent->block<3, 3>(3 * k, 3 * m) += nk * nm * material;
+            if (c == d) tangent->block<3, 3>(3 * k, 3 * m) += nk * nm * geometric;
+          }
+        }
+      }
+    }
+  }
+  return 0.5 * ea * strain.dot(collocation_mass_ * strain);
 }
 
 double BeamElement::energy(const Vec12& q) const {
-  const double ea = section_.axial_stiffness_N();
+  const bool collocated = axial_strain_ == AxialStrain::kMinimallyConstrained;
+  const double ea = collocated ? 0.0 : section_.axial_stiffness_N();
   const double ei = section_.bending_stiffness_Nm2();
   const double jacobian = 0.5 * length_m_;
   double total = 0.0;
@@ -94,11 +145,13 @@ double BeamElement::energy(const Vec12& q) const {
     centreline_derivatives(q, basis_[g], a, b);
     total += rule_.weights[g] * jacobian * density(ea, ei, a, b, false).energy;
   }
+  if (collocated) total += add_collocated_axial(q, nullptr, nullptr);
   return total;
 }
 
 void BeamElement::internal_force(const Vec12& q, Vec12& residual, Mat12* tangent) const {
-  const double ea = section_.axial_stiffness_N();
+  const bool collocated = axial_strain_ == AxialStrain::kMinimallyConstrained;
+  const double ea = collocated ? 0.0 : section_.axial_stiffness_N();
   const double ei = section_.bending_stiffness_Nm2();
   const double jacobian = 0.5 * length_m_;
   residual.setZero();
@@ -124,6 +177,7 @@ void BeamElement::internal_force(const Vec12& q, Vec12& residual, Mat12* tangent
       }
     }
   }
+  if (collocated) add_collocated_axial(q, &residual, tangent);
 }
 
 BeamPoint BeamElement::evaluate(const Vec12& q, double xi) const {
@@ -135,6 +189,15 @@ BeamPoint BeamElement::evaluate(const Vec12& q, double xi) const {
   p.tangent_W = a;
   const double norm_a = a.norm();
   p.axial_strain = norm_a - 1.0;
+  if (axial_strain_ == AxialStrain::kMinimallyConstrained) {
+    Vec3 strain;
+    for (int c = 0; c < 3; ++c) {
+      Vec3 ac, bc;
+      centreline_derivatives(q, collocation_basis_[c], ac, bc);
+      strain[c] = ac.norm() - 1.0;
+    }
+    p.axial_strain = lagrange_quadratic(xi).dot(strain);
+  }
   p.curvature_W = a.cross(b) / (norm_a * norm_a);
   const double kappa = p.curvature_W.norm();
   p.axial_force_N = section_.axial_stiffness_N() * p.axial_strain;

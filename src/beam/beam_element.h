@@ -30,13 +30,26 @@ struct BeamPoint {
   double max_stress_Pa;      // |N/A| + M R / I
 };
 
+// How the axial strain enters the energy.
+enum class AxialStrain {
+  // eps = |r'| - 1 at every Gauss point (the thesis). Locks in membrane mode when the element is
+  // slender (l/R >> 10): bending then costs spurious stretching energy (thesis Fig. 4.4).
+  kStandard,
+  // Minimally constrained strains (Meier, Popp, Wall 2017): eps is computed at xi = -1, 0, 1 and
+  // interpolated with quadratic Lagrange polynomials, removing membrane locking while keeping the
+  // element hyperelastic (symmetric tangent) and its optimal order.
+  kMinimallyConstrained,
+};
+
 // One two-node element of reference (straight, unstressed) length length_m.
-// Internal energy Pi = int_0^l ( EA/2 (|r'|-1)^2 + EI/2 |r' x r''|^2 / |r'|^4 ) ds; the residual is
-// its gradient with respect to q = [x1, t1, x2, t2] and the tangent its Hessian (symmetric).
-// The element precomputes its shape functions at the Gauss points, so evaluation never allocates.
+// Internal energy Pi = int_0^l ( EA/2 eps^2 + EI/2 |r' x r''|^2 / |r'|^4 ) ds with eps as chosen by
+// AxialStrain; the residual is its gradient with respect to q = [x1, t1, x2, t2] and the tangent
+// its Hessian (symmetric). The element precomputes its shape functions at the Gauss points, so
+// evaluation never allocates.
 class BeamElement {
  public:
-  BeamElement(const Section& section, double length_m, const GaussRule& rule);
+  BeamElement(const Section& section, double length_m, const GaussRule& rule,
+              AxialStrain axial_strain = AxialStrain::kMinimallyConstrained);
 
   [[nodiscard]] double length() const { return length_m_; }
   [[nodiscard]] const GaussRule& rule() const { return rule_; }
@@ -49,14 +62,21 @@ class BeamElement {
   // tangent when it is not null. Both are overwritten, not accumulated.
   void internal_force(const Vec12& q, Vec12& residual, Mat12* tangent) const;
 
-  // Centreline kinematics and resultants at xi in [-1, 1].
+  // Centreline kinematics and resultants at xi in [-1, 1]; the axial strain is the one the
+  // energy uses (interpolated for kMinimallyConstrained).
   [[nodiscard]] BeamPoint evaluate(const Vec12& q, double xi) const;
 
  private:
+  // Axial energy of the minimally constrained strains, added to residual/tangent.
+  double add_collocated_axial(const Vec12& q, Vec12* residual, Mat12* tangent) const;
+
   Section section_;
   double length_m_;
   GaussRule rule_;
+  AxialStrain axial_strain_;
   std::array<HermiteBasis, GaussRule::kMaxPoints> basis_{};
+  std::array<HermiteBasis, 3> collocation_basis_{};  // at xi = -1, 0, 1
+  Eigen::Matrix3d collocation_mass_ = Eigen::Matrix3d::Zero();  // int L_c L_d ds
 };
 
 // Centreline position at xi of the element with nodal vector q.

@@ -24,8 +24,9 @@ Vec12 random_state(std::mt19937& rng, double length) {
 TEST(BeamElement, ResidualAndTangentAreDerivativesOfTheEnergy) {
   const Section section = Section::from_stiffness(50.0, 2.0, 0.01);
   std::mt19937 rng(7);
-  for (int trial = 0; trial < 5; ++trial) {
-    const BeamElement element(section, 1.3, gauss_legendre(6));
+  for (int trial = 0; trial < 6; ++trial) {
+    const AxialStrain variant = trial % 2 == 0 ? AxialStrain::kStandard : AxialStrain::kMinimallyConstrained;
+    const BeamElement element(section, 1.3, gauss_legendre(6), variant);
     const Vec12 q = random_state(rng, 1.3);
     Vec12 r;
     Mat12 k;
@@ -54,7 +55,8 @@ TEST(BeamElement, ResidualAndTangentAreDerivativesOfTheEnergy) {
 TEST(BeamElement, EnergyOfStretchAndRigidRotation) {
   const Section section = Section::from_stiffness(100.0, 3.0, 0.01);
   const double l = 2.0;
-  const BeamElement element(section, l, gauss_legendre(6));
+  const BeamElement element(section, l, gauss_legendre(6), AxialStrain::kStandard);
+  const BeamElement collocated(section, l, gauss_legendre(6), AxialStrain::kMinimallyConstrained);
   const Vec3 e = Vec3(1.0, 2.0, -0.5).normalized();
   Vec12 q;
   q << Vec3(0.1, 0.2, 0.3), e, Vec3(0.1, 0.2, 0.3) + l * e, e;
@@ -67,6 +69,9 @@ TEST(BeamElement, EnergyOfStretchAndRigidRotation) {
   Vec12 stretched;
   stretched << Vec3::Zero(), (1 + eps) * e, (1 + eps) * l * e, (1 + eps) * e;
   EXPECT_NEAR(element.energy(stretched), 0.5 * 100.0 * eps * eps * l, 1e-12);
+  // The interpolated strain of a uniform stretch is the same constant.
+  EXPECT_NEAR(collocated.energy(stretched), 0.5 * 100.0 * eps * eps * l, 1e-12);
+  EXPECT_NEAR(collocated.evaluate(stretched, -0.4).axial_strain, eps, 1e-14);
 
   const BeamPoint p = element.evaluate(stretched, 0.3);
   EXPECT_NEAR(p.axial_strain, eps, 1e-14);
@@ -80,7 +85,7 @@ TEST(BeamElement, EnergyOfStretchAndRigidRotation) {
 TEST(BeamElement, PostProcessingOfAParabola) {
   const Section section = Section::circular(2e9, 0.005);
   const double l = 0.4, c = 0.7;
-  const BeamElement element(section, l, gauss_legendre(6));
+  const BeamElement element(section, l, gauss_legendre(6), AxialStrain::kStandard);
   Vec12 q;
   q << Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(l, c * l * l, 0), Vec3(1, 2 * c * l, 0);
   for (double xi : {-0.7, 0.0, 0.4}) {

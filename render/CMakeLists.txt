@@ -1,0 +1,25 @@
+# wiresim_render: headless frames (OSMesa + cairo + libpng). It reads only its own plain scene
+# types, so it never depends on the solver; callers translate their results into a Scene.
+find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(WIRESIM_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(WIRESIM_CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(WIRESIM_FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+
+add_library(wiresim_render STATIC
+  camera.cc
+  colormap.cc
+  framebuffer.cc
+  lighting.cc
+  osmesa_context.cc
+  png_writer.cc
+  renderer.cc
+  tessellate.cc
+  text_overlay.cc
+)
+target_include_directories(wiresim_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wiresim_render
+  PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::WIRESIM_OSMESA PkgConfig::WIRESIM_CAIRO PkgConfig::WIRESIM_FREETYPE
+          PNG::PNG Threads::Threads)

@@ -1,0 +1,113 @@
+// What one frame shows, in plain types the caller fills from its own results. The renderer knows
+// nothing about the solver: it draws what is here and nothing else.
+//
+// Conventions: world frame W with z up (the ground is the plane z = ground.height_m); SI units;
+// colours are display RGB in [0, 1].
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wiresim::render {
+
+struct Colour {
+  float r = 0.7f;
+  float g = 0.7f;
+  float b = 0.7f;
+};
+
+enum class BodyKind { kPlane, kSphere, kCylinder, kCapsule, kBox, kMesh };
+
+// A triangle soup in a body frame B. Shared and immutable so the renderer can cache its
+// tessellation by identity across frames instead of re-hashing the vertices every frame.
+struct RenderMesh {
+  std::vector<Eigen::Vector3d> vertices_B;
+  std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from outside
+};
+
+// A robot link body. Geometry lives in the body frame B, the pose X_WB places it:
+//  - sphere: centre at the origin, radius_m;
+//  - cylinder: axis z_B, centred at the origin, full length length_m, radius_m, capped;
+//  - capsule: axis z_B, hemisphere centres at z = ±length_m/2, radius_m;
+//  - box: centred at the origin, half_extents_m along x_B, y_B, z_B;
+//  - plane: the plane z_B = 0 with normal +z_B, drawn as a square of half side plane_half_size_m;
+//  - mesh: *mesh, flat-shaded.
+struct RenderBody {
+  BodyKind kind = BodyKind::kSphere;
+  double radius_m = 0.05;
+  double length_m = 0.1;
+  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Constant(0.05);
+  double plane_half_size_m = 0.5;
+  std::shared_ptr<const RenderMesh> mesh;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Colour colour{0.62f, 0.66f, 0.72f};
+};
+
+// One cable as a tube around a centreline the caller has sampled densely from its Hermite curve.
+// field[i] colours point i through the colour map over [Overlay::field_min, field_max]; with an
+// empty field the tube is drawn in solid_colour. tangents_W may be empty (then they are taken
+// from the polyline).
+struct RenderCable {
+  std::vector<Eigen::Vector3d> centreline_W;
+  std::vector<Eigen::Vector3d> tangents_W;
+  std::vector<double> field;
+  double radius_m = 0.01;
+  Colour solid_colour{0.95f, 0.55f, 0.15f};
+};
+
+// A contact sample: drawn as a highlighted ball whose size grows with magnitude (N) relative to
+// the largest contact of the frame.
+struct ContactMarker {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double magnitude_N = 0.0;
+  double radius_m = 0.012;
+};
+
+// An attachment clamp: a collar around the cable end, its axis along direction_W.
+struct ClampMarker {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction_W = Eigen::Vector3d::UnitX();
+  double radius_m = 0.02;
+};
+
+// A coordinate frame drawn as red/green/blue axes along x/y/z.
+struct RenderFrame {
+  Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+  double axis_length_m = 0.1;
+};
+
+// 2-D annotations drawn after the 3-D scene. field_min/field_max also scale the cable colours,
+// so the caller should fix them for a whole sequence (a frame-by-frame range would make colours
+// incomparable between frames). field_max <= field_min maps every value to the middle colour.
+struct Overlay {
+  std::vector<std::string> lines;  // top-left, one text line each
+  bool show_colour_bar = true;
+  std::string colour_bar_label;    // quantity and units, e.g. "bending stress [MPa]"
+  double field_min = 0.0;
+  double field_max = 1.0;
+};
+
+// A finite grid on the ground plane z = height_m, centred at centre_W (x, y).
+struct Ground {
+  bool visible = true;
+  double height_m = 0.0;
+  Eigen::Vector2d centre_W = Eigen::Vector2d::Zero();
+  double half_size_m = 1.0;
+  double spacing_m = 0.1;
+};
+
+struct Scene {
+  std::vector<RenderBody> bodies;
+  std::vector<RenderCable> cables;
+  std::vector<ContactMarker> contacts;
+  std::vector<ClampMarker> clamps;
+  std::vector<RenderFrame> frames;
+  Overlay overlay;
+  Ground ground;
+};
+
+}  // namespace wiresim::render

@@ -1,0 +1,18 @@
+wiresim_library(wiresim_contact
+  SOURCES
+    box.cc
+    bvh.cc
+    capsule.cc
+    cylinder.cc
+    indexed_mesh.cc
+    mesh_shapes.cc
+    penalty_contact.cc
+    plane.cc
+    sphere.cc
+    stl_reader.cc
+    triangle_closest_point.cc
+    triangle_mesh.cc
+  DEPS
+    wiresim_beam
+    Eigen3::Eigen
+)

@@ -1,0 +1,98 @@
+// Bounding-volume hierarchy for the nearest-primitive search of a triangle mesh.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "contact/aabb.h"
+
+namespace wiresim {
+
+struct BvhHit {
+  int primitive = -1;  // -1: nothing nearer than the initial bound
+  double squared_distance = std::numeric_limits<double>::infinity();
+};
+
+// An AABB tree built once over primitive boxes by median split along the longest axis of the
+// box centres. Median split halves the count per level, so the depth is at most
+// ceil(log2(n / kLeafSize)) + 1 and a fixed traversal stack suffices: queries never allocate.
+class Bvh {
+ public:
+  static constexpr int kLeafSize = 4;
+  static constexpr int kStackSize = 64;
+
+  Bvh() = default;
+  // Throws std::invalid_argument if boxes is empty or a box is empty or not finite.
+  explicit Bvh(const std::vector<Aabb>& boxes);
+
+  // The primitive nearest to p, given squared_distance(i) = squared distance from p to primitive
+  // i. Best-first: the nearer child is descended first and a subtree is skipped when the
+  // distance to its box is not below the best so far, so a query touches O(log n) leaves.
+  template <typename SquaredDistance>
+  [[nodiscard]] BvhHit nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance) const;
+
+  [[nodiscard]] const Aabb& bounds() const { return nodes_.front().box; }
+  [[nodiscard]] int node_count() const { return static_cast<int>(nodes_.size()); }
+  [[nodiscard]] int depth() const { return depth_; }
+
+  // Squared distance from p to the box (0 inside): the lower bound that prunes a subtree.
+  [[nodiscard]] static double squared_distance_to_box(const Eigen::Vector3d& p, const Aabb& box) {
+    return (box.lo - p).cwiseMax(p - box.hi).cwiseMax(0.0).squaredNorm();
+  }
+
+ private:
+  // count > 0: leaf holding primitives_[first, first + count). count == 0: internal node whose
+  // left child follows it and whose right child is at index `right` (depth-first layout).
+  struct Node {
+    Aabb box;
+    std::int32_t right_or_first = 0;
+    std::int32_t count = 0;
+  };
+
+  int build(const std::vector<Aabb>& boxes, const std::vector<Eigen::Vector3d>& centres, int first,
+            int count, int depth);
+
+  std::vector<Node> nodes_;
+  std::vector<int> primitives_;
+  int depth_ = 0;
+};
+
+template <typename SquaredDistance>
+BvhHit Bvh::nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance) const {
+  BvhHit best;
+  if (nodes_.empty()) return best;
+  struct Entry {
+    std::int32_t node;
+    double bound;
+  };
+  std::array<Entry, kStackSize> stack;
+  int top = 0;
+  stack[top++] = {0, squared_distance_to_box(p, nodes_[0].box)};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    // The best may have improved since this entry was pushed.
+    if (entry.bound >= best.squared_distance) continue;
+    const Node& node = nodes_[entry.node];
+    if (node.count > 0) {
+      for (int k = node.right_or_first; k < node.right_or_first + node.count; ++k) {
+        const int primitive = primitives_[k];
+        const double d2 = squared_distance(primitive);
+        if (d2 < best.squared_distance) best = {primitive, d2};
+      }
+      continue;
+    }
+    Entry near{entry.node + 1, squared_distance_to_box(p, nodes_[entry.node + 1].box)};
+    Entry far{node.right_or_first, squared_distance_to_box(p, nodes_[node.right_or_first].box)};
+    if (far.bound < near.bound) std::swap(near, far);
+    // Pushed last, popped first. At most depth + 1 entries are ever on the stack.
+    if (far.bound < best.squared_distance) stack[top++] = far;
+    if (near.bound < best.squared_distance) stack[top++] = near;
+  }
+  return best;
+}
+
+}  // namespace wiresim

@@ -1,0 +1,149 @@
+#include "contact/penalty_contact.h"
+
+#include <limits>
+#include <stdexcept>
+
+#include "beam/dof_layout.h"
+
+namespace wiresim {
+namespace {
+
+Vec3 position(const Vec12& q, const HermiteBasis& b) {
+  Vec3 r = Vec3::Zero();
+  for (int k = 0; k < 4; ++k) r += b.value[k] * q.segment<3>(3 * k);
+  return r;
+}
+
+}  // namespace
+
+PenaltyContact::PenaltyContact(int elements, double element_length_m,
+                               const ContactSettings& settings)
+    : settings_(settings),
+      elements_(elements),
+      element_length_m_(element_length_m),
+      rule_(gauss_legendre(settings.gauss_points)),
+      candidate_count_(static_cast<size_t>(elements), 0),
+      active_(static_cast<size_t>(elements), 1) {
+  if (!(settings.penalty_N_m2 > 0.0))
+    throw std::invalid_argument("contact: penalty must be positive");
+  if (!(settings.cable_radius_m >= 0.0))
+    throw std::invalid_argument("contact: cable radius must be >= 0");
+  for (int g = 0; g < rule_.count; ++g)
+    basis_[g] = hermite_basis(rule_.points[g], element_length_m_);
+}
+
+void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
+  bodies_ = bodies;
+  body_bounds_.resize(bodies_.size());
+  for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
+  candidates_.assign(static_cast<size_t>(elements_) * bodies_.size(), 0);
+  std::fill(candidate_count_.begin(), candidate_count_.end(), 0);
+}
+
+bool PenaltyContact::element_overlaps(const Vec12& q, const Aabb& body_bounds) const {
+  // A cubic Hermite segment lies in the convex hull of its Bezier control points
+  // x1, x1 + l t1 / 3, x2 - l t2 / 3, x2.
+  const double third = element_length_m_ / 3.0;
+  Aabb box;
+  box.extend(Vec3(q.segment<3>(0)));
+  box.extend(Vec3(q.segment<3>(0) + third * q.segment<3>(3)));
+  box.extend(Vec3(q.segment<3>(6) - third * q.segment<3>(9)));
+  box.extend(Vec3(q.segment<3>(6)));
+  return box.inflated(settings_.cable_radius_m).overlaps(body_bounds);
+}
+
+void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
+  const size_t nb = bodies_.size();
+  for (int e = 0; e < elements_; ++e) {
+    int count = 0;
+    if (active_[e] != 0) {
+      const Vec12 q = u.segment<12>(kDofsPerNode * e);
+      for (size_t b = 0; b < nb; ++b) {
+        if (element_overlaps(q, body_bounds_[b]))
+          candidates_[e * nb + count++] = static_cast<int>(b);
+      }
+    }
+    candidate_count_[e] = count;
+  }
+}
+
+void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* tangent) const {
+  const size_t nb = bodies_.size();
+  const double jacobian = 0.5 * element_length_m_;
+  const double eps = settings_.penalty_N_m2;
+  const double radius = settings_.cable_radius_m;
+  for (int c = 0; c < candidate_count_[e]; ++c) {
+    const ContactBody& body = *bodies_[candidates_[e * nb + c]];
+    for (int g = 0; g < rule_.count; ++g) {
+      const HermiteBasis& b = basis_[g];
+      const SurfaceProjection proj = body.project(position(q, b));
+      const double gap = proj.signed_distance - radius;
+      if (gap >= 0.0) continue;
+      const double w = rule_.weights[g] * jacobian * eps;
+      const Vec3& n = proj.normal_W;
+      for (int k = 0; k < 4; ++k) residual.segment<3>(3 * k) += (w * gap * b.value[k]) * n;
+      if (tangent == nullptr) continue;
+      Mat3 stiffness = n * n.transpose();
+      if (settings_.curvature_term) stiffness += gap * proj.dnormal_dp_W;
+      stiffness *= w;
+      for (int k = 0; k < 4; ++k) {
+        for (int m = 0; m < 4; ++m) {
+          tangent->block<3, 3>(3 * k, 3 * m) += (b.value[k] * b.value[m]) * stiffness;
+        }
+      }
+    }
+  }
+}
+
+double PenaltyContact::energy(const Eigen::VectorXd& u) const {
+  const double jacobian = 0.5 * element_length_m_;
+  double total = 0.0;
+  for (int e = 0; e < elements_; ++e) {
+    if (active_[e] == 0) continue;
+    const Vec12 q = u.segment<12>(kDofsPerNode * e);
+    for (size_t bi = 0; bi < bodies_.size(); ++bi) {
+      if (!element_overlaps(q, body_bounds_[bi])) continue;
+      for (int g = 0; g < rule_.count; ++g) {
+        const double gap =
+            bodies_[bi]->project(position(q, basis_[g])).signed_distance - settings_.cable_radius_m;
+        if (gap < 0.0)
+          total += 0.5 * settings_.penalty_N_m2 * rule_.weights[g] * jacobian * gap * gap;
+      }
+    }
+  }
+  return total;
+}
+
+void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
+                                     std::vector<ContactSample>& out) const {
+  for (int e = 0; e < elements_; ++e) {
+    if (active_[e] == 0) continue;
+    const Vec12 q = u.segment<12>(kDofsPerNode * e);
+    for (size_t bi = 0; bi < bodies_.size(); ++bi) {
+      if (!element_overlaps(q, body_bounds_[bi])) continue;
+      for (int g = 0; g < rule_.count; ++g) {
+        const SurfaceProjection proj = bodies_[bi]->project(position(q, basis_[g]));
+        const double gap = proj.signed_distance - settings_.cable_radius_m;
+        if (gap >= 0.0) continue;
+        ContactSample sample;
+        sample.element = e;
+        sample.gauss_point = g;
+        sample.s_m = (e + 0.5 * (1.0 + rule_.points[g])) * element_length_m_;
+        sample.gap_m = gap;
+        sample.line_force_N_m = -settings_.penalty_N_m2 * gap;
+        sample.body = static_cast<int>(bi);
+        sample.point_W = proj.point_W;
+        sample.normal_W = proj.normal_W;
+        out.push_back(sample);
+      }
+    }
+  }
+}
+
+double PenaltyContact::smallest_feature_size() const {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const ContactBody* body : bodies_) smallest = std::min(smallest, body->feature_size());
+  return smallest;
+}
+
+}  // namespace wiresim

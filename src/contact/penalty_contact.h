@@ -1,0 +1,81 @@
+// Penalty contact of a cable's Gauss points with rigid bodies (GPTAS; SPEC §3).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "beam/beam_element.h"
+#include "beam/gauss_legendre.h"
+#include "contact/contact_body.h"
+
+namespace wiresim {
+
+struct ContactSettings {
+  double penalty_N_m2 = 1e6;  // epsilon_c: line force per metre of penetration
+  int gauss_points = 6;       // per element; >= 2 integrates a constant gap exactly
+  double cable_radius_m = 0.0;
+  // Keep the surface-curvature term <g> dn/dr of the tangent (exact Newton). Off reproduces the
+  // thesis' approximate tangent, for comparison only.
+  bool curvature_term = true;
+};
+
+// One contact Gauss point in contact (gap < 0).
+struct ContactSample {
+  int element = 0;
+  int gauss_point = 0;
+  double s_m = 0.0;             // reference arc length along the cable
+  double gap_m = 0.0;           // (r - x_M) . n - R, negative = penetration
+  double line_force_N_m = 0.0;  // -epsilon_c * gap >= 0, pressing the cable out of the body
+  int body = 0;                 // index into the body list
+  Vec3 point_W = Vec3::Zero();  // closest point on the body surface
+  Vec3 normal_W = Vec3::Zero();
+};
+
+// Penalty energy Pi_c = epsilon_c / 2 * sum_bodies int <g>^2 ds, <g> = min(g, 0), with its
+// gradient and exact Hessian, element by element. A broad phase keeps, per element, only the
+// bodies whose bounds overlap the element's (Bezier hull of the Hermite segment grown by the
+// cable radius), so no Gauss point is projected on a far body.
+class PenaltyContact {
+ public:
+  PenaltyContact(int elements, double element_length_m, const ContactSettings& settings);
+
+  [[nodiscard]] const ContactSettings& settings() const { return settings_; }
+
+  // The bodies at their current poses; they must outlive their use. Sizes the broad-phase table
+  // (the only allocation); call once per step, after the poses are set.
+  void set_bodies(const std::vector<const ContactBody*>& bodies);
+  [[nodiscard]] const std::vector<const ContactBody*>& bodies() const { return bodies_; }
+
+  // Elements excluded from contact, e.g. next to a clamp that sits on a body's surface.
+  void set_element_active(int element, bool active) { active_[element] = active ? 1 : 0; }
+
+  // Broad phase for the state u (node-major layout of beam/dof_layout.h). Never allocates.
+  void begin_assembly(const Eigen::VectorXd& u);
+  // Adds element e's contact force to residual and, when not null, its stiffness to tangent.
+  // Uses the broad phase of the last begin_assembly().
+  void add_element(int e, const Vec12& q, Vec12& residual, Mat12* tangent) const;
+
+  // Penalty energy at u, J (does its own broad phase).
+  [[nodiscard]] double energy(const Eigen::VectorXd& u) const;
+  // Every Gauss point in contact at u, appended to out.
+  void collect_samples(const Eigen::VectorXd& u, std::vector<ContactSample>& out) const;
+
+  // Smallest feature size of the bodies (increment limiting), +infinity without bodies.
+  [[nodiscard]] double smallest_feature_size() const;
+
+ private:
+  bool element_overlaps(const Vec12& q, const Aabb& body_bounds) const;
+
+  ContactSettings settings_;
+  int elements_;
+  double element_length_m_;
+  GaussRule rule_;
+  std::array<HermiteBasis, GaussRule::kMaxPoints> basis_{};
+  std::vector<const ContactBody*> bodies_;
+  std::vector<Aabb> body_bounds_;
+  std::vector<int> candidates_;       // elements_ x bodies_ table
+  std::vector<int> candidate_count_;  // per element
+  std::vector<char> active_;
+};
+
+}  // namespace wiresim

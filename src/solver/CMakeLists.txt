@@ -1,0 +1,14 @@
+wiresim_library(wiresim_solver
+  SOURCES
+    band_matrix.cc
+    band_solver.cc
+    cable_model.cc
+    cable_system.cc
+    constraints.cc
+    newton.cc
+    step_control.cc
+  DEPS
+    wiresim_beam
+    wiresim_contact
+    ${LAPACK_LIBRARIES}
+)

@@ -1,0 +1,108 @@
+#include "solver/cable_system.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "contact/penalty_contact.h"
+
+namespace wiresim {
+namespace {
+
+// Angle of t about axis, measured in the plane normal to the axis, and its first and second
+// derivatives with respect to t. phi = atan2(t.u2, t.u1) for an orthonormal {u1, u2, axis}.
+struct AxisAngle {
+  double phi;
+  Vec3 gradient;
+  Mat3 hessian;
+};
+
+AxisAngle axis_angle(const Vec3& t, const Vec3& axis_unit) {
+  Eigen::Index k = 0;
+  axis_unit.cwiseAbs().minCoeff(&k);
+  const Vec3 u1 = axis_unit.cross(Vec3::Unit(k)).normalized();
+  const Vec3 u2 = axis_unit.cross(u1);
+  const double p = t.dot(u1);
+  const double q = t.dot(u2);
+  const double rho2 = p * p + q * q;
+  AxisAngle a{};
+  a.phi = std::atan2(q, p);
+  if (rho2 == 0.0) {  // tangent along the axis: the angle is undefined; no stiffness
+    a.gradient.setZero();
+    a.hessian.setZero();
+    return a;
+  }
+  a.gradient = (p * u2 - q * u1) / rho2;
+  const Mat3 sym = u1 * u2.transpose() + u2 * u1.transpose();
+  const Mat3 diff = u1 * u1.transpose() - u2 * u2.transpose();
+  a.hessian = ((q * q - p * p) * sym + 2.0 * p * q * diff) / (rho2 * rho2);
+  return a;
+}
+
+}  // namespace
+
+CableSystem::CableSystem(const CableModel& model)
+    : model_(model), dead_load_(Eigen::VectorXd::Zero(model.dofs())) {}
+
+void CableSystem::set_loads(const Loads& loads, double factor) {
+  dead_load_.setZero();
+  for (const LineLoad& load : loads.line_loads) {
+    for (int e = 0; e < model_.elements(); ++e) {
+      const BeamElement& element = model_.element(e);
+      const GaussRule& rule = element.rule();
+      const double jacobian = 0.5 * element.length();
+      for (int g = 0; g < rule.count; ++g) {
+        const HermiteBasis& b = element.basis_at_gauss_point(g);
+        const Vec3 f = load.force_per_length_N_m(model_.element_s(e, rule.points[g]));
+        for (int k = 0; k < 4; ++k) {
+          dead_load_.segment<3>(kDofsPerNode * e + 3 * k) +=
+              factor * rule.weights[g] * jacobian * b.value[k] * f;
+        }
+      }
+    }
+  }
+  for (const PointForce& force : loads.point_forces) {
+    dead_load_.segment<3>(kDofsPerNode * force.node) += factor * force.force_N;
+  }
+  moments_ = loads.point_moments;
+  for (PointMoment& m : moments_) m.moment_Nm *= factor;
+}
+
+void CableSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& residual,
+                           SymmetricBandMatrix* tangent) {
+  residual = -dead_load_;
+  if (tangent != nullptr) tangent->set_zero();
+  if (contact_ != nullptr) contact_->begin_assembly(u);
+  Vec12 r_e;
+  Mat12 k_e;
+  for (int e = 0; e < model_.elements(); ++e) {
+    const Vec12 q = CableModel::element_dofs(u, e);
+    model_.element(e).internal_force(q, r_e, tangent != nullptr ? &k_e : nullptr);
+    if (contact_ != nullptr) contact_->add_element(e, q, r_e, tangent != nullptr ? &k_e : nullptr);
+    residual.segment<12>(kDofsPerNode * e) += r_e;
+    if (tangent != nullptr) tangent->add_block(kDofsPerNode * e, k_e);
+  }
+  for (const PointMoment& m : moments_) {
+    const double magnitude = m.moment_Nm.norm();
+    if (magnitude == 0.0) continue;
+    const int t0 = kDofsPerNode * m.node + 3;
+    const AxisAngle a = axis_angle(u.segment<3>(t0), m.moment_Nm / magnitude);
+    residual.segment<3>(t0) -= magnitude * a.gradient;
+    if (tangent != nullptr) tangent->add_block(t0, (-magnitude * a.hessian).eval());
+  }
+}
+
+double CableSystem::energy(const Eigen::VectorXd& u) const {
+  double total = -dead_load_.dot(u);
+  for (int e = 0; e < model_.elements(); ++e) {
+    total += model_.element(e).energy(CableModel::element_dofs(u, e));
+  }
+  if (contact_ != nullptr) total += contact_->energy(u);
+  for (const PointMoment& m : moments_) {
+    const double magnitude = m.moment_Nm.norm();
+    if (magnitude == 0.0) continue;
+    total -= magnitude * axis_angle(u.segment<3>(kDofsPerNode * m.node + 3), m.moment_Nm / magnitude).phi;
+  }
+  return total;
+}
+
+}  // namespace wiresim

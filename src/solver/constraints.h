@@ -1,0 +1,63 @@
+// Prescribed DOFs: clamps, pins and single DOFs, at any node, in any direction.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "beam/beam_element.h"
+
+namespace wiresim {
+
+// The constraint of one node. Each node's position and tangent are expressed in their own
+// orthonormal bases (columns of position_basis / tangent_basis), so a clamp with direction e is
+// "tangent components along b1 and b2 are zero, the one along e is free" with basis {e, b1, b2}.
+// The bases are local to the node, so the band of the global matrix is kept.
+//
+// Local DOF k of the node: k = 0..2 position components in position_basis, 3..5 tangent
+// components in tangent_basis. prescribed[k] marks a DOF whose value is value[k].
+struct NodeConstraint {
+  Mat3 position_basis = Mat3::Identity();
+  Mat3 tangent_basis = Mat3::Identity();
+  std::array<bool, 6> prescribed{};
+  std::array<double, 6> value{};
+  // A clamp: Newton starts the step by turning the nodal tangent to the (new) direction,
+  // tangent_basis.col(0), keeping its magnitude.
+  bool clamp_direction = false;
+
+  [[nodiscard]] bool any() const {
+    for (bool p : prescribed) {
+      if (p) return true;
+    }
+    return false;
+  }
+};
+
+// Constraints of all nodes of one cable for one step. Reassigned every step when attachments move.
+class Constraints {
+ public:
+  explicit Constraints(int nodes = 0) : nodes_(static_cast<size_t>(nodes)) {}
+
+  [[nodiscard]] int nodes() const { return static_cast<int>(nodes_.size()); }
+  [[nodiscard]] const NodeConstraint& node(int i) const { return nodes_[i]; }
+  NodeConstraint& node(int i) { return nodes_[i]; }
+
+  // Position p_W and tangent direction direction_W prescribed; tangent magnitude free.
+  void clamp(int node, const Vec3& p_W, const Vec3& direction_W);
+  // Position prescribed, tangent free.
+  void pin(int node, const Vec3& p_W);
+  // One global DOF (0..5 = x, y, z, tx, ty, tz) prescribed, in the node's current bases: call it
+  // only for nodes whose bases are the identity (no clamp at that node).
+  void fix_dof(int node, int dof, double value);
+  // Removes every constraint of the node.
+  void release(int node) { nodes_[node] = NodeConstraint{}; }
+
+ private:
+  std::vector<NodeConstraint> nodes_;
+};
+
+// An orthonormal right-handed basis {e, b1, b2} (as matrix columns) with e = direction
+// normalised. Deterministic; b1 and b2 only span the plane normal to e, which is all a clamp needs.
+Mat3 basis_from_direction(const Vec3& direction);
+
+}  // namespace wiresim

@@ -1,0 +1,268 @@
+#include "solver/newton.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "beam/dof_layout.h"
+
+namespace wiresim {
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// Coordinates carry a relative error of one ulp each; the residual floor allows this many.
+constexpr double kRoundoffUlps = 64.0;
+
+double coordinate_scale(const Eigen::VectorXd& u) {
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < u.size(); i += kDofsPerNode) {
+    largest = std::max(largest, u.segment<3>(i).cwiseAbs().maxCoeff());
+  }
+  return largest;
+}
+
+bool has_rotated_basis(const NodeConstraint& c) {
+  return !c.position_basis.isIdentity(0.0) || !c.tangent_basis.isIdentity(0.0);
+}
+
+Mat6 node_transform(const NodeConstraint& c) {
+  Mat6 t = Mat6::Zero();
+  t.topLeftCorner<3, 3>() = c.position_basis;
+  t.bottomRightCorner<3, 3>() = c.tangent_basis;
+  return t;
+}
+
+}  // namespace
+
+const char* describe(NewtonOutcome outcome) {
+  switch (outcome) {
+    case NewtonOutcome::kConverged: return "converged";
+    case NewtonOutcome::kMaxIterations: return "no convergence within the iteration limit";
+    case NewtonOutcome::kNonFinite: return "the residual became non-finite (NaN or infinity)";
+    case NewtonOutcome::kSingular: return "the tangent matrix is singular";
+  }
+  return "unknown";
+}
+
+NewtonSolver::NewtonSolver(CableSystem& system, const NewtonSettings& settings)
+    : system_(system),
+      settings_(settings),
+      tangent_(system.model().dofs(), kHalfBandwidth),
+      solver_(system.model().dofs(), kHalfBandwidth),
+      residual_(Eigen::VectorXd::Zero(system.model().dofs())),
+      local_residual_(residual_),
+      prescribed_step_(residual_),
+      product_(residual_),
+      step_(residual_) {
+  if (settings.max_iterations < 1 || settings.max_iterations > NewtonSettings::kMaxIterations) {
+    throw std::invalid_argument("newton: max_iterations must be in 1..64");
+  }
+}
+
+void NewtonSolver::to_local(const Constraints& constraints) {
+  local_residual_ = residual_;
+  const int nodes = constraints.nodes();
+  for (int a = 0; a < nodes; ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    if (!has_rotated_basis(c)) continue;
+    const Mat6 t = node_transform(c);
+    const int i0 = kDofsPerNode * a;
+    local_residual_.segment<6>(i0) = t.transpose() * residual_.segment<6>(i0);
+    Mat6 diagonal;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) diagonal(i, j) = tangent_(i0 + i, i0 + j);
+    }
+    const Mat6 rotated = t.transpose() * diagonal * t;
+    for (int j = 0; j < 6; ++j) {
+      for (int i = j; i < 6; ++i) tangent_.set(i0 + i, i0 + j, rotated(i, j));
+    }
+    if (a > 0) {  // rows of node a, columns of node a - 1: left-multiply by T_a^T
+      const int j0 = i0 - kDofsPerNode;
+      Mat6 block;
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) block(i, j) = tangent_(i0 + i, j0 + j);
+      }
+      block = (t.transpose() * block).eval();
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) tangent_.set(i0 + i, j0 + j, block(i, j));
+      }
+    }
+    if (a + 1 < nodes) {  // rows of node a + 1, columns of node a: right-multiply by T_a
+      const int k0 = i0 + kDofsPerNode;
+      Mat6 block;
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) block(i, j) = tangent_(k0 + i, i0 + j);
+      }
+      block = (block * t).eval();
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) tangent_.set(k0 + i, i0 + j, block(i, j));
+      }
+    }
+  }
+}
+
+double NewtonSolver::weighted_norm(const Eigen::VectorXd& v, const Constraints& constraints,
+                                   bool free) const {
+  // Tangent rows are conjugate to a unitless tangent (N m); dividing by the element length puts
+  // them in newtons like the position rows.
+  const double inv_h = 1.0 / system_.model().element_length();
+  double sum = 0.0;
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    for (int k = 0; k < 6; ++k) {
+      if (c.prescribed[k] == free) continue;
+      const double x = v[kDofsPerNode * a + k] * (k < 3 ? 1.0 : inv_h);
+      sum += x * x;
+    }
+  }
+  return std::sqrt(sum);
+}
+
+double NewtonSolver::limit_increment() {
+  const CableModel& model = system_.model();
+  const double eighth = model.element_length() / 8.0;
+  double largest = 0.0;
+  for (int i = 0; i < model.nodes(); ++i) {
+    largest = std::max(largest, step_.segment<3>(kDofsPerNode * i).norm());
+  }
+  for (int e = 0; e < model.elements(); ++e) {
+    const int i0 = kDofsPerNode * e;
+    // r(xi = 0) = (x1 + x2) / 2 + l (t1 - t2) / 8
+    const Vec3 mid = 0.5 * (step_.segment<3>(i0) + step_.segment<3>(i0 + 6)) +
+                     eighth * (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
+    largest = std::max(largest, mid.norm());
+  }
+  if (largest <= settings_.max_increment_m) return 1.0;
+  const double scale = settings_.max_increment_m / largest;
+  step_ *= scale;
+  return scale;
+}
+
+NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints) {
+  NewtonReport report;
+  const CableModel& model = system_.model();
+  const int nodes = model.nodes();
+  if (constraints.nodes() != nodes) throw std::invalid_argument("newton: constraints of another cable");
+  const double bending_scale =
+      model.section().bending_stiffness_Nm2() / (model.length() * model.length());
+  const double dead_scale = weighted_norm(system_.dead_load(), constraints, true);
+  const double axial_stiffness = model.section().axial_stiffness_N();
+
+  // A clamp whose direction moved: turn its tangent to the new direction, keeping the magnitude
+  // (the free nodal stretch). Done on the state rather than through K_fp so the stretch stays
+  // free in the first iteration and a large turn cannot shrink the tangent toward zero.
+  for (int a = 0; a < nodes; ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    if (!c.clamp_direction) continue;
+    const int t0 = kDofsPerNode * a + 3;
+    u.segment<3>(t0) = u.segment<3>(t0).norm() * c.tangent_basis.col(0);
+  }
+  system_.assemble(u, residual_, &tangent_);
+  to_local(constraints);
+  for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
+    const bool predictor = iteration == 0;
+    // Prescribed increments in the nodes' bases; zero after the predictor.
+    prescribed_step_.setZero();
+    if (predictor) {
+      for (int a = 0; a < nodes; ++a) {
+        const NodeConstraint& c = constraints.node(a);
+        if (!c.any()) continue;
+        const int i0 = kDofsPerNode * a;
+        const Vec3 x_local = c.position_basis.transpose() * u.segment<3>(i0);
+        const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(i0 + 3);
+        for (int k = 0; k < 6; ++k) {
+          if (c.prescribed[k]) prescribed_step_[i0 + k] = c.value[k] - (k < 3 ? x_local[k] : t_local[k - 3]);
+        }
+      }
+      tangent_.multiply(prescribed_step_, product_);
+      step_ = -local_residual_ - product_;
+    } else {
+      step_ = -local_residual_;
+    }
+    for (int a = 0; a < nodes; ++a) {
+      const NodeConstraint& c = constraints.node(a);
+      for (int k = 0; k < 6; ++k) {
+        if (!c.prescribed[k]) continue;
+        step_[kDofsPerNode * a + k] = prescribed_step_[kDofsPerNode * a + k];
+        tangent_.set_identity_row(kDofsPerNode * a + k);
+      }
+    }
+    if (!solver_.factorize(tangent_)) {
+      report.outcome = NewtonOutcome::kSingular;
+      return report;
+    }
+    solver_.solve(step_);
+    for (int a = 0; a < nodes; ++a) {
+      const NodeConstraint& c = constraints.node(a);
+      if (!has_rotated_basis(c)) continue;
+      const int i0 = kDofsPerNode * a;
+      step_.segment<3>(i0) = c.position_basis * step_.segment<3>(i0);
+      step_.segment<3>(i0 + 3) = c.tangent_basis * step_.segment<3>(i0 + 3);
+    }
+    if (!predictor && limit_increment() < 1.0) ++report.limited_iterations;
+    u += step_;
+    report.iterations = iteration + 1;
+
+    system_.assemble(u, residual_, &tangent_);
+    if (!residual_.allFinite()) {
+      report.outcome = NewtonOutcome::kNonFinite;
+      return report;
+    }
+    to_local(constraints);
+    const double reaction_scale = weighted_norm(local_residual_, constraints, false);
+    report.force_scale_N = std::max({dead_scale, reaction_scale, bending_scale});
+    // The residual cannot be smaller than the axial force of a few ulps of the coordinates: its
+    // floor grows with |x|_max / h. Asking for less would stall a large model at round-off.
+    const double roundoff_floor = kRoundoffUlps * std::numeric_limits<double>::epsilon() * axial_stiffness *
+                                  std::sqrt(double(nodes)) * coordinate_scale(u) / model.element_length();
+    const double free_residual = weighted_norm(local_residual_, constraints, true);
+    const double relative_residual = free_residual / report.force_scale_N;
+    report.history[iteration] = relative_residual;
+    double increment = 0.0;
+    for (int a = 0; a < nodes; ++a) {
+      const int i0 = kDofsPerNode * a;
+      increment = std::max(increment, step_.segment<3>(i0).cwiseAbs().maxCoeff() / model.length());
+      increment = std::max(increment, step_.segment<3>(i0 + 3).cwiseAbs().maxCoeff());
+    }
+    report.increments[iteration] = increment;
+    const bool small_residual = relative_residual <= settings_.residual_tolerance || free_residual <= roundoff_floor;
+    if (small_residual &&
+        increment <= settings_.increment_tolerance) {
+      report.outcome = NewtonOutcome::kConverged;
+      break;
+    }
+  }
+  if (report.outcome != NewtonOutcome::kConverged) return report;
+  if (settings_.check_stability) {
+    for (int a = 0; a < nodes; ++a) {
+      const NodeConstraint& c = constraints.node(a);
+      for (int k = 0; k < 6; ++k) {
+        if (c.prescribed[k]) tangent_.set_identity_row(kDofsPerNode * a + k);
+      }
+    }
+    report.negative_eigenvalues = solver_.factorize(tangent_) ? solver_.negative_eigenvalues() : -1;
+  }
+  return report;
+}
+
+void NewtonSolver::reactions(const Eigen::VectorXd& u, const Constraints& constraints,
+                             std::vector<NodeReaction>& out) const {
+  out.clear();
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    if (!c.any()) continue;
+    const int i0 = kDofsPerNode * a;
+    NodeReaction reaction;
+    reaction.node = a;
+    if (c.prescribed[0] || c.prescribed[1] || c.prescribed[2]) reaction.force_N = residual_.segment<3>(i0);
+    if (c.prescribed[3] || c.prescribed[4] || c.prescribed[5]) {
+      // The tangent rows carry g = (M x t) / |t|^2, so t x g is the bending part of M.
+      reaction.moment_Nm = Vec3(u.segment<3>(i0 + 3)).cross(Vec3(residual_.segment<3>(i0 + 3)));
+    }
+    out.push_back(reaction);
+  }
+}
+
+}  // namespace wiresim

@@ -1,0 +1,99 @@
+// Newton-Raphson for one step of a cable: load or displacement control.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+
+#include "solver/band_matrix.h"
+#include "solver/band_solver.h"
+#include "solver/cable_system.h"
+#include "solver/constraints.h"
+
+namespace wiresim {
+
+struct NewtonSettings {
+  static constexpr int kMaxIterations = 64;
+  int max_iterations = 30;  // <= kMaxIterations
+  // Converged when, after an update, the free residual is below residual_tolerance times the
+  // force scale of the step AND the update itself was below increment_tolerance (positions
+  // relative to the cable length, tangents absolute). The force scale is the largest of the
+  // dead-load vector, the support reactions and EI/L^2 (all in the norm of weighted_norm()), so
+  // the tolerance means the same for a 1 mm signal cable and a 60 mm dress pack.
+  double residual_tolerance = 1e-8;
+  double increment_tolerance = 1e-6;
+  // Increment limiting (SPEC §3): an update that moves a node or element midpoint by more than
+  // this is scaled down to it, so the cable cannot jump through a body between two iterations.
+  double max_increment_m = std::numeric_limits<double>::infinity();
+  // Count negative eigenvalues of the free tangent at the converged state (one extra
+  // factorisation per step).
+  bool check_stability = true;
+};
+
+enum class NewtonOutcome { kConverged, kMaxIterations, kNonFinite, kSingular };
+
+const char* describe(NewtonOutcome outcome);
+
+struct NewtonReport {
+  NewtonOutcome outcome = NewtonOutcome::kMaxIterations;
+  int iterations = 0;              // linear solves, predictor included
+  int limited_iterations = 0;      // iterations whose increment was scaled down
+  int negative_eigenvalues = 0;    // at the converged state; -1 unknown, 0 stable
+  double force_scale_N = 0.0;
+  // Relative free residual after each update: history[0] after the predictor.
+  std::array<double, NewtonSettings::kMaxIterations> history{};
+  // Size of each update (max norm; positions relative to the cable length).
+  std::array<double, NewtonSettings::kMaxIterations> increments{};
+  [[nodiscard]] bool converged() const { return outcome == NewtonOutcome::kConverged; }
+};
+
+// Reaction of the supports on the cable at a constrained node, global frame.
+struct NodeReaction {
+  int node = 0;
+  Vec3 force_N = Vec3::Zero();
+  Vec3 moment_Nm = Vec3::Zero();  // bending moment only: the model carries no torsion
+};
+
+// Solves r(u) = 0 on the free DOFs of one cable with the constraints of the step.
+//
+// The first iteration is the displacement-control predictor: it applies the whole prescribed
+// increment (targets minus current values, in the nodes' bases) and solves the free DOFs with
+// K_ff du_f = -r_f - K_fp du_p. Later iterations keep the prescribed DOFs. Work arrays are
+// allocated once in the constructor: solve() never allocates.
+class NewtonSolver {
+ public:
+  NewtonSolver(CableSystem& system, const NewtonSettings& settings);
+
+  [[nodiscard]] const NewtonSettings& settings() const { return settings_; }
+  void set_max_increment(double max_increment_m) { settings_.max_increment_m = max_increment_m; }
+
+  // Iterates from u (overwritten with the result). On failure u holds the last iterate; the
+  // caller restores it (the step controller does).
+  NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints);
+
+  // Global residual at the last state solve() evaluated; at convergence the negated support
+  // reactions are its prescribed rows.
+  [[nodiscard]] const Eigen::VectorXd& residual() const { return residual_; }
+
+  // Support reactions at every node with a prescribed DOF, from the residual at u (which must be
+  // the state of the last solve()).
+  void reactions(const Eigen::VectorXd& u, const Constraints& constraints,
+                 std::vector<NodeReaction>& out) const;
+
+ private:
+  void to_local(const Constraints& constraints);
+  double weighted_norm(const Eigen::VectorXd& v, const Constraints& constraints, bool free) const;
+  double limit_increment();
+
+  CableSystem& system_;
+  NewtonSettings settings_;
+  SymmetricBandMatrix tangent_;
+  BandSolver solver_;
+  Eigen::VectorXd residual_;       // global
+  Eigen::VectorXd local_residual_;
+  Eigen::VectorXd prescribed_step_;
+  Eigen::VectorXd product_;
+  Eigen::VectorXd step_;           // the linear solve's right-hand side, then its solution
+};
+
+}  // namespace wiresim

@@ -1,0 +1,61 @@
+#include "solver/step_control.h"
+
+#include <algorithm>
+
+namespace wiresim {
+
+StepController::StepController(NewtonSolver& newton, int dofs, const StepControlSettings& settings)
+    : newton_(newton),
+      settings_(settings),
+      backup_(Eigen::VectorXd::Zero(dofs)),
+      previous_change_(Eigen::VectorXd::Zero(dofs)) {}
+
+StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
+                                    const StepSetup& setup, Constraints& constraints) {
+  StepOutcome outcome;
+  outcome.reached = from;
+  const double full = to - from;
+  double size = full;
+  int level = 0;
+  int easy_in_a_row = 0;
+  double tau = from;
+  while (tau < to) {
+    // Land exactly on `to`, and do not leave a sliver behind.
+    double next = tau + size;
+    if (next >= to - 1e-12 * std::abs(full)) next = to;
+    setup(next, constraints);
+    backup_ = u;
+    if (settings_.extrapolate && has_history_) u += ((next - tau) / previous_size_) * previous_change_;
+    const NewtonReport report = newton_.solve(u, constraints);
+    outcome.iterations += report.iterations;
+    outcome.last = report;
+    if (report.converged()) {
+      previous_change_ = u - backup_;
+      previous_size_ = next - tau;
+      has_history_ = true;
+      tau = next;
+      outcome.reached = tau;
+      ++outcome.substeps;
+      easy_in_a_row = report.iterations <= settings_.easy_iterations ? easy_in_a_row + 1 : 0;
+      if (level > 0 && easy_in_a_row >= settings_.easy_to_grow) {
+        size *= 2.0;
+        --level;
+        easy_in_a_row = 0;
+      }
+      continue;
+    }
+    u = backup_;
+    if (level == settings_.max_cutbacks) {
+      setup(tau, constraints);  // leave the constraints of the converged state
+      return outcome;
+    }
+    ++level;
+    ++outcome.cutbacks;
+    size *= 0.5;
+    easy_in_a_row = 0;
+  }
+  outcome.converged = true;
+  return outcome;
+}
+
+}  // namespace wiresim

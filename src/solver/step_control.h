@@ -1,0 +1,59 @@
+// Adaptive stepping: cut a step that does not converge, grow back after easy steps.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+
+#include "solver/constraints.h"
+#include "solver/newton.h"
+
+namespace wiresim {
+
+struct StepControlSettings {
+  int max_cutbacks = 10;     // halvings of one step before giving up (1/1024 of the step)
+  int easy_iterations = 5;   // a sub-step converging in at most this many iterations is easy
+  int easy_to_grow = 2;      // consecutive easy sub-steps before the sub-step size doubles
+  // Start each sub-step from the previous sub-step's change, scaled to the new size (a secant
+  // predictor along the path). On a smooth path the first Newton iterate is then second-order
+  // accurate in the step size, which saves about one iteration per step.
+  bool extrapolate = true;
+};
+
+// Sets up the problem at path parameter tau (time, or load factor): the constraints, and through
+// the caller's own objects the loads and body poses. Called with tau increasing, except after a
+// cut, when it is called again with a smaller tau than the failed one.
+using StepSetup = std::function<void(double tau, Constraints& constraints)>;
+
+struct StepOutcome {
+  bool converged = false;
+  int iterations = 0;   // Newton iterations over all sub-steps, failed attempts included
+  int substeps = 0;     // converged sub-steps
+  int cutbacks = 0;
+  double reached = 0.0; // tau of the last converged sub-step
+  NewtonReport last;    // the last Newton report (the failing one on failure)
+};
+
+// Advances a converged state u from tau = from to tau = to. When Newton fails on a sub-step, u
+// is restored and the sub-step halved; after easy sub-steps it doubles again, up to the whole
+// interval. On failure u is the last converged state, at tau = reached.
+class StepController {
+ public:
+  StepController(NewtonSolver& newton, int dofs, const StepControlSettings& settings = {});
+
+  StepOutcome advance(Eigen::VectorXd& u, double from, double to, const StepSetup& setup,
+                      Constraints& constraints);
+
+  // Forgets the previous sub-step, so the next one is not extrapolated: call it where the path
+  // changes character (between the phases of a run) or after the state was changed from outside.
+  void reset_history() { has_history_ = false; }
+
+ private:
+  NewtonSolver& newton_;
+  StepControlSettings settings_;
+  Eigen::VectorXd backup_;
+  Eigen::VectorXd previous_change_;
+  double previous_size_ = 0.0;
+  bool has_history_ = false;
+};
+
+}  // namespace wiresim

@@ -1,0 +1,14 @@
+wiresim_library(wiresim_verify
+  SOURCES
+    b1_bounds.cc
+    beam_measures.cc
+    case_b1.cc
+    case_b2.cc
+    case_cantilever.cc
+    elastica.cc
+    verify_case.cc
+  DEPS
+    wiresim_solver
+    nlohmann_json::nlohmann_json
+    fmt::fmt
+)

@@ -1,0 +1,32 @@
+// The verification suite: SPEC benchmarks with their acceptance bounds (`wiresim verify`).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace wiresim {
+
+// The outcome of one verification case. `json` is the stable machine-readable record (other
+// programs read it: add keys, never rename or remove them); `text` is the human table.
+struct CaseResult {
+  std::string name;
+  bool passed = false;
+  nlohmann::json json;
+  std::string text;
+};
+
+struct VerifyCase {
+  const char* name;
+  const char* description;
+  CaseResult (*run)();
+};
+
+// Every case, in the order `wiresim verify all` runs them.
+const std::vector<VerifyCase>& verify_cases();
+
+CaseResult verify_b1();
+CaseResult verify_b2();
+CaseResult verify_cantilever();
+
+}  // namespace wiresim

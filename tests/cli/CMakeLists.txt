@@ -1,0 +1,8 @@
+wiresim_test(test_cli
+  SOURCES
+    verify_command_test.cc
+  DEPS
+    nlohmann_json::nlohmann_json
+)
+add_dependencies(test_cli wiresim)
+target_compile_definitions(test_cli PRIVATE WIRESIM_EXE="$<TARGET_FILE:wiresim>")

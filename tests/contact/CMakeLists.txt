@@ -1,0 +1,16 @@
+wiresim_test(test_contact
+  SOURCES
+    test_box.cc
+    test_bvh.cc
+    test_capsule.cc
+    test_cylinder.cc
+    test_indexed_mesh.cc
+    test_mesh_shapes.cc
+    test_plane.cc
+    test_sphere.cc
+    test_stl_reader.cc
+    test_triangle_closest_point.cc
+    test_triangle_mesh.cc
+  DEPS
+    wiresim_contact
+)

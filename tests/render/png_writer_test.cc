@@ -1,0 +1,79 @@
+#include "render/png_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+namespace wiresim::render {
+namespace {
+
+Image gradient(int w, int h, int seed) {
+  Image img{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w * h * 3))};
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = &img.rgb[static_cast<std::size_t>((y * w + x) * 3)];
+      p[0] = static_cast<std::uint8_t>(x + seed);
+      p[1] = static_cast<std::uint8_t>(y);
+      p[2] = static_cast<std::uint8_t>((x ^ y) + seed);
+    }
+  }
+  return img;
+}
+
+std::vector<std::uint8_t> slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("wiresim_render_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(Png, HasSignatureAndHeader) {
+  const std::vector<std::uint8_t> bytes = encode_png(gradient(33, 17, 0));
+  ASSERT_GT(bytes.size(), 33u);
+  const std::uint8_t signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  EXPECT_TRUE(std::equal(signature, signature + 8, bytes.begin()));
+  // IHDR: width and height big-endian at bytes 16..23, then bit depth 8, colour type 2 (RGB).
+  EXPECT_EQ(bytes[19], 33);
+  EXPECT_EQ(bytes[23], 17);
+  EXPECT_EQ(bytes[24], 8);
+  EXPECT_EQ(bytes[25], 2);
+}
+
+TEST(Png, IsDeterministicAndRejectsBadImages) {
+  EXPECT_EQ(encode_png(gradient(64, 48, 3)), encode_png(gradient(64, 48, 3)));
+  EXPECT_NE(encode_png(gradient(64, 48, 3)), encode_png(gradient(64, 48, 4)));
+  Image bad{4, 4, std::vector<std::uint8_t>(10)};
+  EXPECT_THROW((void)encode_png(bad), std::runtime_error);
+}
+
+TEST(PngEncoderPool, WritesSameBytesAsDirectEncoding) {
+  const auto dir = scratch_dir("pool");
+  {
+    PngEncoderPool pool(2, 2);
+    for (int k = 0; k < 6; ++k) {
+      pool.submit(gradient(40, 30, k), (dir / (std::to_string(k) + ".png")).string());
+    }
+    pool.wait();
+  }
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(slurp(dir / (std::to_string(k) + ".png")), encode_png(gradient(40, 30, k))) << k;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PngEncoderPool, ReportsWriteErrorsOnWait) {
+  PngEncoderPool pool(1, 1);
+  pool.submit(gradient(8, 8, 0), "/nonexistent-dir/for/sure/frame.png");
+  EXPECT_THROW(pool.wait(), std::runtime_error);
+  pool.wait();  // the error is reported once
+}
+
+}  // namespace
+}  // namespace wiresim::render

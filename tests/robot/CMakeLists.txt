@@ -1,0 +1,9 @@
+wiresim_test(test_robot
+  SOURCES
+    csv_waypoints_test.cc
+    dh_chain_test.cc
+    kr120_test.cc
+    step_plan_test.cc
+    trajectory_test.cc
+    ur10e_test.cc
+  DEPS wiresim_robot)

@@ -1,0 +1,131 @@
+// Step planning: the user grid survives, fast stretches are refined, increments are bounded.
+#include "robot/step_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "robot_tables.h"
+
+namespace wiresim {
+namespace {
+
+using test::deg;
+
+Trajectory one_joint(double t1, double dq) {
+  return Trajectory({{0.0, Eigen::VectorXd::Zero(1)}, {t1, Eigen::VectorXd::Constant(1, dq)}},
+                    Interpolation::kStop);
+}
+
+double largest_increment(const Trajectory& traj, const StepPlan& plan) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i + 1 < plan.times.size(); ++i) {
+    largest = std::max(largest, (traj.position(plan.times[i + 1]) - traj.position(plan.times[i]))
+                                    .cwiseAbs()
+                                    .maxCoeff());
+  }
+  return largest;
+}
+
+TEST(StepPlan, SlowMotionKeepsTheUniformGrid) {
+  // Peak speed 1.5 * 0.01 / 10 rad/s moves 0.0015 rad per 1 s step, far below 1 degree.
+  const Trajectory traj = one_joint(10.0, 0.01);
+  StepPlanOptions options;
+  options.step_count = 10;
+  const StepPlan plan = plan_steps(traj, options);
+  ASSERT_EQ(plan.num_steps(), 10);
+  ASSERT_EQ(plan.num_grid_steps(), 10);
+  for (int k = 0; k <= 10; ++k) {
+    EXPECT_EQ(plan.grid_index[static_cast<std::size_t>(k)], k);
+    EXPECT_DOUBLE_EQ(plan.times[static_cast<std::size_t>(k)], k * 1.0);
+  }
+}
+
+TEST(StepPlan, FastMotionIsRefinedByHandCountedSubsteps) {
+  // dq = 1 rad in 1 s, grid of 4, increment 0.01 rad. qdot = 6 (s - s^2) peaks over [0, 1/4] at
+  // s = 1/4 (1.125 rad/s) and over [1/4, 1/2] at s = 1/2 (1.5 rad/s), so the intervals need
+  // ceil(1.125 * 0.25 / 0.01) = 29 and ceil(1.5 * 0.25 / 0.01) = 38 sub-steps; by symmetry the
+  // second half mirrors the first: 29 + 38 + 38 + 29 = 134 steps.
+  const Trajectory traj = one_joint(1.0, 1.0);
+  StepPlanOptions options;
+  options.step_count = 4;
+  options.max_joint_increment = 0.01;
+  const StepPlan plan = plan_steps(traj, options);
+  EXPECT_EQ(plan.num_steps(), 134);
+  ASSERT_EQ(plan.num_grid_steps(), 4);
+  EXPECT_EQ(plan.grid_index, (std::vector<int>{0, 29, 67, 105, 134}));
+  for (int k = 0; k <= 4; ++k) {
+    EXPECT_EQ(plan.times[static_cast<std::size_t>(plan.grid_index[static_cast<std::size_t>(k)])],
+              0.0 + k * 1.0 / 4);
+  }
+  EXPECT_LE(largest_increment(traj, plan), 0.01);
+  for (std::size_t i = 0; i + 1 < plan.times.size(); ++i) {
+    EXPECT_LT(plan.times[i], plan.times[i + 1]);
+  }
+}
+
+TEST(StepPlan, StepSizeGridEndsWithAShorterStep) {
+  const Trajectory traj = one_joint(1.0, 1e-4);
+  StepPlanOptions options;
+  options.step_size = 0.3;
+  const StepPlan plan = plan_steps(traj, options);
+  ASSERT_EQ(plan.times.size(), 5u);
+  EXPECT_EQ(plan.times, (std::vector<double>{0.0, 0.3, 0.6, 0.3 * 3, 1.0}));
+  // A duration that is a whole number of steps up to rounding has no sliver step.
+  options.step_size = 0.1;
+  EXPECT_EQ(plan_steps(traj, options).num_steps(), 10);
+}
+
+TEST(StepPlan, Kr120DefaultJobOnTheThesisGrid) {
+  // Thesis grid t_k = 37 k / 500 s (robot-cable-data.md §1.4); waypoint 2.886 s is step 39.
+  // A1 peaks at 39 deg/s in the first segment: 2.9 deg per 0.074 s step, so with 1 degree that
+  // stretch must be refined, while the slow middle segments (< 10 deg/s) keep one sub-step.
+  const std::vector<Waypoint> w = {
+      {0.0, Eigen::Vector<double, 6>(0, deg(-120), deg(140), 0, deg(-20), 0)},
+      {2.886, Eigen::Vector<double, 6>(deg(-75.3), deg(-55.7), deg(109.3), deg(14.2), deg(-55.7),
+                                       deg(-8.2))},
+      {4.514, Eigen::Vector<double, 6>(deg(-75.2), deg(-60.1), deg(109.4), deg(15.1), deg(-51.5),
+                                       deg(-9.6))},
+      {37.0, Eigen::Vector<double, 6>(deg(-75.2), deg(-60.1), deg(109.4), deg(15.1), deg(-51.5),
+                                      deg(-9.6))}};
+  const Trajectory traj(w, Interpolation::kStop);
+  StepPlanOptions options;
+  options.step_count = 500;
+  const StepPlan plan = plan_steps(traj, options);
+  ASSERT_EQ(plan.num_grid_steps(), 500);
+  EXPECT_NEAR(plan.times[static_cast<std::size_t>(plan.grid_index[39])], 2.886, 1e-12);
+  EXPECT_GT(plan.grid_index[39], 39 * 2);  // Refined: > 2 sub-steps per grid step on average.
+  EXPECT_EQ(plan.grid_index[500] - plan.grid_index[61], 500 - 61);  // Hold: untouched.
+  EXPECT_LE(largest_increment(traj, plan), deg(1));
+  // Deterministic.
+  EXPECT_EQ(plan_steps(traj, options).times, plan.times);
+}
+
+TEST(StepPlan, PerJointIncrementsAndErrors) {
+  const Trajectory traj = one_joint(1.0, 1.0);
+  StepPlanOptions options;
+  EXPECT_THROW((void)plan_steps(traj, options), std::invalid_argument);  // Neither given.
+  options.step_count = 2;
+  options.step_size = 0.5;
+  EXPECT_THROW((void)plan_steps(traj, options), std::invalid_argument);  // Both given.
+  options.step_size = 0.0;
+  options.max_joint_increments = Eigen::VectorXd::Constant(2, 0.1);
+  EXPECT_THROW((void)plan_steps(traj, options), std::invalid_argument);  // Wrong size.
+  options.max_joint_increments = Eigen::VectorXd::Constant(1, 1e-9);
+  EXPECT_THROW((void)plan_steps(traj, options), std::runtime_error);  // Too many steps.
+  options.max_joint_increments = Eigen::VectorXd::Constant(1, 0.1);
+  // ceil(1.5 * 0.5 / 0.1) = 8 sub-steps in each half.
+  EXPECT_EQ(plan_steps(traj, options).num_steps(), 16);
+}
+
+TEST(StepPlan, SingleWaypointGivesOneStep) {
+  const Trajectory hold({{3.0, Eigen::VectorXd::Zero(2)}}, Interpolation::kStop);
+  StepPlanOptions options;
+  options.step_count = 10;
+  const StepPlan plan = plan_steps(hold, options);
+  EXPECT_EQ(plan.times, std::vector<double>{3.0});
+  EXPECT_EQ(plan.grid_index, std::vector<int>{0});
+}
+
+}  // namespace
+}  // namespace wiresim

@@ -1,0 +1,9 @@
+wiresim_test(test_solver
+  SOURCES
+    band_solver_test.cc
+    cable_system_test.cc
+    newton_test.cc
+    step_control_test.cc
+  DEPS
+    wiresim_solver
+)

@@ -1,0 +1,72 @@
+#include "solver/cable_system.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+namespace wiresim {
+namespace {
+
+// Residual = gradient of the total energy and tangent = gradient of the residual for a randomly
+// deformed 5-element cable with a line load, a point force and a point moment (central
+// differences, relative error < 1e-6).
+TEST(CableSystem, ResidualAndTangentAreConsistentWithTheEnergy) {
+  const CableModel model(Section::from_stiffness(40.0, 1.5, 0.02), 2.0, 5);
+  CableSystem system(model);
+  Loads loads;
+  loads.line_loads.push_back({[](double s) { return Vec3(0.1 * s, -2.0, 0.5 * std::sin(s)); }});
+  loads.point_forces.push_back({3, Vec3(0.4, 0.2, -0.1)});
+  loads.point_moments.push_back({5, Vec3(0.1, -0.3, 0.7)});
+  system.set_loads(loads, 0.8);
+
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> noise(-0.15, 0.15);
+  Eigen::VectorXd u = model.straight_state(Vec3(0.1, -0.2, 0.3), Vec3(1.0, 0.5, 0.2));
+  for (Eigen::Index i = 0; i < u.size(); ++i) u[i] += noise(rng);
+
+  Eigen::VectorXd r(model.dofs());
+  SymmetricBandMatrix k(model.dofs(), kHalfBandwidth);
+  system.assemble(u, r, &k);
+
+  const double h = 1e-6;
+  Eigen::VectorXd r_fd(model.dofs());
+  Eigen::MatrixXd k_fd(model.dofs(), model.dofs());
+  Eigen::VectorXd rp(model.dofs()), rm(model.dofs());
+  for (int i = 0; i < model.dofs(); ++i) {
+    Eigen::VectorXd up = u, um = u;
+    up[i] += h;
+    um[i] -= h;
+    r_fd[i] = (system.energy(up) - system.energy(um)) / (2 * h);
+    system.assemble(up, rp, nullptr);
+    system.assemble(um, rm, nullptr);
+    k_fd.col(i) = (rp - rm) / (2 * h);
+  }
+  Eigen::MatrixXd k_dense(model.dofs(), model.dofs());
+  for (int i = 0; i < model.dofs(); ++i) {
+    for (int j = 0; j < model.dofs(); ++j) k_dense(i, j) = k(i, j);
+  }
+  EXPECT_LT((r - r_fd).norm() / r.norm(), 1e-6);
+  EXPECT_LT((k_dense - k_fd).norm() / k_dense.norm(), 1e-6);
+  // Nothing outside the band: the DOF layout keeps half-bandwidth 11.
+  for (int i = 0; i < model.dofs(); ++i) {
+    for (int j = 0; j < model.dofs(); ++j) {
+      if (std::abs(i - j) > kHalfBandwidth) EXPECT_LT(std::abs(k_fd(i, j)), 1e-7);
+    }
+  }
+}
+
+TEST(CableSystem, DeadLoadIsTheConsistentNodalForce) {
+  // Total of the consistent nodal forces of a constant line load equals w L.
+  const CableModel model(Section::circular(1e7, 0.02), 4.0, 16);
+  CableSystem system(model);
+  Loads loads;
+  loads.line_loads.push_back({[](double) { return Vec3(0.0, 0.0, -57.0); }});
+  system.set_loads(loads, 0.5);
+  double total_z = 0.0;
+  for (int i = 0; i < model.nodes(); ++i) total_z += system.dead_load()[kDofsPerNode * i + 2];
+  EXPECT_NEAR(total_z, -0.5 * 57.0 * 4.0, 1e-10);
+}
+
+}  // namespace
+}  // namespace wiresim

@@ -1,0 +1,9 @@
+wiresim_test(test_verify
+  SOURCES
+    b1_test.cc
+    b2_test.cc
+    cantilever_test.cc
+    elastica_test.cc
+  DEPS
+    wiresim_verify
+)
