@@ -131,6 +131,7 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
         sample.s_m = (e + 0.5 * (1.0 + rule_.points[g])) * element_length_m_;
         sample.gap_m = gap;
         sample.line_force_N_m = -settings_.penalty_N_m2 * gap;
+        sample.weight_m = 0.5 * element_length_m_ * rule_.weights[g];
         sample.body = static_cast<int>(bi);
         sample.point_W = proj.point_W;
         sample.normal_W = proj.normal_W;

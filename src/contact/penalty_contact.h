@@ -26,6 +26,8 @@ struct ContactSample {
   double s_m = 0.0;             // reference arc length along the cable
   double gap_m = 0.0;           // (r - x_M) . n - R, negative = penetration
   double line_force_N_m = 0.0;  // -epsilon_c * gap >= 0, pressing the cable out of the body
+  double weight_m = 0.0;        // the point's share of the arc length: sum weight * line force
+                                // * normal is the total force of the body on the cable, N
   int body = 0;                 // index into the body list
   Vec3 point_W = Vec3::Zero();  // closest point on the body surface
   Vec3 normal_W = Vec3::Zero();

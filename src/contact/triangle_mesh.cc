@@ -113,9 +113,10 @@ TriangleMesh::TriangleMesh(const IndexedMesh& mesh_B) : vertices_(mesh_B.vertice
   bvh_ = Bvh(boxes);
   const Vector3d extent = bvh_.bounds().extent();
   on_surface_tolerance_ = 1e-12 * extent.norm();
-  feature_size_ = extent.minCoeff();
+  // Half the thinnest extent, like a box: an increment below it cannot carry a point through.
+  feature_size_ = 0.5 * extent.minCoeff();
   if (!(feature_size_ > 0.0)) {
-    feature_size_ = (extent.array() > 0.0).select(extent.array(), extent.maxCoeff()).minCoeff();
+    feature_size_ = 0.5 * (extent.array() > 0.0).select(extent.array(), extent.maxCoeff()).minCoeff();
   }
 }
 

@@ -39,8 +39,8 @@ class TriangleMesh final : public ContactBody {
   [[nodiscard]] MeshProjection project_detailed(const Eigen::Vector3d& p_W) const;
   // The world box around the B-frame bounds (conservative under rotation).
   [[nodiscard]] Aabb bounds_W() const override;
-  // The smallest extent of the B-frame bounds; for a flat (open) mesh the smallest non-zero one,
-  // as zero would stall increment limiting.
+  // Half the smallest extent of the B-frame bounds (like a box's half side); for a flat (open)
+  // mesh half the smallest non-zero one, as zero would stall increment limiting.
   [[nodiscard]] double feature_size() const override { return feature_size_; }
   [[nodiscard]] std::string kind() const override { return "mesh"; }
 

@@ -3,9 +3,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "beam/dof_layout.h"
+#include "contact/penalty_contact.h"
 
 namespace wiresim {
 namespace {
@@ -134,8 +136,13 @@ double NewtonSolver::limit_increment() {
                      eighth * (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
     largest = std::max(largest, mid.norm());
   }
-  if (largest <= settings_.max_increment_m) return 1.0;
-  const double scale = settings_.max_increment_m / largest;
+  double limit = settings_.max_increment_m;
+  if (limit < 0.0) {
+    limit = system_.contact() != nullptr ? system_.contact()->smallest_feature_size()
+                                         : std::numeric_limits<double>::infinity();
+  }
+  if (largest <= limit) return 1.0;
+  const double scale = limit / largest;
   step_ *= scale;
   return scale;
 }

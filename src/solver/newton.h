@@ -24,7 +24,10 @@ struct NewtonSettings {
   double increment_tolerance = 1e-6;
   // Increment limiting (SPEC §3): an update that moves a node or element midpoint by more than
   // this is scaled down to it, so the cable cannot jump through a body between two iterations.
-  double max_increment_m = std::numeric_limits<double>::infinity();
+  // kAutomatic (the default) takes the smallest feature size of the contact bodies at each
+  // solve (no limit without contact); +infinity turns limiting off.
+  static constexpr double kAutomatic = -1.0;
+  double max_increment_m = kAutomatic;
   // Count negative eigenvalues of the free tangent at the converged state (one extra
   // factorisation per step).
   bool check_stability = true;

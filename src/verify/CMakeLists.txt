@@ -5,7 +5,11 @@ wiresim_library(wiresim_verify
     case_b1.cc
     case_b2.cc
     case_cantilever.cc
+    case_contact.cc
     elastica.cc
+    run_b3.cc
+    run_b4.cc
+    run_drape.cc
     verify_case.cc
   DEPS
     wiresim_solver

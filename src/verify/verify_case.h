@@ -28,5 +28,8 @@ const std::vector<VerifyCase>& verify_cases();
 CaseResult verify_b1();
 CaseResult verify_b2();
 CaseResult verify_cantilever();
+CaseResult verify_b3();
+CaseResult verify_b4();
+CaseResult verify_mesh();
 
 }  // namespace wiresim

@@ -6,6 +6,7 @@ wiresim_test(test_contact
     test_cylinder.cc
     test_indexed_mesh.cc
     test_mesh_shapes.cc
+    test_penalty_contact.cc
     test_plane.cc
     test_sphere.cc
     test_stl_reader.cc

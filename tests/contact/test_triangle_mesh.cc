@@ -205,7 +205,7 @@ TEST(TriangleMesh, RejectsEmptyAndDegenerateMeshes) {
 TEST(TriangleMesh, SingleTriangleIsFiniteAndHasAUsableFeatureSize) {
   const TriangleMesh tri(IndexedMesh{
       {Vector3d::Zero(), Vector3d(2.0, 0.0, 0.0), Vector3d(0.0, 1.0, 0.0)}, {Vector3i(0, 1, 2)}});
-  EXPECT_EQ(tri.feature_size(), 1.0);
+  EXPECT_EQ(tri.feature_size(), 0.5);  // half the smallest non-zero extent
   const SurfaceProjection above = tri.project(Vector3d(0.2, 0.2, 0.3));
   EXPECT_NEAR(above.signed_distance, 0.3, 1e-15);
   const SurfaceProjection on = tri.project(Vector3d(0.2, 0.2, 0.0));
@@ -217,7 +217,7 @@ TEST(TriangleMesh, SingleTriangleIsFiniteAndHasAUsableFeatureSize) {
 TEST(TriangleMesh, BoundsKindAndFeatureSize) {
   TriangleMesh mesh(make_box_mesh(kHalf));
   EXPECT_EQ(mesh.kind(), "mesh");
-  EXPECT_NEAR(mesh.feature_size(), 1.0, 1e-15);  // smallest bounding dimension, 2 * 0.5
+  EXPECT_NEAR(mesh.feature_size(), 0.5, 1e-15);  // half the smallest bounding dimension 2 * 0.5
   mesh.set_pose(testing::skew_pose());
   Box box(kHalf);
   box.set_pose(testing::skew_pose());

@@ -1,0 +1,171 @@
+#include "contact/penalty_contact.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <memory>
+#include <random>
+
+#include "beam/dof_layout.h"
+#include "contact/box.h"
+#include "contact/capsule.h"
+#include "contact/cylinder.h"
+#include "contact/mesh_shapes.h"
+#include "contact/plane.h"
+#include "contact/sphere.h"
+#include "contact/triangle_mesh.h"
+
+namespace wiresim {
+namespace {
+
+constexpr int kElements = 4;
+constexpr double kLength = 1.0;
+constexpr double kCableRadius = 0.01;
+
+// A 4-element cable along x from (-0.5, 0, height), slightly perturbed so no symmetry hides an
+// error. Node-major layout [x, t] per node, as in beam/dof_layout.h.
+Eigen::VectorXd cable_state(double height, unsigned seed) {
+  Eigen::VectorXd u(kDofsPerNode * (kElements + 1));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-2e-3, 2e-3);
+  for (int i = 0; i <= kElements; ++i) {
+    const double x = -0.5 * kLength + kLength * i / kElements;
+    u.segment<3>(kDofsPerNode * i) = Vec3(x + noise(rng), noise(rng), height + noise(rng));
+    u.segment<3>(kDofsPerNode * i + 3) = Vec3(1.0 + noise(rng), 5 * noise(rng), 5 * noise(rng));
+  }
+  return u;
+}
+
+struct Assembled {
+  Eigen::VectorXd residual;
+  Eigen::MatrixXd tangent;
+};
+
+Assembled assemble(PenaltyContact& contact, const Eigen::VectorXd& u) {
+  Assembled out{Eigen::VectorXd::Zero(u.size()), Eigen::MatrixXd::Zero(u.size(), u.size())};
+  contact.begin_assembly(u);
+  for (int e = 0; e < kElements; ++e) {
+    Vec12 r_e = Vec12::Zero();
+    Mat12 k_e = Mat12::Zero();
+    contact.add_element(e, u.segment<12>(kDofsPerNode * e), r_e, &k_e);
+    out.residual.segment<12>(kDofsPerNode * e) += r_e;
+    out.tangent.block<12, 12>(kDofsPerNode * e, kDofsPerNode * e) += k_e;
+  }
+  return out;
+}
+
+// Central differences: residual vs the energy, tangent vs the residual (h = 1e-7 m).
+void expect_consistent(const ContactBody& body, double height, bool curvature_term = true) {
+  ContactSettings settings;
+  settings.penalty_N_m2 = 1e5;
+  settings.cable_radius_m = kCableRadius;
+  settings.curvature_term = curvature_term;
+  PenaltyContact contact(kElements, kLength / kElements, settings);
+  contact.set_bodies({&body});
+  const Eigen::VectorXd u = cable_state(height, 7);
+  const Assembled exact = assemble(contact, u);
+  std::vector<ContactSample> samples;
+  contact.collect_samples(u, samples);
+  ASSERT_GE(samples.size(), 3u) << body.kind() << ": the test needs points in contact";
+
+  const double h = 1e-7;
+  Eigen::VectorXd r_fd(u.size());
+  Eigen::MatrixXd k_fd(u.size(), u.size());
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    Eigen::VectorXd up = u, um = u;
+    up[i] += h;
+    um[i] -= h;
+    r_fd[i] = (contact.energy(up) - contact.energy(um)) / (2 * h);
+    k_fd.col(i) = (assemble(contact, up).residual - assemble(contact, um).residual) / (2 * h);
+  }
+  EXPECT_LT((exact.residual - r_fd).norm() / exact.residual.norm(), 1e-6) << body.kind();
+  EXPECT_LT((exact.tangent - k_fd).norm() / exact.tangent.norm(), 1e-6) << body.kind();
+  EXPECT_LT((exact.tangent - exact.tangent.transpose()).norm(), 1e-12 * exact.tangent.norm());
+}
+
+TEST(PenaltyContact, PlaneIsConsistent) {
+  const Plane floor(Vec3::Zero(), Vec3::UnitZ());
+  expect_consistent(floor, kCableRadius - 0.004);
+}
+
+TEST(PenaltyContact, SphereIsConsistent) {
+  const Sphere sphere(Vec3::Zero(), 0.3);
+  expect_consistent(sphere, 0.3 + kCableRadius - 0.006);
+}
+
+TEST(PenaltyContact, CylinderIsConsistent) {
+  const Cylinder cylinder(Vec3(0.0, -0.5, 0.0), Vec3(0.0, 0.5, 0.0), 0.3);
+  expect_consistent(cylinder, 0.3 + kCableRadius - 0.006);
+}
+
+TEST(PenaltyContact, CylinderRimIsConsistent) {
+  // Axis along z below the cable: the cable crosses the top cap and both rims (torus regions).
+  const Cylinder cylinder(Vec3(0.0, 0.0, -0.4), Vec3(0.0, 0.0, 0.0), 0.25);
+  expect_consistent(cylinder, kCableRadius - 0.004);
+}
+
+TEST(PenaltyContact, CapsuleIsConsistent) {
+  const Capsule capsule(Vec3(0.0, -0.2, 0.0), Vec3(0.0, 0.2, 0.0), 0.25);
+  expect_consistent(capsule, 0.25 + kCableRadius - 0.005);
+}
+
+TEST(PenaltyContact, BoxEdgeIsConsistent) {
+  // A box turned 45 degrees about y: the cable runs across its top edge and both faces.
+  Box box(Vec3(0.2, 0.3, 0.2));
+  box.set_pose(Eigen::Isometry3d(Eigen::AngleAxisd(0.25 * M_PI, Vec3::UnitY())));
+  expect_consistent(box, 0.2 * std::sqrt(2.0) + kCableRadius - 0.1);
+}
+
+TEST(PenaltyContact, MeshFacesAndEdgesAreConsistent) {
+  const TriangleMesh prism(make_cylinder_mesh(Vec3(0.0, -0.5, 0.0), Vec3(0.0, 0.5, 0.0), 0.3, 12));
+  expect_consistent(prism, 0.3 + kCableRadius - 0.04);
+}
+
+TEST(PenaltyContact, WithoutTheCurvatureTermTheTangentIsOnlyApproximate) {
+  // The thesis' tangent drops <g> dn/dr; on a curved body it then differs from the exact one.
+  const Sphere sphere(Vec3::Zero(), 0.3);
+  ContactSettings settings;
+  settings.penalty_N_m2 = 1e5;
+  settings.cable_radius_m = kCableRadius;
+  PenaltyContact exact(kElements, kLength / kElements, settings);
+  settings.curvature_term = false;
+  PenaltyContact thesis(kElements, kLength / kElements, settings);
+  exact.set_bodies({&sphere});
+  thesis.set_bodies({&sphere});
+  const Eigen::VectorXd u = cable_state(0.3 + kCableRadius - 0.006, 3);
+  const Assembled a = assemble(exact, u);
+  const Assembled b = assemble(thesis, u);
+  EXPECT_LT((a.residual - b.residual).norm(), 1e-14 * a.residual.norm());
+  EXPECT_GT((a.tangent - b.tangent).norm(), 1e-3 * a.tangent.norm());
+}
+
+TEST(PenaltyContact, BroadPhaseSkipsFarBodiesAndSamplesCarryTheForce) {
+  // Two spheres, one far away: only the near one produces samples; the sum of the samples'
+  // forces equals the residual's total force (the residual is the force on the cable, negated).
+  const Sphere near(Vec3::Zero(), 0.3);
+  const Sphere far(Vec3(0.0, 0.0, 50.0), 0.3);
+  ContactSettings settings;
+  settings.penalty_N_m2 = 1e5;
+  settings.cable_radius_m = kCableRadius;
+  PenaltyContact contact(kElements, kLength / kElements, settings);
+  contact.set_bodies({&far, &near});
+  const Eigen::VectorXd u = cable_state(0.3 + kCableRadius - 0.006, 5);
+  std::vector<ContactSample> samples;
+  contact.collect_samples(u, samples);
+  ASSERT_FALSE(samples.empty());
+  Vec3 force = Vec3::Zero();
+  for (const ContactSample& s : samples) {
+    EXPECT_EQ(s.body, 1);
+    EXPECT_LT(s.gap_m, 0.0);
+    EXPECT_DOUBLE_EQ(s.line_force_N_m, -settings.penalty_N_m2 * s.gap_m);
+    force += s.weight_m * s.line_force_N_m * s.normal_W;
+  }
+  const Assembled a = assemble(contact, u);
+  Vec3 residual_force = Vec3::Zero();
+  for (int i = 0; i <= kElements; ++i) residual_force += a.residual.segment<3>(kDofsPerNode * i);
+  EXPECT_LT((force + residual_force).norm(), 1e-12 * force.norm());
+  EXPECT_GT(force.z(), 0.0);  // the sphere pushes the cable up, out of it
+}
+
+}  // namespace
+}  // namespace wiresim
