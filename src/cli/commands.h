@@ -14,4 +14,19 @@ struct VerifyOptions {
 
 int run_verify(const VerifyOptions& options);
 
+struct RunOptions {
+  std::string job_path;
+  std::string output_dir;  // empty: out/<job file stem>/
+  bool no_render = false;
+  bool quiet = false;
+};
+
+int run_run(const RunOptions& options);
+
+struct ValidateOptions {
+  std::string job_path;
+};
+
+int run_validate(const ValidateOptions& options);
+
 }  // namespace wiresim

@@ -17,6 +17,19 @@ int main(int argc, char** argv) {
   verify_cmd->add_flag("--json", verify.json, "Print one JSON object per case instead of tables");
   verify_cmd->add_flag("--list", verify.list, "List the cases and exit");
 
+  wiresim::RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Simulate a job: results, frames and report in DIR");
+  run_cmd->add_option("job", run.job_path, "YAML job file")->required();
+  run_cmd->add_option("-o,--output", run.output_dir,
+                      "Output directory (default out/<job file stem>/); replaced only when the new "
+                      "run has finished");
+  run_cmd->add_flag("--no-render", run.no_render, "Do not render frames");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "No progress output, only the summary");
+
+  wiresim::ValidateOptions validate;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "Check a job file without running it");
+  validate_cmd->add_option("job", validate.job_path, "YAML job file")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,6 +38,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (verify_cmd->parsed()) return wiresim::run_verify(verify);
+    if (run_cmd->parsed()) return wiresim::run_run(run);
+    if (validate_cmd->parsed()) return wiresim::run_validate(validate);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wiresim: error: %s\n", e.what());
     return 3;

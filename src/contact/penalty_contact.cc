@@ -1,5 +1,6 @@
 #include "contact/penalty_contact.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -7,6 +8,8 @@
 
 namespace wiresim {
 namespace {
+
+constexpr double kMaxCurvatureSoftening = 0.5;
 
 Vec3 position(const Vec12& q, const HermiteBasis& b) {
   Vec3 r = Vec3::Zero();
@@ -40,6 +43,10 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
   std::fill(candidate_count_.begin(), candidate_count_.end(), 0);
 }
 
+void PenaltyContact::update_bounds() {
+  for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
+}
+
 bool PenaltyContact::element_overlaps(const Vec12& q, const Aabb& body_bounds) const {
   // A cubic Hermite segment lies in the convex hull of its Bezier control points
   // x1, x1 + l t1 / 3, x2 - l t2 / 3, x2.
@@ -70,7 +77,7 @@ void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
 void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* tangent) const {
   const size_t nb = bodies_.size();
   const double jacobian = 0.5 * element_length_m_;
-  const double eps = settings_.penalty_N_m2;
+  const double eps = settings_.penalty_N_m2 * penalty_scale_;
   const double radius = settings_.cable_radius_m;
   for (int c = 0; c < candidate_count_[e]; ++c) {
     const ContactBody& body = *bodies_[candidates_[e * nb + c]];
@@ -84,7 +91,17 @@ void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* 
       for (int k = 0; k < 4; ++k) residual.segment<3>(3 * k) += (w * gap * b.value[k]) * n;
       if (tangent == nullptr) continue;
       Mat3 stiffness = n * n.transpose();
-      if (settings_.curvature_term) stiffness += gap * proj.dnormal_dp_W;
+      if (settings_.curvature_term) {
+        // The exact term gap * dn/dr softens the tangential directions by |gap| / rho; once a
+        // point is deeper than about half its distance rho to the feature's centre this would
+        // make the point's stiffness indefinite and Newton's direction useless. There the term
+        // is capped (|gap| / rho <= 1/2): only the convergence rate far from the solution
+        // changes, never the solution. The trace bounds the largest curvature of convex features.
+        const double curvature = proj.dnormal_dp_W.trace();
+        const double factor =
+            curvature > 0.0 ? std::max(gap, -kMaxCurvatureSoftening / curvature) : gap;
+        stiffness += factor * proj.dnormal_dp_W;
+      }
       stiffness *= w;
       for (int k = 0; k < 4; ++k) {
         for (int m = 0; m < 4; ++m) {
@@ -107,7 +124,7 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
         const double gap =
             bodies_[bi]->project(position(q, basis_[g])).signed_distance - settings_.cable_radius_m;
         if (gap < 0.0)
-          total += 0.5 * settings_.penalty_N_m2 * rule_.weights[g] * jacobian * gap * gap;
+          total += 0.5 * settings_.penalty_N_m2 * penalty_scale_ * rule_.weights[g] * jacobian * gap * gap;
       }
     }
   }
@@ -130,7 +147,7 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
         sample.gauss_point = g;
         sample.s_m = (e + 0.5 * (1.0 + rule_.points[g])) * element_length_m_;
         sample.gap_m = gap;
-        sample.line_force_N_m = -settings_.penalty_N_m2 * gap;
+        sample.line_force_N_m = -settings_.penalty_N_m2 * penalty_scale_ * gap;
         sample.weight_m = 0.5 * element_length_m_ * rule_.weights[g];
         sample.body = static_cast<int>(bi);
         sample.point_W = proj.point_W;

@@ -47,6 +47,14 @@ class PenaltyContact {
   // (the only allocation); call once per step, after the poses are set.
   void set_bodies(const std::vector<const ContactBody*>& bodies);
   [[nodiscard]] const std::vector<const ContactBody*>& bodies() const { return bodies_; }
+  // Re-reads the bodies' world bounds after their poses changed (a robot link moved). Never
+  // allocates, so a step's setup can call it at every cutback.
+  void update_bounds();
+
+  // Scales the penalty (0 < scale <= 1): a homotopy that switches contact on gradually, e.g.
+  // together with the weight, when the cable starts out overlapping a body.
+  void set_penalty_scale(double scale) { penalty_scale_ = scale; }
+  [[nodiscard]] double penalty_scale() const { return penalty_scale_; }
 
   // Elements excluded from contact, e.g. next to a clamp that sits on a body's surface.
   void set_element_active(int element, bool active) { active_[element] = active ? 1 : 0; }
@@ -69,6 +77,7 @@ class PenaltyContact {
   bool element_overlaps(const Vec12& q, const Aabb& body_bounds) const;
 
   ContactSettings settings_;
+  double penalty_scale_ = 1.0;
   int elements_;
   double element_length_m_;
   GaussRule rule_;

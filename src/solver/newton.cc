@@ -169,20 +169,24 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   system_.assemble(u, residual_, &tangent_);
   to_local(constraints);
   for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
-    const bool predictor = iteration == 0;
-    // Prescribed increments in the nodes' bases; zero after the predictor.
+    // Prescribed increments in the nodes' bases: what is left between the targets and the state.
+    // The first iteration (the predictor) applies them all; later ones are zero unless increment
+    // limiting cut an earlier update short, in which case they finish the prescribed motion.
     prescribed_step_.setZero();
-    if (predictor) {
-      for (int a = 0; a < nodes; ++a) {
-        const NodeConstraint& c = constraints.node(a);
-        if (!c.any()) continue;
-        const int i0 = kDofsPerNode * a;
-        const Vec3 x_local = c.position_basis.transpose() * u.segment<3>(i0);
-        const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(i0 + 3);
-        for (int k = 0; k < 6; ++k) {
-          if (c.prescribed[k]) prescribed_step_[i0 + k] = c.value[k] - (k < 3 ? x_local[k] : t_local[k - 3]);
-        }
+    bool any_prescribed_step = false;
+    for (int a = 0; a < nodes; ++a) {
+      const NodeConstraint& c = constraints.node(a);
+      if (!c.any()) continue;
+      const int i0 = kDofsPerNode * a;
+      const Vec3 x_local = c.position_basis.transpose() * u.segment<3>(i0);
+      const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(i0 + 3);
+      for (int k = 0; k < 6; ++k) {
+        if (!c.prescribed[k]) continue;
+        prescribed_step_[i0 + k] = c.value[k] - (k < 3 ? x_local[k] : t_local[k - 3]);
+        any_prescribed_step = any_prescribed_step || prescribed_step_[i0 + k] != 0.0;
       }
+    }
+    if (any_prescribed_step) {
       tangent_.multiply(prescribed_step_, product_);
       step_ = -local_residual_ - product_;
     } else {
@@ -208,7 +212,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       step_.segment<3>(i0) = c.position_basis * step_.segment<3>(i0);
       step_.segment<3>(i0 + 3) = c.tangent_basis * step_.segment<3>(i0 + 3);
     }
-    if (!predictor && limit_increment() < 1.0) ++report.limited_iterations;
+    if (limit_increment() < 1.0) ++report.limited_iterations;
     u += step_;
     report.iterations = iteration + 1;
 

@@ -5,6 +5,7 @@
 
 #include "contact/cylinder.h"
 #include "contact/penalty_contact.h"
+#include "robot/slerp.h"
 #include "solver/cable_system.h"
 #include "solver/newton.h"
 #include "solver/step_control.h"
@@ -12,17 +13,6 @@
 #include "verify/contact_cases.h"
 
 namespace wiresim {
-namespace {
-
-// Great-circle interpolation between unit vectors a and b (not antiparallel).
-Vec3 slerp(const Vec3& a, const Vec3& b, double tau) {
-  const double angle = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-  if (angle < 1e-12) return a;
-  return (std::sin((1.0 - tau) * angle) * a + std::sin(tau * angle) * b) / std::sin(angle);
-}
-
-}  // namespace
-
 B4Row run_b4(int elements, int steps, bool curvature_term) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kLength = 5.0;

@@ -51,7 +51,9 @@ TEST(CableSystem, ResidualAndTangentAreConsistentWithTheEnergy) {
   // Nothing outside the band: the DOF layout keeps half-bandwidth 11.
   for (int i = 0; i < model.dofs(); ++i) {
     for (int j = 0; j < model.dofs(); ++j) {
-      if (std::abs(i - j) > kHalfBandwidth) EXPECT_LT(std::abs(k_fd(i, j)), 1e-7);
+      if (std::abs(i - j) > kHalfBandwidth) {
+        EXPECT_LT(std::abs(k_fd(i, j)), 1e-7);
+      }
     }
   }
 }

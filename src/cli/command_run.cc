@@ -1,0 +1,140 @@
+// `wiresim run JOB.yaml [-o DIR]`: load and check the job, simulate every step, write the results
+// atomically, print a summary. Exit 0 ok, 2 bad input (nothing written), 3 solver failure (the
+// converged steps are written, status "failed").
+#include <fmt/format.h>
+
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "job/load_job.h"
+#include "sim/output_dir.h"
+#include "sim/results_json.h"
+#include "sim/run.h"
+#include "sim/step_metrics.h"
+
+namespace wiresim {
+namespace {
+
+std::filesystem::path default_output(const std::string& job_path) {
+  return std::filesystem::path("out") / std::filesystem::path(job_path).stem();
+}
+
+std::string step_label(const StepResult& step) {
+  if (step.phase == Phase::kMotion) return fmt::format("motion t = {:.3f} s", step.time_s);
+  return fmt::format("{} {:.0f}%", phase_name(step.phase), 100.0 * step.phase_progress);
+}
+
+void print_summary(const Job& job, const RunResult& result, const std::filesystem::path& dir) {
+  const RunSummary& s = result.summary;
+  fmt::print("{}: {}\n", job.name, s.ok ? "finished" : "FAILED");
+  fmt::print("  steps              {} ({} motion)\n", s.steps, s.motion_steps);
+  fmt::print("  Newton iterations  {} ({:.2f} per motion step; thesis 9.9)\n", s.newton_iterations,
+             s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0);
+  fmt::print("  cutbacks           {}\n", s.cutbacks);
+  if (s.unstable_steps > 0) {
+    fmt::print("  unstable steps     {} (tangent not positive definite)\n", s.unstable_steps);
+  }
+  fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
+  for (size_t c = 0; c < job.cables.size(); ++c) {
+    CableStepWorst worst;
+    worst.min_bend_radius_m = std::numeric_limits<double>::infinity();
+    int stress_step = 0;
+    int radius_step = 0;
+    int contact_step = 0;
+    int clamp_step = 0;
+    for (const StepResult& step : result.steps) {
+      if (step.phase != Phase::kMotion) continue;
+      const CableStepWorst w = worst_of(step.cables[c]);
+      if (w.max_stress_Pa > worst.max_stress_Pa) {
+        worst.max_stress_Pa = w.max_stress_Pa;
+        stress_step = step.index;
+      }
+      if (w.min_bend_radius_m < worst.min_bend_radius_m) {
+        worst.min_bend_radius_m = w.min_bend_radius_m;
+        radius_step = step.index;
+      }
+      if (w.max_contact_line_force_N_m > worst.max_contact_line_force_N_m) {
+        worst.max_contact_line_force_N_m = w.max_contact_line_force_N_m;
+        worst.max_contact_body = w.max_contact_body;
+        contact_step = step.index;
+      }
+      if (w.max_clamp_force_N > worst.max_clamp_force_N) {
+        worst.max_clamp_force_N = w.max_clamp_force_N;
+        clamp_step = step.index;
+      }
+    }
+    fmt::print("  cable '{}' over the motion:\n", job.cables[c].name);
+    fmt::print("    max stress          {:.4g} MPa (step {})\n", worst.max_stress_Pa * 1e-6,
+               stress_step);
+    fmt::print("    min bend radius     {:.4g} m (step {})\n", worst.min_bend_radius_m, radius_step);
+    if (!worst.max_contact_body.empty()) {
+      fmt::print("    max contact force   {:.4g} N/m on '{}' (step {})\n",
+                 worst.max_contact_line_force_N_m, worst.max_contact_body, contact_step);
+    } else {
+      fmt::print("    max contact force   none\n");
+    }
+    fmt::print("    max clamp force     {:.4g} N (step {})\n", worst.max_clamp_force_N, clamp_step);
+  }
+  if (!s.ok) fmt::print(stderr, "wiresim: error: {}\n", s.failure);
+  fmt::print("  results            {}\n", dir.string());
+}
+
+}  // namespace
+
+int run_run(const RunOptions& options) {
+  Job job;
+  try {
+    job = load_job(options.job_path);
+  } catch (const JobError& e) {
+    fmt::print(stderr, "{}\nwiresim: the job was rejected; nothing was written\n", e.what());
+    return 2;
+  }
+  const std::filesystem::path dir =
+      options.output_dir.empty() ? default_output(options.job_path)
+                                 : std::filesystem::path(options.output_dir);
+
+  RunResult result;
+  {
+    Progress progress(stderr, !options.quiet);
+    try {
+      result = run_job(job, [&](const StepResult& step, int planned) {
+        progress.update(step.index + 1, planned, step_label(step));
+      });
+    } catch (const std::invalid_argument& e) {
+      progress.finish();
+      fmt::print(stderr, "{}: {}\nwiresim: the job was rejected; nothing was written\n",
+                 options.job_path, e.what());
+      return 2;
+    }
+    progress.finish();
+  }
+
+  StagedDirectory staged(dir);
+  staged.write_file("results.json", results_to_json(job, result).dump(1) + "\n");
+  staged.write_file("steps.csv", steps_csv(job, result));
+  staged.commit();
+  print_summary(job, result, dir);
+  return result.summary.ok ? 0 : 3;
+}
+
+int run_validate(const ValidateOptions& options) {
+  try {
+    const Job job = load_job(options.job_path);
+    int clamps = 0;
+    for (const CableSpec& c : job.cables) clamps += static_cast<int>(c.attachments.size());
+    fmt::print("{}: ok ({} cable(s), {} attachment(s), {} body(ies), {})\n", options.job_path,
+               job.cables.size(), clamps, job.bodies.size(),
+               job.robot ? fmt::format("{}-joint robot", job.robot->joints.size()) : "no robot");
+    return 0;
+  } catch (const JobError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace wiresim

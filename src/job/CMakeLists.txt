@@ -1,0 +1,19 @@
+find_package(yaml-cpp REQUIRED)
+
+wiresim_library(wiresim_job
+  SOURCES
+    diagnostics.cc
+    links.cc
+    load_job.cc
+    parse_attachments.cc
+    parse_bodies.cc
+    parse_cable.cc
+    parse_limits.cc
+    parse_robot.cc
+    parse_settings.cc
+    parse_trajectory.cc
+    suggest.cc
+    units.cc
+    yaml_guard.cc
+    yaml_reader.cc
+  DEPS wiresim_robot wiresim_contact yaml-cpp fmt::fmt)

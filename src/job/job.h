@@ -1,0 +1,193 @@
+// A validated simulation job: what a YAML job file says, in SI units, with every default filled
+// in and every cross-reference checked. Immutable once built by load_job() (job/load_job.h); the
+// simulation (src/sim), the renderer and the report read it and never re-validate.
+//
+// Units: metres, newtons, pascals, seconds, radians. The file may use degrees for angles
+// (`units: {angle: deg}`, the default) and millimetres for lengths (`units: {length: mm}`); the
+// conversion happens once, in the loader.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot/dh_chain.h"
+#include "robot/trajectory.h"
+
+namespace wiresim {
+
+// Where a value came from in the job file, for messages that point the user at it.
+struct SourceMark {
+  std::string file;
+  int line = 0;    // 1-based; 0 when unknown
+  int column = 0;  // 1-based
+  std::string key_path;  // e.g. "cables[0].attachments[1].link"
+};
+
+// Link index of bodies and attachments fixed in the world rather than on a robot link.
+inline constexpr int kWorldLink = -1;
+
+enum class BodyShape { kPlane, kSphere, kCylinder, kCapsule, kBox, kMesh };
+
+// A rigid contact body in the frame of link `link` (0 = robot base frame, 1..n = DH link frames,
+// kWorldLink = world). Geometry in the body frame B, placed in the link frame by X_LB:
+//  - plane: the plane z_B = 0, solid below (normal +z_B);
+//  - sphere: centre at the origin, radius_m;
+//  - cylinder (flat caps) and capsule (hemispherical caps): axis z_B from z = -length_m/2 to
+//    +length_m/2, radius_m. (The file gives p0, p1, radius; the loader builds X_LB.)
+//  - box: centred at the origin, half_extents_m along the B axes;
+//  - mesh: the STL file mesh_path (absolute, resolved against the job file's folder), vertices
+//    multiplied by mesh_scale, then placed by X_LB.
+struct BodySpec {
+  std::string name;  // unique in the job
+  BodyShape shape = BodyShape::kSphere;
+  int link = kWorldLink;
+  Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
+  double radius_m = 0.0;
+  double length_m = 0.0;
+  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();
+  std::filesystem::path mesh_path;
+  double mesh_scale = 1.0;
+  SourceMark mark;
+};
+
+// A keyframe of a world-fixed attachment that moves (benchmark jobs without a robot).
+struct AttachmentKey {
+  double time_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> tangent_W;  // unit; present iff the attachment has a tangent
+};
+
+// Where and how the cable is held. With a tangent it is a clamp (position and tangent direction
+// prescribed, tangent length free); without, a pin (position only).
+struct AttachmentSpec {
+  std::string name;
+  int link = kWorldLink;
+  Eigen::Vector3d p_L = Eigen::Vector3d::Zero();      // in the link frame, m
+  std::optional<Eigen::Vector3d> tangent_L;           // unit, in the link frame
+  double s_m = 0.0;                                   // arc length along the cable, m
+  // World attachments only: piecewise-linear motion (positions lerped, tangents slerped) over
+  // time; empty = fixed at p_L / tangent_L. Times strictly increasing.
+  std::vector<AttachmentKey> path;
+  SourceMark mark;
+};
+
+// A distributed load along the whole cable in addition to its weight, N/m, world frame.
+struct LineLoadSpec {
+  Eigen::Vector3d force_per_length_N_m = Eigen::Vector3d::Zero();
+};
+
+struct PointForceSpec {
+  double s_m = 0.0;  // snapped to the nearest node by the simulation
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+};
+
+struct ContactSpec {
+  bool enabled = true;
+  double penalty_N_m2 = 1.0e6;           // epsilon_c: line force per unit penetration, N/m / m
+  std::vector<std::string> bodies;       // names; empty = every body in the job
+  bool curvature_term = true;            // the dn/dr term of the tangent (thesis: off)
+  int gauss_points = 0;                  // 0 = the beam's rule
+  // Gauss points within this arc length of a clamp or pin are ignored: a clamp sitting on a link
+  // surface must not fight it (robot-cable-data.md §2). Default: one element length (< 0).
+  double ignore_near_attachments_m = -1.0;
+};
+
+// Pass/fail limits (reports/). Every field optional; unset = not checked.
+struct LimitsSpec {
+  std::optional<double> min_bend_radius_m;      // "10d" is converted with the cable diameter
+  std::optional<double> min_bend_radius_diameters;  // the "10d" form, kept for messages
+  std::optional<double> max_stress_Pa;
+  std::optional<double> max_strain;
+  std::optional<double> max_contact_force_N_m;  // line force, N/m
+  std::optional<double> max_clamp_force_N;
+  std::optional<double> max_tautness;           // chord length / cable length between attachments
+};
+
+struct CableSpec {
+  std::string name;
+  double length_m = 0.0;
+  int elements = 16;
+  int gauss_points = 6;
+  double radius_m = 0.0;            // outer radius: contact gap and bending stress
+  double youngs_modulus_Pa = 0.0;   // with radius_m gives EA, EI of a solid circle ...
+  std::optional<double> axial_stiffness_N;      // ... unless EA and EI are given directly
+  std::optional<double> bending_stiffness_Nm2;
+  double weight_per_length_N_m = 0.0;  // along `gravity`
+  std::vector<AttachmentSpec> attachments;  // sorted by s_m; at least two
+  std::vector<LineLoadSpec> line_loads;
+  std::vector<PointForceSpec> point_forces;
+  ContactSpec contact;
+  LimitsSpec limits;  // the job's limits with this cable's overrides applied
+  SourceMark mark;
+};
+
+struct RobotSpec {
+  std::vector<DhJoint> joints;  // SI: rad, m, rad/s
+  Eigen::Isometry3d X_W0 = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_NT = Eigen::Isometry3d::Identity();
+};
+
+struct TrajectorySpec {
+  std::vector<Waypoint> waypoints;  // SI (rad / m); empty for a job without a robot
+  Interpolation interpolation = Interpolation::kStop;
+  int step_count = 0;               // exactly one of step_count and step_size_s is > 0
+  double step_size_s = 0.0;
+  double max_joint_increment_rad = 0.017453292519943295;  // refinement where the robot is fast
+  double duration_s = 0.0;          // jobs without a robot: length of the motion (world paths)
+  // A job without a robot and without attachment paths has no motion: step_count and
+  // step_size_s are both 0 and only the initialisation and weight steps run.
+};
+
+struct SolverSpec {
+  int init_steps = 20;      // straight cable -> mounted shape (displacement control)
+  int weight_steps = 5;     // weight ramp (load control)
+  int max_iterations = 30;  // per step, before a cutback
+  int max_cutbacks = 10;    // bisection levels per step
+  double residual_tolerance = 1.0e-8;   // relative to the force scale (see solver/newton.h)
+  double increment_tolerance = 1.0e-6;  // relative to the cable length
+  // Largest element-midpoint displacement per Newton iteration, m. < 0 = automatic (the
+  // smallest body's feature size); 0 = off.
+  double max_increment_m = -1.0;
+};
+
+enum class ColourField { kStress, kBendUtilisation, kAxialStrain, kContactForce };
+
+struct CameraSpec {
+  std::string view = "iso";  // iso, front, side, top, or "user" when eye/target are given
+  std::optional<Eigen::Vector3d> eye_W;
+  std::optional<Eigen::Vector3d> target_W;
+  Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
+  double fov_deg = 40.0;
+};
+
+struct RenderSpec {
+  bool enabled = true;
+  int width = 1280;
+  int height = 720;
+  int every = 1;          // render every N-th step
+  int supersample = 2;    // anti-aliasing factor
+  ColourField field = ColourField::kStress;
+  std::vector<CameraSpec> cameras;  // default: one iso camera
+  bool show_frames = false;
+};
+
+struct Job {
+  std::filesystem::path path;  // the job file
+  std::string name;            // `name:` or the file stem
+  std::string description;     // `description:`, free text for reports; may be empty
+  Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, 0.0, -1.0);  // unit direction of weight
+  bool angles_in_degrees = true;  // how joint values are written in results (job's unit)
+  std::optional<RobotSpec> robot;
+  TrajectorySpec trajectory;
+  std::vector<BodySpec> bodies;
+  std::vector<CableSpec> cables;
+  SolverSpec solver;
+  LimitsSpec limits;  // job-wide (each cable also carries its merged copy)
+  RenderSpec render;
+};
+
+}  // namespace wiresim

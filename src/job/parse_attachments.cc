@@ -1,0 +1,196 @@
+// A cable's attachments: where it is clamped or pinned, at which arc length, and whether the
+// cable is long enough to reach from one to the next when the motion starts.
+#include <set>
+
+#include <fmt/format.h>
+
+#include "job/sections.h"
+
+namespace wiresim::job_detail {
+namespace {
+
+struct Parsed {
+  AttachmentSpec spec;
+  std::optional<Value> s_value;  // written s, if any
+  Value where;                   // the attachment mapping
+};
+
+bool parse_path(Context& ctx, const Value& value, AttachmentSpec& a) {
+  const std::size_t before = ctx.diag.count();
+  const std::vector<Value> keys = items(ctx.diag, value);
+  if (value.node.IsSequence() && keys.size() < 2) {
+    report(ctx.diag, value,
+           "a path needs at least two keys (one key is a fixed attachment: use "
+           "'position')");
+  }
+  std::optional<bool> with_tangent;
+  for (const Value& k : keys) {
+    const MapReader map(ctx.diag, k, {"time", "position", "tangent"});
+    if (!map.is_map()) continue;
+    AttachmentKey key;
+    const auto tv = map.require("time");
+    // A plain double and a flag: GCC's -Wmaybe-uninitialized misreads an optional<double> here.
+    const std::optional<double> t_read = non_negative_number(ctx.diag, tv);
+    const bool has_t = t_read.has_value();
+    const double t = t_read.value_or(0.0);
+    if (has_t && !a.path.empty() && !(t > a.path.back().time_s)) {
+      report(
+          ctx.diag, *tv,
+          fmt::format("time {} is not after the previous key's {} (times must increase strictly)",
+                      tv->node.Scalar(), a.path.back().time_s));
+    }
+    const auto pv = map.require("position");
+    const auto p = pv ? read_vec3(ctx.diag, *pv, ctx.units.length) : std::nullopt;
+    const auto dv = map.get("tangent");
+    if (with_tangent && *with_tangent != dv.has_value()) {
+      report(ctx.diag, dv ? *dv : k,
+             "either every path key has a tangent (a moving clamp) or none has (a moving pin)");
+    }
+    if (!with_tangent) with_tangent = dv.has_value();
+    if (dv) key.tangent_W = read_direction(ctx.diag, *dv);
+    if (!has_t || !p || (dv && !key.tangent_W)) continue;
+    key.time_s = t;
+    key.p_W = *p;
+    a.path.push_back(key);
+  }
+  if (ctx.diag.count() != before) return false;
+  a.p_L = a.path.front().p_W;
+  a.tangent_L = a.path.front().tangent_W;
+  return true;
+}
+
+std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::size_t index,
+                                       const CableContext& cc) {
+  const MapReader map(ctx.diag, value, {"name", "link", "position", "tangent", "s", "path"});
+  if (!map.is_map()) return std::nullopt;
+  const std::size_t before = ctx.diag.count();
+  Parsed out{AttachmentSpec{}, map.get("s"), value};
+  AttachmentSpec& a = out.spec;
+  a.name = fmt::format("attachment_{}", index);
+  a.mark = ctx.diag.mark(value.mark(), value.path);
+  if (const auto v = map.get("name")) {
+    if (const auto s = read_string(ctx.diag, *v)) a.name = *s;
+  }
+  if (const auto link = parse_link(ctx, map.get("link"), cc.links)) a.link = *link;
+  if (const auto pv = map.get("path")) {
+    if (a.link != kWorldLink) {
+      report(ctx.diag, *pv,
+             "only a world attachment ('link: world') can move along a path; a link "
+             "attachment moves with its link");
+    }
+    for (std::string_view key : {"position", "tangent"}) {
+      if (const auto v = map.get(key)) {
+        report(ctx.diag, *v,
+               fmt::format("'{}' and 'path' exclude each other: the first path key is the start",
+                           key));
+      }
+    }
+    if (ctx.diag.count() == before) parse_path(ctx, *pv, a);
+  } else {
+    if (const auto v = map.require("position")) {
+      if (const auto p = read_vec3(ctx.diag, *v, ctx.units.length)) a.p_L = *p;
+    }
+    if (const auto v = map.get("tangent")) a.tangent_L = read_direction(ctx.diag, *v);
+  }
+  if (out.s_value) {
+    if (const auto s = non_negative_number(ctx.diag, out.s_value, ctx.units.length)) a.s_m = *s;
+  }
+  if (ctx.diag.count() != before) return std::nullopt;
+  return out;
+}
+
+// World position of an attachment when the motion starts; nullopt when the link poses are unknown.
+std::optional<Eigen::Vector3d> start_position(const AttachmentSpec& a, const CableContext& cc) {
+  if (a.link == kWorldLink) return a.p_L;
+  if (static_cast<std::size_t>(a.link) >= cc.X_WL_start.size()) return std::nullopt;
+  return Eigen::Vector3d(cc.X_WL_start[static_cast<std::size_t>(a.link)] * a.p_L);
+}
+
+}  // namespace
+
+std::optional<std::vector<AttachmentSpec>> parse_attachments(
+    Context& ctx, const Value& value, const CableContext& cc, std::optional<double> length_m,
+    const std::optional<Value>& length_value) {
+  const std::size_t before = ctx.diag.count();
+  const std::vector<Value> list = items(ctx.diag, value);
+  if (value.node.IsSequence() && list.size() < 2) {
+    report(ctx.diag, value,
+           fmt::format("a cable needs at least two attachments, got {}", list.size()));
+  }
+  std::vector<std::optional<Parsed>> parsed;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    parsed.push_back(parse_attachment(ctx, list[i], i, cc));
+    if (parsed.back() && !names.insert(parsed.back()->spec.name).second) {
+      report(ctx.diag, member_or_self(list[i], "name"),
+             fmt::format("attachment name '{}' is used twice in this cable",
+                         parsed.back()->spec.name));
+    }
+  }
+  // Arc lengths: ends default to 0 and the length; every other one must be written.
+  for (std::size_t i = 0; i < parsed.size(); ++i) {
+    if (!parsed[i] || parsed[i]->s_value) continue;
+    if (i == 0) {
+      parsed[i]->spec.s_m = 0.0;
+    } else if (i + 1 == parsed.size()) {
+      if (length_m) {
+        parsed[i]->spec.s_m = *length_m;
+      } else {
+        parsed[i].reset();  // the length has its own report; nothing to compare against
+      }
+    } else {
+      report(ctx.diag, list[i],
+             "an attachment between the first and the last needs 's' (its arc length)");
+      parsed[i].reset();
+    }
+  }
+  const Parsed* previous = nullptr;
+  for (std::optional<Parsed>& p : parsed) {
+    if (!p) {
+      previous = nullptr;
+      continue;
+    }
+    // A bad s is reported once and then skipped: the next one is compared with the last good one.
+    if (p->s_value && length_m && p->spec.s_m > *length_m * (1.0 + 1e-12)) {
+      report(ctx.diag, *p->s_value,
+             fmt::format("s = {} lies beyond the cable's end (length {})",
+                         ctx.units.format_length(p->spec.s_m), ctx.units.format_length(*length_m)));
+      continue;
+    }
+    if (previous && !(p->spec.s_m > previous->spec.s_m)) {
+      report(ctx.diag, p->s_value ? *p->s_value : p->where,
+             fmt::format("s = {} is not after the previous attachment's s = {} (attachments are "
+                         "listed in increasing s)",
+                         ctx.units.format_length(p->spec.s_m),
+                         ctx.units.format_length(previous->spec.s_m)));
+      continue;
+    }
+    if (previous) {
+      const auto pa = start_position(previous->spec, cc);
+      const auto pb = start_position(p->spec, cc);
+      const double available = p->spec.s_m - previous->spec.s_m;
+      if (pa && pb && (*pb - *pa).norm() > available * (1.0 + 1e-9)) {
+        // Point at what to change: the written s, else the cable length (the last s defaults to
+        // it).
+        const Value& where = p->s_value ? *p->s_value : (length_value ? *length_value : p->where);
+        report(ctx.diag, where,
+               fmt::format("the cable between '{}' (s = {}) and '{}' (s = {}) is {} long, but they "
+                           "are {} apart when the motion starts",
+                           previous->spec.name, ctx.units.format_length(previous->spec.s_m),
+                           p->spec.name, ctx.units.format_length(p->spec.s_m),
+                           ctx.units.format_length(available),
+                           ctx.units.format_length((*pb - *pa).norm())));
+      }
+    }
+    previous = &*p;
+  }
+  if (ctx.diag.count() != before) return std::nullopt;
+  std::vector<AttachmentSpec> out;
+  for (std::optional<Parsed>& p : parsed) {
+    if (!p) return std::nullopt;  // left out because of a problem reported elsewhere
+    out.push_back(std::move(p->spec));
+  }
+  return out;
+}
+
+}  // namespace wiresim::job_detail

@@ -1,0 +1,156 @@
+// The `bodies:` list: rigid contact bodies on robot links or in the world.
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "contact/stl_reader.h"
+#include "job/sections.h"
+#include "job/suggest.h"
+
+namespace wiresim::job_detail {
+namespace {
+
+const std::vector<std::string_view> kShapes = {"plane",   "sphere", "cylinder",
+                                               "capsule", "box",    "mesh"};
+
+// Reads one shape block into body (geometry and X_LB); returns false on any problem.
+bool parse_shape(Context& ctx, const std::string& shape, const Value& value, BodySpec& body) {
+  const double m = ctx.units.length;
+  Diagnostics& diag = ctx.diag;
+  const std::size_t before = diag.count();
+  if (shape == "plane") {
+    body.shape = BodyShape::kPlane;
+    const MapReader map(diag, value, {"point", "normal"});
+    if (!map.is_map()) return false;
+    if (const auto v = map.get("point")) {
+      if (const auto p = read_vec3(diag, *v, m)) body.X_LB.translation() = *p;
+    }
+    if (const auto v = map.require("normal")) {
+      if (const auto n = read_direction(diag, *v)) body.X_LB.linear() = rotation_z_to(*n);
+    }
+  } else if (shape == "sphere") {
+    body.shape = BodyShape::kSphere;
+    const MapReader map(diag, value, {"center", "radius"});
+    if (!map.is_map()) return false;
+    if (const auto v = map.get("center")) {
+      if (const auto c = read_vec3(diag, *v, m)) body.X_LB.translation() = *c;
+    }
+    if (const auto r = positive_number(diag, map.require("radius"), m)) body.radius_m = *r;
+  } else if (shape == "cylinder" || shape == "capsule") {
+    body.shape = shape == "cylinder" ? BodyShape::kCylinder : BodyShape::kCapsule;
+    const MapReader map(diag, value, {"p0", "p1", "radius"});
+    if (!map.is_map()) return false;
+    const auto p0v = map.require("p0");
+    const auto p1v = map.require("p1");
+    const auto p0 = p0v ? read_vec3(diag, *p0v, m) : std::nullopt;
+    const auto p1 = p1v ? read_vec3(diag, *p1v, m) : std::nullopt;
+    if (const auto r = positive_number(diag, map.require("radius"), m)) body.radius_m = *r;
+    if (p0 && p1) {
+      const Eigen::Vector3d axis = *p1 - *p0;
+      body.length_m = axis.norm();
+      body.X_LB.translation() = 0.5 * (*p0 + *p1);
+      if (body.length_m > 0.0) {
+        body.X_LB.linear() = rotation_z_to(axis);
+      } else if (body.shape == BodyShape::kCylinder) {
+        // A capsule of zero length is a sphere; a cylinder of zero length has no lateral surface.
+        report(diag, *p1v, "a cylinder needs p1 different from p0");
+      }
+    }
+  } else if (shape == "box") {
+    body.shape = BodyShape::kBox;
+    const MapReader map(diag, value, {"center", "half_extents", "rpy"});
+    if (!map.is_map()) return false;
+    if (const auto v = map.get("center")) {
+      if (const auto c = read_vec3(diag, *v, m)) body.X_LB.translation() = *c;
+    }
+    if (const auto v = map.get("rpy")) {
+      if (const auto rpy = read_vec3(diag, *v, ctx.units.angle)) {
+        body.X_LB.linear() = rotation_from_rpy(*rpy);
+      }
+    }
+    if (const auto v = map.require("half_extents")) {
+      if (const auto h = read_vec3(diag, *v, m)) {
+        if (h->minCoeff() > 0.0) {
+          body.half_extents_m = *h;
+        } else {
+          report(diag, *v, "every half extent must be positive");
+        }
+      }
+    }
+  } else {
+    body.shape = BodyShape::kMesh;
+    const MapReader map(diag, value, {"file", "scale", "position", "rpy"});
+    if (!map.is_map()) return false;
+    if (const auto v = map.get("position")) {
+      if (const auto p = read_vec3(diag, *v, m)) body.X_LB.translation() = *p;
+    }
+    if (const auto v = map.get("rpy")) {
+      if (const auto rpy = read_vec3(diag, *v, ctx.units.angle)) {
+        body.X_LB.linear() = rotation_from_rpy(*rpy);
+      }
+    }
+    // scale converts STL coordinates to the file's length unit; then on to metres.
+    double scale = 1.0;
+    if (const auto s = positive_number(diag, map.get("scale"))) scale = *s;
+    body.mesh_scale = scale * m;
+    if (const auto v = map.require("file")) {
+      if (const auto file = read_string(diag, *v)) {
+        body.mesh_path = ctx.resolve(*file);
+        try {
+          // Read once here so a broken file is reported with the job, not mid-run.
+          (void)read_stl(body.mesh_path);
+        } catch (const std::exception& e) {
+          report(diag, *v, fmt::format("cannot use mesh file '{}': {}", *file, e.what()));
+        }
+      }
+    }
+  }
+  return diag.count() == before;
+}
+
+std::optional<BodySpec> parse_body(Context& ctx, const Value& value, std::size_t index,
+                                   const LinkRange& links, std::set<std::string>& names) {
+  std::vector<std::string_view> known = {"name", "link"};
+  known.insert(known.end(), kShapes.begin(), kShapes.end());
+  const MapReader map(ctx.diag, value, known);
+  if (!map.is_map()) return std::nullopt;
+  const std::size_t before = ctx.diag.count();
+  BodySpec body;
+  body.name = fmt::format("body_{}", index);
+  if (const auto v = map.get("name")) {
+    if (const auto s = read_string(ctx.diag, *v)) body.name = *s;
+  }
+  if (!names.insert(body.name).second) {
+    report(ctx.diag, member_or_self(value, "name"),
+           fmt::format("body name '{}' is used twice (names must be unique)", body.name));
+  }
+  body.mark = ctx.diag.mark(value.mark(), value.path);
+  if (const auto link = parse_link(ctx, map.get("link"), links)) body.link = *link;
+  const std::size_t before_shape = ctx.diag.count();
+  if (const auto shape = map.one_of(kShapes, false)) {
+    parse_shape(ctx, std::string(*shape), *map.get(*shape), body);
+  } else if (ctx.diag.count() == before_shape && !map.misspelt_any(kShapes)) {
+    // (not when already reported as two shapes or as a misspelt shape key)
+    report(ctx.diag, value, fmt::format("a body needs a shape: one of {}", quoted_list(kShapes)));
+  }
+  if (ctx.diag.count() != before) return std::nullopt;
+  return body;
+}
+
+}  // namespace
+
+std::optional<std::vector<BodySpec>> parse_bodies(Context& ctx, const Value& value,
+                                                  const LinkRange& links,
+                                                  std::set<std::string>& names_out) {
+  const std::size_t before = ctx.diag.count();
+  std::vector<BodySpec> bodies;
+  const std::vector<Value> list = items(ctx.diag, value);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (auto body = parse_body(ctx, list[i], i, links, names_out))
+      bodies.push_back(std::move(*body));
+  }
+  if (ctx.diag.count() != before) return std::nullopt;
+  return bodies;
+}
+
+}  // namespace wiresim::job_detail

@@ -1,0 +1,122 @@
+// The `robot:` block: base and tool transforms and the modified-DH joint table (SPEC §5).
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "job/sections.h"
+
+namespace wiresim::job_detail {
+namespace {
+
+std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t index) {
+  const MapReader map(
+      ctx.diag, value,
+      {"name", "type", "a", "alpha", "d", "theta", "sign", "offset", "limits", "max_speed"});
+  if (!map.is_map()) return std::nullopt;
+  const std::size_t before = ctx.diag.count();
+  DhJoint j;
+  j.name = fmt::format("J{}", index + 1);
+  if (const auto v = map.get("name")) {
+    if (const auto s = read_string(ctx.diag, *v)) j.name = *s;
+  }
+  if (const auto v = map.get("type")) {
+    if (const auto t = read_choice(ctx.diag, *v, {"revolute", "prismatic"})) {
+      j.type = *t == "prismatic" ? JointType::kPrismatic : JointType::kRevolute;
+    }
+  }
+  const bool revolute = j.type == JointType::kRevolute;
+  // The joint's own variable is in angle units for a revolute joint, length units otherwise.
+  const double q_unit = revolute ? ctx.units.angle : ctx.units.length;
+  const auto number = [&](std::string_view key, double scale, double& out) {
+    if (const auto v = map.get(key)) {
+      if (const auto x = read_number(ctx.diag, *v)) out = *x * scale;
+    }
+  };
+  number("a", ctx.units.length, j.a_prev);
+  number("alpha", ctx.units.angle, j.alpha_prev);
+  // The driven parameter comes from q and offset; a constant for it here would be a second
+  // offset (DhChain rejects that), so the key is not accepted at all.
+  const std::string_view driven = revolute ? "theta" : "d";
+  if (const auto v = map.get(driven)) {
+    report(ctx.diag, *v,
+           fmt::format("a {} joint drives '{}'; put its constant part in 'offset'",
+                       revolute ? "revolute" : "prismatic", driven));
+  }
+  if (revolute) {
+    number("d", ctx.units.length, j.d);
+  } else {
+    number("theta", ctx.units.angle, j.theta);
+  }
+  number("offset", q_unit, j.offset);
+  if (const auto v = map.get("sign")) {
+    if (const auto s = read_number(ctx.diag, *v)) {
+      if (*s == 1.0 || *s == -1.0) {
+        j.sign = *s;
+      } else {
+        report(ctx.diag, *v, "must be 1 or -1, got " + v->node.Scalar());
+      }
+    }
+  }
+  if (const auto v = map.get("limits")) {
+    if (const auto lim = read_numbers(ctx.diag, *v, 2, q_unit)) {
+      if ((*lim)[0] > (*lim)[1]) {
+        report(ctx.diag, *v,
+               fmt::format("lower limit {} is above upper limit {}", v->node[0].Scalar(),
+                           v->node[1].Scalar()));
+      } else {
+        j.lower = (*lim)[0];
+        j.upper = (*lim)[1];
+      }
+    }
+  }
+  if (const auto speed = positive_number(ctx.diag, map.get("max_speed"), q_unit)) {
+    j.max_speed = *speed;
+  }
+  if (ctx.diag.count() != before) return std::nullopt;
+  return j;
+}
+
+}  // namespace
+
+std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value) {
+  const MapReader map(ctx.diag, value, {"base", "tool", "joints"});
+  if (!map.is_map()) return std::nullopt;
+  const std::size_t before = ctx.diag.count();
+  RobotSpec robot;
+  if (const auto v = map.get("base")) {
+    if (const auto X = parse_pose(ctx.diag, *v, ctx.units)) robot.X_W0 = *X;
+  }
+  if (const auto v = map.get("tool")) {
+    if (const auto X = parse_pose(ctx.diag, *v, ctx.units)) robot.X_NT = *X;
+  }
+  const auto joints = map.require("joints");
+  if (joints) {
+    const std::vector<Value> rows = items(ctx.diag, *joints);
+    if (joints->node.IsSequence() && rows.empty()) {
+      report(ctx.diag, *joints, "a robot needs at least one joint");
+    }
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::optional<DhJoint> j = parse_joint(ctx, rows[i], i);
+      if (!j) continue;
+      if (!names.insert(j->name).second) {
+        report(ctx.diag, member_or_self(rows[i], "name"),
+               fmt::format("joint name '{}' is used twice", j->name));
+      }
+      robot.joints.push_back(std::move(*j));
+    }
+  }
+  if (ctx.diag.count() != before) return std::nullopt;
+  try {
+    // The chain's own checks (rigid transforms, finite parameters) as a last line of defence.
+    const DhChain chain(robot.joints, robot.X_W0, robot.X_NT);
+  } catch (const std::invalid_argument& e) {
+    report(ctx.diag, value, e.what());
+    return std::nullopt;
+  }
+  return robot;
+}
+
+}  // namespace wiresim::job_detail

@@ -1,0 +1,94 @@
+// The parsers of the job file's top-level sections, called in dependency order by load_job.cc:
+// units -> robot -> trajectory -> bodies -> limits -> cables -> solver, render -> motion checks.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "job/job.h"
+#include "job/units.h"
+#include "job/yaml_reader.h"
+#include "robot/dh_chain.h"
+
+namespace wiresim::job_detail {
+
+struct Context {
+  Diagnostics& diag;
+  Units units;
+  std::filesystem::path base_dir;  // folder of the job file: relative file names start here
+
+  [[nodiscard]] std::filesystem::path resolve(const std::string& file) const;
+};
+
+// What bodies and attachments may be fixed to.
+struct LinkRange {
+  bool has_robot = false;
+  bool known = true;   // false when the robot block is broken: link numbers cannot be checked
+  int num_joints = 0;  // links 0..num_joints exist when has_robot
+};
+
+// `link: N` (0 = base, 1..n) or `link: world`; absent = world. Reports links that do not exist.
+[[nodiscard]] std::optional<int> parse_link(Context& ctx, const std::optional<Value>& value,
+                                            const LinkRange& links);
+
+// The robot block; nullopt (with reports) when it is broken. The chain is validated by
+// constructing a DhChain.
+[[nodiscard]] std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value);
+
+struct ParsedTrajectory {
+  TrajectorySpec spec;
+  bool ok = false;
+  bool given = false;             // a trajectory block exists
+  std::optional<Value> block;     // for later reports
+  std::optional<Value> duration;  // jobs without a robot: as written, checked later
+};
+
+// robot: the parsed robot, or nullptr when the job has none or it is broken (robot_present
+// tells which). Waypoint values are converted per joint type.
+[[nodiscard]] ParsedTrajectory parse_trajectory(Context& ctx, const std::optional<Value>& value,
+                                                const RobotSpec* robot, bool robot_present);
+
+// After the cables are known: jobs without a robot take their motion from attachment paths.
+// cables_ok: the cables parsed without error (otherwise their paths are unknown and the checks
+// that depend on them are skipped rather than reported as a second, misleading problem).
+void finish_motion(Context& ctx, ParsedTrajectory& trajectory, bool robot_present,
+                   const std::vector<CableSpec>& cables, bool cables_ok, const Value& root);
+
+// Bodies; names_out receives every name read (also of broken bodies, so that contact.bodies
+// is not reported again for a body that has an error of its own).
+[[nodiscard]] std::optional<std::vector<BodySpec>> parse_bodies(Context& ctx, const Value& value,
+                                                                const LinkRange& links,
+                                                                std::set<std::string>& names_out);
+
+// A limits block. base: the limits it overrides (the job's, for a cable); null or `off` clears
+// one. The "10d" form sets min_bend_radius_diameters and clears min_bend_radius_m.
+[[nodiscard]] LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base);
+
+// Everything about the cables at the start of the motion that the cable parser checks
+// against: link poses at the first waypoint (empty = unknown) and the job's limits.
+struct CableContext {
+  LinkRange links;
+  std::vector<Eigen::Isometry3d> X_WL_start;          // index = link (0..n); empty = unknown
+  const std::set<std::string>* body_names = nullptr;  // nullptr = bodies broken, do not check
+  LimitsSpec job_limits;
+};
+
+// The attachments of one cable, in the order written (which must be increasing s), with s
+// defaulted at the ends. length: the cable's length when it was read without error, and the
+// value it was read from (where a "too short" message points when the last s is the default).
+[[nodiscard]] std::optional<std::vector<AttachmentSpec>> parse_attachments(
+    Context& ctx, const Value& value, const CableContext& cc, std::optional<double> length_m,
+    const std::optional<Value>& length_value);
+
+[[nodiscard]] std::optional<std::vector<CableSpec>> parse_cables(Context& ctx, const Value& value,
+                                                                 const CableContext& cc);
+
+[[nodiscard]] SolverSpec parse_solver(Context& ctx, const Value& value);
+[[nodiscard]] RenderSpec parse_render(Context& ctx, const Value& value);
+
+}  // namespace wiresim::job_detail

@@ -1,0 +1,16 @@
+wiresim_library(wiresim_sim
+  SOURCES
+    bodies.cc
+    cable_run.cc
+    motion.cc
+    output_dir.cc
+    results_json.cc
+    run.cc
+    step_metrics.cc
+  DEPS
+    wiresim_solver
+    wiresim_robot
+    wiresim_contact
+    nlohmann_json::nlohmann_json
+    fmt::fmt
+)

@@ -1,0 +1,206 @@
+#include "sim/cable_run.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace wiresim {
+namespace {
+
+Section section_of(const CableSpec& spec) {
+  if (spec.axial_stiffness_N && spec.bending_stiffness_Nm2) {
+    return Section::from_stiffness(*spec.axial_stiffness_N, *spec.bending_stiffness_Nm2,
+                                   spec.radius_m);
+  }
+  return Section::circular(spec.youngs_modulus_Pa, spec.radius_m);
+}
+
+NewtonSettings newton_settings(const SolverSpec& solver) {
+  NewtonSettings settings;
+  settings.max_iterations = std::min(solver.max_iterations, NewtonSettings::kMaxIterations);
+  settings.residual_tolerance = solver.residual_tolerance;
+  settings.increment_tolerance = solver.increment_tolerance;
+  if (solver.max_increment_m < 0.0) {
+    settings.max_increment_m = NewtonSettings::kAutomatic;
+  } else if (solver.max_increment_m == 0.0) {
+    settings.max_increment_m = std::numeric_limits<double>::infinity();
+  } else {
+    settings.max_increment_m = solver.max_increment_m;
+  }
+  return settings;
+}
+
+}  // namespace
+
+CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
+    : spec_(spec), bodies_(bodies), gravity_W_(job.gravity_W.normalized()) {
+  model_ = std::make_unique<CableModel>(section_of(spec), spec.length_m, spec.elements,
+                                        spec.gauss_points);
+  system_ = std::make_unique<CableSystem>(*model_);
+  constraints_ = Constraints(model_->nodes());
+  const double h = model_->element_length();
+
+  for (const AttachmentSpec& a : spec.attachments) {
+    const int node = static_cast<int>(std::lround(a.s_m / h));
+    if (!nodes_.empty() && node <= nodes_.back()) {
+      throw std::invalid_argument("cable '" + spec.name + "': attachments '" + a.name +
+                                  "' and the one before it fall on the same node; use more "
+                                  "elements");
+    }
+    nodes_.push_back(node);
+  }
+  targets_.resize(nodes_.size());
+
+  const Eigen::Vector3d weight_N_m = spec.weight_per_length_N_m * job.gravity_W.normalized();
+  loads_.line_loads.push_back({[weight_N_m](double) { return weight_N_m; }});
+  for (const LineLoadSpec& load : spec.line_loads) {
+    const Eigen::Vector3d f = load.force_per_length_N_m;
+    loads_.line_loads.push_back({[f](double) { return f; }});
+  }
+  for (const PointForceSpec& force : spec.point_forces) {
+    loads_.point_forces.push_back({static_cast<int>(std::lround(force.s_m / h)), force.force_N});
+  }
+
+  const std::vector<const ContactBody*> touched = bodies.for_cable(spec, body_indices_);
+  if (!touched.empty()) {
+    ContactSettings settings;
+    settings.penalty_N_m2 = spec.contact.penalty_N_m2;
+    settings.gauss_points = spec.contact.gauss_points > 0 ? spec.contact.gauss_points
+                                                          : spec.gauss_points;
+    settings.cable_radius_m = spec.radius_m;
+    settings.curvature_term = spec.contact.curvature_term;
+    contact_ = std::make_unique<PenaltyContact>(spec.elements, h, settings);
+    contact_->set_bodies(touched);
+    // A clamp sitting on a link's surface must not fight it: no contact next to attachments.
+    const double ignore = spec.contact.ignore_near_attachments_m < 0.0
+                              ? h
+                              : spec.contact.ignore_near_attachments_m;
+    const double slack = 1e-9 * h;
+    for (int e = 0; e < spec.elements; ++e) {
+      for (const AttachmentSpec& a : spec.attachments) {
+        if (e * h < a.s_m + ignore - slack && (e + 1) * h > a.s_m - ignore + slack) {
+          contact_->set_element_active(e, false);
+        }
+      }
+    }
+    system_->set_contact(contact_.get());
+  }
+  newton_ = std::make_unique<NewtonSolver>(*system_, newton_settings(job.solver));
+  StepControlSettings step_settings;
+  step_settings.max_cutbacks = job.solver.max_cutbacks;
+  stepper_ = std::make_unique<StepController>(*newton_, model_->dofs(), step_settings);
+}
+
+void CableRun::start_straight(const std::vector<AttachmentTarget>& mounted,
+                              std::vector<AttachmentTarget>& on_straight) {
+  // Horizontal (normal to gravity), towards the last attachment: a horizontal cable under its
+  // weight is bent, never compressed, so the weight phase starts on a stable branch.
+  const AttachmentTarget& first = mounted.front();
+  const Eigen::Vector3d down = gravity_W_;
+  Eigen::Vector3d direction = mounted.back().p_W - first.p_W;
+  direction -= direction.dot(down) * down;
+  if (direction.norm() < 1e-6 && first.tangent_W) {
+    direction = *first.tangent_W - first.tangent_W->dot(down) * down;
+  }
+  if (direction.norm() < 1e-6) direction = down.unitOrthogonal();
+  direction.normalize();
+  // Attachments act on their nodes, so the straight cable places them at the nodes' arc lengths.
+  const double s0 = model_->node_s(nodes_.front());
+  u_ = model_->straight_state(first.p_W - s0 * direction, direction);
+  on_straight.resize(mounted.size());
+  for (size_t i = 0; i < mounted.size(); ++i) {
+    on_straight[i].p_W = first.p_W + (model_->node_s(nodes_[i]) - s0) * direction;
+    if (mounted[i].tangent_W) on_straight[i].tangent_W = direction;
+  }
+}
+
+void CableRun::set_contact_enabled(bool enabled) {
+  system_->set_contact(enabled ? contact_.get() : nullptr);
+}
+
+StepOutcome CableRun::advance(double from, double to, const PhaseSetup& setup) {
+  const StepSetup step_setup = [&](double tau, Constraints& constraints) {
+    if (setup.move_world) setup.move_world(tau);
+    if (contact_) {
+      contact_->update_bounds();
+      contact_->set_penalty_scale(setup.penalty_scale ? setup.penalty_scale(tau) : 1.0);
+    }
+    setup.targets(tau, targets_);
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      constraints.release(nodes_[i]);
+      if (targets_[i].tangent_W) {
+        constraints.clamp(nodes_[i], targets_[i].p_W, *targets_[i].tangent_W);
+      } else {
+        constraints.pin(nodes_[i], targets_[i].p_W);
+      }
+    }
+    system_->set_loads(loads_, setup.load_factor ? setup.load_factor(tau) : 1.0);
+  };
+  return stepper_->advance(u_, from, to, step_setup, constraints_);
+}
+
+CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
+  CableStepResult out;
+  const int n = model_->nodes();
+  out.nodes_W.reserve(n);
+  out.tangents_W.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    out.nodes_W.emplace_back(u_.segment<3>(kDofsPerNode * i));
+    out.tangents_W.emplace_back(u_.segment<3>(kDofsPerNode * i + 3));
+  }
+  std::vector<NodeReaction> reactions;
+  newton_->reactions(u_, constraints_, reactions);
+  for (size_t a = 0; a < nodes_.size(); ++a) {
+    ReactionResult r;
+    r.attachment = spec_.attachments[a].name;
+    for (const NodeReaction& reaction : reactions) {
+      if (reaction.node != nodes_[a]) continue;
+      r.force_N = reaction.force_N;
+      r.moment_Nm = reaction.moment_Nm;
+    }
+    out.reactions.push_back(r);
+  }
+  if (contact_) {
+    std::vector<ContactSample> samples;
+    contact_->collect_samples(u_, samples);
+    for (const ContactSample& s : samples) {
+      ContactResult c;
+      c.element = s.element;
+      c.gauss_point = s.gauss_point;
+      c.s_m = s.s_m;
+      c.gap_m = s.gap_m;
+      c.line_force_N_m = s.line_force_N_m;
+      c.weight_m = s.weight_m;
+      c.body = bodies_.body(body_indices_[s.body]).name();
+      c.point_W = s.point_W;
+      c.normal_W = s.normal_W;
+      out.contact.push_back(c);
+    }
+  }
+  const auto sample = [&](int e, double xi) {
+    const BeamPoint p = model_->element(e).evaluate(CableModel::element_dofs(u_, e), xi);
+    SectionSample s;
+    s.s_m = model_->element_s(e, xi);
+    s.axial_strain = p.axial_strain;
+    s.curvature_1_m = p.curvature_W.norm();
+    s.axial_force_N = p.axial_force_N;
+    s.bending_moment_Nm = p.bending_moment_Nm;
+    s.bend_radius_m = p.bend_radius_m;
+    s.stress_axial_Pa = p.axial_stress_Pa;
+    s.stress_bending_Pa = p.bending_stress_Pa;
+    s.stress_max_Pa = p.max_stress_Pa;
+    return s;
+  };
+  for (int e = 0; e < model_->elements(); ++e) {
+    for (int k = 0; k < kSectionSamplesPerElement; ++k) {
+      out.sections.push_back(sample(e, -1.0 + 2.0 * k / kSectionSamplesPerElement));
+    }
+  }
+  out.sections.push_back(sample(model_->elements() - 1, 1.0));
+  out.iterations = outcome.iterations;
+  out.cutbacks = outcome.cutbacks;
+  out.negative_eigenvalues = outcome.last.negative_eigenvalues;
+  return out;
+}
+
+}  // namespace wiresim

@@ -1,0 +1,82 @@
+// One cable's simulation: its model, equilibrium system, contact, Newton solver and step
+// controller, and the mapping from the job's attachments to constrained nodes.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/penalty_contact.h"
+#include "job/job.h"
+#include "sim/bodies.h"
+#include "sim/motion.h"
+#include "sim/step_result.h"
+#include "solver/cable_model.h"
+#include "solver/cable_system.h"
+#include "solver/constraints.h"
+#include "solver/newton.h"
+#include "solver/step_control.h"
+
+namespace wiresim {
+
+// How a phase drives the cable along its path parameter tau: the world (robot pose, body poses),
+// the attachment targets and the load factor, all as functions of tau.
+struct PhaseSetup {
+  std::function<void(double tau)> move_world;  // may be empty
+  std::function<void(double tau, std::vector<AttachmentTarget>& targets)> targets;
+  std::function<double(double tau)> load_factor;  // empty = 1
+  std::function<double(double tau)> penalty_scale;  // empty = 1
+};
+
+class CableRun {
+ public:
+  // Builds the cable of `spec`; the bodies must outlive the run. Throws std::invalid_argument
+  // for a cable the solver cannot model (e.g. two attachments on one node).
+  CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies);
+  CableRun(const CableRun&) = delete;
+  CableRun& operator=(const CableRun&) = delete;
+
+  [[nodiscard]] const CableSpec& spec() const { return spec_; }
+  [[nodiscard]] const CableModel& model() const { return *model_; }
+  [[nodiscard]] const std::vector<int>& attachment_nodes() const { return nodes_; }
+
+  // The straight, unstressed cable the run starts from (SPEC §4, wiring initialisation): through
+  // the first attachment's target, horizontal, towards the last attachment. Also returns, per attachment, where it sits on that straight cable.
+  void start_straight(const std::vector<AttachmentTarget>& mounted,
+                      std::vector<AttachmentTarget>& on_straight);
+
+  // Contact on or off (on after construction). The wiring initialisation runs without it: the
+  // straight cable it starts from may pass through links and the floor, and pushing it out of
+  // them there would decide nothing physical. Contact is switched on for the weight ramp, its
+  // penalty ramped with the weight, so any remaining overlap is pushed out to the nearest
+  // surface gradually.
+  void set_contact_enabled(bool enabled);
+
+  // Advances the converged state from tau = from to tau = to (cutting back as needed).
+  StepOutcome advance(double from, double to, const PhaseSetup& setup);
+  // Forget the step history (no extrapolation across a phase change).
+  void reset_history() { stepper_->reset_history(); }
+
+  // Post-processed state at the last converged step.
+  [[nodiscard]] CableStepResult snapshot(const StepOutcome& outcome) const;
+
+ private:
+  const CableSpec& spec_;
+  const Bodies& bodies_;
+  Eigen::Vector3d gravity_W_;  // unit
+  std::vector<int> body_indices_;  // per contact body of this cable, its index in bodies_
+  std::unique_ptr<CableModel> model_;
+  std::unique_ptr<CableSystem> system_;
+  std::unique_ptr<PenaltyContact> contact_;
+  std::unique_ptr<NewtonSolver> newton_;
+  std::unique_ptr<StepController> stepper_;
+  Constraints constraints_;
+  Loads loads_;
+  std::vector<int> nodes_;  // per attachment
+  std::vector<AttachmentTarget> targets_;
+  Eigen::VectorXd u_;
+};
+
+}  // namespace wiresim

@@ -1,0 +1,54 @@
+// The robot and everything that moves with it, as functions of the motion time t.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
+
+#include "job/job.h"
+#include "robot/dh_chain.h"
+#include "robot/step_plan.h"
+#include "robot/trajectory.h"
+
+namespace wiresim {
+
+// Where an attachment holds its cable at one instant, world frame.
+struct AttachmentTarget {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> tangent_W;  // unit; none = pin
+};
+
+// Robot pose q(t) and link frames for a job; a job without a robot has no joints and only the
+// world frame. evaluate() must be called before the frame and target queries; it does not
+// allocate once the first call has sized the pose buffers.
+class Motion {
+ public:
+  explicit Motion(const Job& job);
+
+  [[nodiscard]] double start_time() const { return start_time_; }
+  [[nodiscard]] double end_time() const { return end_time_; }
+  [[nodiscard]] int num_joints() const { return chain_ ? chain_->num_joints() : 0; }
+  // The solution step times of the motion phase (user grid refined where the robot is fast).
+  [[nodiscard]] StepPlan plan() const;
+
+  void evaluate(double time_s);
+  [[nodiscard]] const Eigen::VectorXd& q() const { return q_; }
+  // X_WL of link `link` (0 = base, 1..n) or the identity for kWorldLink.
+  [[nodiscard]] Eigen::Isometry3d X_WL(int link) const;
+  [[nodiscard]] AttachmentTarget target(const AttachmentSpec& attachment) const;
+  // Joint values in the job's unit (degrees when the job uses degrees; prismatic joints in m).
+  [[nodiscard]] std::vector<double> joints_in_job_units() const;
+
+ private:
+  const Job& job_;
+  std::optional<DhChain> chain_;
+  std::optional<Trajectory> trajectory_;
+  double start_time_ = 0.0;
+  double end_time_ = 0.0;
+  double time_s_ = 0.0;
+  Eigen::VectorXd q_;
+  std::vector<Eigen::Isometry3d> link_poses_;
+};
+
+}  // namespace wiresim

@@ -1,0 +1,28 @@
+// results.json (schema "wiresim.results/1", docs/results-format.md) and steps.csv: the run's
+// results as files, and back. The renderer and the report read these, never the solver.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "job/job.h"
+#include "sim/run.h"
+
+namespace wiresim {
+
+inline constexpr const char* kResultsSchema = "wiresim.results/1";
+
+// The whole document. Numbers are written with full precision (round-trip exact).
+[[nodiscard]] nlohmann::json results_to_json(const Job& job, const RunResult& result);
+
+// Reads a results.json back. Throws std::runtime_error naming the file on a missing file, bad
+// JSON or another schema.
+[[nodiscard]] RunResult read_results(const std::filesystem::path& path);
+
+// One row per step: index, time, phase, iterations, cutbacks, then per cable the worst values of
+// the step (max stress, min bend radius, max axial strain, max contact line force, max clamp
+// force).
+[[nodiscard]] std::string steps_csv(const Job& job, const RunResult& result);
+
+}  // namespace wiresim

@@ -1,0 +1,222 @@
+#include "sim/run.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+
+#include "robot/slerp.h"
+#include "sim/bodies.h"
+#include "sim/cable_run.h"
+#include "sim/motion.h"
+
+namespace wiresim {
+namespace {
+
+// Collects one step over all cables; a failure anywhere stops the run.
+class Runner {
+ public:
+  Runner(const Job& job, const StepObserver& observer)
+      : job_(job), observer_(observer), motion_(job), bodies_(job) {
+    bodies_.place(motion_);
+    for (const CableSpec& cable : job.cables) {
+      cables_.push_back(std::make_unique<CableRun>(job, cable, bodies_));
+    }
+  }
+
+  RunResult run() {
+    const auto start = std::chrono::steady_clock::now();
+    const StepPlan plan = motion_.plan();
+    planned_ = job_.solver.init_steps + 2 * job_.solver.weight_steps + plan.num_steps() + 1;
+    const bool ok = weigh() && initialise() && move(plan);
+    result_.summary.ok = ok;
+    result_.summary.solve_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(result_);
+  }
+
+ private:
+  // Where every attachment is at t0, and the straight cable the run starts from.
+  void mount() {
+    motion_.evaluate(motion_.start_time());
+    bodies_.place(motion_);
+    mounted_.resize(cables_.size());
+    straight_.resize(cables_.size());
+    for (size_t c = 0; c < cables_.size(); ++c) {
+      for (const AttachmentSpec& a : cables_[c]->spec().attachments) {
+        mounted_[c].push_back(motion_.target(a));
+      }
+      cables_[c]->start_straight(mounted_[c], straight_[c]);
+      cables_[c]->set_contact_enabled(false);
+    }
+  }
+
+  // Phase 1 (weight): the straight cable, held at its attachments, takes its weight. Done first
+  // because the sag it gives is the imperfection that lets the cable buckle into loops when the
+  // attachments then come closer; a perfectly straight cable would stay on the unstable,
+  // axially compressed branch instead.
+  bool weigh() {
+    mount();
+    const int steps = std::max(job_.solver.weight_steps, 1);
+    for (int k = 1; k <= steps; ++k) {
+      const auto setup = [&](size_t c) {
+        PhaseSetup s;
+        s.targets = [this, c](double, std::vector<AttachmentTarget>& out) { out = straight_[c]; };
+        s.load_factor = [](double factor) { return factor; };
+        return s;
+      };
+      if (!step(Phase::kWeight, double(k - 1) / steps, double(k) / steps, setup, 0.0)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Phase 2 (init, SPEC §4 wiring initialisation): the attachments travel from the straight
+  // cable to their mounted pose at t0 without contact (the straight cable may pass through links
+  // and the floor); then contact is switched on with its penalty ramped from zero, so whatever
+  // still overlaps a body is pushed out to the nearest surface gradually.
+  bool initialise() {
+    for (auto& cable : cables_) cable->reset_history();
+    const int steps = std::max(job_.solver.init_steps, 1);
+    for (int k = 1; k <= steps; ++k) {
+      const auto setup = [&](size_t c) {
+        PhaseSetup s;
+        s.targets = [this, c](double tau, std::vector<AttachmentTarget>& out) {
+          for (size_t i = 0; i < out.size(); ++i) {
+            const AttachmentTarget& from = straight_[c][i];
+            const AttachmentTarget& to = mounted_[c][i];
+            out[i].p_W = (1.0 - tau) * from.p_W + tau * to.p_W;
+            out[i].tangent_W.reset();
+            if (to.tangent_W) out[i].tangent_W = slerp(*from.tangent_W, *to.tangent_W, tau);
+          }
+        };
+        return s;
+      };
+      if (!step(Phase::kInit, 0.5 * (k - 1) / steps, 0.5 * k / steps, setup, 0.0)) return false;
+    }
+    for (auto& cable : cables_) {
+      cable->set_contact_enabled(true);
+      cable->reset_history();
+    }
+    const int ramp = std::max(job_.solver.weight_steps, 1);
+    for (int k = 1; k <= ramp; ++k) {
+      const auto setup = [&](size_t c) {
+        PhaseSetup s;
+        s.targets = [this, c](double, std::vector<AttachmentTarget>& out) { out = mounted_[c]; };
+        s.penalty_scale = [](double tau) { return std::max(2.0 * tau - 1.0, 1e-6); };
+        return s;
+      };
+      if (!step(Phase::kInit, 0.5 + 0.5 * (k - 1) / ramp, 0.5 + 0.5 * k / ramp, setup, 0.0)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Phase 3: the robot moves; attachments and bodies follow their links.
+  bool move(const StepPlan& plan) {
+    for (auto& cable : cables_) cable->reset_history();
+    record(Phase::kMotion, 1.0, plan.times.front(), {});  // the mounted, weighted state at t0
+    for (int k = 1; k <= plan.num_steps(); ++k) {
+      const auto setup = [&](size_t c) {
+        PhaseSetup s;
+        s.move_world = [this](double t) {
+          motion_.evaluate(t);
+          bodies_.place(motion_);
+        };
+        s.targets = [this, c](double, std::vector<AttachmentTarget>& out) {
+          const std::vector<AttachmentSpec>& specs = cables_[c]->spec().attachments;
+          for (size_t i = 0; i < out.size(); ++i) out[i] = motion_.target(specs[i]);
+        };
+        return s;
+      };
+      if (!step(Phase::kMotion, plan.times[k - 1], plan.times[k], setup, plan.times[k])) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  template <typename MakeSetup>
+  bool step(Phase phase, double from, double to, const MakeSetup& make_setup, double time_s) {
+    std::vector<StepOutcome> outcomes;
+    for (size_t c = 0; c < cables_.size(); ++c) {
+      const StepOutcome outcome = cables_[c]->advance(from, to, make_setup(c));
+      if (!outcome.converged) {
+        const int index = static_cast<int>(result_.steps.size());
+        result_.summary.failure = fmt::format(
+            "step {} ({} phase, {}): cable '{}' did not converge after {} cutbacks (reached {:.6g} "
+            "of [{:.6g}, {:.6g}]; last Newton attempt: {} after {} iterations)",
+            index, phase_name(phase),
+            phase == Phase::kMotion ? fmt::format("t = {:.4f} s", to)
+                                    : fmt::format("progress {:.3f}", to),
+            cables_[c]->spec().name, outcome.cutbacks, outcome.reached, from, to,
+            describe(outcome.last.outcome), outcome.last.iterations);
+        return false;
+      }
+      outcomes.push_back(outcome);
+    }
+    record(phase, to, time_s, outcomes);
+    return true;
+  }
+
+  void record(Phase phase, double progress, double time_s, const std::vector<StepOutcome>& outcomes) {
+    StepResult step;
+    step.index = static_cast<int>(result_.steps.size());
+    step.phase = phase;
+    step.phase_progress = progress;
+    step.time_s = phase == Phase::kMotion ? time_s : motion_.start_time();
+    if (phase == Phase::kMotion) motion_.evaluate(time_s);
+    step.joints = motion_.joints_in_job_units();
+    bool unstable = false;
+    for (size_t c = 0; c < cables_.size(); ++c) {
+      const StepOutcome outcome = c < outcomes.size() ? outcomes[c] : StepOutcome{};
+      CableStepResult cable = cables_[c]->snapshot(outcome);
+      if (outcomes.empty()) cable.negative_eigenvalues = 0;
+      step.iterations += cable.iterations;
+      step.cutbacks += cable.cutbacks;
+      unstable = unstable || cable.negative_eigenvalues > 0;
+      step.cables.push_back(std::move(cable));
+    }
+    RunSummary& s = result_.summary;
+    ++s.steps;
+    s.newton_iterations += step.iterations;
+    s.cutbacks += step.cutbacks;
+    if (unstable) ++s.unstable_steps;
+    if (phase == Phase::kMotion && !outcomes.empty()) {
+      ++s.motion_steps;
+      s.motion_newton_iterations += step.iterations;
+    }
+    result_.steps.push_back(std::move(step));
+    if (observer_) observer_(result_.steps.back(), planned_);
+  }
+
+  const Job& job_;
+  const StepObserver& observer_;
+  Motion motion_;
+  Bodies bodies_;
+  std::vector<std::unique_ptr<CableRun>> cables_;
+  std::vector<std::vector<AttachmentTarget>> mounted_;
+  std::vector<std::vector<AttachmentTarget>> straight_;
+  RunResult result_;
+  int planned_ = 0;
+};
+
+}  // namespace
+
+const char* phase_name(Phase phase) {
+  switch (phase) {
+    case Phase::kInit: return "init";
+    case Phase::kWeight: return "weight";
+    case Phase::kMotion: return "motion";
+  }
+  return "?";
+}
+
+RunResult run_job(const Job& job, const StepObserver& observer) {
+  Runner runner(job, observer);
+  return runner.run();
+}
+
+}  // namespace wiresim

@@ -1,0 +1,39 @@
+// The whole simulation of a job (SPEC §4): wiring initialisation from the straight cable to its
+// mounted shape, the weight ramp, then the robot's motion under displacement control.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "job/job.h"
+#include "sim/step_result.h"
+
+namespace wiresim {
+
+struct RunSummary {
+  bool ok = false;
+  std::string failure;  // why and where the run stopped; empty when ok
+  int steps = 0;        // converged steps, all phases
+  int motion_steps = 0;
+  int newton_iterations = 0;
+  int motion_newton_iterations = 0;
+  int cutbacks = 0;
+  int unstable_steps = 0;  // steps with a negative eigenvalue of the tangent
+  double solve_seconds = 0.0;
+};
+
+struct RunResult {
+  RunSummary summary;
+  std::vector<StepResult> steps;
+};
+
+// Called after every converged step with the step and the number of steps planned in all.
+using StepObserver = std::function<void(const StepResult& step, int planned_steps)>;
+
+// Runs every step of the job. Never throws for a solver failure: the result then holds every
+// converged step and summary.ok = false with the reason. Deterministic: the same job gives the
+// same result bit for bit. Cables are independent of each other and solved one after the other.
+[[nodiscard]] RunResult run_job(const Job& job, const StepObserver& observer = {});
+
+}  // namespace wiresim

@@ -1,0 +1,71 @@
+// What one converged solution step leaves behind: everything the renderer and the report read.
+// Plain data in SI units and the world frame W; no solver types.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace wiresim {
+
+enum class Phase { kInit, kWeight, kMotion };
+const char* phase_name(Phase phase);  // "init", "weight", "motion"
+
+struct ReactionResult {
+  std::string attachment;
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();    // support on cable
+  Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();  // bending part (no torsion in the model)
+};
+
+struct ContactResult {
+  int element = 0;
+  int gauss_point = 0;
+  double s_m = 0.0;
+  double gap_m = 0.0;           // < 0: penetration
+  double line_force_N_m = 0.0;  // >= 0
+  double weight_m = 0.0;        // arc-length weight: sum weight * line force = force, N
+  std::string body;
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();
+};
+
+// Section quantities at one point along the cable (post-processing of SPEC §2).
+struct SectionSample {
+  double s_m = 0.0;
+  double axial_strain = 0.0;
+  double curvature_1_m = 0.0;
+  double axial_force_N = 0.0;
+  double bending_moment_Nm = 0.0;
+  double bend_radius_m = 0.0;  // +infinity where straight
+  double stress_axial_Pa = 0.0;
+  double stress_bending_Pa = 0.0;
+  double stress_max_Pa = 0.0;  // |sigma_axial| + sigma_bending
+};
+
+struct CableStepResult {
+  std::vector<Eigen::Vector3d> nodes_W;
+  std::vector<Eigen::Vector3d> tangents_W;  // nodal tangents (length = local stretch)
+  std::vector<ReactionResult> reactions;    // one per attachment, in the cable's order
+  std::vector<ContactResult> contact;       // Gauss points in contact
+  std::vector<SectionSample> sections;      // see kSectionSamplesPerElement
+  int iterations = 0;
+  int cutbacks = 0;
+  int negative_eigenvalues = 0;  // of the free tangent; > 0: unstable equilibrium, -1 unknown
+};
+
+// Section quantities are sampled at xi = -1, -0.5, 0, 0.5 of every element and once more at the
+// cable's last node: 4 elements + 1 samples, equally spaced in arc length.
+inline constexpr int kSectionSamplesPerElement = 4;
+
+struct StepResult {
+  int index = 0;  // 0-based, over all phases
+  double time_s = 0.0;       // motion time; 0 during init and weight
+  Phase phase = Phase::kInit;
+  double phase_progress = 0.0;  // init: attachment path parameter, weight: load factor, motion: 1
+  std::vector<double> joints;  // in the job's unit (deg or rad; m for prismatic)
+  std::vector<CableStepResult> cables;
+  int iterations = 0;  // over all cables
+  int cutbacks = 0;
+};
+
+}  // namespace wiresim

@@ -1,0 +1,19 @@
+wiresim_test(test_job
+  SOURCES
+    bodies_test.cc
+    cable_test.cc
+    configs_test.cc
+    diagnostics_test.cc
+    keys_and_types_test.cc
+    motion_test.cc
+    robot_test.cc
+    units_test.cc
+    yaml_reader_test.cc
+    yaml_guard_test.cc
+  DEPS wiresim_job)
+
+# The JSON Schema against every example job (must pass) and tests/job/malformed (must fail).
+# Debian's interpreter, since python3-jsonschema and python3-yaml are Debian packages.
+add_test(NAME job_schema
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,7 @@
+# min_bend_radius is a length or a multiple of the diameter like 10d
+limits: {min_bend_radius: 10x}
+cables:
+  - length: 2
+    radius: 0.01
+    youngs_modulus: 1.0e9
+    attachments: [{position: [0, 0, 0]}, {position: [1, 0, 0]}]

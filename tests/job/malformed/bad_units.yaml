@@ -1,0 +1,7 @@
+# lengths are m or mm
+units: {length: inch}
+cables:
+  - length: 2
+    radius: 0.01
+    youngs_modulus: 1.0e9
+    attachments: [{position: [0, 0, 0]}, {position: [1, 0, 0]}]

@@ -1,0 +1,7 @@
+# booleans are true or false (YAML 1.2), not yes/no
+render: {enabled: yes}
+cables:
+  - length: 2
+    radius: 0.01
+    youngs_modulus: 1.0e9
+    attachments: [{position: [0, 0, 0]}, {position: [1, 0, 0]}]

@@ -1,0 +1,5 @@
+# every cable needs a length
+cables:
+  - radius: 0.01
+    youngs_modulus: 1.0e9
+    attachments: [{position: [0, 0, 0]}, {position: [1, 0, 0]}]

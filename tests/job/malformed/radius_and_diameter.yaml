@@ -1,0 +1,7 @@
+# radius or diameter, not both
+cables:
+  - length: 2
+    radius: 0.01
+    diameter: 0.02
+    youngs_modulus: 1.0e9
+    attachments: [{position: [0, 0, 0]}, {position: [1, 0, 0]}]

@@ -1,0 +1,6 @@
+# 'radus' is not a key (did you mean 'radius'?)
+cables:
+  - length: 2
+    radus: 0.01
+    youngs_modulus: 1.0e9
+    attachments: [{position: [0, 0, 0]}, {position: [1, 0, 0]}]
