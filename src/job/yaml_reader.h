@@ -19,8 +19,8 @@ namespace wiresim::job_detail {
 // A node with its key path ("cables[0].radius") and the mark of its key. yaml-cpp gives an
 // empty value ("radius:") the mark of the next token, so messages about it use the key's mark.
 struct Value {
-  Value(YAML::Node node_in, std::string path_in, YAML::Mark key_mark_in)
-      : node(std::move(node_in)), path(std::move(path_in)), key_mark(key_mark_in) {}
+  Value(const YAML::Node& node_in, std::string path_in, YAML::Mark key_mark_in)
+      : node(node_in), path(std::move(path_in)), key_mark(key_mark_in) {}
   Value(const Value& other) = default;
   // YAML::Node's operator= writes into the node it refers to (it would edit the document);
   // a Value rebinds instead.

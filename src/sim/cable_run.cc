@@ -160,7 +160,7 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
     }
     out.reactions.push_back(r);
   }
-  if (contact_) {
+  if (contact_ && system_->contact() != nullptr) {
     std::vector<ContactSample> samples;
     contact_->collect_samples(u_, samples);
     for (const ContactSample& s : samples) {

@@ -82,7 +82,9 @@ class Runner {
     for (int k = 1; k <= steps; ++k) {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
-        s.targets = [this, c](double tau, std::vector<AttachmentTarget>& out) {
+        // Progress runs over [0, 1/2] here (the contact ramp is the second half).
+        s.targets = [this, c](double progress, std::vector<AttachmentTarget>& out) {
+          const double tau = 2.0 * progress;
           for (size_t i = 0; i < out.size(); ++i) {
             const AttachmentTarget& from = straight_[c][i];
             const AttachmentTarget& to = mounted_[c][i];

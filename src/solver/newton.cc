@@ -10,6 +10,12 @@
 #include "contact/penalty_contact.h"
 
 namespace wiresim {
+
+namespace {
+constexpr int kMaxBacktracks = 8;
+constexpr double kArmijo = 1e-4;
+constexpr double kLineSearchAbove = 1e-4;  // relative residual
+}  // namespace
 namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
@@ -57,7 +63,8 @@ NewtonSolver::NewtonSolver(CableSystem& system, const NewtonSettings& settings)
       local_residual_(residual_),
       prescribed_step_(residual_),
       product_(residual_),
-      step_(residual_) {
+      step_(residual_),
+      trial_(residual_) {
   if (settings.max_iterations < 1 || settings.max_iterations > NewtonSettings::kMaxIterations) {
     throw std::invalid_argument("newton: max_iterations must be in 1..64");
   }
@@ -123,6 +130,12 @@ double NewtonSolver::weighted_norm(const Eigen::VectorXd& v, const Constraints& 
 }
 
 double NewtonSolver::limit_increment() {
+  double limit = settings_.max_increment_m;
+  if (limit < 0.0) {
+    limit = system_.contact() != nullptr ? system_.contact()->smallest_feature_size()
+                                         : std::numeric_limits<double>::infinity();
+  }
+  if (!std::isfinite(limit)) return 1.0;
   const CableModel& model = system_.model();
   const double eighth = model.element_length() / 8.0;
   double largest = 0.0;
@@ -136,15 +149,30 @@ double NewtonSolver::limit_increment() {
                      eighth * (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
     largest = std::max(largest, mid.norm());
   }
-  double limit = settings_.max_increment_m;
-  if (limit < 0.0) {
-    limit = system_.contact() != nullptr ? system_.contact()->smallest_feature_size()
-                                         : std::numeric_limits<double>::infinity();
-  }
   if (largest <= limit) return 1.0;
   const double scale = limit / largest;
   step_ *= scale;
   return scale;
+}
+
+double NewtonSolver::line_search(const Eigen::VectorXd& u) {
+  // The residual is the gradient of the total energy, so the Newton direction is a descent
+  // direction wherever the free tangent is positive definite. Armijo backtracking on the energy
+  // stops the cycles penalty contact otherwise falls into when a Gauss point enters and leaves
+  // contact from one iteration to the next. The relative slack keeps round-off in the energy
+  // near the solution from rejecting full (quadratically converging) steps.
+  const double slope = residual_.dot(step_);
+  if (!(slope < 0.0)) return 1.0;
+  const double energy_0 = system_.energy(u);
+  const double slack = 1e-12 * std::abs(energy_0);
+  double alpha = 1.0;
+  for (int k = 0; k < kMaxBacktracks; ++k) {
+    trial_.noalias() = u + alpha * step_;
+    if (system_.energy(trial_) <= energy_0 + kArmijo * alpha * slope + slack) break;
+    alpha *= 0.5;
+  }
+  if (alpha < 1.0) step_ *= alpha;
+  return alpha;
 }
 
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints) {
@@ -182,7 +210,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(i0 + 3);
       for (int k = 0; k < 6; ++k) {
         if (!c.prescribed[k]) continue;
-        prescribed_step_[i0 + k] = c.value[k] - (k < 3 ? x_local[k] : t_local[k - 3]);
+        // Reached up to round-off of the basis change: nothing is left to prescribe.
+        const double left = c.value[k] - (k < 3 ? x_local[k] : t_local[k - 3]);
+        const double reached = 1e-13 * (k < 3 ? model.length() + std::abs(c.value[k]) : 1.0);
+        prescribed_step_[i0 + k] = std::abs(left) > reached ? left : 0.0;
         any_prescribed_step = any_prescribed_step || prescribed_step_[i0 + k] != 0.0;
       }
     }
@@ -213,6 +244,14 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       step_.segment<3>(i0 + 3) = c.tangent_basis * step_.segment<3>(i0 + 3);
     }
     if (limit_increment() < 1.0) ++report.limited_iterations;
+    // Only with contact (the smooth beam energy alone converges quadratically without help, and
+    // for very slender beams the energy differences are too close to round-off to steer by) and
+    // only far from the solution, where entering and leaving contact makes Newton cycle.
+    const bool far = iteration > 0 && report.history[iteration - 1] > kLineSearchAbove;
+    if (settings_.line_search && system_.contact() != nullptr && far && !any_prescribed_step &&
+        line_search(u) < 1.0) {
+      ++report.line_searches;
+    }
     u += step_;
     report.iterations = iteration + 1;
 

@@ -24,10 +24,15 @@ struct NewtonSettings {
   double increment_tolerance = 1e-6;
   // Increment limiting (SPEC §3): an update that moves a node or element midpoint by more than
   // this is scaled down to it, so the cable cannot jump through a body between two iterations.
+  // It applies to every update, the displacement-control predictor included (the rest of the
+  // prescribed motion is then applied by the next iterations).
   // kAutomatic (the default) takes the smallest feature size of the contact bodies at each
   // solve (no limit without contact); +infinity turns limiting off.
   static constexpr double kAutomatic = -1.0;
   double max_increment_m = kAutomatic;
+  // Backtracking (Armijo) on the total energy, for iterations without prescribed increments of a
+  // cable in contact while the residual is still large (see newton.cc).
+  bool line_search = true;
   // Count negative eigenvalues of the free tangent at the converged state (one extra
   // factorisation per step).
   bool check_stability = true;
@@ -41,6 +46,7 @@ struct NewtonReport {
   NewtonOutcome outcome = NewtonOutcome::kMaxIterations;
   int iterations = 0;              // linear solves, predictor included
   int limited_iterations = 0;      // iterations whose increment was scaled down
+  int line_searches = 0;           // iterations whose update the line search shortened
   int negative_eigenvalues = 0;    // at the converged state; -1 unknown, 0 stable
   double force_scale_N = 0.0;
   // Relative free residual after each update: history[0] after the predictor.
@@ -87,6 +93,7 @@ class NewtonSolver {
   void to_local(const Constraints& constraints);
   double weighted_norm(const Eigen::VectorXd& v, const Constraints& constraints, bool free) const;
   double limit_increment();
+  double line_search(const Eigen::VectorXd& u);
 
   CableSystem& system_;
   NewtonSettings settings_;
@@ -97,6 +104,7 @@ class NewtonSolver {
   Eigen::VectorXd prescribed_step_;
   Eigen::VectorXd product_;
   Eigen::VectorXd step_;           // the linear solve's right-hand side, then its solution
+  Eigen::VectorXd trial_;          // line search trial state
 };
 
 }  // namespace wiresim

@@ -16,50 +16,50 @@ std::string with_bodies(std::string_view bodies) {
   return std::string(test::kWorldJob) + "bodies:\n" + std::string(bodies);
 }
 
-TEST(Bodies, DuplicateNames) {
+TEST(JobBodies, DuplicateNames) {
   expect_single_error(with_bodies("  - {name: b, sphere: {radius: 0.1}}\n"
                                   "  - {name: b, sphere: {radius: 0.2}}\n"),
                       11, 12, "bodies[1].name", "body name 'b' is used twice");
 }
 
-TEST(Bodies, TwoShapesInOneBody) {
+TEST(JobBodies, TwoShapesInOneBody) {
   expect_single_error(
       with_bodies("  - {name: b, sphere: {radius: 0.1}, box: {half_extents: [1, 1, 1]}}\n"), 10, 43,
       "bodies[0].box",
       "give only one of 'plane', 'sphere', 'cylinder', 'capsule', 'box' or 'mesh'");
 }
 
-TEST(Bodies, NoShape) {
+TEST(JobBodies, NoShape) {
   expect_single_error(with_bodies("  - {name: b, link: world}\n"), 10, 5, "bodies[0]",
                       "a body needs a shape");
 }
 
-TEST(Bodies, MisspeltShapeIsOneError) {
+TEST(JobBodies, MisspeltShapeIsOneError) {
   expect_single_error(with_bodies("  - {name: b, spere: {radius: 1}}\n"), 10, 15, "bodies[0].spere",
                       "did you mean 'sphere'?");
 }
 
-TEST(Bodies, CylinderOfZeroLength) {
+TEST(JobBodies, CylinderOfZeroLength) {
   expect_single_error(with_bodies("  - {cylinder: {p0: [0, 0, 0], p1: [0, 0, 0], radius: 0.1}}\n"),
                       10, 36, "bodies[0].cylinder.p1", "a cylinder needs p1 different from p0");
 }
 
-TEST(Bodies, ZeroPlaneNormal) {
+TEST(JobBodies, ZeroPlaneNormal) {
   expect_single_error(with_bodies("  - {plane: {normal: [0, 0, 0]}}\n"), 10, 22,
                       "bodies[0].plane.normal", "must be a non-zero direction");
 }
 
-TEST(Bodies, NonPositiveHalfExtent) {
+TEST(JobBodies, NonPositiveHalfExtent) {
   expect_single_error(with_bodies("  - {box: {half_extents: [1, 0, 1]}}\n"), 10, 26,
                       "bodies[0].box.half_extents", "every half extent must be positive");
 }
 
-TEST(Bodies, SphereWithoutRadius) {
+TEST(JobBodies, SphereWithoutRadius) {
   expect_single_error(with_bodies("  - {sphere: {center: [0, 0, 0]}}\n"), 10, 14,
                       "bodies[0].sphere.radius", "missing required key 'radius'");
 }
 
-TEST(Bodies, CapsuleFrameFromItsEndPoints) {
+TEST(JobBodies, CapsuleFrameFromItsEndPoints) {
   // Axis from p0 (1, 0, 0) to p1 (1, 2, 0): origin at the midpoint, z_B along +y, length 2.
   const Job job = parse_job(
       with_bodies("  - {name: arm, capsule: {p0: [1, 0, 0], p1: [1, 2, 0], radius: 0.25}}\n"),
@@ -73,7 +73,7 @@ TEST(Bodies, CapsuleFrameFromItsEndPoints) {
             1e-15);
 }
 
-TEST(BodiesMesh, StlIsResolvedScaledAndPlaced) {
+TEST(JobBodiesMesh, StlIsResolvedScaledAndPlaced) {
   const test::TempDir dir;
   IndexedMesh tetra;
   tetra.vertices = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {0, 0, 10}};
@@ -96,7 +96,7 @@ TEST(BodiesMesh, StlIsResolvedScaledAndPlaced) {
   EXPECT_LT((b.X_LB.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
 }
 
-TEST(BodiesMesh, BrokenStlIsReportedWithItsFile) {
+TEST(JobBodiesMesh, BrokenStlIsReportedWithItsFile) {
   const test::TempDir dir;
   const auto stl = dir.write("broken.stl",
                              "solid x\n facet normal 0 0 1\n  outer loop\n"
@@ -116,7 +116,7 @@ TEST(BodiesMesh, BrokenStlIsReportedWithItsFile) {
   }
 }
 
-TEST(BodiesMesh, MissingStl) {
+TEST(JobBodiesMesh, MissingStl) {
   const test::TempDir dir;
   const auto job_file = dir.write("job.yaml", with_bodies("  - {mesh: {file: none.stl}}\n"));
   try {

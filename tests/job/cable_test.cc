@@ -21,31 +21,31 @@ std::string three_attachments(std::string_view middle, std::string_view last = "
       "      - " + std::string(middle) + "\n      - {position: " + std::string(last) + "}\n");
 }
 
-TEST(Cable, NegativeRadius) {
+TEST(JobCable, NegativeRadius) {
   expect_single_error(world_job_with("radius: 0.01", "radius: -0.01"), 4, 13, "cables[0].radius",
                       "must be positive, got -0.01");
 }
 
-TEST(Cable, ShorterThanTheDistanceBetweenItsEnds) {
+TEST(JobCable, ShorterThanTheDistanceBetweenItsEnds) {
   expect_single_error(world_job_with("[1, 0, 0], tangent", "[3, 0, 0], tangent"), 3, 13,
                       "cables[0].length",
                       "is 2 m long, but they are 3 m apart when the motion starts");
 }
 
-TEST(Cable, IntermediateSegmentTooShortPointsAtItsS) {
+TEST(JobCable, IntermediateSegmentTooShortPointsAtItsS) {
   expect_single_error(three_attachments("{position: [1, 0, 0], s: 0.5}"), 8, 34,
                       "cables[0].attachments[1].s",
                       "the cable between 'attachment_0' (s = 0 m) and 'attachment_1' (s = 0.5 m) "
                       "is 0.5 m long, but they are 1 m apart");
 }
 
-TEST(Cable, ZeroTangent) {
+TEST(JobCable, ZeroTangent) {
   expect_single_error(
       world_job_with("[0, 0, 0], tangent: [1, 0, 0]", "[0, 0, 0], tangent: [0, 0, 0]"), 7, 40,
       "cables[0].attachments[0].tangent", "must be a non-zero direction");
 }
 
-TEST(Cable, TangentIsNormalised) {
+TEST(JobCable, TangentIsNormalised) {
   const Job job =
       parse_job(world_job_with("[0, 0, 0], tangent: [1, 0, 0]", "[0, 0, 0], tangent: [3, 4, 0]"),
                 "good.yaml");
@@ -53,36 +53,36 @@ TEST(Cable, TangentIsNormalised) {
       job.cables[0].attachments[0].tangent_L->isApprox(Eigen::Vector3d(0.6, 0.8, 0), 1e-15));
 }
 
-TEST(Cable, ArcLengthsMustIncrease) {
+TEST(JobCable, ArcLengthsMustIncrease) {
   expect_single_error(three_attachments("{position: [0.5, 0, 0], s: 1.5}", "[1, 0, 0], s: 1.0"), 9,
                       34, "cables[0].attachments[2].s",
                       "s = 1 m is not after the previous attachment's s = 1.5 m");
 }
 
-TEST(Cable, ArcLengthBeyondTheEnd) {
+TEST(JobCable, ArcLengthBeyondTheEnd) {
   expect_single_error(three_attachments("{position: [0.5, 0, 0], s: 2.5}"), 8, 36,
                       "cables[0].attachments[1].s",
                       "s = 2.5 m lies beyond the cable's end (length 2 m)");
 }
 
-TEST(Cable, IntermediateAttachmentNeedsS) {
+TEST(JobCable, IntermediateAttachmentNeedsS) {
   expect_single_error(three_attachments("{position: [0.5, 0, 0]}"), 8, 9,
                       "cables[0].attachments[1]",
                       "an attachment between the first and the last needs 's'");
 }
 
-TEST(Cable, AtLeastTwoAttachments) {
+TEST(JobCable, AtLeastTwoAttachments) {
   expect_single_error(world_job_with("      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n", ""), 7,
                       7, "cables[0].attachments", "a cable needs at least two attachments, got 1");
 }
 
-TEST(Cable, StiffnessMissing) {
+TEST(JobCable, StiffnessMissing) {
   expect_single_error(world_job_with("    youngs_modulus: 1.0e9\n", "    axial_stiffness: 1.0e4\n"),
                       2, 5, "cables[0]",
                       "give 'youngs_modulus', or both 'axial_stiffness' and 'bending_stiffness'");
 }
 
-TEST(Cable, StiffnessesGivenDirectlyAndMassPerLength) {
+TEST(JobCable, StiffnessesGivenDirectlyAndMassPerLength) {
   const Job job =
       parse_job(world_job_with("    youngs_modulus: 1.0e9\n",
                                "    axial_stiffness: 1.0e4\n    bending_stiffness: 2.0\n"
@@ -94,7 +94,7 @@ TEST(Cable, StiffnessesGivenDirectlyAndMassPerLength) {
   EXPECT_DOUBLE_EQ(c.weight_per_length_N_m, 2 * 9.81);
 }
 
-TEST(Cable, WeightGivenTwice) {
+TEST(JobCable, WeightGivenTwice) {
   expect_single_error(
       world_job_with("    radius: 0.01\n",
                      "    radius: 0.01\n    weight_per_length: 5\n    mass_per_length: 1\n"),
@@ -102,13 +102,13 @@ TEST(Cable, WeightGivenTwice) {
       "give only one of 'weight_per_length' or 'mass_per_length'");
 }
 
-TEST(Cable, RadiusAndDiameterTogether) {
+TEST(JobCable, RadiusAndDiameterTogether) {
   expect_single_error(
       world_job_with("    radius: 0.01\n", "    radius: 0.01\n    diameter: 0.02\n"), 5, 15,
       "cables[0].diameter", "give only one of 'radius' or 'diameter'");
 }
 
-TEST(Cable, DuplicateAttachmentNames) {
+TEST(JobCable, DuplicateAttachmentNames) {
   const std::string yaml =
       test::with(world_job_with("{position: [0, 0, 0]", "{name: a, position: [0, 0, 0]"),
                  "{position: [1, 0, 0]", "{name: a, position: [1, 0, 0]");
@@ -116,18 +116,18 @@ TEST(Cable, DuplicateAttachmentNames) {
                       "attachment name 'a' is used twice in this cable");
 }
 
-TEST(Cable, DuplicateCableNames) {
+TEST(JobCable, DuplicateCableNames) {
   const std::string second(kWorldJob.substr(std::string_view("cables:\n").size()));
   expect_single_error(std::string(kWorldJob) + second, 9, 11, "cables[1].name",
                       "cable name 'c' is used twice");
 }
 
-TEST(Cable, PointLoadBeyondTheEnd) {
+TEST(JobCable, PointLoadBeyondTheEnd) {
   expect_single_error(std::string(kWorldJob) + "    loads: {point: [{s: 3, force: [0, 0, -1]}]}\n",
                       9, 25, "cables[0].loads.point[0].s", "s = 3 m lies beyond the cable's end");
 }
 
-TEST(Cable, LoadsInSi) {
+TEST(JobCable, LoadsInSi) {
   const Job job = parse_job(std::string(kWorldJob) +
                                 "    loads:\n      line: [[0, 0, -1], [1, 0, 0]]\n"
                                 "      point: [{s: 1.5, force: [0, 0, -10]}]\n",
@@ -140,7 +140,7 @@ TEST(Cable, LoadsInSi) {
   EXPECT_EQ(c.point_forces[0].force_N, Eigen::Vector3d(0, 0, -10));
 }
 
-TEST(CableContact, UnknownBodySuggestsTheNearest) {
+TEST(JobCableContact, UnknownBodySuggestsTheNearest) {
   const std::string yaml = std::string(kWorldJob) +
                            "    contact: {bodies: [flor]}\n"
                            "bodies:\n  - {name: floor, plane: {normal: [0, 0, 1]}}\n";
@@ -148,30 +148,30 @@ TEST(CableContact, UnknownBodySuggestsTheNearest) {
                       "there is no body named 'flor' (did you mean 'floor'?)");
 }
 
-TEST(CableContact, EmptyBodyList) {
+TEST(JobCableContact, EmptyBodyList) {
   expect_single_error(std::string(kWorldJob) + "    contact: {bodies: []}\n", 9, 23,
                       "cables[0].contact.bodies", "use 'enabled: false' instead");
 }
 
-TEST(CableContact, IgnoreNearAttachmentsIsAutoOrALength) {
+TEST(JobCableContact, IgnoreNearAttachmentsIsAutoOrALength) {
   expect_single_error(std::string(kWorldJob) + "    contact: {ignore_near_attachments: near}\n", 9,
                       40, "cables[0].contact.ignore_near_attachments",
                       "expected 'auto' or a length, got a string 'near'");
 }
 
-TEST(Limits, BadMultipleOfDiameter) {
+TEST(JobLimits, BadMultipleOfDiameter) {
   expect_single_error(std::string(kWorldJob) + "limits: {min_bend_radius: 10x}\n", 9, 27,
                       "limits.min_bend_radius",
                       "expected a length or a multiple of the cable diameter such as '10d', got a "
                       "string '10x'");
 }
 
-TEST(Limits, TautnessAboveOne) {
+TEST(JobLimits, TautnessAboveOne) {
   expect_single_error(std::string(kWorldJob) + "limits: {max_tautness: 1.2}\n", 9, 24,
                       "limits.max_tautness", "must be at most 1");
 }
 
-TEST(Limits, CableOverridesAndClears) {
+TEST(JobLimits, CableOverridesAndClears) {
   const Job job =
       parse_job(std::string(kWorldJob) +
                     "    limits: {max_stress: off, min_bend_radius: 5d}\n"

@@ -1,5 +1,7 @@
 // The example jobs in configs/ load, and their numbers arrive in SI as the files and the data
 // document (robot-cable-data.md) state them.
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -17,7 +19,7 @@ Job load_config(const char* relative) {
   return load_job(source_dir() / "configs" / relative);
 }
 
-TEST(Configs, EveryExampleJobLoads) {
+TEST(JobConfigs, EveryExampleJobLoads) {
   int count = 0;
   for (const auto& entry :
        std::filesystem::recursive_directory_iterator(source_dir() / "configs")) {
@@ -35,7 +37,7 @@ TEST(Configs, EveryExampleJobLoads) {
   EXPECT_GE(count, 5);  // kr120, b5, ur10e, b3, b4
 }
 
-TEST(Configs, EveryMalformedSchemaExampleIsAlsoRejectedByTheLoader) {
+TEST(JobConfigs, EveryMalformedSchemaExampleIsAlsoRejectedByTheLoader) {
   // tests/job/malformed holds mistakes the JSON Schema catches (check_schema.py); the loader,
   // which checks more, must reject every one of them too.
   int count = 0;
@@ -47,7 +49,21 @@ TEST(Configs, EveryMalformedSchemaExampleIsAlsoRejectedByTheLoader) {
   EXPECT_GE(count, 10);
 }
 
-TEST(Configs, Kr120RobotInSi) {
+TEST(JobConfigs, DocumentationExampleLoads) {
+  // The last ```yaml block of docs/job-format.md is a complete job; it must stay one.
+  std::ifstream in(source_dir() / "docs" / "job-format.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t start = doc.rfind("```yaml\n");
+  ASSERT_NE(start, std::string::npos);
+  const std::size_t body = start + 8;
+  const std::string yaml = doc.substr(body, doc.find("```", body) - body);
+  const Job job = parse_job(yaml, source_dir() / "docs" / "example.yaml");
+  EXPECT_EQ(job.name, "two clamps on a two-joint arm");
+  EXPECT_DOUBLE_EQ(job.cables.at(0).length_m, 2.0);
+  EXPECT_EQ(job.cables[0].contact.bodies, (std::vector<std::string>{"arm", "floor"}));
+}
+
+TEST(JobConfigs, Kr120RobotInSi) {
   const Job job = load_config("kr120_r2700.yaml");
   EXPECT_EQ(job.name, "KR 120 R2700 dress pack");
   EXPECT_TRUE(job.angles_in_degrees);
@@ -75,7 +91,7 @@ TEST(Configs, Kr120RobotInSi) {
             1e-9);
 }
 
-TEST(Configs, Kr120BodiesTrajectoryAndCable) {
+TEST(JobConfigs, Kr120BodiesTrajectoryAndCable) {
   const Job job = load_config("kr120_r2700.yaml");
   ASSERT_EQ(job.bodies.size(), 16u);
   const BodySpec& floor = job.bodies[0];
@@ -109,7 +125,7 @@ TEST(Configs, Kr120BodiesTrajectoryAndCable) {
   EXPECT_EQ(c.elements, 25);
   EXPECT_DOUBLE_EQ(c.youngs_modulus_Pa, 1.0e7);  // SI whatever the length unit
   EXPECT_DOUBLE_EQ(c.weight_per_length_N_m, 57.0);
-  EXPECT_DOUBLE_EQ(c.contact.penalty_N_m2, 1.0e6);
+  EXPECT_DOUBLE_EQ(c.contact.penalty_N_m2, 5.0e5);  // 1e6 stalls at 25 elements (see the job)
   ASSERT_EQ(c.attachments.size(), 3u);
   EXPECT_EQ(c.attachments[0].link, 2);
   EXPECT_LT((c.attachments[0].p_L - Eigen::Vector3d(1.050, 0, 0.0822)).norm(), 1e-15);
@@ -132,7 +148,26 @@ TEST(Configs, Kr120BodiesTrajectoryAndCable) {
   EXPECT_EQ(job.render.cameras[1].view, "front");
 }
 
-TEST(Configs, ThesisB5) {
+TEST(JobConfigs, Kr120ReachIsCheckedWithTheRobotAtTheFirstWaypoint) {
+  // With the forearm clamp at s = 200 mm the first piece is shorter than the 244.2 mm between
+  // the two clamps at step 0, a distance from an independent forward-kinematics script (the
+  // robot-cable-data.md 1.3 table at A = (0, -120, 140, 0, -20, 0) deg).
+  std::ifstream in(source_dir() / "configs" / "kr120_r2700.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The script's clamp point was (-119, -300, 0) mm; the job now has it on top of the tube.
+  const std::string yaml = test::with(test::with(text, "s: 1200}", "s: 200}"),
+                                      "position: [79, -300, 0]", "position: [-119, -300, 0]");
+  const std::vector<JobDiagnostic> errors = test::job_errors(yaml, "kr120.yaml");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].mark.line, 80);
+  EXPECT_EQ(errors[0].mark.column, 91);
+  EXPECT_EQ(errors[0].mark.key_path, "cables[0].attachments[1].s");
+  EXPECT_EQ(errors[0].message,
+            "the cable between 'upper_arm_clamp' (s = 0 mm) and 'forearm_clamp' (s = 200 mm) is "
+            "200 mm long, but they are 244.2 mm apart when the motion starts");
+}
+
+TEST(JobConfigs, ThesisB5) {
   const Job job = load_config("thesis_robot_b5.yaml");
   ASSERT_TRUE(job.robot);
   ASSERT_EQ(job.robot->joints.size(), 6u);
@@ -152,7 +187,7 @@ TEST(Configs, ThesisB5) {
   EXPECT_DOUBLE_EQ(job.bodies[0].radius_m, 0.2);
 }
 
-TEST(Configs, Ur10eFromCsvAndDiameter) {
+TEST(JobConfigs, Ur10eFromCsvAndDiameter) {
   const Job job = load_config("ur10e.yaml");
   ASSERT_TRUE(job.robot);
   EXPECT_DOUBLE_EQ(job.robot->joints[3].a_prev, -0.57155);
@@ -179,7 +214,7 @@ TEST(Configs, Ur10eFromCsvAndDiameter) {
   EXPECT_DOUBLE_EQ(user.fov_deg, 35.0);
 }
 
-TEST(Configs, BenchmarksWithoutRobot) {
+TEST(JobConfigs, BenchmarksWithoutRobot) {
   const Job b3 = load_config("benchmarks/b3_patch.yaml");
   EXPECT_FALSE(b3.robot);
   EXPECT_EQ(b3.trajectory.step_count, 0);  // nothing moves

@@ -7,7 +7,7 @@
 namespace wiresim {
 namespace {
 
-TEST(Diagnostics, FormatWithAndWithoutPosition) {
+TEST(JobDiagnostics, FormatWithAndWithoutPosition) {
   EXPECT_EQ(format_diagnostic({{"job.yaml", 3, 7, "cables[0].attachments[1].link"}, "bad"}),
             "job.yaml:3:7: cables[0].attachments[1].link: bad");
   EXPECT_EQ(format_diagnostic({{"job.yaml", 0, 0, ""}, "cannot read"}), "job.yaml: cannot read");
@@ -15,7 +15,7 @@ TEST(Diagnostics, FormatWithAndWithoutPosition) {
             "job.yaml:2:1: YAML syntax error");
 }
 
-TEST(Diagnostics, WhatListsEveryProblemInFileOrder) {
+TEST(JobDiagnostics, WhatListsEveryProblemInFileOrder) {
   // The cables are parsed after the job's limits, yet their error comes first in what().
   const std::string yaml =
       test::with(test::kWorldJob, "radius: 0.01", "radius: -1") + "limits: {max_stress: -5}\n";
@@ -30,7 +30,7 @@ TEST(Diagnostics, WhatListsEveryProblemInFileOrder) {
   }
 }
 
-TEST(Diagnostics, MissingFile) {
+TEST(JobDiagnostics, MissingFile) {
   try {
     (void)load_job("/nonexistent/wiresim/job.yaml");
     FAIL() << "accepted";
@@ -42,14 +42,14 @@ TEST(Diagnostics, MissingFile) {
   }
 }
 
-TEST(Suggest, EditDistance) {
+TEST(JobSuggest, EditDistance) {
   EXPECT_EQ(job_detail::edit_distance("radus", "radius"), 1u);
   EXPECT_EQ(job_detail::edit_distance("lenght", "length"), 2u);
   EXPECT_EQ(job_detail::edit_distance("", "abc"), 3u);
   EXPECT_EQ(job_detail::edit_distance("kitten", "sitting"), 3u);
 }
 
-TEST(Suggest, OnlyPlausibleTypos) {
+TEST(JobSuggest, OnlyPlausibleTypos) {
   const std::vector<std::string_view> keys = {"length", "radius", "elements"};
   EXPECT_EQ(job_detail::closest_match("lenght", keys), "length");
   EXPECT_EQ(job_detail::closest_match("element", keys), "elements");

@@ -10,7 +10,7 @@ namespace {
 using test::expect_single_error;
 using test::job_errors;
 
-TEST(Keys, MisspeltKeySuggestsTheKnownOneAndIsNotAlsoReportedMissing) {
+TEST(JobKeys, MisspeltKeySuggestsTheKnownOneAndIsNotAlsoReportedMissing) {
   expect_single_error(R"(cables:
   - name: c
     length: 2
@@ -23,12 +23,12 @@ TEST(Keys, MisspeltKeySuggestsTheKnownOneAndIsNotAlsoReportedMissing) {
                       4, 5, "cables[0].radus", "unknown key 'radus' (did you mean 'radius'?)");
 }
 
-TEST(Keys, UnknownKeyWithoutNearMatchListsTheKnownKeys) {
+TEST(JobKeys, UnknownKeyWithoutNearMatchListsTheKnownKeys) {
   const std::string yaml = std::string(test::kWorldJob) + "colour: red\n";
   expect_single_error(yaml, 9, 1, "colour", "unknown key 'colour'; expected 'name', 'description'");
 }
 
-TEST(Keys, MissingRequiredKeyPointsAtItsMapping) {
+TEST(JobKeys, MissingRequiredKeyPointsAtItsMapping) {
   expect_single_error(R"(cables:
   - name: c
     radius: 0.01
@@ -40,11 +40,11 @@ TEST(Keys, MissingRequiredKeyPointsAtItsMapping) {
                       2, 5, "cables[0].length", "missing required key 'length'");
 }
 
-TEST(Keys, MissingCablesAtTopLevel) {
+TEST(JobKeys, MissingCablesAtTopLevel) {
   expect_single_error("name: nothing\n", 1, 1, "cables", "missing required key 'cables'");
 }
 
-TEST(Keys, DuplicateKeyNamesTheFirstLine) {
+TEST(JobKeys, DuplicateKeyNamesTheFirstLine) {
   expect_single_error(R"(cables:
   - name: c
     length: 2
@@ -58,7 +58,7 @@ TEST(Keys, DuplicateKeyNamesTheFirstLine) {
                       5, 5, "cables[0].length", "given twice (first on line 3)");
 }
 
-TEST(Types, WordWhereANumberBelongs) {
+TEST(JobTypes, WordWhereANumberBelongs) {
   expect_single_error(R"(cables:
   - name: c
     length: 2
@@ -71,7 +71,7 @@ TEST(Types, WordWhereANumberBelongs) {
                       5, 21, "cables[0].youngs_modulus", "expected a number, got a string 'abc'");
 }
 
-TEST(Types, QuotedNumberIsAString) {
+TEST(JobTypes, QuotedNumberIsAString) {
   expect_single_error(R"(cables:
   - name: c
     length: "2"
@@ -84,7 +84,7 @@ TEST(Types, QuotedNumberIsAString) {
                       3, 13, "cables[0].length", "expected a number, got a string '2'");
 }
 
-TEST(Types, VectorOfWrongSizeAndBadComponent) {
+TEST(JobTypes, VectorOfWrongSizeAndBadComponent) {
   const auto errors = job_errors(R"(cables:
   - name: c
     length: 2
@@ -103,7 +103,7 @@ TEST(Types, VectorOfWrongSizeAndBadComponent) {
             "'x'");
 }
 
-TEST(Types, EmptyValueIsReportedAtItsKey) {
+TEST(JobTypes, EmptyValueIsReportedAtItsKey) {
   // yaml-cpp marks an empty value at the next token; the message must point at the key.
   expect_single_error(R"(cables:
   - name: c
@@ -117,33 +117,33 @@ TEST(Types, EmptyValueIsReportedAtItsKey) {
                       4, 5, "cables[0].radius", "expected a number, got an empty value");
 }
 
-TEST(Types, SequenceWhereAMappingBelongs) {
+TEST(JobTypes, SequenceWhereAMappingBelongs) {
   const std::string yaml = std::string(test::kWorldJob) + "solver: [1, 2]\n";
   expect_single_error(yaml, 9, 9, "solver", "expected a mapping, got a sequence of 2 items");
 }
 
-TEST(Types, BooleansAreTrueOrFalseOnly) {
+TEST(JobTypes, BooleansAreTrueOrFalseOnly) {
   const std::string yaml = std::string(test::kWorldJob) + "render: {enabled: yes}\n";
   expect_single_error(yaml, 9, 19, "render.enabled", "expected true or false, got a string 'yes'");
 }
 
-TEST(Types, BadUnitsValueSuggests) {
+TEST(JobTypes, BadUnitsValueSuggests) {
   const std::string yaml = "units: {angle: degs}\n" + std::string(test::kWorldJob);
   expect_single_error(yaml, 1, 16, "units.angle",
                       "'degs' is not one of 'deg' or 'rad' (did you "
                       "mean 'deg'?)");
 }
 
-TEST(Types, IntegerExpected) {
+TEST(JobTypes, IntegerExpected) {
   const std::string yaml = std::string(test::kWorldJob) + "solver: {init_steps: 2.5}\n";
   expect_single_error(yaml, 9, 22, "solver.init_steps", "expected an integer, got the number 2.5");
 }
 
-TEST(Types, EmptyFile) {
+TEST(JobTypes, EmptyFile) {
   expect_single_error("# nothing here\n", 1, 1, "", "the job file is empty");
 }
 
-TEST(Keys, ManyIndependentErrorsOfOneMappingAreAllReported) {
+TEST(JobKeys, ManyIndependentErrorsOfOneMappingAreAllReported) {
   const auto errors = job_errors(R"(cables:
   - name: c
     length: -2
@@ -165,7 +165,7 @@ TEST(Keys, ManyIndependentErrorsOfOneMappingAreAllReported) {
   EXPECT_EQ(errors[4].message, "must be between 1 and 12, got 13");
 }
 
-TEST(Keys, ExtensionKeysAndMergeKeysShareSettings) {
+TEST(JobKeys, ExtensionKeysAndMergeKeysShareSettings) {
   // x-* keys are ignored, so they can hold anchors; `<<` merges, and written keys win.
   const Job job = parse_job(R"(x-section: &section {radius: 0.01, youngs_modulus: 1.0e9, length: 2}
 cables:

@@ -19,7 +19,7 @@ std::string moving_job(std::string_view attachment, std::string_view tail = "") 
 constexpr std::string_view kPath =
     "{path: [{time: 0, position: [1, 0, 0]}, {time: 2, position: [1, 1, 0]}]}";
 
-TEST(Motion, PathSetsTheDurationAndTheMountedPosition) {
+TEST(JobMotion, PathSetsTheDurationAndTheMountedPosition) {
   const Job job = parse_job(moving_job(kPath, "trajectory: {steps: 20}\n"), "good.yaml");
   const AttachmentSpec& a = job.cables[0].attachments[1];
   ASSERT_EQ(a.path.size(), 2u);
@@ -29,30 +29,30 @@ TEST(Motion, PathSetsTheDurationAndTheMountedPosition) {
   EXPECT_EQ(job.trajectory.step_count, 20);
 }
 
-TEST(Motion, PathNeedsATrajectoryBlock) {
+TEST(JobMotion, PathNeedsATrajectoryBlock) {
   expect_single_error(moving_job(kPath), 1, 1, "trajectory",
                       "attachments move along paths, so give trajectory.steps");
 }
 
-TEST(Motion, StaticJobWithATrajectoryNeedsADuration) {
+TEST(JobMotion, StaticJobWithATrajectoryNeedsADuration) {
   expect_single_error(std::string(kWorldJob) + "trajectory: {steps: 10}\n", 9, 13, "trajectory",
                       "give 'duration'");
 }
 
-TEST(Motion, WaypointsNeedARobot) {
+TEST(JobMotion, WaypointsNeedARobot) {
   expect_single_error(
       std::string(kWorldJob) + "trajectory: {steps: 10, duration: 1, waypoints: []}\n", 9, 49,
       "trajectory.waypoints", "'waypoints' needs a robot");
 }
 
-TEST(Motion, PathTimesMustIncrease) {
+TEST(JobMotion, PathTimesMustIncrease) {
   expect_single_error(
       moving_job("{path: [{time: 1, position: [1, 0, 0]}, {time: 1, position: [1, 1, 0]}]}",
                  "trajectory: {steps: 20}\n"),
       8, 56, "cables[0].attachments[1].path[1].time", "time 1 is not after the previous key's 1");
 }
 
-TEST(Motion, PathKeysAllWithTangentOrNone) {
+TEST(JobMotion, PathKeysAllWithTangentOrNone) {
   expect_single_error(moving_job("{path: [{time: 0, position: [1, 0, 0], tangent: [1, 0, 0]}, "
                                  "{time: 1, position: [1, 1, 0]}]}",
                                  "trajectory: {steps: 20}\n"),
@@ -60,7 +60,7 @@ TEST(Motion, PathKeysAllWithTangentOrNone) {
                       "either every path key has a tangent (a moving clamp) or none has");
 }
 
-TEST(Motion, PathExcludesPosition) {
+TEST(JobMotion, PathExcludesPosition) {
   expect_single_error(moving_job("{position: [1, 0, 0], path: [{time: 0, position: [1, 0, 0]}, "
                                  "{time: 1, position: [1, 1, 0]}]}",
                                  "trajectory: {steps: 20}\n"),
@@ -68,13 +68,13 @@ TEST(Motion, PathExcludesPosition) {
                       "'position' and 'path' exclude each other");
 }
 
-TEST(Motion, PathWithOneKey) {
+TEST(JobMotion, PathWithOneKey) {
   expect_single_error(
       moving_job("{path: [{time: 0, position: [1, 0, 0]}]}", "trajectory: {steps: 20}\n"), 8, 16,
       "cables[0].attachments[1].path", "a path needs at least two keys");
 }
 
-TEST(Motion, OnlyWorldAttachmentsMoveAlongPaths) {
+TEST(JobMotion, OnlyWorldAttachmentsMoveAlongPaths) {
   const std::string yaml = test::with(
       test::kRobotJob, "{link: 2, position: [0, 0, 0.1], tangent: [0, 0, 1]}",
       "{link: 2, path: [{time: 0, position: [0, 0, 0]}, {time: 1, position: [0, 0, 1]}]}");

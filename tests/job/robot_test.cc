@@ -16,7 +16,7 @@ std::string robot_job_with(std::string_view from, std::string_view to) {
   return test::with(kRobotJob, from, to);
 }
 
-TEST(Robot, MinimalJobLoadsInSi) {
+TEST(JobRobot, MinimalJobLoadsInSi) {
   const Job job = parse_job(kRobotJob, "good.yaml");
   ASSERT_TRUE(job.robot);
   const DhJoint& j2 = job.robot->joints.at(1);
@@ -28,80 +28,88 @@ TEST(Robot, MinimalJobLoadsInSi) {
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints[1].q[1], 0.2);  // metres, not degrees
 }
 
-TEST(Robot, AttachmentOnALinkThatDoesNotExist) {
+TEST(JobRobot, AttachmentOnALinkThatDoesNotExist) {
   expect_single_error(robot_job_with("{link: 2, position", "{link: 9, position"), 17, 16,
                       "cables[0].attachments[1].link",
                       "link 9 does not exist: the robot has 2 joints, so links are 0 (base) to 2");
 }
 
-TEST(Robot, BodyOnALinkThatDoesNotExist) {
+TEST(JobRobot, BodyOnALinkThatDoesNotExist) {
   const std::string yaml =
       std::string(kRobotJob) + "bodies:\n  - {name: b, link: 3, sphere: {radius: 0.1}}\n";
   expect_single_error(yaml, 19, 21, "bodies[0].link", "link 3 does not exist");
 }
 
-TEST(Robot, LinkNumberWithoutARobot) {
+TEST(JobRobot, LinkNumberWithoutARobot) {
   const std::string yaml = test::with(test::kWorldJob, "{position: [1", "{link: 1, position: [1");
   expect_single_error(yaml, 8, 16, "cables[0].attachments[1].link",
                       "link 1 needs a robot, and this job has none (use 'world')");
 }
 
-TEST(Robot, WaypointTimesMustIncrease) {
+TEST(JobRobot, LinkIsANumberOrWorld) {
+  expect_single_error(robot_job_with("{link: 2, position", "{link: wrld, position"), 17, 16,
+                      "cables[0].attachments[1].link",
+                      "expected a link number or 'world', got a string 'wrld'");
+  expect_single_error(robot_job_with("{link: 2, position", "{link: -1, position"), 17, 16,
+                      "cables[0].attachments[1].link", "link -1 does not exist");
+}
+
+TEST(JobRobot, WaypointTimesMustIncrease) {
   expect_single_error(robot_job_with("{time: 2,", "{time: 0,"), 8, 14,
                       "trajectory.waypoints[1].time",
                       "time 0 is not after the previous waypoint's 0 (times must increase");
 }
 
-TEST(Robot, WaypointJointCountMustMatchTheRobot) {
+TEST(JobRobot, WaypointJointCountMustMatchTheRobot) {
   expect_single_error(robot_job_with("[45, 0.2]", "[45, 0.2, 3]"), 8, 25,
                       "trajectory.waypoints[1].joints",
                       "has 3 joint values, but the robot has 2 joints");
 }
 
-TEST(Robot, StepsAndStepSizeTogether) {
+TEST(JobRobot, StepsAndStepSizeTogether) {
   expect_single_error(robot_job_with("  steps: 10\n", "  steps: 10\n  step_size: 0.1\n"), 10, 14,
                       "trajectory.step_size", "give only one of 'steps' or 'step_size'");
 }
 
-TEST(Robot, NeitherStepsNorStepSize) {
+TEST(JobRobot, NeitherStepsNorStepSize) {
   expect_single_error(robot_job_with("  steps: 10\n", ""), 6, 3, "trajectory",
                       "missing key: give one of 'steps' or 'step_size'");
 }
 
-TEST(Robot, RobotJobNeedsATrajectory) {
+TEST(JobRobot, RobotJobNeedsATrajectory) {
   std::string yaml(kRobotJob);
   const std::size_t from = yaml.find("trajectory:");
   yaml.erase(from, yaml.find("cables:") - from);
   expect_single_error(yaml, 1, 1, "trajectory", "a job with a robot needs its joint waypoints");
 }
 
-TEST(Robot, RevoluteJointMustNotSetTheta) {
+TEST(JobRobot, RevoluteJointMustNotSetTheta) {
   expect_single_error(robot_job_with("d: 0.5,", "d: 0.5, theta: 10,"), 3, 49,
                       "robot.joints[0].theta",
                       "a revolute joint drives 'theta'; put its constant part in 'offset'");
 }
 
-TEST(Robot, SignIsPlusOrMinusOne) {
+TEST(JobRobot, SignIsPlusOrMinusOne) {
   expect_single_error(robot_job_with("d: 0.5,", "d: 0.5, sign: 2,"), 3, 48, "robot.joints[0].sign",
                       "must be 1 or -1, got 2");
 }
 
-TEST(Robot, LowerLimitAboveUpper) {
+TEST(JobRobot, LowerLimitAboveUpper) {
   expect_single_error(robot_job_with("limits: [-90, 90]", "limits: [90, -90]"), 3, 50,
                       "robot.joints[0].limits", "lower limit 90 is above upper limit -90");
 }
 
-TEST(Robot, DuplicateJointNames) {
+TEST(JobRobot, DuplicateJointNames) {
   expect_single_error(robot_job_with("{name: J2,", "{name: J1,"), 4, 14, "robot.joints[1].name",
                       "joint name 'J1' is used twice");
 }
 
-TEST(Robot, InterpolationTypo) {
+TEST(JobRobot, InterpolationTypo) {
   expect_single_error(robot_job_with("trajectory:\n", "trajectory:\n  interpolation: splin\n"), 6,
                       18, "trajectory.interpolation", "(did you mean 'spline'?)");
 }
 
-TEST(Robot, CableTooShortForTheStartPose) {
+TEST(JobRobot, CableTooShortForTheStartPose) {
   // Link-2 point (1.9, 0, 0): 1.9 m from the link-1 point in link coordinates, but the DH
   // chain at the first waypoint (J1 = 0, J2 = 0.1 m) puts it at (2.2, -0.1, 0.5) against
   // (0, 0, 0.5): 2.202 m apart, more than the 2 m cable. The last s is the default, so the
@@ -113,7 +121,7 @@ TEST(Robot, CableTooShortForTheStartPose) {
       "2 m long, but they are 2.202 m apart when the motion starts");
 }
 
-TEST(RobotCsv, WaypointsFromCsvResolveAgainstTheJobFolder) {
+TEST(JobRobotCsv, WaypointsFromCsvResolveAgainstTheJobFolder) {
   const test::TempDir dir;
   dir.write("motion/q.csv", "time,J1,J2\n0, 0, 0.1\n1, 90, 0.3\n");
   const auto job_file =
@@ -126,7 +134,7 @@ TEST(RobotCsv, WaypointsFromCsvResolveAgainstTheJobFolder) {
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints[1].q[1], 0.3);
 }
 
-TEST(RobotCsv, BadCsvReportsBothFiles) {
+TEST(JobRobotCsv, BadCsvReportsBothFiles) {
   const test::TempDir dir;
   const auto csv = dir.write("q.csv", "time,J1,J2\n0, 0, 0.1\n1, abc, 0.3\n");
   const auto job_file =
@@ -149,7 +157,7 @@ TEST(RobotCsv, BadCsvReportsBothFiles) {
   }
 }
 
-TEST(RobotCsv, MissingCsvAndWrongColumnCount) {
+TEST(JobRobotCsv, MissingCsvAndWrongColumnCount) {
   const test::TempDir dir;
   dir.write("q.csv", "0, 0\n1, 90\n");
   const std::string waypoints =

@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-TEST(Units, RadiansAndMillimetres) {
+TEST(JobUnits, RadiansAndMillimetres) {
   const Job job = parse_job(R"(units: {angle: rad, length: mm}
 robot:
   base: {position: [100, 0, 0], rpy: [0, 0, 1.5707963267948966]}
@@ -64,7 +64,7 @@ render: {camera: {eye: [1000, 0, 0], target: [0, 0, 0], fov: 0.5}}
   EXPECT_DOUBLE_EQ(job.render.cameras[0].fov_deg, 0.5 * 180 / kPi);  // stored in degrees
 }
 
-TEST(Units, DefaultsAreDegreesAndMetres) {
+TEST(JobUnits, DefaultsAreDegreesAndMetres) {
   const Job job = parse_job(std::string(test::kWorldJob) + "gravity: [0, 0, -9.81]\n", "d.yaml");
   EXPECT_TRUE(job.angles_in_degrees);
   EXPECT_EQ(job.gravity_W, Eigen::Vector3d(0, 0, -1));  // only the direction is kept
@@ -78,7 +78,7 @@ TEST(Units, DefaultsAreDegreesAndMetres) {
   EXPECT_EQ(job.trajectory.step_count, 0);  // nothing moves
 }
 
-TEST(Units, RollPitchYawIsFixedAxesXyz) {
+TEST(JobUnits, RollPitchYawIsFixedAxesXyz) {
   // R = Rz(yaw) Ry(pitch) Rx(roll). With roll = yaw = 90 deg: z -> Rx: -y -> Rz: +x.
   const Eigen::Matrix3d R = job_detail::rotation_from_rpy(Eigen::Vector3d(kPi / 2, 0, kPi / 2));
   EXPECT_LT((R * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitX()).norm(), 1e-15);
@@ -88,7 +88,7 @@ TEST(Units, RollPitchYawIsFixedAxesXyz) {
   EXPECT_LT((P * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitZ()).norm(), 1e-15);
 }
 
-TEST(Units, ZToAxisHandlesTheAntiparallelCase) {
+TEST(JobUnits, ZToAxisHandlesTheAntiparallelCase) {
   const Eigen::Matrix3d R = job_detail::rotation_z_to(-Eigen::Vector3d::UnitZ());
   EXPECT_LT((R * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitZ()).norm(), 1e-12);
   EXPECT_NEAR(R.determinant(), 1.0, 1e-12);

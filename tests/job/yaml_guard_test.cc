@@ -11,18 +11,18 @@ namespace {
 
 using test::expect_single_error;
 
-TEST(YamlGuard, UnclosedBracketGivesTheParsersPosition) {
+TEST(JobYamlGuard, UnclosedBracketGivesTheParsersPosition) {
   // yaml-cpp notices the missing ']' at the next line's first token.
   expect_single_error("cables: [1, 2\nname: x\n", 2, 5, "",
                       "YAML syntax error: end of sequence flow not found");
 }
 
-TEST(YamlGuard, BadIndentation) {
+TEST(JobYamlGuard, BadIndentation) {
   expect_single_error("cables:\n  - name: c\n   length: 2\n", 3, 4, "",
                       "YAML syntax error: end of sequence not found");
 }
 
-TEST(YamlGuard, BillionLaughsIsRejectedQuickly) {
+TEST(JobYamlGuard, BillionLaughsIsRejectedQuickly) {
   // Nine levels of nine aliases: 9^9 scalars if expanded. The expansion budget runs out on
   // line 6, at the first alias whose subtree pushes the total over 100000 nodes.
   const std::string bomb = R"(a: &a [x, x, x, x, x, x, x, x, x]
@@ -41,7 +41,7 @@ cables: *i
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
-TEST(YamlGuard, TooManyAliasUses) {
+TEST(JobYamlGuard, TooManyAliasUses) {
   std::string yaml = "x-v: &v 1\nx-list: [";
   for (int i = 0; i < 300; ++i) yaml += "*v, ";
   yaml += "]\n";
@@ -49,22 +49,22 @@ TEST(YamlGuard, TooManyAliasUses) {
   expect_single_error(yaml, 2, 10 + 256 * 4, "", "more than 256 alias uses");
 }
 
-TEST(YamlGuard, DeepNesting) {
+TEST(JobYamlGuard, DeepNesting) {
   const std::string yaml = "cables: " + std::string(100, '[') + std::string(100, ']') + "\n";
   // The root mapping is level 1, so the 32nd '[' (column 9 + 31) opens level 33.
   expect_single_error(yaml, 1, 40, "", "nested deeper than 32 levels");
 }
 
-TEST(YamlGuard, AliasInsideItsOwnAnchor) {
+TEST(JobYamlGuard, AliasInsideItsOwnAnchor) {
   expect_single_error("cables: &a [*a]\n", 1, 13, "", "recursive alias");
 }
 
-TEST(YamlGuard, OneDocumentPerFile) {
+TEST(JobYamlGuard, OneDocumentPerFile) {
   const std::string yaml = std::string(test::kWorldJob) + "---\nname: second\n";
   expect_single_error(yaml, 9, 1, "", "found a second one");
 }
 
-TEST(YamlGuard, SizeCap) {
+TEST(JobYamlGuard, SizeCap) {
   const std::string yaml = std::string(test::kWorldJob) + "# " + std::string(5u << 20, 'x') + "\n";
   const auto errors = test::job_errors(yaml);
   ASSERT_EQ(errors.size(), 1u);

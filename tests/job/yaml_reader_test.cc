@@ -1,12 +1,12 @@
 // The typed YAML access layer under the section parsers.
-#include <gtest/gtest.h>
-
 #include "job/yaml_reader.h"
+
+#include <gtest/gtest.h>
 
 namespace wiresim::job_detail {
 namespace {
 
-TEST(YamlValue, AssignmentRebindsAndLeavesTheDocumentAlone) {
+TEST(JobYamlValue, AssignmentRebindsAndLeavesTheDocumentAlone) {
   // A plain YAML::Node assignment would overwrite the node "a" refers to with "b"'s content.
   const YAML::Node doc = YAML::Load("a: 1\nb: 2\n");
   Value v(doc["a"], "a", YAML::Mark());
@@ -17,7 +17,7 @@ TEST(YamlValue, AssignmentRebindsAndLeavesTheDocumentAlone) {
   EXPECT_EQ(doc["a"].Scalar(), "1");
 }
 
-TEST(YamlValue, DescribeNamesWhatWasFound) {
+TEST(JobYamlValue, DescribeNamesWhatWasFound) {
   EXPECT_EQ(describe(YAML::Load("abc")), "a string 'abc'");
   EXPECT_EQ(describe(YAML::Load("'5'")), "a string '5'");
   EXPECT_EQ(describe(YAML::Load("5e3")), "the number 5e3");
@@ -27,7 +27,7 @@ TEST(YamlValue, DescribeNamesWhatWasFound) {
   EXPECT_EQ(describe(YAML::Load("~")), "an empty value");
 }
 
-TEST(YamlValue, NumbersAreFiniteAndPlain) {
+TEST(JobYamlValue, NumbersAreFiniteAndPlain) {
   Diagnostics diag("t.yaml");
   const YAML::Node doc = YAML::Load("[+2.5, 1e3, .inf, nan, '7', 0x10]");
   const auto at = [&](std::size_t i) { return Value(doc[i], "x", YAML::Mark()); };

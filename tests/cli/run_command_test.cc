@@ -1,0 +1,120 @@
+// `wiresim run` and `wiresim validate` as a user calls them: exit codes and what lands on disk.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exit_code;
+  std::string out;
+};
+
+CommandRun wiresim(const std::string& args) {
+  const std::string command = std::string(WIRESIM_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+const char* kRope = R"(name: rope
+cables:
+  - name: rope
+    length: 1.2
+    radius: 0.005
+    axial_stiffness: 1.0e7
+    bending_stiffness: 1.0e-4
+    weight_per_length: 10
+    elements: 16
+    attachments:
+      - {name: a, position: [0, 0, 0]}
+      - {name: b, position: [1, 0, 0]}
+    contact: {enabled: false}
+solver: {init_steps: 10, weight_steps: 10%s}
+)";
+
+class RunCommand : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("wiresim_cli_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write_job(const std::string& name, const std::string& solver_extra) {
+    char text[2048];
+    std::snprintf(text, sizeof text, kRope, solver_extra.c_str());
+    const fs::path path = dir_ / name;
+    std::ofstream(path) << text;
+    return path;
+  }
+  fs::path dir_;
+};
+
+TEST_F(RunCommand, SuccessWritesResultsAndCsv) {
+  const fs::path job = write_job("rope.yaml", "");
+  const fs::path out = dir_ / "out";
+  const CommandRun r = wiresim("run -q " + job.string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("Newton iterations"), std::string::npos);
+  EXPECT_NE(r.out.find("solve wall time"), std::string::npos);
+  std::ifstream in(out / "results.json");
+  const nlohmann::json results = nlohmann::json::parse(in);
+  EXPECT_EQ(results["schema"], "wiresim.results/1");
+  EXPECT_EQ(results["summary"]["status"], "ok");
+  EXPECT_EQ(results["cables"][0]["name"], "rope");
+  EXPECT_EQ(results["steps"].back()["cables"][0]["nodes"].size(), 17u);
+  EXPECT_TRUE(fs::exists(out / "steps.csv"));
+}
+
+TEST_F(RunCommand, BadJobExitsTwoAndWritesNothing) {
+  const fs::path job = write_job("bad.yaml", ", init_stpes: 3");
+  const fs::path out = dir_ / "out_bad";
+  const CommandRun r = wiresim("run " + job.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("bad.yaml:14:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("init_stpes"), std::string::npos);
+  EXPECT_NE(r.out.find("did you mean"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(wiresim("validate " + job.string()).exit_code, 2);
+  EXPECT_EQ(wiresim("validate " + write_job("good.yaml", "").string()).exit_code, 0);
+}
+
+TEST_F(RunCommand, SolverFailureExitsThreeAndKeepsConvergedSteps) {
+  const fs::path job = write_job("fail.yaml", ", max_cutbacks: 0");
+  const fs::path out = dir_ / "out_fail";
+  const CommandRun r = wiresim("run -q " + job.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("did not converge"), std::string::npos);
+  std::ifstream in(out / "results.json");
+  const nlohmann::json results = nlohmann::json::parse(in);
+  EXPECT_EQ(results["summary"]["status"], "failed");
+  EXPECT_GT(results["steps"].size(), 0u);
+  EXPECT_NE(results["summary"]["failure"].get<std::string>().find("step "), std::string::npos);
+}
+
+TEST_F(RunCommand, ExistingOutputIsReplacedOnlyByASuccessfulRunOrAFinishedFailure) {
+  const fs::path out = dir_ / "out_replace";
+  fs::create_directories(out);
+  std::ofstream(out / "old.txt") << "old";
+  const fs::path bad = write_job("bad2.yaml", ", weight_steps: -1");
+  EXPECT_EQ(wiresim("run -q " + bad.string() + " -o " + out.string()).exit_code, 2);
+  EXPECT_TRUE(fs::exists(out / "old.txt"));  // a rejected job leaves the old results alone
+  const fs::path good = write_job("good2.yaml", "");
+  EXPECT_EQ(wiresim("run -q " + good.string() + " -o " + out.string()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(out / "old.txt"));
+  EXPECT_TRUE(fs::exists(out / "results.json"));
+}
+
+}  // namespace

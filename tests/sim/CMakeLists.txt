@@ -1,0 +1,9 @@
+wiresim_test(test_sim
+  SOURCES
+    configs_run_test.cc
+    output_dir_test.cc
+    run_test.cc
+  DEPS
+    wiresim_sim
+    wiresim_job
+)

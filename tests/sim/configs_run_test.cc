@@ -1,0 +1,55 @@
+// The example robot jobs run, and no converged step lets the cable sink into a link deeper than
+// its own radius (issue #4).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "job/load_job.h"
+#include "sim/run.h"
+#include "sim/step_metrics.h"
+
+namespace wiresim {
+namespace {
+
+std::filesystem::path config(const char* name) {
+  return std::filesystem::path(WIRESIM_SOURCE_DIR) / "configs" / name;
+}
+
+// Motion steps: the physical states. (The mounting ramps the penalty up from zero, so its
+// intermediate states are a homotopy, not equilibria with the real contact.)
+void expect_no_deep_penetration(const Job& job, const RunResult& result) {
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    for (size_t c = 0; c < step.cables.size(); ++c) {
+      EXPECT_LT(worst_of(step.cables[c]).max_penetration_m, job.cables[c].radius_m)
+          << "step " << step.index;
+    }
+  }
+}
+
+TEST(ConfigsRun, ThesisRobotB5WrapsWithoutDeepPenetration) {
+  const Job job = load_job(config("thesis_robot_b5.yaml"));
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  EXPECT_EQ(result.summary.motion_steps, job.trajectory.step_count);
+  expect_no_deep_penetration(job, result);
+  // The cable touches link 4 during the turn (it wraps around it).
+  int steps_in_contact = 0;
+  for (const StepResult& step : result.steps) {
+    if (step.phase == Phase::kMotion && !step.cables[0].contact.empty()) ++steps_in_contact;
+  }
+  EXPECT_GE(steps_in_contact, job.trajectory.step_count / 2);
+}
+
+TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
+  // Shortened: the first, fastest segment of the default job (0 -> 2.886 s, A1 at 39 deg/s).
+  Job job = load_job(config("kr120_r2700.yaml"));
+  job.trajectory.waypoints.resize(2);
+  job.trajectory.step_count = 39;
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  expect_no_deep_penetration(job, result);
+}
+
+}  // namespace
+}  // namespace wiresim

@@ -1,0 +1,134 @@
+// The run pipeline on jobs whose answers are known independently.
+#include "sim/run.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "job/load_job.h"
+#include "sim/results_json.h"
+#include "sim/step_metrics.h"
+
+namespace wiresim {
+namespace {
+
+// A heavy, very flexible rope pinned at two points 1 m apart: a catenary.
+std::string rope_job(const std::string& attachment_b = "position: [1, 0, 0]",
+                     const std::string& extra_top_level = "") {
+  return R"(
+name: rope
+gravity: [0, 0, -9.81]
+cables:
+  - name: rope
+    length: 1.2
+    radius: 0.005
+    axial_stiffness: 1.0e7
+    bending_stiffness: 1.0e-4
+    weight_per_length: 10
+    elements: 32
+    attachments:
+      - {name: a, position: [0, 0, 0]}
+      - {name: b, )" +
+         attachment_b + R"(}
+    contact: {enabled: false}
+solver: {init_steps: 10, weight_steps: 10}
+)" + extra_top_level;
+}
+
+// Inextensible catenary of length L over span d: 2 a sinh(d / 2a) = L, sag a (cosh(d / 2a) - 1).
+double catenary_sag(double span, double length) {
+  double lo = 1e-3;
+  double hi = 1e3;
+  for (int i = 0; i < 200; ++i) {
+    const double a = std::sqrt(lo * hi);
+    (2.0 * a * std::sinh(span / (2.0 * a)) > length ? lo : hi) = a;
+  }
+  const double a = std::sqrt(lo * hi);
+  return a * (std::cosh(span / (2.0 * a)) - 1.0);
+}
+
+TEST(Run, HangingRopeIsACatenary) {
+  const Job job = parse_job(rope_job(), "rope.yaml");
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  const CableStepResult& rope = result.steps.back().cables[0];
+  double lowest = 0.0;
+  for (const auto& p : rope.nodes_W) lowest = std::min(lowest, p.z());
+  const double sag = catenary_sag(1.0, 1.2);
+  // Bending stiffness (bending length (EI/w)^(1/3) = 2 cm) and stretch shift it slightly.
+  EXPECT_NEAR(-lowest, sag, 0.01 * sag);
+  // The supports carry the weight: vertical reactions sum to w L.
+  double vertical = 0.0;
+  for (const ReactionResult& r : rope.reactions) vertical += r.force_N.z();
+  EXPECT_NEAR(vertical, 10.0 * 1.2, 1e-6 * 12.0);
+  // Symmetric: both supports carry half.
+  EXPECT_NEAR(rope.reactions[0].force_N.z(), rope.reactions[1].force_N.z(), 1e-6);
+  // Phases in order: weight on the straight rope, init to the mounted span, motion step 0.
+  EXPECT_EQ(result.steps.front().phase, Phase::kWeight);
+  EXPECT_EQ(result.steps.back().phase, Phase::kMotion);
+  EXPECT_EQ(result.summary.steps, static_cast<int>(result.steps.size()));
+}
+
+TEST(Run, TooCoarseStepsStillFinishThroughCutbacks) {
+  // One step for a large swing of the end: Newton cannot make it at once, the cutback can.
+  const std::string path = R"(path: [{time: 0, position: [1, 0, 0]}, {time: 1, position: [0.2, 0.3, 0.6]}])";
+  const Job job = parse_job(rope_job(path, "trajectory: {steps: 1}\n"), "rope.yaml");
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  EXPECT_GT(result.steps.back().cutbacks, 0);
+  const Eigen::Vector3d end = result.steps.back().cables[0].nodes_W.back();
+  EXPECT_LT((end - Eigen::Vector3d(0.2, 0.3, 0.6)).norm(), 1e-9);
+}
+
+TEST(Run, AFailingStepKeepsEveryConvergedStep) {
+  const std::string path = R"(path: [{time: 0, position: [1, 0, 0]}, {time: 1, position: [0.2, 0.3, 0.6]}])";
+  const Job job = parse_job(
+      rope_job(path, "trajectory: {steps: 1}\n") + "", "rope.yaml");
+  Job strict = job;
+  // Without cutbacks the mounting (the rope's ends come 0.2 m closer in 10 steps while it
+  // hangs) cannot converge; the weight steps on the straight rope can.
+  strict.solver.max_cutbacks = 0;
+  const RunResult result = run_job(strict);
+  ASSERT_FALSE(result.summary.ok);
+  EXPECT_NE(result.summary.failure.find("cable 'rope' did not converge"), std::string::npos);
+  ASSERT_FALSE(result.steps.empty());
+  for (const StepResult& step : result.steps) EXPECT_NE(step.phase, Phase::kMotion);
+  EXPECT_EQ(result.summary.steps, static_cast<int>(result.steps.size()));
+  // Whatever converged is kept, in order, and the failure names the next step.
+  EXPECT_NE(result.summary.failure.find("step " + std::to_string(result.steps.size())),
+            std::string::npos);
+}
+
+TEST(Run, SameJobGivesTheSameResultsBitForBit) {
+  const Job job = parse_job(rope_job(), "rope.yaml");
+  nlohmann::json a = results_to_json(job, run_job(job));
+  nlohmann::json b = results_to_json(job, run_job(job));
+  a["summary"].erase("solve_seconds");
+  b["summary"].erase("solve_seconds");
+  EXPECT_EQ(a.dump(), b.dump());
+}
+
+TEST(Run, ResultsRoundTripThroughJson) {
+  const Job job = parse_job(rope_job(), "rope.yaml");
+  const RunResult result = run_job(job);
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "wiresim_results_roundtrip.json";
+  {
+    std::ofstream out(path);
+    out << results_to_json(job, result).dump();
+  }
+  const RunResult back = read_results(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.steps.size(), result.steps.size());
+  const CableStepResult& x = result.steps.back().cables[0];
+  const CableStepResult& y = back.steps.back().cables[0];
+  ASSERT_EQ(x.nodes_W.size(), y.nodes_W.size());
+  for (size_t i = 0; i < x.nodes_W.size(); ++i) EXPECT_EQ(x.nodes_W[i], y.nodes_W[i]);
+  EXPECT_EQ(worst_of(x).max_stress_Pa, worst_of(y).max_stress_Pa);
+  EXPECT_EQ(back.summary.steps, result.summary.steps);
+}
+
+}  // namespace
+}  // namespace wiresim
