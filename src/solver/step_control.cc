@@ -1,6 +1,4 @@
 #include "solver/step_control.h"
-#include <cstdio>
-#include <cstdlib>
 
 #include <algorithm>
 
@@ -31,7 +29,6 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
     const NewtonReport report = newton_.solve(u, constraints);
     outcome.iterations += report.iterations;
     outcome.last = report;
-    if (std::getenv("WIRESIM_DEBUG_NEWTON")) { std::fprintf(stderr, "tau %g -> %g: %d it (%d limited, %d ls), outcome %d, neg %d\n", tau, next, report.iterations, report.limited_iterations, report.line_searches, int(report.outcome), report.negative_eigenvalues); for (int i = 0; i < report.iterations; ++i) std::fprintf(stderr, "   %d %.3e %.3e\n", i, report.history[i], report.increments[i]); }
     if (report.converged()) {
       previous_change_ = u - backup_;
       previous_size_ = next - tau;
