@@ -13,7 +13,6 @@ option(WIRESIM_WERROR "Treat compiler warnings as errors" OFF)
 option(WIRESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WIRESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WIRESIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(WIRESIM_BUILD_RENDER "Build the offscreen renderer (OSMesa)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
                     -Wcast-align -Woverloaded-virtual -Wconversion -Wno-sign-conversion)
@@ -36,9 +35,6 @@ set(WIRESIM_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 add_subdirectory(src)
 foreach(top render reports)
-  if(top STREQUAL "render" AND NOT WIRESIM_BUILD_RENDER)
-    continue()
-  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${top}/CMakeLists.txt)
     add_subdirectory(${top})
   endif()

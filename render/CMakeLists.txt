@@ -1,5 +1,6 @@
-# wiresim_render: headless frames (OSMesa + cairo + libpng). It reads only its own plain scene
-# types, so it never depends on the solver; callers translate their results into a Scene.
+# wiresim_render: headless frames (OSMesa + cairo + libpng). The renderer proper reads only its
+# own plain scene types; frames.cc translates a job and its results (src/sim) into scenes. It
+# never depends on the solver.
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
@@ -10,6 +11,7 @@ pkg_check_modules(WIRESIM_FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 add_library(wiresim_render STATIC
   camera.cc
   colormap.cc
+  frames.cc
   framebuffer.cc
   lighting.cc
   osmesa_context.cc
@@ -20,6 +22,6 @@ add_library(wiresim_render STATIC
 )
 target_include_directories(wiresim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wiresim_render
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen wiresim_sim fmt::fmt
   PRIVATE PkgConfig::WIRESIM_OSMESA PkgConfig::WIRESIM_CAIRO PkgConfig::WIRESIM_FREETYPE
           PNG::PNG Threads::Threads)

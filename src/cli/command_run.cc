@@ -6,12 +6,15 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <limits>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "job/load_job.h"
+#include "render/frames.h"
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
@@ -117,9 +120,54 @@ int run_run(const RunOptions& options) {
   StagedDirectory staged(dir);
   staged.write_file("results.json", results_to_json(job, result).dump(1) + "\n");
   staged.write_file("steps.csv", steps_csv(job, result));
+  std::string render_line;
+  if (!options.no_render && job.render.enabled) {
+    // The results stand on their own: a rendering problem (no OpenGL, no font) is reported but
+    // does not cost the user the solve.
+    try {
+      const render::FramesSummary frames = render::render_frames(job, result, staged.path());
+      render_line = fmt::format("  frames             {} in {:.2f} s ({:.1f} frames/s)\n",
+                                frames.frames, frames.seconds,
+                                frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
+    } catch (const std::exception& e) {
+      render_line = fmt::format("  frames             none: {}\n", e.what());
+    }
+  }
   staged.commit();
   print_summary(job, result, dir);
+  fmt::print("{}", render_line);
   return result.summary.ok ? 0 : 3;
+}
+
+int run_render(const RenderOptions& options) {
+  const std::filesystem::path dir = options.results_dir;
+  RunResult result;
+  Job job;
+  try {
+    result = read_results(dir / "results.json");
+    std::ifstream in(dir / "results.json");
+    const nlohmann::json header = nlohmann::json::parse(in);
+    job = load_job(header.at("job").at("path").get<std::string>());
+  } catch (const JobError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "wiresim: error: {}\n", e.what());
+    return 2;
+  }
+  // Frames go to a staging folder first; the old frames are replaced only when all are done.
+  const std::filesystem::path staging = dir / ".render.tmp";
+  std::filesystem::remove_all(staging);
+  const render::FramesSummary frames = render::render_frames(job, result, staging);
+  std::filesystem::remove_all(dir / "frames");
+  std::filesystem::rename(staging / "frames", dir / "frames");
+  if (std::filesystem::exists(staging / "contact_sheet.png")) {
+    std::filesystem::rename(staging / "contact_sheet.png", dir / "contact_sheet.png");
+  }
+  std::filesystem::remove_all(staging);
+  fmt::print("rendered {} frames in {:.2f} s ({:.1f} frames/s)\n", frames.frames, frames.seconds,
+             frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
+  return 0;
 }
 
 int run_validate(const ValidateOptions& options) {

@@ -23,6 +23,12 @@ struct RunOptions {
 
 int run_run(const RunOptions& options);
 
+struct RenderOptions {
+  std::string results_dir;
+};
+
+int run_render(const RenderOptions& options);
+
 struct ValidateOptions {
   std::string job_path;
 };

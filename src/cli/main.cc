@@ -26,6 +26,11 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--no-render", run.no_render, "Do not render frames");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress output, only the summary");
 
+  wiresim::RenderOptions render;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "Re-render the frames of a finished run from DIR/results.json");
+  render_cmd->add_option("dir", render.results_dir, "Output directory of `wiresim run`")->required();
+
   wiresim::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Check a job file without running it");
   validate_cmd->add_option("job", validate.job_path, "YAML job file")->required();
@@ -40,6 +45,7 @@ int main(int argc, char** argv) {
     if (verify_cmd->parsed()) return wiresim::run_verify(verify);
     if (run_cmd->parsed()) return wiresim::run_run(run);
     if (validate_cmd->parsed()) return wiresim::run_validate(validate);
+    if (render_cmd->parsed()) return wiresim::run_render(render);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wiresim: error: %s\n", e.what());
     return 3;

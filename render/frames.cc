@@ -1,0 +1,340 @@
+#include "render/frames.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+
+#include "beam/hermite.h"
+#include "contact/stl_reader.h"
+#include "render/camera.h"
+#include "render/png_writer.h"
+#include "render/renderer.h"
+#include "sim/motion.h"
+#include "sim/step_metrics.h"
+
+namespace wiresim::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kSamplesPerElement = 12;  // tube rings per element: the Hermite curve looks smooth
+
+// The colour field of one cable section sample, and its name with units for the colour bar.
+double field_value(ColourField field, const SectionSample& s, double min_bend_radius_m) {
+  switch (field) {
+    case ColourField::kStress: return s.stress_max_Pa * 1e-6;
+    case ColourField::kBendUtilisation:
+      return std::isfinite(s.bend_radius_m) && s.bend_radius_m > 0.0
+                 ? min_bend_radius_m / s.bend_radius_m
+                 : 0.0;
+    case ColourField::kAxialStrain: return s.axial_strain * 100.0;
+    case ColourField::kContactForce: return 0.0;  // filled from the contact samples
+  }
+  return 0.0;
+}
+
+std::string field_label(ColourField field) {
+  switch (field) {
+    case ColourField::kStress: return "combined stress [MPa]";
+    case ColourField::kBendUtilisation: return "bend utilisation rho_min/rho [-]";
+    case ColourField::kAxialStrain: return "axial strain [%]";
+    case ColourField::kContactForce: return "contact line force [N/m]";
+  }
+  return "";
+}
+
+// Everything fixed over the sequence: body meshes, the field range, the camera bounds.
+struct SequenceContext {
+  std::vector<std::shared_ptr<const RenderMesh>> meshes;  // per job body (null unless a mesh)
+  double field_max = 0.0;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+};
+
+// The bend-radius limit the utilisation field is relative to: the cable's limit, else 10 d.
+double min_bend_radius(const CableSpec& cable) {
+  if (cable.limits.min_bend_radius_m) return *cable.limits.min_bend_radius_m;
+  return 20.0 * cable.radius_m;
+}
+
+std::vector<double> dense_field(const Job& job, const CableSpec& spec, const CableStepResult& c,
+                                int samples) {
+  std::vector<double> field(static_cast<size_t>(samples), 0.0);
+  const ColourField kind = job.render.field;
+  if (kind == ColourField::kContactForce) {
+    const double ds = spec.length_m / (samples - 1);
+    for (const ContactResult& k : c.contact) {
+      const int i = std::clamp(static_cast<int>(std::lround(k.s_m / ds)), 0, samples - 1);
+      field[i] = std::max(field[i], k.line_force_N_m);
+    }
+    return field;
+  }
+  // Section samples are equally spaced in s: interpolate linearly between them.
+  const int n = static_cast<int>(c.sections.size());
+  const double rho_min = min_bend_radius(spec);
+  for (int i = 0; i < samples; ++i) {
+    const double x = double(i) / (samples - 1) * (n - 1);
+    const int k = std::min(static_cast<int>(x), n - 2);
+    const double w = x - k;
+    field[i] = (1.0 - w) * field_value(kind, c.sections[k], rho_min) +
+               w * field_value(kind, c.sections[k + 1], rho_min);
+  }
+  return field;
+}
+
+RenderCable tube(const Job& job, const CableSpec& spec, const CableStepResult& c) {
+  RenderCable cable;
+  cable.radius_m = spec.radius_m;
+  const int elements = static_cast<int>(c.nodes_W.size()) - 1;
+  const double h = spec.length_m / elements;
+  for (int e = 0; e < elements; ++e) {
+    for (int k = 0; k < kSamplesPerElement; ++k) {
+      const double xi = -1.0 + 2.0 * k / kSamplesPerElement;
+      const HermiteBasis b = hermite_basis(xi, h);
+      const Eigen::Vector3d* q[4] = {&c.nodes_W[e], &c.tangents_W[e], &c.nodes_W[e + 1],
+                                     &c.tangents_W[e + 1]};
+      Eigen::Vector3d r = Eigen::Vector3d::Zero();
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+      for (int j = 0; j < 4; ++j) {
+        r += b.value[j] * *q[j];
+        t += b.d_ds[j] * *q[j];
+      }
+      cable.centreline_W.push_back(r);
+      cable.tangents_W.push_back(t.normalized());
+    }
+  }
+  cable.centreline_W.push_back(c.nodes_W.back());
+  cable.tangents_W.push_back(c.tangents_W.back().normalized());
+  cable.field = dense_field(job, spec, c, static_cast<int>(cable.centreline_W.size()));
+  return cable;
+}
+
+RenderBody body(const BodySpec& spec, const Eigen::Isometry3d& X_WB,
+                const std::shared_ptr<const RenderMesh>& mesh) {
+  RenderBody b;
+  b.X_WB = X_WB;
+  b.radius_m = spec.radius_m;
+  b.length_m = spec.length_m;
+  b.half_extents_m = spec.half_extents_m;
+  switch (spec.shape) {
+    case BodyShape::kPlane: b.kind = BodyKind::kPlane; b.plane_half_size_m = 1.5; break;
+    case BodyShape::kSphere: b.kind = BodyKind::kSphere; break;
+    case BodyShape::kCylinder: b.kind = BodyKind::kCylinder; break;
+    case BodyShape::kCapsule: b.kind = BodyKind::kCapsule; break;
+    case BodyShape::kBox: b.kind = BodyKind::kBox; break;
+    case BodyShape::kMesh: b.kind = BodyKind::kMesh; b.mesh = mesh; break;
+  }
+  b.colour = spec.link == kWorldLink ? Colour{0.72f, 0.74f, 0.78f} : Colour{0.96f, 0.55f, 0.10f};
+  if (spec.link != kWorldLink) b.colour = Colour{0.93f, 0.47f, 0.09f};  // KUKA-ish orange links
+  return b;
+}
+
+Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
+               const SequenceContext& context) {
+  Scene scene;
+  motion.evaluate(step.time_s);
+  for (size_t i = 0; i < job.bodies.size(); ++i) {
+    const BodySpec& spec = job.bodies[i];
+    if (spec.shape == BodyShape::kPlane) continue;  // the ground grid stands in for the floor
+    scene.bodies.push_back(body(spec, motion.X_WL(spec.link) * spec.X_LB, context.meshes[i]));
+  }
+  double worst = 0.0;
+  for (size_t c = 0; c < step.cables.size(); ++c) {
+    const CableSpec& spec = job.cables[c];
+    const CableStepResult& result = step.cables[c];
+    scene.cables.push_back(tube(job, spec, result));
+    for (double v : scene.cables.back().field) worst = std::max(worst, v);
+    for (const ContactResult& k : result.contact) {
+      scene.contacts.push_back({k.point_W, k.line_force_N_m, 1.2 * spec.radius_m});
+    }
+    const double h = spec.length_m / (static_cast<int>(result.nodes_W.size()) - 1);
+    for (const AttachmentSpec& a : spec.attachments) {
+      const int node = static_cast<int>(std::lround(a.s_m / h));
+      scene.clamps.push_back(
+          {result.nodes_W[node], result.tangents_W[node].normalized(), 1.6 * spec.radius_m});
+    }
+  }
+  scene.ground.visible = true;
+  scene.ground.height_m = context.lo.z() < 0.0 ? context.lo.z() : 0.0;
+  scene.ground.centre_W = 0.5 * (context.lo + context.hi).head<2>();
+  scene.ground.half_size_m = 0.6 * (context.hi - context.lo).head<2>().maxCoeff() + 0.5;
+  scene.ground.spacing_m = 0.25;
+  Overlay& o = scene.overlay;
+  o.lines.push_back(job.name);
+  o.lines.push_back(fmt::format("step {}  {}  t = {:.3f} s", step.index, phase_name(step.phase),
+                                step.time_s));
+  if (!step.joints.empty()) {
+    std::string joints = "q =";
+    for (double q : step.joints) joints += fmt::format(" {:.1f}", q);
+    o.lines.push_back(joints + (job.angles_in_degrees ? " deg" : " rad"));
+  }
+  o.lines.push_back(fmt::format("worst in frame: {:.3g} ({})", worst, field_label(job.render.field)));
+  o.colour_bar_label = field_label(job.render.field);
+  o.field_min = 0.0;
+  o.field_max = context.field_max;
+  return scene;
+}
+
+SequenceContext sequence_context(const Job& job, const RunResult& result, Motion& motion) {
+  SequenceContext context;
+  for (const BodySpec& spec : job.bodies) {
+    std::shared_ptr<const RenderMesh> mesh;
+    if (spec.shape == BodyShape::kMesh) {
+      const IndexedMesh m = read_stl(spec.mesh_path);
+      auto render_mesh = std::make_shared<RenderMesh>();
+      for (const Eigen::Vector3d& v : m.vertices) render_mesh->vertices_B.push_back(spec.mesh_scale * v);
+      for (const Eigen::Vector3i& t : m.triangles) render_mesh->triangles.push_back({t[0], t[1], t[2]});
+      mesh = render_mesh;
+    }
+    context.meshes.push_back(mesh);
+  }
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    motion.evaluate(step.time_s);
+    for (size_t c = 0; c < step.cables.size(); ++c) {
+      for (const Eigen::Vector3d& p : step.cables[c].nodes_W) {
+        context.lo = context.lo.cwiseMin(p);
+        context.hi = context.hi.cwiseMax(p);
+      }
+      for (double v : dense_field(job, job.cables[c], step.cables[c], 64)) {
+        context.field_max = std::max(context.field_max, v);
+      }
+    }
+    for (const BodySpec& spec : job.bodies) {
+      if (spec.shape == BodyShape::kPlane) continue;
+      const Eigen::Vector3d p = (motion.X_WL(spec.link) * spec.X_LB).translation();
+      const double r = std::max({spec.radius_m, 0.5 * spec.length_m, spec.half_extents_m.maxCoeff()});
+      context.lo = context.lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
+      context.hi = context.hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
+    }
+  }
+  if (context.field_max <= 0.0) context.field_max = 1.0;
+  return context;
+}
+
+Camera make_camera(const CameraSpec& spec, const SequenceContext& context, double aspect) {
+  if (spec.eye_W && spec.target_W) {
+    return Camera::look_at(*spec.eye_W, *spec.target_W, spec.up_W, spec.fov_deg);
+  }
+  const std::optional<View> view = parse_view(spec.view);
+  return Camera::fit(context.lo, context.hi, view.value_or(View::kIso), aspect, spec.fov_deg);
+}
+
+// The steps the contact sheet shows: first, last and each quantity's worst motion step.
+std::vector<std::pair<std::string, int>> key_steps(const RunResult& result) {
+  std::vector<std::pair<std::string, int>> keys;
+  int first = -1;
+  int last = -1;
+  int stress = -1;
+  int radius = -1;
+  int contact = -1;
+  int clamp = -1;
+  CableStepWorst best;
+  best.max_stress_Pa = -1.0;
+  best.max_contact_line_force_N_m = 0.0;
+  best.max_clamp_force_N = -1.0;
+  for (size_t i = 0; i < result.steps.size(); ++i) {
+    const StepResult& step = result.steps[i];
+    if (step.phase != Phase::kMotion) continue;
+    if (first < 0) first = static_cast<int>(i);
+    last = static_cast<int>(i);
+    for (const CableStepResult& c : step.cables) {
+      const CableStepWorst w = worst_of(c);
+      if (w.max_stress_Pa > best.max_stress_Pa) { best.max_stress_Pa = w.max_stress_Pa; stress = static_cast<int>(i); }
+      if (w.min_bend_radius_m < best.min_bend_radius_m) { best.min_bend_radius_m = w.min_bend_radius_m; radius = static_cast<int>(i); }
+      if (w.max_contact_line_force_N_m > best.max_contact_line_force_N_m) { best.max_contact_line_force_N_m = w.max_contact_line_force_N_m; contact = static_cast<int>(i); }
+      if (w.max_clamp_force_N > best.max_clamp_force_N) { best.max_clamp_force_N = w.max_clamp_force_N; clamp = static_cast<int>(i); }
+    }
+  }
+  if (first < 0) return keys;
+  keys.emplace_back("first step", first);
+  keys.emplace_back("last step", last);
+  keys.emplace_back("max stress", stress);
+  keys.emplace_back("min bend radius", radius);
+  if (contact >= 0) keys.emplace_back("max contact force", contact);
+  keys.emplace_back("max clamp force", clamp);
+  return keys;
+}
+
+}  // namespace
+
+FramesSummary render_frames(const Job& job, const RunResult& result, const fs::path& dir,
+                            const FramesOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  FramesSummary summary;
+  const bool any_motion = std::any_of(result.steps.begin(), result.steps.end(),
+                                      [](const StepResult& s) { return s.phase == Phase::kMotion; });
+  if (!any_motion) return summary;  // a run that failed before the motion has nothing to show
+  Motion motion(job);
+  const SequenceContext context = sequence_context(job, result, motion);
+  const RenderSpec& spec = job.render;
+  std::vector<CameraSpec> cameras = spec.cameras;
+  if (cameras.empty()) cameras.push_back(CameraSpec{});
+  RenderOptions render_options;
+  render_options.supersample = spec.supersample;
+  Renderer renderer(spec.width, spec.height, render_options);
+  const double aspect = double(spec.width) / spec.height;
+  fs::create_directories(dir / "frames");
+  {
+    PngEncoderPool pool(options.threads);
+    std::vector<int> motion_steps;
+    for (size_t i = 0; i < result.steps.size(); ++i) {
+      if (result.steps[i].phase == Phase::kMotion) motion_steps.push_back(static_cast<int>(i));
+    }
+    for (const CameraSpec& camera_spec : cameras) {
+      const Camera camera = make_camera(camera_spec, context, aspect);
+      const std::string view = camera_spec.eye_W ? "user" : camera_spec.view;
+      for (size_t k = 0; k < motion_steps.size(); ++k) {
+        const bool wanted = k % static_cast<size_t>(std::max(spec.every, 1)) == 0 ||
+                            k + 1 == motion_steps.size();
+        if (!wanted) continue;
+        const StepResult& step = result.steps[motion_steps[k]];
+        const std::string name = fmt::format("frames/{}_{:05d}.png", view, step.index);
+        pool.submit(renderer.render(scene_at(job, step, motion, context), camera),
+                    (dir / name).string());
+        summary.files.push_back(name);
+        ++summary.frames;
+      }
+    }
+    pool.wait();
+  }
+
+  // Contact sheet: the key steps at half size in a grid of 3 columns, labelled.
+  const std::vector<std::pair<std::string, int>> keys = key_steps(result);
+  if (!keys.empty()) {
+    const int tile_w = std::max(spec.width / 2, 16);
+    const int tile_h = std::max(spec.height / 2, 16);
+    const int columns = 3;
+    const int rows = (static_cast<int>(keys.size()) + columns - 1) / columns;
+    Image sheet;
+    sheet.width = columns * tile_w;
+    sheet.height = rows * tile_h;
+    sheet.rgb.assign(static_cast<size_t>(sheet.width) * sheet.height * 3, 255);
+    Renderer small(tile_w, tile_h, render_options);
+    const Camera camera = make_camera(cameras.front(), context, aspect);
+    for (size_t i = 0; i < keys.size(); ++i) {
+      Scene scene = scene_at(job, result.steps[keys[i].second], motion, context);
+      scene.overlay.lines.insert(scene.overlay.lines.begin(), keys[i].first);
+      scene.overlay.lines.resize(std::min<size_t>(scene.overlay.lines.size(), 3));
+      const Image tile = small.render(scene, camera);
+      const int x0 = static_cast<int>(i % columns) * tile_w;
+      const int y0 = static_cast<int>(i / columns) * tile_h;
+      for (int y = 0; y < tile_h; ++y) {
+        std::copy_n(&tile.rgb[static_cast<size_t>(y) * tile_w * 3], static_cast<size_t>(tile_w) * 3,
+                    &sheet.rgb[(static_cast<size_t>(y0 + y) * sheet.width + x0) * 3]);
+      }
+    }
+    write_png(sheet, (dir / "contact_sheet.png").string());
+  }
+  summary.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace wiresim::render

@@ -1,0 +1,32 @@
+// A run's results as pictures: one PNG per rendered step and view, and a contact sheet of the
+// steps that matter (first, last, and each quantity's worst). Reads the job and the results
+// (sim/step_result.h) only, never the solver.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "job/job.h"
+#include "sim/run.h"
+
+namespace wiresim::render {
+
+struct FramesOptions {
+  int threads = 2;  // PNG encoder threads (frames render on the calling thread meanwhile)
+};
+
+struct FramesSummary {
+  int frames = 0;          // PNG files written, contact sheet excluded
+  double seconds = 0.0;    // wall time, PNG encoding included
+  std::vector<std::string> files;  // relative to the output directory, in step order per view
+};
+
+// Writes <dir>/frames/<view>_<step:05d>.png for every job.render.every-th motion step (the last
+// one always) and every camera of job.render, and <dir>/contact_sheet.png. The colour range of
+// the field is fixed over the whole sequence, and so is the camera, so frames compare. Throws
+// std::runtime_error when OpenGL (OSMesa), the font or a file is not available.
+FramesSummary render_frames(const Job& job, const RunResult& result,
+                            const std::filesystem::path& dir, const FramesOptions& options = {});
+
+}  // namespace wiresim::render
