@@ -15,6 +15,7 @@
 #include "cli/progress.h"
 #include "job/load_job.h"
 #include "render/frames.h"
+#include "reports/documents.h"
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
@@ -133,9 +134,25 @@ int run_run(const RunOptions& options) {
       render_line = fmt::format("  frames             none: {}\n", e.what());
     }
   }
+  const reports::Report report = reports::make_report(job, result);
+  std::string key_frames;
+  if (std::ifstream sheet(staged.path() / "contact_sheet.png", std::ios::binary); sheet) {
+    key_frames.assign(std::istreambuf_iterator<char>(sheet), {});
+  }
+  staged.write_file("report.json", reports::report_json(report).dump(1) + "\n");
+  staged.write_file("report.md", reports::report_markdown(report));
+  staged.write_file("junit.xml", reports::junit_xml(report));
+  staged.write_file("report.html", reports::report_html(report, key_frames));
   staged.commit();
   print_summary(job, result, dir);
   fmt::print("{}", render_line);
+  for (const reports::LimitCheck& check : report.checks) {
+    fmt::print("  {}\n", reports::describe(check));
+  }
+  if (result.summary.ok && !reports::all_passed(report.checks)) {
+    fmt::print(stderr, "wiresim: a limit is violated (see {})\n", (dir / "report.md").string());
+    return 1;
+  }
   return result.summary.ok ? 0 : 3;
 }
 

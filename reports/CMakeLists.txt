@@ -1,0 +1,8 @@
+# wiresim_reports: metrics, limit checks and report documents from a job and its results.
+add_library(wiresim_reports STATIC
+  documents.cc
+  limit_checks.cc
+  metrics.cc
+)
+target_include_directories(wiresim_reports PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wiresim_reports PUBLIC wiresim_sim nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,308 @@
+#include "reports/documents.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace wiresim::reports {
+namespace {
+
+using nlohmann::json;
+
+json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+std::string fmt_value(double x, const std::string& unit) {
+  if (!std::isfinite(x)) return "none";
+  return unit.empty() ? fmt::format("{:.4g}", x) : fmt::format("{:.4g} {}", x, unit);
+}
+
+std::string xml_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* kTable = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += kTable[(v >> 18) & 63];
+    out += kTable[(v >> 12) & 63];
+    out += kTable[(v >> 6) & 63];
+    out += kTable[v & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += kTable[(v >> 18) & 63];
+    out += kTable[(v >> 12) & 63];
+    out += "==";
+  } else if (i + 2 == bytes.size()) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += kTable[(v >> 18) & 63];
+    out += kTable[(v >> 12) & 63];
+    out += kTable[(v >> 6) & 63];
+    out += '=';
+  }
+  return out;
+}
+
+// An SVG line plot of one envelope over time with the limit drawn, self-contained in the HTML.
+std::string svg_plot(const std::string& title, const std::string& unit,
+                     const std::vector<std::pair<double, double>>& points,
+                     const std::optional<double>& limit) {
+  constexpr double kW = 640.0;
+  constexpr double kH = 220.0;
+  constexpr double kLeft = 70.0;
+  constexpr double kBottom = 36.0;
+  constexpr double kTop = 24.0;
+  if (points.empty()) return "";
+  double t0 = points.front().first;
+  double t1 = points.back().first;
+  double y0 = 0.0;
+  double y1 = 0.0;
+  for (const auto& [t, y] : points) {
+    if (std::isfinite(y)) y1 = std::max(y1, y);
+  }
+  if (limit) y1 = std::max(y1, *limit);
+  if (y1 <= y0) y1 = y0 + 1.0;
+  y1 *= 1.08;
+  if (t1 <= t0) t1 = t0 + 1.0;
+  const auto X = [&](double t) { return kLeft + (t - t0) / (t1 - t0) * (kW - kLeft - 10.0); };
+  const auto Y = [&](double y) { return kTop + (1.0 - (y - y0) / (y1 - y0)) * (kH - kTop - kBottom); };
+  std::string path;
+  for (const auto& [t, y] : points) {
+    if (!std::isfinite(y)) continue;
+    path += fmt::format("{}{:.1f},{:.1f} ", path.empty() ? "M" : "L", X(t), Y(std::min(y, y1)));
+  }
+  std::string svg = fmt::format(
+      "<svg xmlns='http://www.w3.org/2000/svg' width='{0}' height='{1}' viewBox='0 0 {0} {1}'>"
+      "<rect width='{0}' height='{1}' fill='white'/>"
+      "<text x='{2}' y='16' font-size='13' font-family='sans-serif'>{3} [{4}]</text>"
+      "<line x1='{2}' y1='{5:.1f}' x2='{6:.1f}' y2='{5:.1f}' stroke='#333'/>"
+      "<line x1='{2}' y1='{7:.1f}' x2='{2}' y2='{5:.1f}' stroke='#333'/>",
+      kW, kH, kLeft, xml_escape(title), xml_escape(unit.empty() ? "-" : unit), kH - kBottom,
+      kW - 10.0, kTop);
+  for (int k = 0; k <= 4; ++k) {
+    const double y = y0 + (y1 - y0) * k / 4.0;
+    const double t = t0 + (t1 - t0) * k / 4.0;
+    svg += fmt::format("<text x='{:.1f}' y='{:.1f}' font-size='11' text-anchor='end' "
+                       "font-family='sans-serif'>{:.3g}</text>",
+                       kLeft - 6.0, Y(y) + 4.0, y);
+    svg += fmt::format("<text x='{:.1f}' y='{:.1f}' font-size='11' text-anchor='middle' "
+                       "font-family='sans-serif'>{:.3g}</text>",
+                       X(t), kH - kBottom + 16.0, t);
+  }
+  svg += fmt::format("<text x='{:.1f}' y='{:.1f}' font-size='11' text-anchor='middle' "
+                     "font-family='sans-serif'>time [s]</text>",
+                     0.5 * (kLeft + kW), kH - 4.0);
+  svg += fmt::format("<path d='{}' fill='none' stroke='#1f5fbf' stroke-width='1.6'/>", path);
+  if (limit) {
+    svg += fmt::format("<line x1='{0}' y1='{1:.1f}' x2='{2:.1f}' y2='{1:.1f}' stroke='#d62728' "
+                       "stroke-dasharray='6,4'/><text x='{3:.1f}' y='{4:.1f}' font-size='11' "
+                       "fill='#d62728' text-anchor='end' font-family='sans-serif'>limit</text>",
+                       kLeft, Y(*limit), kW - 10.0, kW - 12.0, Y(*limit) - 4.0);
+  }
+  return svg + "</svg>";
+}
+
+}  // namespace
+
+Report make_report(const Job& job, const RunResult& result) {
+  Report report{job, result, compute_metrics(job, result), {}};
+  report.checks = check_limits(job, report.metrics);
+  return report;
+}
+
+std::string describe(const LimitCheck& c) {
+  const bool minimum = c.limit.rfind("min_", 0) == 0;
+  std::string text = fmt::format(
+      "{} cable '{}' {}: worst {} {} limit {}", c.passed ? "pass" : "FAIL", c.cable, c.limit,
+      fmt_value(c.worst_value, c.unit), minimum ? (c.passed ? ">=" : "<") : (c.passed ? "<=" : ">"),
+      fmt_value(c.limit_value, c.unit));
+  if (c.step >= 0) {
+    text += fmt::format(" at step {}, t = {:.3f} s, s = {:.3f} m", c.step, c.time_s, c.s_m);
+  }
+  if (!c.where.empty()) text += fmt::format(" ({})", c.where);
+  return text + fmt::format(", margin {:.1f} %", 100.0 * c.margin);
+}
+
+json report_json(const Report& report) {
+  json checks = json::array();
+  for (const LimitCheck& c : report.checks) {
+    checks.push_back({{"cable", c.cable}, {"limit", c.limit}, {"unit", c.unit},
+                      {"limit_value", c.limit_value}, {"worst_value", finite_or_null(c.worst_value)},
+                      {"margin", c.margin}, {"passed", c.passed}, {"step", c.step},
+                      {"time", c.time_s}, {"s", c.s_m}, {"where", c.where}});
+  }
+  json cables = json::array();
+  for (const CableMetrics& m : report.metrics) {
+    json envelope = json::array();
+    for (const CableStepMetrics& s : m.steps) {
+      json per_body = json::object();
+      for (const auto& [body, force] : s.contact_force_per_body_N) per_body[body] = force;
+      envelope.push_back({{"step", s.step}, {"time", s.time_s},
+                          {"max_stress", s.max_stress_Pa.value},
+                          {"max_axial_stress", s.max_axial_stress_Pa.value},
+                          {"max_bending_stress", s.max_bending_stress_Pa.value},
+                          {"max_strain", s.max_strain.value},
+                          {"min_bend_radius", finite_or_null(s.min_bend_radius_m.value)},
+                          {"max_contact_force", s.max_contact_force_N_m.value},
+                          {"contact_force_per_body", per_body},
+                          {"max_clamp_force", s.max_clamp_force_N.value},
+                          {"max_clamp_moment", s.max_clamp_moment_Nm.value},
+                          {"max_tautness", s.max_tautness.value},
+                          {"iterations", s.iterations}, {"cutbacks", s.cutbacks},
+                          {"unstable", s.unstable}});
+    }
+    cables.push_back({{"name", m.cable}, {"steps", envelope}});
+  }
+  const RunSummary& s = report.result.summary;
+  return {{"schema", "wiresim.report/1"},
+          {"job", report.job.name},
+          {"status", s.ok ? "ok" : "failed"},
+          {"failure", s.failure},
+          {"passed", all_passed(report.checks) && s.ok},
+          {"checks", checks},
+          {"cables", cables},
+          {"summary", {{"steps", s.steps}, {"motion_steps", s.motion_steps},
+                       {"newton_iterations", s.newton_iterations},
+                       {"motion_newton_iterations", s.motion_newton_iterations},
+                       {"cutbacks", s.cutbacks}, {"unstable_steps", s.unstable_steps},
+                       {"solve_seconds", s.solve_seconds}}}};
+}
+
+std::string report_markdown(const Report& report) {
+  const RunSummary& s = report.result.summary;
+  std::string md = fmt::format("# wiresim report: {}\n\n", report.job.name);
+  md += fmt::format("**{}** — run {}, {} of {} limit checks passed.\n\n",
+                    all_passed(report.checks) && s.ok ? "PASS" : "FAIL",
+                    s.ok ? "finished" : "FAILED: " + s.failure,
+                    std::count_if(report.checks.begin(), report.checks.end(),
+                                  [](const LimitCheck& c) { return c.passed; }),
+                    report.checks.size());
+  md += "| result | cable | limit | worst | limit value | margin | step | time [s] | s [m] | where |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const LimitCheck& c : report.checks) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} % | {} | {:.3f} | {:.3f} | {} |\n",
+                      c.passed ? "pass" : "**FAIL**", c.cable, c.limit,
+                      fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
+                      100.0 * c.margin, c.step, c.time_s, c.s_m, c.where);
+  }
+  md += fmt::format("\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step, "
+                    "{} cutbacks, {} unstable steps, {:.3f} s solve time.\n",
+                    s.steps, s.motion_steps,
+                    s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
+                    s.cutbacks, s.unstable_steps, s.solve_seconds);
+  return md;
+}
+
+std::string junit_xml(const Report& report) {
+  int failures = 0;
+  for (const LimitCheck& c : report.checks) failures += c.passed ? 0 : 1;
+  const bool run_failed = !report.result.summary.ok;
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  xml += fmt::format("<testsuites name=\"wiresim\" tests=\"{}\" failures=\"{}\">\n",
+                     report.checks.size() + 1, failures + (run_failed ? 1 : 0));
+  xml += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\">\n",
+                     xml_escape(report.job.name), report.checks.size() + 1,
+                     failures + (run_failed ? 1 : 0));
+  xml += "    <testcase classname=\"run\" name=\"solver\">";
+  if (run_failed) {
+    xml += fmt::format("<failure message=\"{}\"/>", xml_escape(report.result.summary.failure));
+  }
+  xml += "</testcase>\n";
+  for (const LimitCheck& c : report.checks) {
+    xml += fmt::format("    <testcase classname=\"{}\" name=\"{}\">", xml_escape(c.cable),
+                       xml_escape(c.limit));
+    if (!c.passed) xml += fmt::format("<failure message=\"{}\"/>", xml_escape(describe(c)));
+    xml += "</testcase>\n";
+  }
+  xml += "  </testsuite>\n</testsuites>\n";
+  return xml;
+}
+
+std::string report_html(const Report& report, const std::string& key_frame_png) {
+  const bool passed = all_passed(report.checks) && report.result.summary.ok;
+  std::string html = fmt::format(
+      "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>wiresim: {0}</title>"
+      "<style>body{{font-family:sans-serif;margin:24px;color:#222}}table{{border-collapse:collapse}}"
+      "td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}th{{background:#f2f2f2}}"
+      ".pass{{color:#1a7f37;font-weight:bold}}.fail{{color:#c62828;font-weight:bold}}"
+      "img{{max-width:100%}}</style></head><body>\n<h1>wiresim report: {0}</h1>\n"
+      "<p class='{1}'>{2}</p>\n",
+      xml_escape(report.job.name), passed ? "pass" : "fail",
+      passed ? "PASS: every limit holds" : "FAIL: see the table");
+  if (!report.result.summary.ok) {
+    html += fmt::format("<p class='fail'>The run stopped: {}</p>\n",
+                        xml_escape(report.result.summary.failure));
+  }
+  html += "<h2>Limits</h2>\n<table><tr><th>result</th><th>cable</th><th>limit</th><th>worst</th>"
+          "<th>limit value</th><th>margin</th><th>step</th><th>time [s]</th><th>s [m]</th>"
+          "<th>where</th></tr>\n";
+  for (const LimitCheck& c : report.checks) {
+    html += fmt::format("<tr><td class='{}'>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                        "<td>{:.1f} %</td><td>{}</td><td>{:.3f}</td><td>{:.3f}</td><td>{}</td></tr>\n",
+                        c.passed ? "pass" : "fail", c.passed ? "pass" : "FAIL", xml_escape(c.cable),
+                        c.limit, fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
+                        100.0 * c.margin, c.step, c.time_s, c.s_m, xml_escape(c.where));
+  }
+  html += "</table>\n";
+  for (size_t i = 0; i < report.metrics.size(); ++i) {
+    const CableMetrics& m = report.metrics[i];
+    const LimitsSpec& l = report.job.cables[i].limits;
+    html += fmt::format("<h2>Cable '{}' over the motion</h2>\n", xml_escape(m.cable));
+    const auto series = [&](auto value) {
+      std::vector<std::pair<double, double>> out;
+      for (const CableStepMetrics& s : m.steps) out.emplace_back(s.time_s, value(s));
+      return out;
+    };
+    std::optional<double> radius = l.min_bend_radius_m;
+    if (!radius && l.min_bend_radius_diameters) {
+      radius = *l.min_bend_radius_diameters * 2.0 * report.job.cables[i].radius_m;
+    }
+    html += svg_plot("max combined stress", "MPa",
+                     series([](const CableStepMetrics& s) { return s.max_stress_Pa.value * 1e-6; }),
+                     l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt);
+    html += svg_plot("1 / min bend radius (curvature)", "1/m",
+                     series([](const CableStepMetrics& s) { return 1.0 / s.min_bend_radius_m.value; }),
+                     radius ? std::optional<double>(1.0 / *radius) : std::nullopt);
+    html += svg_plot("max contact line force", "N/m",
+                     series([](const CableStepMetrics& s) { return s.max_contact_force_N_m.value; }),
+                     l.max_contact_force_N_m);
+    html += svg_plot("max clamp force", "N",
+                     series([](const CableStepMetrics& s) { return s.max_clamp_force_N.value; }),
+                     l.max_clamp_force_N);
+    html += svg_plot("tautness (chord / length)", "-",
+                     series([](const CableStepMetrics& s) { return s.max_tautness.value; }),
+                     l.max_tautness);
+  }
+  if (!key_frame_png.empty()) {
+    html += "<h2>Key frames</h2>\n<img alt='contact sheet' src='data:image/png;base64," +
+            base64(key_frame_png) + "'>\n";
+  }
+  const RunSummary& s = report.result.summary;
+  html += fmt::format("<h2>Run</h2>\n<p>{} steps ({} motion), {:.2f} Newton iterations per motion "
+                      "step, {} cutbacks, {} unstable steps, solve time {:.3f} s. Job file: {}</p>\n",
+                      s.steps, s.motion_steps,
+                      s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
+                      s.cutbacks, s.unstable_steps, s.solve_seconds,
+                      xml_escape(report.job.path.string()));
+  return html + "</body></html>\n";
+}
+
+}  // namespace wiresim::reports

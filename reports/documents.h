@@ -1,0 +1,37 @@
+// The report documents of a run: report.json (schema "wiresim.report/1"), report.md (CI
+// summaries), junit.xml (one test case per limit and cable) and report.html (one self-contained
+// file for design reviews).
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "job/job.h"
+#include "reports/limit_checks.h"
+#include "reports/metrics.h"
+#include "sim/run.h"
+
+namespace wiresim::reports {
+
+struct Report {
+  const Job& job;
+  const RunResult& result;
+  std::vector<CableMetrics> metrics;
+  std::vector<LimitCheck> checks;
+};
+
+[[nodiscard]] Report make_report(const Job& job, const RunResult& result);
+
+[[nodiscard]] nlohmann::json report_json(const Report& report);
+[[nodiscard]] std::string report_markdown(const Report& report);
+[[nodiscard]] std::string junit_xml(const Report& report);
+// key_frame_png: PNG bytes to embed (the contact sheet), may be empty.
+[[nodiscard]] std::string report_html(const Report& report, const std::string& key_frame_png);
+
+// One line per check for the terminal, e.g.
+// "FAIL cable 'x' min_bend_radius: 0.062 m < 0.4 m at step 576, t = 28.56 s, s = 2.31 m".
+[[nodiscard]] std::string describe(const LimitCheck& check);
+
+}  // namespace wiresim::reports

@@ -1,0 +1,73 @@
+#include "reports/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace wiresim::reports {
+namespace {
+
+void take_max(WorstPoint& worst, double value, double s, const std::string& where = "") {
+  if (value > worst.value) worst = {value, s, where};
+}
+
+CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
+                              const CableStepResult& c) {
+  CableStepMetrics m;
+  m.step = step.index;
+  m.time_s = step.time_s;
+  m.min_bend_radius_m.value = std::numeric_limits<double>::infinity();
+  for (const SectionSample& s : c.sections) {
+    take_max(m.max_stress_Pa, s.stress_max_Pa, s.s_m);
+    take_max(m.max_axial_stress_Pa, std::abs(s.stress_axial_Pa), s.s_m);
+    take_max(m.max_bending_stress_Pa, s.stress_bending_Pa, s.s_m);
+    take_max(m.max_strain, std::abs(s.axial_strain), s.s_m);
+    if (s.bend_radius_m < m.min_bend_radius_m.value) m.min_bend_radius_m = {s.bend_radius_m, s.s_m, ""};
+  }
+  std::map<std::string, double> per_body;
+  for (const ContactResult& k : c.contact) {
+    take_max(m.max_contact_force_N_m, k.line_force_N_m, k.s_m, k.body);
+    per_body[k.body] += k.weight_m * k.line_force_N_m;
+  }
+  m.contact_force_per_body_N.assign(per_body.begin(), per_body.end());
+  const int elements = static_cast<int>(c.nodes_W.size()) - 1;
+  const double h = spec.length_m / elements;
+  std::vector<int> nodes;
+  for (const AttachmentSpec& a : spec.attachments) {
+    nodes.push_back(std::clamp(static_cast<int>(std::lround(a.s_m / h)), 0, elements));
+  }
+  for (size_t a = 0; a < c.reactions.size() && a < spec.attachments.size(); ++a) {
+    const double s = spec.attachments[a].s_m;
+    take_max(m.max_clamp_force_N, c.reactions[a].force_N.norm(), s, c.reactions[a].attachment);
+    take_max(m.max_clamp_moment_Nm, c.reactions[a].moment_Nm.norm(), s, c.reactions[a].attachment);
+  }
+  // Tautness of each span between consecutive attachments: 1 = pulled straight.
+  for (size_t a = 0; a + 1 < nodes.size(); ++a) {
+    const double length = (nodes[a + 1] - nodes[a]) * h;
+    if (length <= 0.0) continue;
+    const double chord = (c.nodes_W[nodes[a + 1]] - c.nodes_W[nodes[a]]).norm();
+    take_max(m.max_tautness, chord / length, 0.5 * (nodes[a] + nodes[a + 1]) * h,
+             spec.attachments[a].name + " - " + spec.attachments[a + 1].name);
+  }
+  m.iterations = c.iterations;
+  m.cutbacks = c.cutbacks;
+  m.unstable = c.negative_eigenvalues > 0;
+  return m;
+}
+
+}  // namespace
+
+std::vector<CableMetrics> compute_metrics(const Job& job, const RunResult& result) {
+  std::vector<CableMetrics> out(job.cables.size());
+  for (size_t c = 0; c < job.cables.size(); ++c) out[c].cable = job.cables[c].name;
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    for (size_t c = 0; c < job.cables.size() && c < step.cables.size(); ++c) {
+      out[c].steps.push_back(step_metrics(job.cables[c], step, step.cables[c]));
+    }
+  }
+  return out;
+}
+
+}  // namespace wiresim::reports

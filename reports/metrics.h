@@ -1,0 +1,47 @@
+// What a design review asks of a run: per cable, the envelope of every quantity over the motion
+// and, for the worst step of each, where along the cable and on which body it happens.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "job/job.h"
+#include "sim/run.h"
+
+namespace wiresim::reports {
+
+// One quantity at one step: its worst value along the cable and where.
+struct WorstPoint {
+  double value = 0.0;
+  double s_m = 0.0;      // arc length along the cable
+  std::string where;     // body (contact) or attachment (clamp) name; empty otherwise
+};
+
+// The quantities of one cable at one motion step.
+struct CableStepMetrics {
+  int step = 0;          // StepResult::index
+  double time_s = 0.0;
+  WorstPoint max_stress_Pa;
+  WorstPoint max_axial_stress_Pa;
+  WorstPoint max_bending_stress_Pa;
+  WorstPoint max_strain;            // |axial strain|
+  WorstPoint min_bend_radius_m;     // value = +infinity when straight everywhere
+  WorstPoint max_contact_force_N_m;
+  WorstPoint max_clamp_force_N;
+  WorstPoint max_clamp_moment_Nm;
+  WorstPoint max_tautness;          // chord / cable length of the tautest attachment span
+  std::vector<std::pair<std::string, double>> contact_force_per_body_N;  // total, by body
+  int iterations = 0;
+  int cutbacks = 0;
+  bool unstable = false;
+};
+
+struct CableMetrics {
+  std::string cable;
+  std::vector<CableStepMetrics> steps;  // motion steps, in order
+};
+
+// Metrics of every cable over the motion steps of the result. Pure function of the data.
+[[nodiscard]] std::vector<CableMetrics> compute_metrics(const Job& job, const RunResult& result);
+
+}  // namespace wiresim::reports

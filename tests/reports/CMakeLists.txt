@@ -1,0 +1,9 @@
+wiresim_test(test_reports
+  SOURCES
+    limit_checks_test.cc
+  DEPS
+    wiresim_reports
+    wiresim_job
+)
+add_dependencies(test_reports wiresim)
+target_compile_definitions(test_reports PRIVATE WIRESIM_EXE="$<TARGET_FILE:wiresim>")
