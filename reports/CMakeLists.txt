@@ -1,5 +1,6 @@
 # wiresim_reports: metrics, limit checks and report documents from a job and its results.
 add_library(wiresim_reports STATIC
+  compare.cc
   documents.cc
   limit_checks.cc
   metrics.cc

@@ -1,4 +1,5 @@
 add_executable(wiresim
+  command_compare.cc
   command_run.cc
   command_verify.cc
   main.cc

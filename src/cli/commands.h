@@ -29,6 +29,14 @@ struct RenderOptions {
 
 int run_render(const RenderOptions& options);
 
+struct CompareOptions {
+  std::string old_dir;
+  std::string new_dir;
+  double tolerance = 1e-6;
+};
+
+int run_compare(const CompareOptions& options);
+
 struct ValidateOptions {
   std::string job_path;
 };

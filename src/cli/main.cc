@@ -31,6 +31,15 @@ int main(int argc, char** argv) {
       app.add_subcommand("render", "Re-render the frames of a finished run from DIR/results.json");
   render_cmd->add_option("dir", render.results_dir, "Output directory of `wiresim run`")->required();
 
+  wiresim::CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "What moved between two runs of a job (exit 1 when something got worse)");
+  compare_cmd->add_option("old", compare.old_dir, "Output directory of the reference run")->required();
+  compare_cmd->add_option("new", compare.new_dir, "Output directory of the new run")->required();
+  compare_cmd->add_option("--tolerance", compare.tolerance,
+                          "Relative change below which a result counts as unchanged")
+      ->default_val(1e-6);
+
   wiresim::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Check a job file without running it");
   validate_cmd->add_option("job", validate.job_path, "YAML job file")->required();
@@ -46,6 +55,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return wiresim::run_run(run);
     if (validate_cmd->parsed()) return wiresim::run_validate(validate);
     if (render_cmd->parsed()) return wiresim::run_render(render);
+    if (compare_cmd->parsed()) return wiresim::run_compare(compare);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wiresim: error: %s\n", e.what());
     return 3;

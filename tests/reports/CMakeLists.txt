@@ -1,5 +1,6 @@
 wiresim_test(test_reports
   SOURCES
+    compare_test.cc
     limit_checks_test.cc
   DEPS
     wiresim_reports
