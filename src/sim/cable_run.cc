@@ -17,6 +17,7 @@ Section section_of(const CableSpec& spec) {
 
 NewtonSettings newton_settings(const SolverSpec& solver) {
   NewtonSettings settings;
+  settings.stabilise = true;  // a cable on a robot should settle in stable equilibria
   settings.max_iterations = std::min(solver.max_iterations, NewtonSettings::kMaxIterations);
   settings.residual_tolerance = solver.residual_tolerance;
   settings.increment_tolerance = solver.increment_tolerance;

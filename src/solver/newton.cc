@@ -13,6 +13,7 @@ namespace wiresim {
 
 namespace {
 constexpr int kMaxBacktracks = 8;
+constexpr int kMaxShifts = 12;
 constexpr double kArmijo = 1e-4;
 constexpr double kLineSearchAbove = 1e-4;  // relative residual
 }  // namespace
@@ -155,6 +156,30 @@ double NewtonSolver::limit_increment() {
   return scale;
 }
 
+bool NewtonSolver::shift_to_positive_definite(const Constraints& constraints) {
+  // K + mu I on the free DOFs, mu growing tenfold from 1e-8 of the largest diagonal entry until
+  // the factorisation has no negative pivot: a descent direction of the energy (Levenberg-
+  // Marquardt). Past a limit point -- a loop snapping through -- plain Newton has no nearby
+  // equilibrium to go to; the shifted steps with the line search walk the energy down to the
+  // stable one instead.
+  const int n = system_.model().dofs();
+  double largest = 0.0;
+  for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(tangent_(i, i)));
+  double applied = 0.0;
+  double mu = 1e-8 * largest;
+  for (int attempt = 0; attempt < kMaxShifts; ++attempt, mu *= 10.0) {
+    for (int a = 0; a < constraints.nodes(); ++a) {
+      const NodeConstraint& c = constraints.node(a);
+      for (int k = 0; k < 6; ++k) {
+        if (!c.prescribed[k]) tangent_.add(kDofsPerNode * a + k, kDofsPerNode * a + k, mu - applied);
+      }
+    }
+    applied = mu;
+    if (solver_.factorize(tangent_) && solver_.negative_eigenvalues() == 0) return true;
+  }
+  return false;
+}
+
 double NewtonSolver::line_search(const Eigen::VectorXd& u) {
   // The residual is the gradient of the total energy, so the Newton direction is a descent
   // direction wherever the free tangent is positive definite. Armijo backtracking on the energy
@@ -231,7 +256,12 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
         tangent_.set_identity_row(kDofsPerNode * a + k);
       }
     }
-    if (!solver_.factorize(tangent_)) {
+    bool factorized = solver_.factorize(tangent_);
+    if (settings_.stabilise && !any_prescribed_step &&
+        (!factorized || solver_.negative_eigenvalues() != 0)) {
+      factorized = shift_to_positive_definite(constraints);
+    }
+    if (!factorized) {
       report.outcome = NewtonOutcome::kSingular;
       return report;
     }
@@ -248,7 +278,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     // for very slender beams the energy differences are too close to round-off to steer by) and
     // only far from the solution, where entering and leaving contact makes Newton cycle.
     const bool far = iteration > 0 && report.history[iteration - 1] > kLineSearchAbove;
-    if (settings_.line_search && system_.contact() != nullptr && far && !any_prescribed_step &&
+    const bool needs_search = system_.contact() != nullptr || settings_.stabilise;
+    if (settings_.line_search && needs_search && far && !any_prescribed_step &&
         line_search(u) < 1.0) {
       ++report.line_searches;
     }

@@ -33,6 +33,10 @@ struct NewtonSettings {
   // Backtracking (Armijo) on the total energy, for iterations without prescribed increments of a
   // cable in contact while the residual is still large (see newton.cc).
   bool line_search = true;
+  // Where the free tangent is indefinite (past a limit point, a loop snapping through), shift
+  // it to positive definite (Levenberg-Marquardt) so the update descends the energy towards a
+  // stable equilibrium. Off by default: a benchmark may want to converge to an unstable one.
+  bool stabilise = false;
   // Count negative eigenvalues of the free tangent at the converged state (one extra
   // factorisation per step).
   bool check_stability = true;
@@ -94,6 +98,7 @@ class NewtonSolver {
   double weighted_norm(const Eigen::VectorXd& v, const Constraints& constraints, bool free) const;
   double limit_increment();
   double line_search(const Eigen::VectorXd& u);
+  bool shift_to_positive_definite(const Constraints& constraints);
 
   CableSystem& system_;
   NewtonSettings settings_;
