@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -158,6 +159,11 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
       const int node = static_cast<int>(std::lround(a.s_m / h));
       scene.clamps.push_back(
           {result.nodes_W[node], result.tangents_W[node].normalized(), 1.6 * spec.radius_m});
+    }
+  }
+  if (job.render.show_frames && job.robot) {
+    for (int link = 0; link <= static_cast<int>(job.robot->joints.size()); ++link) {
+      scene.frames.push_back({motion.X_WL(link), 0.15});
     }
   }
   scene.ground.visible = true;
@@ -334,6 +340,18 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
   }
   summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // A video per view when ffmpeg is installed (never required). Frame numbers are step indices
+  // with gaps, hence the glob pattern.
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+    for (const CameraSpec& camera_spec : cameras) {
+      const std::string view = camera_spec.eye_W ? "user" : camera_spec.view;
+      const std::string command = fmt::format(
+          "ffmpeg -nostdin -y -loglevel error -framerate 25 -pattern_type glob -i '{}/frames/{}_*.png' "
+          "-pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '{}/{}.mp4'",
+          dir.string(), view, dir.string(), view);
+      if (std::system(command.c_str()) == 0) summary.files.push_back(view + ".mp4");
+    }
+  }
   return summary;
 }
 

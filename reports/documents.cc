@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace wiresim::reports {
@@ -64,7 +65,7 @@ std::string base64(const std::string& bytes) {
 // An SVG line plot of one envelope over time with the limit drawn, self-contained in the HTML.
 std::string svg_plot(const std::string& title, const std::string& unit,
                      const std::vector<std::pair<double, double>>& points,
-                     const std::optional<double>& limit) {
+                     const std::optional<double>& limit, const std::string& x_label = "time [s]") {
   constexpr double kW = 640.0;
   constexpr double kH = 220.0;
   constexpr double kLeft = 70.0;
@@ -108,8 +109,8 @@ std::string svg_plot(const std::string& title, const std::string& unit,
                        X(t), kH - kBottom + 16.0, t);
   }
   svg += fmt::format("<text x='{:.1f}' y='{:.1f}' font-size='11' text-anchor='middle' "
-                     "font-family='sans-serif'>time [s]</text>",
-                     0.5 * (kLeft + kW), kH - 4.0);
+                     "font-family='sans-serif'>{}</text>",
+                     0.5 * (kLeft + kW), kH - 4.0, xml_escape(x_label));
   svg += fmt::format("<path d='{}' fill='none' stroke='#1f5fbf' stroke-width='1.6'/>", path);
   if (limit) {
     svg += fmt::format("<line x1='{0}' y1='{1:.1f}' x2='{2:.1f}' y2='{1:.1f}' stroke='#d62728' "
@@ -236,7 +237,8 @@ std::string junit_xml(const Report& report) {
   return xml;
 }
 
-std::string report_html(const Report& report, const std::string& key_frame_png) {
+std::string report_html(const Report& report, const std::string& key_frame_png,
+                        const std::vector<Change>* baseline, const std::string& baseline_dir) {
   const bool passed = all_passed(report.checks) && report.result.summary.ok;
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>wiresim: {0}</title>"
@@ -262,6 +264,13 @@ std::string report_html(const Report& report, const std::string& key_frame_png) 
                         100.0 * c.margin, c.step, c.time_s, c.s_m, xml_escape(c.where));
   }
   html += "</table>\n";
+  if (baseline != nullptr) {
+    html += fmt::format("<h2>Changes against {}</h2>\n", xml_escape(baseline_dir));
+    if (baseline->empty()) html += "<p>No input differs and no result moved beyond the tolerance.</p>\n";
+    for (const Change& c : *baseline) {
+      html += fmt::format("<p class='{}'>{}</p>\n", c.worse ? "fail" : "", xml_escape(describe(c)));
+    }
+  }
   for (size_t i = 0; i < report.metrics.size(); ++i) {
     const CableMetrics& m = report.metrics[i];
     const LimitsSpec& l = report.job.cables[i].limits;
@@ -291,6 +300,75 @@ std::string report_html(const Report& report, const std::string& key_frame_png) 
                      series([](const CableStepMetrics& s) { return s.max_tautness.value; }),
                      l.max_tautness);
   }
+  // Along the cable at the step of its largest stress: where it is worst.
+  for (size_t i = 0; i < report.metrics.size(); ++i) {
+    const CableMetrics& m = report.metrics[i];
+    if (m.steps.empty()) continue;
+    const auto worst = std::max_element(
+        m.steps.begin(), m.steps.end(), [](const CableStepMetrics& a, const CableStepMetrics& b) {
+          return a.max_stress_Pa.value < b.max_stress_Pa.value;
+        });
+    const StepResult* step = nullptr;
+    for (const StepResult& r : report.result.steps) {
+      if (r.index == worst->step) step = &r;
+    }
+    if (step == nullptr || i >= step->cables.size()) continue;
+    const CableStepResult& c = step->cables[i];
+    std::vector<std::pair<double, double>> stress;
+    std::vector<std::pair<double, double>> curvature;
+    for (const SectionSample& s : c.sections) {
+      stress.emplace_back(s.s_m, s.stress_max_Pa * 1e-6);
+      curvature.emplace_back(s.s_m, s.curvature_1_m);
+    }
+    std::vector<std::pair<double, double>> contact;
+    for (const ContactResult& k : c.contact) contact.emplace_back(k.s_m, k.line_force_N_m);
+    std::sort(contact.begin(), contact.end());
+    html += fmt::format("<h2>Cable '{}' along its length at step {} (t = {:.3f} s, its largest "
+                        "stress)</h2>\n", xml_escape(m.cable), worst->step, worst->time_s);
+    const LimitsSpec& l = report.job.cables[i].limits;
+    std::optional<double> radius = l.min_bend_radius_m;
+    if (!radius && l.min_bend_radius_diameters) {
+      radius = *l.min_bend_radius_diameters * 2.0 * report.job.cables[i].radius_m;
+    }
+    html += svg_plot("combined stress", "MPa", stress,
+                     l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt,
+                     "arc length s [m]");
+    html += svg_plot("curvature 1/rho", "1/m", curvature,
+                     radius ? std::optional<double>(1.0 / *radius) : std::nullopt, "arc length s [m]");
+    if (!contact.empty()) {
+      html += svg_plot("contact line force", "N/m", contact, l.max_contact_force_N_m,
+                       "arc length s [m]");
+    }
+  }
+  // The job's parameters, so the document stands on its own.
+  html += "<h2>Job</h2>\n<table><tr><th>cable</th><th>length [m]</th><th>radius [m]</th>"
+          "<th>elements</th><th>EA [N]</th><th>EI [N m2]</th><th>weight [N/m]</th>"
+          "<th>penalty [N/m2]</th><th>attachments</th></tr>\n";
+  for (const CableSpec& c : report.job.cables) {
+    const double area = std::numbers::pi * c.radius_m * c.radius_m;
+    const double ea = c.axial_stiffness_N.value_or(c.youngs_modulus_Pa * area);
+    const double ei = c.bending_stiffness_Nm2.value_or(c.youngs_modulus_Pa * area * c.radius_m *
+                                                       c.radius_m / 4.0);
+    std::string attachments;
+    for (const AttachmentSpec& a : c.attachments) {
+      attachments += fmt::format("{}{} (s = {:.3f} m, {}{})", attachments.empty() ? "" : ", ",
+                                 xml_escape(a.name), a.s_m, a.tangent_L ? "clamp" : "pin",
+                                 a.link == kWorldLink ? ", world" : fmt::format(", link {}", a.link));
+    }
+    html += fmt::format("<tr><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{}</td><td>{:.4g}</td>"
+                        "<td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td style='text-align:left'>"
+                        "{}</td></tr>\n",
+                        xml_escape(c.name), c.length_m, c.radius_m, c.elements, ea, ei,
+                        c.weight_per_length_N_m, c.contact.penalty_N_m2, attachments);
+  }
+  html += fmt::format("</table>\n<p>{} contact bodies; {}; {} motion steps planned ({}).</p>\n",
+                      report.job.bodies.size(),
+                      report.job.robot ? fmt::format("{}-joint robot", report.job.robot->joints.size())
+                                       : std::string("no robot"),
+                      report.result.summary.motion_steps,
+                      report.job.trajectory.step_count > 0
+                          ? fmt::format("grid of {} steps", report.job.trajectory.step_count)
+                          : fmt::format("step size {:.4g} s", report.job.trajectory.step_size_s));
   if (!key_frame_png.empty()) {
     html += "<h2>Key frames</h2>\n<img alt='contact sheet' src='data:image/png;base64," +
             base64(key_frame_png) + "'>\n";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "job/job.h"
+#include "reports/compare.h"
 #include "reports/limit_checks.h"
 #include "reports/metrics.h"
 #include "sim/run.h"
@@ -27,8 +28,11 @@ struct Report {
 [[nodiscard]] nlohmann::json report_json(const Report& report);
 [[nodiscard]] std::string report_markdown(const Report& report);
 [[nodiscard]] std::string junit_xml(const Report& report);
-// key_frame_png: PNG bytes to embed (the contact sheet), may be empty.
-[[nodiscard]] std::string report_html(const Report& report, const std::string& key_frame_png);
+// key_frame_png: PNG bytes to embed (the contact sheet), may be empty. baseline: the changes
+// against a reference run (`wiresim run --baseline DIR`), shown as a section when given.
+[[nodiscard]] std::string report_html(const Report& report, const std::string& key_frame_png,
+                                      const std::vector<Change>* baseline = nullptr,
+                                      const std::string& baseline_dir = "");
 
 // One line per check for the terminal, e.g.
 // "FAIL cable 'x' min_bend_radius: 0.062 m < 0.4 m at step 576, t = 28.56 s, s = 2.31 m".

@@ -142,7 +142,18 @@ int run_run(const RunOptions& options) {
   staged.write_file("report.json", reports::report_json(report).dump(1) + "\n");
   staged.write_file("report.md", reports::report_markdown(report));
   staged.write_file("junit.xml", reports::junit_xml(report));
-  staged.write_file("report.html", reports::report_html(report, key_frames));
+  std::vector<reports::Change> changes;
+  const bool compare = !options.baseline_dir.empty();
+  if (compare) {
+    try {
+      changes = reports::compare_runs(options.baseline_dir, staged.path(), 1e-6);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "wiresim: warning: no comparison with the baseline: {}\n", e.what());
+    }
+  }
+  staged.write_file("report.html", reports::report_html(report, key_frames,
+                                                        compare ? &changes : nullptr,
+                                                        options.baseline_dir));
   staged.commit();
   print_summary(job, result, dir);
   fmt::print("{}", render_line);

@@ -19,6 +19,7 @@ struct RunOptions {
   std::string output_dir;  // empty: out/<job file stem>/
   bool no_render = false;
   bool quiet = false;
+  std::string baseline_dir;  // a previous run to compare with in report.html
 };
 
 int run_run(const RunOptions& options);

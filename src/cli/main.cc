@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
                       "run has finished");
   run_cmd->add_flag("--no-render", run.no_render, "Do not render frames");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress output, only the summary");
+  run_cmd->add_option("--baseline", run.baseline_dir,
+                      "A previous run's output directory: report.html lists what changed");
 
   wiresim::RenderOptions render;
   CLI::App* render_cmd =

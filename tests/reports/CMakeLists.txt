@@ -1,10 +1,13 @@
+find_package(PNG REQUIRED)
 wiresim_test(test_reports
   SOURCES
     compare_test.cc
     limit_checks_test.cc
+    report_html_test.cc
   DEPS
     wiresim_reports
     wiresim_job
+    PNG::PNG
 )
 add_dependencies(test_reports wiresim)
 target_compile_definitions(test_reports PRIVATE WIRESIM_EXE="$<TARGET_FILE:wiresim>")
