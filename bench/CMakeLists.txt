@@ -6,3 +6,5 @@ function(wiresim_bench name)
 endfunction()
 
 wiresim_bench(bench_solver SOURCES bench_solver.cc DEPS wiresim_solver)
+wiresim_bench(bench_pipeline SOURCES bench_pipeline.cc DEPS wiresim_sim wiresim_job wiresim_render)
+target_compile_definitions(bench_pipeline PRIVATE WIRESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
