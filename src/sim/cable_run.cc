@@ -1,5 +1,6 @@
 #include "sim/cable_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -117,6 +118,16 @@ void CableRun::start_straight(const std::vector<AttachmentTarget>& mounted,
 
 void CableRun::set_contact_enabled(bool enabled) {
   system_->set_contact(enabled ? contact_.get() : nullptr);
+}
+
+double CableRun::deepest_penetration() {
+  if (!contact_) return 0.0;
+  contact_->update_bounds();
+  std::vector<ContactSample> samples;
+  contact_->collect_samples(u_, samples);
+  double deepest = 0.0;
+  for (const ContactSample& s : samples) deepest = std::max(deepest, -s.gap_m);
+  return deepest;
 }
 
 StepOutcome CableRun::advance(double from, double to, const PhaseSetup& setup) {

@@ -54,6 +54,10 @@ class CableRun {
   // surface gradually.
   void set_contact_enabled(bool enabled);
 
+  // Deepest penetration (m, >= 0) of the current state into the cable's bodies at their current
+  // poses, whether contact is enabled or not; 0 without bodies.
+  [[nodiscard]] double deepest_penetration();
+
   // Advances the converged state from tau = from to tau = to (cutting back as needed).
   StepOutcome advance(double from, double to, const PhaseSetup& setup);
   // Forget the step history (no extrapolation across a phase change).

@@ -47,7 +47,14 @@ class Runner {
         mounted_[c].push_back(motion_.target(a));
       }
       cables_[c]->start_straight(mounted_[c], straight_[c]);
-      cables_[c]->set_contact_enabled(false);
+      // Without a robot the straight cable is where the job put it, e.g. a beam laid on a
+      // cylinder (B4) that the bodies hold on its path: if it rests on them less than its
+      // radius deep, contact stays on through the mounting. On a robot the straight cable is a
+      // construction that passes through links, so it mounts without contact.
+      const double deepest = cables_[c]->deepest_penetration();
+      contact_from_start_.push_back(!job_.robot && deepest > 0.0 &&
+                                    deepest < cables_[c]->spec().radius_m);
+      cables_[c]->set_contact_enabled(contact_from_start_.back());
     }
   }
 
@@ -106,7 +113,9 @@ class Runner {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
         s.targets = [this, c](double, std::vector<AttachmentTarget>& out) { out = mounted_[c]; };
-        s.penalty_scale = [](double tau) { return std::max(2.0 * tau - 1.0, 1e-6); };
+        if (!contact_from_start_[c]) {
+          s.penalty_scale = [](double tau) { return std::max(2.0 * tau - 1.0, 1e-6); };
+        }
         return s;
       };
       if (!step(Phase::kInit, 0.5 + 0.5 * (k - 1) / ramp, 0.5 + 0.5 * k / ramp, setup, 0.0)) {
@@ -201,6 +210,7 @@ class Runner {
   std::vector<std::unique_ptr<CableRun>> cables_;
   std::vector<std::vector<AttachmentTarget>> mounted_;
   std::vector<std::vector<AttachmentTarget>> straight_;
+  std::vector<bool> contact_from_start_;  // per cable: contact on during weight and mounting
   RunResult result_;
   int planned_ = 0;
 };
