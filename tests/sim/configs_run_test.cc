@@ -2,6 +2,7 @@
 // its own radius (issue #4).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "job/load_job.h"
@@ -49,6 +50,25 @@ TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
   expect_no_deep_penetration(job, result);
+}
+
+TEST(ConfigsRun, B4JobEndsOnTheAnalyticHelix) {
+  // SPEC B4 written as a job (configs/benchmarks/b4_helix.yaml): the end clamp travels once
+  // around the cylinder on a path; the final shape is the helix (h phi, r cos phi, r sin phi).
+  const Job job = load_job(config("benchmarks/b4_helix.yaml"));
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  const CableSpec& beam = job.cables[0];
+  const double r = 0.01 + 0.01 - 0.001;
+  const double h = std::sqrt(std::pow(beam.length_m / (2.0 * M_PI), 2) - r * r);
+  const std::vector<Eigen::Vector3d>& nodes = result.steps.back().cables[0].nodes_W;
+  double worst = 0.0;
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    const double phi = 2.0 * M_PI * double(i) / double(nodes.size() - 1);
+    worst = std::max(worst, (nodes[i] - Eigen::Vector3d(h * phi, r * std::cos(phi),
+                                                        r * std::sin(phi))).norm());
+  }
+  EXPECT_LT(worst, 2e-6);  // 16 elements; 4.7e-7 m measured
 }
 
 }  // namespace
