@@ -117,6 +117,6 @@ render:
   height: 720
   every: 5                   # every 5th step: 101 frames per view
   supersample: 2
-  field: bend_utilisation
+  field: stress
   views: [iso, front]
   show_frames: false

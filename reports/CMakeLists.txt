@@ -4,6 +4,10 @@ add_library(wiresim_reports STATIC
   documents.cc
   limit_checks.cc
   metrics.cc
+  plot.cc
 )
 target_include_directories(wiresim_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wiresim_reports PUBLIC wiresim_sim nlohmann_json::nlohmann_json fmt::fmt)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WIRESIM_REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(wiresim_reports PUBLIC wiresim_sim nlohmann_json::nlohmann_json fmt::fmt
+                                      PRIVATE PkgConfig::WIRESIM_REPORT_CAIRO)

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 
+#include "reports/plot.h"
+
 namespace wiresim::reports {
 namespace {
 
@@ -62,63 +64,22 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// An SVG line plot of one envelope over time with the limit drawn, self-contained in the HTML.
+// One plot of the report: a series against time (or arc length) with the limit, via cairo.
 std::string svg_plot(const std::string& title, const std::string& unit,
                      const std::vector<std::pair<double, double>>& points,
                      const std::optional<double>& limit, const std::string& x_label = "time [s]") {
-  constexpr double kW = 640.0;
-  constexpr double kH = 220.0;
-  constexpr double kLeft = 70.0;
-  constexpr double kBottom = 36.0;
-  constexpr double kTop = 24.0;
   if (points.empty()) return "";
-  double t0 = points.front().first;
-  double t1 = points.back().first;
-  double y0 = 0.0;
-  double y1 = 0.0;
-  for (const auto& [t, y] : points) {
-    if (std::isfinite(y)) y1 = std::max(y1, y);
-  }
-  if (limit) y1 = std::max(y1, *limit);
-  if (y1 <= y0) y1 = y0 + 1.0;
-  y1 *= 1.08;
-  if (t1 <= t0) t1 = t0 + 1.0;
-  const auto X = [&](double t) { return kLeft + (t - t0) / (t1 - t0) * (kW - kLeft - 10.0); };
-  const auto Y = [&](double y) { return kTop + (1.0 - (y - y0) / (y1 - y0)) * (kH - kTop - kBottom); };
-  std::string path;
-  for (const auto& [t, y] : points) {
-    if (!std::isfinite(y)) continue;
-    path += fmt::format("{}{:.1f},{:.1f} ", path.empty() ? "M" : "L", X(t), Y(std::min(y, y1)));
-  }
-  std::string svg = fmt::format(
-      "<svg xmlns='http://www.w3.org/2000/svg' width='{0}' height='{1}' viewBox='0 0 {0} {1}'>"
-      "<rect width='{0}' height='{1}' fill='white'/>"
-      "<text x='{2}' y='16' font-size='13' font-family='sans-serif'>{3} [{4}]</text>"
-      "<line x1='{2}' y1='{5:.1f}' x2='{6:.1f}' y2='{5:.1f}' stroke='#333'/>"
-      "<line x1='{2}' y1='{7:.1f}' x2='{2}' y2='{5:.1f}' stroke='#333'/>",
-      kW, kH, kLeft, xml_escape(title), xml_escape(unit.empty() ? "-" : unit), kH - kBottom,
-      kW - 10.0, kTop);
-  for (int k = 0; k <= 4; ++k) {
-    const double y = y0 + (y1 - y0) * k / 4.0;
-    const double t = t0 + (t1 - t0) * k / 4.0;
-    svg += fmt::format("<text x='{:.1f}' y='{:.1f}' font-size='11' text-anchor='end' "
-                       "font-family='sans-serif'>{:.3g}</text>",
-                       kLeft - 6.0, Y(y) + 4.0, y);
-    svg += fmt::format("<text x='{:.1f}' y='{:.1f}' font-size='11' text-anchor='middle' "
-                       "font-family='sans-serif'>{:.3g}</text>",
-                       X(t), kH - kBottom + 16.0, t);
-  }
-  svg += fmt::format("<text x='{:.1f}' y='{:.1f}' font-size='11' text-anchor='middle' "
-                     "font-family='sans-serif'>{}</text>",
-                     0.5 * (kLeft + kW), kH - 4.0, xml_escape(x_label));
-  svg += fmt::format("<path d='{}' fill='none' stroke='#1f5fbf' stroke-width='1.6'/>", path);
-  if (limit) {
-    svg += fmt::format("<line x1='{0}' y1='{1:.1f}' x2='{2:.1f}' y2='{1:.1f}' stroke='#d62728' "
-                       "stroke-dasharray='6,4'/><text x='{3:.1f}' y='{4:.1f}' font-size='11' "
-                       "fill='#d62728' text-anchor='end' font-family='sans-serif'>limit</text>",
-                       kLeft, Y(*limit), kW - 10.0, kW - 12.0, Y(*limit) - 4.0);
-  }
-  return svg + "</svg>";
+  PlotSpec plot;
+  plot.title = title;
+  plot.x_label = x_label;
+  plot.y_label = fmt::format("{} [{}]", title, unit.empty() ? "-" : unit);
+  plot.series_name = x_label.rfind("time", 0) == 0 ? "envelope" : "along the cable";
+  plot.points = points;
+  plot.limit = limit;
+  // As an image of its own: cairo names its glyphs alike in every SVG, so inline SVGs would
+  // borrow each other's letters.
+  return "<div><img alt='" + xml_escape(title) + "' src='data:image/svg+xml;base64," +
+         base64(line_plot_svg(plot)) + "'></div>\n";
 }
 
 }  // namespace

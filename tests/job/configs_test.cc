@@ -143,7 +143,7 @@ TEST(JobConfigs, Kr120BodiesTrajectoryAndCable) {
   EXPECT_EQ(c.limits.max_clamp_force_N, 300.0);
   EXPECT_EQ(job.solver.init_steps, 40);
   EXPECT_EQ(job.render.every, 5);
-  EXPECT_EQ(job.render.field, ColourField::kBendUtilisation);
+  EXPECT_EQ(job.render.field, ColourField::kStress);
   ASSERT_EQ(job.render.cameras.size(), 2u);
   EXPECT_EQ(job.render.cameras[1].view, "front");
 }

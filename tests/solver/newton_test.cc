@@ -11,6 +11,9 @@
 #include "solver/step_control.h"
 
 // Counts heap allocations while enabled, to check that the Newton loop allocates nothing.
+// The replaced operator new and delete both use malloc/free; GCC's -Wmismatched-new-delete
+// cannot see that once they are inlined into callers (seen in the -O2 sanitizer build).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};

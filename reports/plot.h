@@ -1,0 +1,24 @@
+// Line plots for the report, drawn with cairo into SVG: axes with ticks, units, a legend, and
+// an optional horizontal limit line.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace wiresim::reports {
+
+struct PlotSpec {
+  std::string title;
+  std::string x_label;   // with unit, e.g. "time [s]"
+  std::string y_label;   // with unit
+  std::string series_name;
+  std::vector<std::pair<double, double>> points;  // non-finite y values are skipped
+  std::optional<double> limit;
+};
+
+// The plot as an SVG document (UTF-8 text), width x height points. Deterministic.
+[[nodiscard]] std::string line_plot_svg(const PlotSpec& plot, int width = 640, int height = 230);
+
+}  // namespace wiresim::reports
