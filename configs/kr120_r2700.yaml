@@ -81,12 +81,11 @@ cables:
       # SPEC B6: on the tool, 80 mm in front of the flange face, t = (0, -1/2, -sqrt(3)/2).
       - {name: tool_clamp, link: 6, position: [30, 27.2, -80], tangent: [0, -0.5, -0.8660254037844386]}
     contact:
-      # N/m^2. SPEC B6 uses 1e6. With 25 elements (160 mm) that penalty makes the contact zone
-      # (EI/eps)^(1/4) = 33 mm, shorter than an element: Gauss points enter and leave contact
-      # between Newton iterations and the motion stalls near t = 0.6 s. 5e5 converges over the
-      # whole motion; the deepest penetration (the wrist pinching the cable against the tool,
-      # ~5.8 kN/m near step 563) stays 12 mm, below the 20 mm cable radius.
-      penalty: 5.0e5
+      penalty: 1.0e6         # N/m^2 (SPEC B6: epsilon_c = 1e6)
+      # The force sets in smoothly over the first 5 mm (a quarter of the radius, the default):
+      # with 25 elements (160 mm) the contact zone (EI/eps)^(1/4) = 33 mm is shorter than an
+      # element, and Gauss points would otherwise jump in and out of contact between iterations.
+      smoothing: auto
       bodies: all
       curvature_term: true
       # robot-cable-data.md section 2: the link-2 clamp comes within 6-13 mm of the link-3

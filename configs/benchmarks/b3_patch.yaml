@@ -26,6 +26,7 @@ cables:
       - {name: right, position: [1000, -1.0e-6, 0], tangent: [1, 0, 0]}
     contact:
       penalty: 1.0e6         # epsilon_c
+      smoothing: 0           # the thesis penalty law: the patch test is exact for it
       gauss_points: 2        # the minimum the patch test needs
       ignore_near_attachments: 0
 

@@ -128,6 +128,7 @@ cables:
           - {time: 1.00, position: [4.998574625955, 0.019, 0.0], tangent: [0.999714925191, 0.0, 0.023876104167]}
     contact:
       penalty: 371.907803
+      smoothing: 0           # the thesis penalty law, for which the helix is exact
       ignore_near_attachments: 0
 
 trajectory:

@@ -11,6 +11,21 @@ namespace {
 
 constexpr double kMaxCurvatureSoftening = 0.5;
 
+// The penalty energy density e(g) per unit eps and its first two derivatives for a gap g < 0,
+// with the smooth onset of width delta (see ContactSettings::smoothing_m).
+struct PenaltyLaw {
+  double energy;     // e(g) / eps
+  double slope;      // e'(g) / eps  (< 0: the line force is -eps * slope)
+  double stiffness;  // e''(g) / eps (>= 0)
+};
+
+PenaltyLaw penalty_law(double g, double delta) {
+  if (delta <= 0.0 || g <= -delta) {
+    return {0.5 * g * g + 0.5 * delta * g + delta * delta / 6.0, g + 0.5 * delta, 1.0};
+  }
+  return {-g * g * g / (6.0 * delta), -g * g / (2.0 * delta), -g / delta};
+}
+
 Vec3 position(const Vec12& q, const HermiteBasis& b) {
   Vec3 r = Vec3::Zero();
   for (int k = 0; k < 4; ++k) r += b.value[k] * q.segment<3>(3 * k);
@@ -88,9 +103,10 @@ void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* 
       if (gap >= 0.0) continue;
       const double w = rule_.weights[g] * jacobian * eps;
       const Vec3& n = proj.normal_W;
-      for (int k = 0; k < 4; ++k) residual.segment<3>(3 * k) += (w * gap * b.value[k]) * n;
+      const PenaltyLaw law = penalty_law(gap, settings_.smoothing_m);
+      for (int k = 0; k < 4; ++k) residual.segment<3>(3 * k) += (w * law.slope * b.value[k]) * n;
       if (tangent == nullptr) continue;
-      Mat3 stiffness = n * n.transpose();
+      Mat3 stiffness = law.stiffness * n * n.transpose();
       if (settings_.curvature_term) {
         // The exact term gap * dn/dr softens the tangential directions by |gap| / rho; once a
         // point is deeper than about half its distance rho to the feature's centre this would
@@ -98,8 +114,9 @@ void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* 
         // is capped (|gap| / rho <= 1/2): only the convergence rate far from the solution
         // changes, never the solution. The trace bounds the largest curvature of convex features.
         const double curvature = proj.dnormal_dp_W.trace();
-        const double factor =
-            curvature > 0.0 ? std::max(gap, -kMaxCurvatureSoftening / curvature) : gap;
+        const double factor = curvature > 0.0
+                                  ? std::max(law.slope, -kMaxCurvatureSoftening / curvature)
+                                  : law.slope;
         stiffness += factor * proj.dnormal_dp_W;
       }
       stiffness *= w;
@@ -123,8 +140,10 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
       for (int g = 0; g < rule_.count; ++g) {
         const double gap =
             bodies_[bi]->project(position(q, basis_[g])).signed_distance - settings_.cable_radius_m;
-        if (gap < 0.0)
-          total += 0.5 * settings_.penalty_N_m2 * penalty_scale_ * rule_.weights[g] * jacobian * gap * gap;
+        if (gap < 0.0) {
+          total += settings_.penalty_N_m2 * penalty_scale_ * rule_.weights[g] * jacobian *
+                   penalty_law(gap, settings_.smoothing_m).energy;
+        }
       }
     }
   }
@@ -147,7 +166,8 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
         sample.gauss_point = g;
         sample.s_m = (e + 0.5 * (1.0 + rule_.points[g])) * element_length_m_;
         sample.gap_m = gap;
-        sample.line_force_N_m = -settings_.penalty_N_m2 * penalty_scale_ * gap;
+        sample.line_force_N_m = -settings_.penalty_N_m2 * penalty_scale_ *
+                                penalty_law(gap, settings_.smoothing_m).slope;
         sample.weight_m = 0.5 * element_length_m_ * rule_.weights[g];
         sample.body = static_cast<int>(bi);
         sample.point_W = proj.point_W;

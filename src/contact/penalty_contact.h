@@ -17,6 +17,12 @@ struct ContactSettings {
   // Keep the surface-curvature term <g> dn/dr of the tangent (exact Newton). Off reproduces the
   // thesis' approximate tangent, for comparison only.
   bool curvature_term = true;
+  // Width of a smooth onset of the penalty, m (0 = the thesis' law, force eps * <g>). Over the
+  // first `smoothing_m` of penetration the line force grows quadratically, eps g^2 / (2 delta),
+  // then linearly, eps (-g - delta/2): the force and its stiffness are continuous, so a Gauss
+  // point entering or leaving contact no longer makes Newton jump. Deeper points see the gap
+  // shifted by delta / 2.
+  double smoothing_m = 0.0;
 };
 
 // One contact Gauss point in contact (gap < 0).

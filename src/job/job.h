@@ -90,6 +90,9 @@ struct ContactSpec {
   double penalty_N_m2 = 1.0e6;           // epsilon_c: line force per unit penetration, N/m / m
   std::vector<std::string> bodies;       // names; empty = every body in the job
   bool curvature_term = true;            // the dn/dr term of the tangent (thesis: off)
+  // Width of the smooth onset of the penalty force, m (ContactSettings::smoothing_m); < 0 =
+  // automatic, a quarter of the cable radius; 0 = the thesis' law (force eps <g>).
+  double smoothing_m = -1.0;
   int gauss_points = 0;                  // 0 = the beam's rule
   // Gauss points within this arc length of a clamp or pin are ignored: a clamp sitting on a link
   // surface must not fight it (robot-cable-data.md §2). Default: one element length (< 0).

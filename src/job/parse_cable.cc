@@ -16,7 +16,7 @@ ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& 
   ContactSpec c;
   const MapReader map(ctx.diag, value,
                       {"enabled", "penalty", "bodies", "curvature_term", "gauss_points",
-                       "ignore_near_attachments"});
+                       "ignore_near_attachments", "smoothing"});
   if (!map.is_map()) return c;
   if (const auto v = map.get("enabled")) {
     if (const auto b = read_bool(ctx.diag, *v)) c.enabled = *b;
@@ -31,6 +31,13 @@ ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& 
       report_expected(ctx.diag, *v, "'auto' or a length");
     } else if (const auto d = non_negative_number(ctx.diag, v, ctx.units.length)) {
       c.ignore_near_attachments_m = *d;
+    }
+  }
+  if (const auto v = map.get("smoothing"); v && !v->is_word("auto")) {
+    if (!v->is_number()) {
+      report_expected(ctx.diag, *v, "'auto' or a length");
+    } else if (const auto d = non_negative_number(ctx.diag, v, ctx.units.length)) {
+      c.smoothing_m = *d;
     }
   }
   if (const auto v = map.get("bodies"); v && !v->is_word("all")) {

@@ -71,6 +71,8 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
                                                           : spec.gauss_points;
     settings.cable_radius_m = spec.radius_m;
     settings.curvature_term = spec.contact.curvature_term;
+    settings.smoothing_m = spec.contact.smoothing_m < 0.0 ? 0.25 * spec.radius_m
+                                                           : spec.contact.smoothing_m;
     contact_ = std::make_unique<PenaltyContact>(spec.elements, h, settings);
     contact_->set_bodies(touched);
     // A clamp sitting on a link's surface must not fight it: no contact next to attachments.

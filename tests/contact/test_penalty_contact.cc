@@ -55,11 +55,11 @@ Assembled assemble(PenaltyContact& contact, const Eigen::VectorXd& u) {
 }
 
 // Central differences: residual vs the energy, tangent vs the residual (h = 1e-7 m).
-void expect_consistent(const ContactBody& body, double height, bool curvature_term = true) {
+void expect_consistent(const ContactBody& body, double height, double smoothing_m = 0.0) {
   ContactSettings settings;
   settings.penalty_N_m2 = 1e5;
   settings.cable_radius_m = kCableRadius;
-  settings.curvature_term = curvature_term;
+  settings.smoothing_m = smoothing_m;
   PenaltyContact contact(kElements, kLength / kElements, settings);
   contact.set_bodies({&body});
   const Eigen::VectorXd u = cable_state(height, 7);
@@ -119,6 +119,40 @@ TEST(PenaltyContact, BoxEdgeIsConsistent) {
 TEST(PenaltyContact, MeshFacesAndEdgesAreConsistent) {
   const TriangleMesh prism(make_cylinder_mesh(Vec3(0.0, -0.5, 0.0), Vec3(0.0, 0.5, 0.0), 0.3, 12));
   expect_consistent(prism, 0.3 + kCableRadius - 0.04);
+}
+
+TEST(PenaltyContact, SmoothOnsetIsConsistentOnBothBranches) {
+  // delta = 4 mm: along the cable some points are shallower than delta (quadratic force), some
+  // deeper (linear); residual and tangent must match the energy on both and across.
+  const Sphere sphere(Vec3::Zero(), 0.3);
+  expect_consistent(sphere, 0.3 + kCableRadius - 0.006, 0.004);
+  const Capsule capsule(Vec3(0.0, -0.2, 0.0), Vec3(0.0, 0.2, 0.0), 0.25);
+  expect_consistent(capsule, 0.25 + kCableRadius - 0.005, 0.004);
+}
+
+TEST(PenaltyContact, SmoothOnsetForceLaw) {
+  // A flat floor and a straight cable at constant penetration: the line force is eps g^2/(2 delta)
+  // below delta and eps (-g - delta/2) beyond, continuous at g = -delta.
+  const Plane floor(Vec3::Zero(), Vec3::UnitZ());
+  ContactSettings settings;
+  settings.penalty_N_m2 = 1e5;
+  settings.cable_radius_m = kCableRadius;
+  settings.smoothing_m = 0.004;
+  PenaltyContact contact(kElements, kLength / kElements, settings);
+  contact.set_bodies({&floor});
+  for (double depth : {0.001, 0.004, 0.009}) {
+    Eigen::VectorXd u(kDofsPerNode * (kElements + 1));
+    for (int i = 0; i <= kElements; ++i) {
+      u.segment<3>(kDofsPerNode * i) = Vec3(-0.5 + 0.25 * i, 0.0, kCableRadius - depth);
+      u.segment<3>(kDofsPerNode * i + 3) = Vec3::UnitX();
+    }
+    std::vector<ContactSample> samples;
+    contact.collect_samples(u, samples);
+    ASSERT_FALSE(samples.empty());
+    const double expected = depth < 0.004 ? 1e5 * depth * depth / (2 * 0.004)
+                                          : 1e5 * (depth - 0.002);
+    EXPECT_NEAR(samples.front().line_force_N_m, expected, 1e-9 * expected) << depth;
+  }
 }
 
 TEST(PenaltyContact, WithoutTheCurvatureTermTheTangentIsOnlyApproximate) {

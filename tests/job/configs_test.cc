@@ -125,7 +125,7 @@ TEST(JobConfigs, Kr120BodiesTrajectoryAndCable) {
   EXPECT_EQ(c.elements, 25);
   EXPECT_DOUBLE_EQ(c.youngs_modulus_Pa, 1.0e7);  // SI whatever the length unit
   EXPECT_DOUBLE_EQ(c.weight_per_length_N_m, 57.0);
-  EXPECT_DOUBLE_EQ(c.contact.penalty_N_m2, 5.0e5);  // 1e6 stalls at 25 elements (see the job)
+  EXPECT_DOUBLE_EQ(c.contact.penalty_N_m2, 1.0e6);
   ASSERT_EQ(c.attachments.size(), 3u);
   EXPECT_EQ(c.attachments[0].link, 2);
   EXPECT_LT((c.attachments[0].p_L - Eigen::Vector3d(1.050, 0, 0.0822)).norm(), 1e-15);

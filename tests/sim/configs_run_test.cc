@@ -40,6 +40,8 @@ TEST(ConfigsRun, ThesisRobotB5WrapsWithoutDeepPenetration) {
     if (step.phase == Phase::kMotion && !step.cables[0].contact.empty()) ++steps_in_contact;
   }
   EXPECT_GE(steps_in_contact, job.trajectory.step_count / 2);
+  // Issue #4: at most 4 Newton iterations per motion step (thesis: 9.5).
+  EXPECT_LE(double(result.summary.motion_newton_iterations) / result.summary.motion_steps, 4.0);
 }
 
 TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
