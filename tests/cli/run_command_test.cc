@@ -6,27 +6,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
+
+#include "support/run_command.h"
 #include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code;
-  std::string out;
-};
-
-CommandRun wiresim(const std::string& args) {
-  const std::string command = std::string(WIRESIM_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+using wiresim::test_support::CommandRun;
+using wiresim::test_support::wiresim;
 
 const char* kRope = R"(name: rope
 cables:

@@ -1,27 +1,20 @@
 // The `wiresim verify` command as users and other programs see it: exit codes and JSON.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "support/run_command.h"
+
 namespace {
 
-struct CommandRun {
-  int exit_code;
-  std::string out;
-};
+using wiresim::test_support::CommandRun;
 
+// stdout only: the JSON lines must parse without the progress and error text.
 CommandRun run(const std::string& args) {
-  const std::string command = std::string(WIRESIM_EXE) + " " + args + " 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
+  return wiresim::test_support::run_command(std::string(WIRESIM_EXE) + " " + args + " 2>/dev/null");
 }
 
 TEST(VerifyCommand, JsonHasTheDocumentedShape) {

@@ -1,12 +1,13 @@
 // `wiresim compare`: quiet for identical runs, flags a changed cable length and what it moved.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "support/run_command.h"
 
 namespace {
 
@@ -32,12 +33,9 @@ render: {enabled: false}
 }
 
 int wiresim(const std::string& args, std::string* out = nullptr) {
-  FILE* pipe = popen((std::string(WIRESIM_EXE) + " " + args + " 2>&1").c_str(), "r");
-  std::string text;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-  if (out) *out = text;
-  return WEXITSTATUS(pclose(pipe));
+  const wiresim::test_support::CommandRun r = wiresim::test_support::wiresim(args);
+  if (out) *out = r.out;
+  return r.exit_code;
 }
 
 TEST(Compare, QuietForIdenticalRunsAndFlagsAChangedLength) {

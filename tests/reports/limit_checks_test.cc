@@ -1,7 +1,6 @@
 // Limits: the report's worst values against an independent recomputation from results.json,
 // and the exit codes and documents of a job with a tight and with a loose bend-radius limit.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,6 +14,7 @@
 #include "job/load_job.h"
 #include "reports/documents.h"
 #include "sim/results_json.h"
+#include "support/run_command.h"
 
 namespace wiresim {
 namespace {
@@ -46,18 +46,8 @@ limits: {min_bend_radius: )" + min_bend_radius + R"(, max_clamp_force: 1000}
 )";
 }
 
-struct CommandRun {
-  int exit_code;
-  std::string out;
-};
-
-CommandRun wiresim(const std::string& args) {
-  FILE* pipe = popen((std::string(WIRESIM_EXE) + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  return {WEXITSTATUS(pclose(pipe)), out};
-}
+using test_support::CommandRun;
+using test_support::wiresim;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

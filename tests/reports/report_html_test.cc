@@ -2,7 +2,6 @@
 // screenshot shows a page (many colours), not a blank one.
 #include <gtest/gtest.h>
 #include <png.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,17 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "support/run_command.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string run(const std::string& command, int* exit_code) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  *exit_code = WEXITSTATUS(pclose(pipe));
-  return out;
+  const wiresim::test_support::CommandRun r = wiresim::test_support::run_command(command + " 2>&1");
+  *exit_code = r.exit_code;
+  return r.out;
 }
 
 // Distinct colours of a PNG (libpng's simplified API).
