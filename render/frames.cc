@@ -131,8 +131,8 @@ RenderBody body(const BodySpec& spec, const Eigen::Isometry3d& X_WB,
     case BodyShape::kBox: b.kind = BodyKind::kBox; break;
     case BodyShape::kMesh: b.kind = BodyKind::kMesh; b.mesh = mesh; break;
   }
-  b.colour = spec.link == kWorldLink ? Colour{0.72f, 0.74f, 0.78f} : Colour{0.96f, 0.55f, 0.10f};
-  if (spec.link != kWorldLink) b.colour = Colour{0.93f, 0.47f, 0.09f};  // KUKA-ish orange links
+  // Grey obstacles, KUKA-ish orange robot links.
+  b.colour = spec.link == kWorldLink ? Colour{0.72f, 0.74f, 0.78f} : Colour{0.93f, 0.47f, 0.09f};
   return b;
 }
 

@@ -241,10 +241,7 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
       for (const CableStepMetrics& s : m.steps) out.emplace_back(s.time_s, value(s));
       return out;
     };
-    std::optional<double> radius = l.min_bend_radius_m;
-    if (!radius && l.min_bend_radius_diameters) {
-      radius = *l.min_bend_radius_diameters * 2.0 * report.job.cables[i].radius_m;
-    }
+    const std::optional<double> radius = min_bend_radius_limit_m(report.job.cables[i]);
     html += svg_plot("max combined stress", "MPa",
                      series([](const CableStepMetrics& s) { return s.max_stress_Pa.value * 1e-6; }),
                      l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt);
@@ -287,10 +284,7 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
     html += fmt::format("<h2>Cable '{}' along its length at step {} (t = {:.3f} s, its largest "
                         "stress)</h2>\n", xml_escape(m.cable), worst->step, worst->time_s);
     const LimitsSpec& l = report.job.cables[i].limits;
-    std::optional<double> radius = l.min_bend_radius_m;
-    if (!radius && l.min_bend_radius_diameters) {
-      radius = *l.min_bend_radius_diameters * 2.0 * report.job.cables[i].radius_m;
-    }
+    const std::optional<double> radius = min_bend_radius_limit_m(report.job.cables[i]);
     html += svg_plot("combined stress", "MPa", stress,
                      l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt,
                      "arc length s [m]");

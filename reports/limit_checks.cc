@@ -45,11 +45,7 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
   for (size_t i = 0; i < job.cables.size() && i < metrics.size(); ++i) {
     const LimitsSpec& l = job.cables[i].limits;
     const CableMetrics& m = metrics[i];
-    std::optional<double> radius = l.min_bend_radius_m;
-    if (!radius && l.min_bend_radius_diameters) {
-      radius = *l.min_bend_radius_diameters * 2.0 * job.cables[i].radius_m;
-    }
-    if (radius) {
+    if (const std::optional<double> radius = min_bend_radius_limit_m(job.cables[i])) {
       out.push_back(check(m, "min_bend_radius", "m", *radius, &CableStepMetrics::min_bend_radius_m, true));
     }
     if (l.max_stress_Pa) {
@@ -71,6 +67,14 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
     }
   }
   return out;
+}
+
+std::optional<double> min_bend_radius_limit_m(const CableSpec& cable) {
+  if (cable.limits.min_bend_radius_m) return cable.limits.min_bend_radius_m;
+  if (cable.limits.min_bend_radius_diameters) {
+    return *cable.limits.min_bend_radius_diameters * 2.0 * cable.radius_m;
+  }
+  return std::nullopt;
 }
 
 bool all_passed(const std::vector<LimitCheck>& checks) {

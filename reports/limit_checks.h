@@ -1,6 +1,7 @@
 // The job's limits checked against the metrics: one pass/fail line per limit and cable.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,8 @@ struct LimitCheck {
                                                    const std::vector<CableMetrics>& metrics);
 
 [[nodiscard]] bool all_passed(const std::vector<LimitCheck>& checks);
+
+// The cable's minimum bend radius limit in metres ("10d" converted with its diameter), if set.
+[[nodiscard]] std::optional<double> min_bend_radius_limit_m(const CableSpec& cable);
 
 }  // namespace wiresim::reports
