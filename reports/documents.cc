@@ -145,6 +145,8 @@ json report_json(const Report& report) {
                        {"newton_iterations", s.newton_iterations},
                        {"motion_newton_iterations", s.motion_newton_iterations},
                        {"cutbacks", s.cutbacks}, {"unstable_steps", s.unstable_steps},
+                       {"snap_throughs", s.snap_throughs},
+                       {"motion_snap_throughs", s.motion_snap_throughs},
                        {"solve_seconds", s.solve_seconds}}}};
 }
 
@@ -300,10 +302,9 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
           "<th>elements</th><th>EA [N]</th><th>EI [N m2]</th><th>weight [N/m]</th>"
           "<th>penalty [N/m2]</th><th>attachments</th></tr>\n";
   for (const CableSpec& c : report.job.cables) {
-    const double area = std::numbers::pi * c.radius_m * c.radius_m;
-    const double ea = c.axial_stiffness_N.value_or(c.youngs_modulus_Pa * area);
-    const double ei = c.bending_stiffness_Nm2.value_or(c.youngs_modulus_Pa * area * c.radius_m *
-                                                       c.radius_m / 4.0);
+    const Section section = cable_section(c);
+    const double ea = section.axial_stiffness_N;
+    const double ei = section.bending_stiffness_Nm2;
     std::string attachments;
     for (const AttachmentSpec& a : c.attachments) {
       attachments += fmt::format("{}{} (s = {:.3f} m, {}{})", attachments.empty() ? "" : ", ",

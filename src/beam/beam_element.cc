@@ -96,7 +96,7 @@ BeamElement::BeamElement(const Section& section, double length_m, const GaussRul
 }
 
 double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12* tangent) const {
-  const double ea = section_.axial_stiffness_N();
+  const double ea = section_.axial_stiffness_N;
   std::array<Vec3, 3> a_hat;
   Vec3 strain, norm_a;
   for (int c = 0; c < 3; ++c) {
@@ -136,8 +136,8 @@ double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12*
 
 double BeamElement::energy(const Vec12& q) const {
   const bool collocated = axial_strain_ == AxialStrain::kMinimallyConstrained;
-  const double ea = collocated ? 0.0 : section_.axial_stiffness_N();
-  const double ei = section_.bending_stiffness_Nm2();
+  const double ea = collocated ? 0.0 : section_.axial_stiffness_N;
+  const double ei = section_.bending_stiffness_Nm2;
   const double jacobian = 0.5 * length_m_;
   double total = 0.0;
   for (int g = 0; g < rule_.count; ++g) {
@@ -151,8 +151,8 @@ double BeamElement::energy(const Vec12& q) const {
 
 void BeamElement::internal_force(const Vec12& q, Vec12& residual, Mat12* tangent) const {
   const bool collocated = axial_strain_ == AxialStrain::kMinimallyConstrained;
-  const double ea = collocated ? 0.0 : section_.axial_stiffness_N();
-  const double ei = section_.bending_stiffness_Nm2();
+  const double ea = collocated ? 0.0 : section_.axial_stiffness_N;
+  const double ei = section_.bending_stiffness_Nm2;
   const double jacobian = 0.5 * length_m_;
   residual.setZero();
   if (tangent != nullptr) tangent->setZero();
@@ -200,8 +200,8 @@ BeamPoint BeamElement::evaluate(const Vec12& q, double xi) const {
   }
   p.curvature_W = a.cross(b) / (norm_a * norm_a);
   const double kappa = p.curvature_W.norm();
-  p.axial_force_N = section_.axial_stiffness_N() * p.axial_strain;
-  p.bending_moment_Nm = section_.bending_stiffness_Nm2() * kappa;
+  p.axial_force_N = section_.axial_stiffness_N * p.axial_strain;
+  p.bending_moment_Nm = section_.bending_stiffness_Nm2 * kappa;
   p.bend_radius_m = kappa > 0.0 ? 1.0 / kappa : std::numeric_limits<double>::infinity();
   p.axial_stress_Pa = p.axial_force_N / section_.area_m2;
   p.bending_stress_Pa = p.bending_moment_Nm * section_.outer_radius_m / section_.second_moment_m4;

@@ -43,6 +43,9 @@ void print_summary(const Job& job, const RunResult& result, const std::filesyste
   if (s.unstable_steps > 0) {
     fmt::print("  unstable steps     {} (tangent not positive definite)\n", s.unstable_steps);
   }
+  if (s.snap_throughs > 0) {
+    fmt::print("  snap-throughs      {} ({} in the motion)\n", s.snap_throughs, s.motion_snap_throughs);
+  }
   fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
   for (size_t c = 0; c < job.cables.size(); ++c) {
     CableStepWorst worst;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "beam/section.h"
 #include "robot/dh_chain.h"
 #include "robot/trajectory.h"
 
@@ -128,6 +129,10 @@ struct CableSpec {
   SourceMark mark;
 };
 
+// The cable's section: EA and EI as given, else from E and the radius; stresses on the solid
+// circle of the cable's radius.
+Section cable_section(const CableSpec& cable);
+
 struct RobotSpec {
   std::vector<DhJoint> joints;  // SI: rad, m, rad/s
   Eigen::Isometry3d X_W0 = Eigen::Isometry3d::Identity();
@@ -150,6 +155,8 @@ struct SolverSpec {
   int weight_steps = 5;     // weight ramp (load control)
   int max_iterations = 30;  // per step, before a cutback
   int max_cutbacks = 10;    // bisection levels per step
+  // Newton iterations for a sub-step that fails at the finest level (a snap-through); 0 = off.
+  int snap_iterations = 1000;
   double residual_tolerance = 1.0e-8;   // relative to the force scale (see solver/newton.h)
   double increment_tolerance = 1.0e-6;  // relative to the cable length
   // Largest element-midpoint displacement per Newton iteration, m. < 0 = automatic (the

@@ -12,7 +12,7 @@ SolverSpec parse_solver(Context& ctx, const Value& value) {
   SolverSpec s;
   const MapReader map(ctx.diag, value,
                       {"init_steps", "weight_steps", "max_iterations", "max_cutbacks",
-                       "residual_tolerance", "increment_tolerance", "max_increment"});
+                       "snap_iterations", "residual_tolerance", "increment_tolerance", "max_increment"});
   if (!map.is_map()) return s;
   constexpr int kMany = 1'000'000;
   if (const auto n = int_in_range(ctx.diag, map.get("init_steps"), 1, kMany)) s.init_steps = *n;
@@ -22,6 +22,9 @@ SolverSpec parse_solver(Context& ctx, const Value& value) {
   }
   // 2^30 bisections already reach below double resolution of any step.
   if (const auto n = int_in_range(ctx.diag, map.get("max_cutbacks"), 0, 30)) s.max_cutbacks = *n;
+  if (const auto n = int_in_range(ctx.diag, map.get("snap_iterations"), 0, 10'000)) {
+    s.snap_iterations = *n;
+  }
   if (const auto x = positive_number(ctx.diag, map.get("residual_tolerance"))) {
     s.residual_tolerance = *x;
   }

@@ -8,18 +8,10 @@
 namespace wiresim {
 namespace {
 
-Section section_of(const CableSpec& spec) {
-  if (spec.axial_stiffness_N && spec.bending_stiffness_Nm2) {
-    return Section::from_stiffness(*spec.axial_stiffness_N, *spec.bending_stiffness_Nm2,
-                                   spec.radius_m);
-  }
-  return Section::circular(spec.youngs_modulus_Pa, spec.radius_m);
-}
-
 NewtonSettings newton_settings(const SolverSpec& solver) {
   NewtonSettings settings;
   settings.stabilise = true;  // a cable on a robot should settle in stable equilibria
-  settings.max_iterations = std::min(solver.max_iterations, NewtonSettings::kMaxIterations);
+  settings.max_iterations = solver.max_iterations;
   settings.residual_tolerance = solver.residual_tolerance;
   settings.increment_tolerance = solver.increment_tolerance;
   if (solver.max_increment_m < 0.0) {
@@ -36,7 +28,7 @@ NewtonSettings newton_settings(const SolverSpec& solver) {
 
 CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     : spec_(spec), bodies_(bodies), gravity_W_(job.gravity_W.normalized()) {
-  model_ = std::make_unique<CableModel>(section_of(spec), spec.length_m, spec.elements,
+  model_ = std::make_unique<CableModel>(cable_section(spec), spec.length_m, spec.elements,
                                         spec.gauss_points);
   system_ = std::make_unique<CableSystem>(*model_);
   constraints_ = Constraints(model_->nodes());
@@ -92,6 +84,7 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
   newton_ = std::make_unique<NewtonSolver>(*system_, newton_settings(job.solver));
   StepControlSettings step_settings;
   step_settings.max_cutbacks = job.solver.max_cutbacks;
+  step_settings.snap_iterations = job.solver.snap_iterations;
   stepper_ = std::make_unique<StepController>(*newton_, model_->dofs(), step_settings);
 }
 
@@ -213,6 +206,7 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
   out.sections.push_back(sample(model_->elements() - 1, 1.0));
   out.iterations = outcome.iterations;
   out.cutbacks = outcome.cutbacks;
+  out.snap_throughs = outcome.snap_throughs;
   out.negative_eigenvalues = outcome.last.negative_eigenvalues;
   return out;
 }

@@ -67,6 +67,7 @@ json cable_step_json(const CableStepResult& c) {
           {"sections", sections},
           {"iterations", c.iterations},
           {"cutbacks", c.cutbacks},
+          {"snap_throughs", c.snap_throughs},
           {"negative_eigenvalues", c.negative_eigenvalues}};
 }
 
@@ -106,6 +107,7 @@ CableStepResult cable_step_from(const json& j) {
   }
   c.iterations = j.at("iterations").get<int>();
   c.cutbacks = j.at("cutbacks").get<int>();
+  c.snap_throughs = j.value("snap_throughs", 0);
   c.negative_eigenvalues = j.at("negative_eigenvalues").get<int>();
   return c;
 }
@@ -123,6 +125,8 @@ json results_to_json(const Job& job, const RunResult& result) {
                    s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0},
                   {"cutbacks", s.cutbacks},
                   {"unstable_steps", s.unstable_steps},
+                  {"snap_throughs", s.snap_throughs},
+                  {"motion_snap_throughs", s.motion_snap_throughs},
                   {"solve_seconds", s.solve_seconds}};
   if (!s.ok) summary["failure"] = s.failure;
   json cables = json::array();
@@ -146,6 +150,7 @@ json results_to_json(const Job& job, const RunResult& result) {
                      {"joints", step.joints},
                      {"iterations", step.iterations},
                      {"cutbacks", step.cutbacks},
+                     {"snap_throughs", step.snap_throughs},
                      {"cables", step_cables}});
   }
   return {{"schema", kResultsSchema},
@@ -179,6 +184,8 @@ RunResult read_results(const std::filesystem::path& path) {
     result.summary.motion_newton_iterations = s.at("motion_newton_iterations").get<int>();
     result.summary.cutbacks = s.at("cutbacks").get<int>();
     result.summary.unstable_steps = s.value("unstable_steps", 0);
+    result.summary.snap_throughs = s.value("snap_throughs", 0);
+    result.summary.motion_snap_throughs = s.value("motion_snap_throughs", 0);
     result.summary.solve_seconds = s.at("solve_seconds").get<double>();
     for (const json& step : j.at("steps")) {
       StepResult r;
@@ -189,6 +196,7 @@ RunResult read_results(const std::filesystem::path& path) {
       r.joints = step.at("joints").get<std::vector<double>>();
       r.iterations = step.at("iterations").get<int>();
       r.cutbacks = step.at("cutbacks").get<int>();
+      r.snap_throughs = step.value("snap_throughs", 0);
       for (const json& c : step.at("cables")) r.cables.push_back(cable_step_from(c));
       result.steps.push_back(std::move(r));
     }

@@ -20,6 +20,11 @@ struct RunSummary {
   int motion_newton_iterations = 0;
   int cutbacks = 0;
   int unstable_steps = 0;  // steps with a negative eigenvalue of the tangent
+  // Sub-steps past a limit point, where the cable jumped to another equilibrium. In the motion
+  // they are events on the real robot (a loop flipping over); in the init phase they belong to
+  // the construction of the mounted shape.
+  int snap_throughs = 0;
+  int motion_snap_throughs = 0;
   double solve_seconds = 0.0;
 };
 

@@ -67,7 +67,7 @@ NewtonSolver::NewtonSolver(CableSystem& system, const NewtonSettings& settings)
       step_(residual_),
       trial_(residual_) {
   if (settings.max_iterations < 1 || settings.max_iterations > NewtonSettings::kMaxIterations) {
-    throw std::invalid_argument("newton: max_iterations must be in 1..64");
+    throw std::invalid_argument("newton: max_iterations must be in 1..10000");
   }
 }
 
@@ -201,14 +201,22 @@ double NewtonSolver::line_search(const Eigen::VectorXd& u) {
 }
 
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints) {
+  return solve(u, constraints, settings_.max_iterations);
+}
+
+NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints,
+                                 int iteration_limit) {
+  if (iteration_limit < 1 || iteration_limit > NewtonSettings::kMaxIterations) {
+    throw std::invalid_argument("newton: iteration limit must be in 1..10000");
+  }
   NewtonReport report;
   const CableModel& model = system_.model();
   const int nodes = model.nodes();
   if (constraints.nodes() != nodes) throw std::invalid_argument("newton: constraints of another cable");
   const double bending_scale =
-      model.section().bending_stiffness_Nm2() / (model.length() * model.length());
+      model.section().bending_stiffness_Nm2 / (model.length() * model.length());
   const double dead_scale = weighted_norm(system_.dead_load(), constraints, true);
-  const double axial_stiffness = model.section().axial_stiffness_N();
+  const double axial_stiffness = model.section().axial_stiffness_N;
 
   // A clamp whose direction moved: turn its tangent to the new direction, keeping the magnitude
   // (the free nodal stretch). Done on the state rather than through K_fp so the stretch stays
@@ -221,7 +229,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   }
   system_.assemble(u, residual_, &tangent_);
   to_local(constraints);
-  for (int iteration = 0; iteration < settings_.max_iterations; ++iteration) {
+  for (int iteration = 0; iteration < iteration_limit; ++iteration) {
     // Prescribed increments in the nodes' bases: what is left between the targets and the state.
     // The first iteration (the predictor) applies them all; later ones are zero unless increment
     // limiting cut an earlier update short, in which case they finish the prescribed motion.
@@ -277,7 +285,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     // Only with contact (the smooth beam energy alone converges quadratically without help, and
     // for very slender beams the energy differences are too close to round-off to steer by) and
     // only far from the solution, where entering and leaving contact makes Newton cycle.
-    const bool far = iteration > 0 && report.history[iteration - 1] > kLineSearchAbove;
+    const bool far = iteration > 0 && report.relative_residual > kLineSearchAbove;
     const bool needs_search = system_.contact() != nullptr || settings_.stabilise;
     if (settings_.line_search && needs_search && far && !any_prescribed_step &&
         line_search(u) < 1.0) {
@@ -300,14 +308,17 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
                                   std::sqrt(double(nodes)) * coordinate_scale(u) / model.element_length();
     const double free_residual = weighted_norm(local_residual_, constraints, true);
     const double relative_residual = free_residual / report.force_scale_N;
-    report.history[iteration] = relative_residual;
+    report.relative_residual = relative_residual;
     double increment = 0.0;
     for (int a = 0; a < nodes; ++a) {
       const int i0 = kDofsPerNode * a;
       increment = std::max(increment, step_.segment<3>(i0).cwiseAbs().maxCoeff() / model.length());
       increment = std::max(increment, step_.segment<3>(i0 + 3).cwiseAbs().maxCoeff());
     }
-    report.increments[iteration] = increment;
+    if (iteration < NewtonReport::kHistory) {
+      report.history[iteration] = relative_residual;
+      report.increments[iteration] = increment;
+    }
     const bool small_residual = relative_residual <= settings_.residual_tolerance || free_residual <= roundoff_floor;
     if (small_residual &&
         increment <= settings_.increment_tolerance) {

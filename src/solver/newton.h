@@ -13,8 +13,8 @@
 namespace wiresim {
 
 struct NewtonSettings {
-  static constexpr int kMaxIterations = 64;
-  int max_iterations = 30;  // <= kMaxIterations
+  static constexpr int kMaxIterations = 10000;
+  int max_iterations = 30;  // 1 ... kMaxIterations
   // Converged when, after an update, the free residual is below residual_tolerance times the
   // force scale of the step AND the update itself was below increment_tolerance (positions
   // relative to the cable length, tangents absolute). The force scale is the largest of the
@@ -53,10 +53,13 @@ struct NewtonReport {
   int line_searches = 0;           // iterations whose update the line search shortened
   int negative_eigenvalues = 0;    // at the converged state; -1 unknown, 0 stable
   double force_scale_N = 0.0;
-  // Relative free residual after each update: history[0] after the predictor.
-  std::array<double, NewtonSettings::kMaxIterations> history{};
-  // Size of each update (max norm; positions relative to the cable length).
-  std::array<double, NewtonSettings::kMaxIterations> increments{};
+  // Relative free residual after each of the first kHistory updates: history[0] after the
+  // predictor.
+  static constexpr int kHistory = 64;
+  std::array<double, kHistory> history{};
+  // Size of each of those updates (max norm; positions relative to the cable length).
+  std::array<double, kHistory> increments{};
+  double relative_residual = 0.0;  // after the last update
   [[nodiscard]] bool converged() const { return outcome == NewtonOutcome::kConverged; }
 };
 
@@ -80,9 +83,11 @@ class NewtonSolver {
   [[nodiscard]] const NewtonSettings& settings() const { return settings_; }
   void set_max_increment(double max_increment_m) { settings_.max_increment_m = max_increment_m; }
 
-  // Iterates from u (overwritten with the result). On failure u holds the last iterate; the
-  // caller restores it (the step controller does).
+  // Iterates from u (overwritten with the result), at most settings().max_iterations times, or
+  // iteration_limit times when that is given (1 ... kMaxIterations). On failure u holds the
+  // last iterate; the caller restores it (the step controller does).
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints);
+  NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints, int iteration_limit);
 
   // Global residual at the last state solve() evaluated; at convergence the negated support
   // reactions are its prescribed rows.

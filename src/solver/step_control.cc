@@ -26,13 +26,24 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
     setup(next, constraints);
     backup_ = u;
     if (settings_.extrapolate && has_history_) u += ((next - tau) / previous_size_) * previous_change_;
-    const NewtonReport report = newton_.solve(u, constraints);
+    const int snaps_before = outcome.snap_throughs;
+    NewtonReport report = newton_.solve(u, constraints);
     outcome.iterations += report.iterations;
     outcome.last = report;
+    const bool finest = level == settings_.max_cutbacks;
+    if (!report.converged() && finest && settings_.snap_iterations > 0 &&
+        newton_.settings().stabilise) {
+      u = backup_;
+      report = newton_.solve(u, constraints, settings_.snap_iterations);
+      outcome.iterations += report.iterations;
+      outcome.last = report;
+      if (report.converged()) ++outcome.snap_throughs;
+    }
     if (report.converged()) {
       previous_change_ = u - backup_;
       previous_size_ = next - tau;
-      has_history_ = true;
+      // A jump is no direction to extrapolate along.
+      has_history_ = outcome.snap_throughs == snaps_before;
       tau = next;
       outcome.reached = tau;
       ++outcome.substeps;
@@ -45,7 +56,7 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
       continue;
     }
     u = backup_;
-    if (level == settings_.max_cutbacks) {
+    if (finest) {
       setup(tau, constraints);  // leave the constraints of the converged state
       return outcome;
     }

@@ -17,6 +17,12 @@ struct StepControlSettings {
   // predictor along the path). On a smooth path the first Newton iterate is then second-order
   // accurate in the step size, which saves about one iteration per step.
   bool extrapolate = true;
+  // A sub-step that still fails at the finest level is taken to be a limit point: past it there
+  // is no equilibrium nearby and the cable snaps through to another one. Newton with
+  // NewtonSettings::stabilise descends the energy towards it, but the way is long (a loop
+  // travelling tens of centimetres), so that sub-step gets this many iterations. 0 turns this
+  // off, as does a Newton solver without stabilise (its iterates need not descend).
+  int snap_iterations = 0;
 };
 
 // Sets up the problem at path parameter tau (time, or load factor): the constraints, and through
@@ -29,13 +35,15 @@ struct StepOutcome {
   int iterations = 0;   // Newton iterations over all sub-steps, failed attempts included
   int substeps = 0;     // converged sub-steps
   int cutbacks = 0;
+  int snap_throughs = 0; // sub-steps that converged only with the snap-through iteration budget
   double reached = 0.0; // tau of the last converged sub-step
   NewtonReport last;    // the last Newton report (the failing one on failure)
 };
 
 // Advances a converged state u from tau = from to tau = to. When Newton fails on a sub-step, u
 // is restored and the sub-step halved; after easy sub-steps it doubles again, up to the whole
-// interval. On failure u is the last converged state, at tau = reached.
+// interval. At the finest level a failing sub-step gets one more, long attempt (a snap-through,
+// see snap_iterations). On failure u is the last converged state, at tau = reached.
 class StepController {
  public:
   StepController(NewtonSolver& newton, int dofs, const StepControlSettings& settings = {});

@@ -31,7 +31,7 @@ B1Run solve_b1(int slenderness, int elements, AxialStrain axial_strain) {
   const CableModel model(section, kLength, elements, 6, axial_strain);
   CableSystem system(model);
   Loads loads;
-  const double moment = section.bending_stiffness_Nm2() * std::numbers::pi / (2.0 * kLength);
+  const double moment = section.bending_stiffness_Nm2 * std::numbers::pi / (2.0 * kLength);
   loads.point_moments.push_back({elements, Vec3(0.0, 0.0, moment)});
   NewtonSolver newton(system, NewtonSettings{});
   StepController stepper(newton, model.dofs());

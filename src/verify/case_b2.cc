@@ -2,6 +2,7 @@
 // midpoint displacement under mesh refinement.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -23,7 +24,7 @@ constexpr double kMaxMidpointChange = 1e-3;    // relative change of the midpoin
 B2Row run_b2(int elements, int steps, int history_step) {
   constexpr double kLength = 1000.0;
   const Section section = Section::square(1.0, 1.0);
-  const double ei = section.bending_stiffness_Nm2();
+  const double ei = section.bending_stiffness_Nm2;
   const double fx = 3.6e-8 * ei;
   const double fp = 2.0 * fx;
   const CableModel model(section, kLength, elements);
@@ -52,10 +53,10 @@ B2Row run_b2(int elements, int steps, int history_step) {
         stepper.advance(u, double(k - 1) / steps, double(k) / steps, setup, constraints);
     row.newton_iterations += step.iterations;
     if (k == history_step) {
-      row.residual_history.assign(step.last.history.begin(),
-                                  step.last.history.begin() + step.last.iterations);
+      const int recorded = std::min(step.last.iterations, NewtonReport::kHistory);
+      row.residual_history.assign(step.last.history.begin(), step.last.history.begin() + recorded);
       row.increment_history.assign(step.last.increments.begin(),
-                                   step.last.increments.begin() + step.last.iterations);
+                                   step.last.increments.begin() + recorded);
     }
     if (!step.converged) {
       row.converged = false;

@@ -22,7 +22,7 @@ B4Row run_b4(int elements, int steps, bool curvature_term) {
   const double r = kBeamRadius + kCylinderRadius + kGap0;  // centreline distance from the axis
   const double h = std::sqrt(std::pow(kLength / (2.0 * kPi), 2) - r * r);
   const Section section = Section::circular(1.0e9, kBeamRadius);
-  const double ei = section.bending_stiffness_Nm2();
+  const double ei = section.bending_stiffness_Nm2;
   // The line force a torsion-free rod needs to stay on this helix is EI kappa tau^2 toward the
   // axis (kappa = r/c^2, tau = h/c^2, c^2 = h^2 + r^2); the penalty makes -eps g0 equal to it.
   const double penalty = -ei * h * h * r / (std::pow(h * h + r * r, 3) * kGap0);

@@ -97,10 +97,10 @@ TEST(BeamElement, PostProcessingOfAParabola) {
     EXPECT_NEAR(p.curvature_W.z(), 2 * c / (stretch * stretch), 1e-13);
     EXPECT_NEAR(p.curvature_W.head<2>().norm(), 0.0, 1e-15);
     EXPECT_NEAR(p.bend_radius_m * p.curvature_W.norm(), 1.0, 1e-14);
-    const double ei = section.bending_stiffness_Nm2();
+    const double ei = section.bending_stiffness_Nm2;
     EXPECT_NEAR(p.bending_moment_Nm, ei * 2 * c / (stretch * stretch), 1e-12);
     const double sigma_b = p.bending_moment_Nm * 0.005 / section.second_moment_m4;
-    const double sigma_a = section.axial_stiffness_N() * (stretch - 1) / section.area_m2;
+    const double sigma_a = section.axial_stiffness_N * (stretch - 1) / section.area_m2;
     EXPECT_NEAR(p.bending_stress_Pa / sigma_b, 1.0, 1e-12);
     EXPECT_NEAR(p.axial_stress_Pa / sigma_a, 1.0, 1e-12);
     EXPECT_NEAR(p.max_stress_Pa / (std::abs(sigma_a) + sigma_b), 1.0, 1e-12);

@@ -81,7 +81,7 @@ TEST_F(RunCommand, BadJobExitsTwoAndWritesNothing) {
 }
 
 TEST_F(RunCommand, SolverFailureExitsThreeAndKeepsConvergedSteps) {
-  const fs::path job = write_job("fail.yaml", ", max_cutbacks: 0");
+  const fs::path job = write_job("fail.yaml", ", max_cutbacks: 0, snap_iterations: 0");
   const fs::path out = dir_ / "out_fail";
   const CommandRun r = wiresim("run -q " + job.string() + " -o " + out.string());
   EXPECT_EQ(r.exit_code, 3) << r.out;

@@ -73,5 +73,29 @@ TEST(ConfigsRun, B4JobEndsOnTheAnalyticHelix) {
   EXPECT_LT(worst, 2e-6);  // 16 elements; 4.7e-7 m measured
 }
 
+// The second robot: its mounting and its motion pass limit points where a loop snaps through
+// (solver.snap_iterations). Every motion state must still be an equilibrium: the supports, the
+// contact and the weight balance.
+TEST(ConfigsRun, Ur10eRunsThroughItsSnapThroughsInEquilibrium) {
+  const Job job = load_job(config("ur10e.yaml"));
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  EXPECT_EQ(result.steps.back().time_s, job.trajectory.waypoints.back().time);
+  EXPECT_GT(result.summary.snap_throughs, 0);
+  expect_no_deep_penetration(job, result);
+  const CableSpec& cable = job.cables[0];
+  const Eigen::Vector3d weight_N =
+      cable.weight_per_length_N_m * cable.length_m * job.gravity_W.normalized();
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    Eigen::Vector3d sum = weight_N;
+    for (const ReactionResult& r : step.cables[0].reactions) sum += r.force_N;
+    for (const ContactResult& c : step.cables[0].contact) {
+      sum += c.weight_m * c.line_force_N_m * c.normal_W;
+    }
+    EXPECT_LT(sum.norm(), 1e-6 * weight_N.norm()) << "step " << step.index;
+  }
+}
+
 }  // namespace
 }  // namespace wiresim

@@ -90,6 +90,7 @@ TEST(Run, AFailingStepKeepsEveryConvergedStep) {
   // Without cutbacks the mounting (the rope's ends come 0.2 m closer in 10 steps while it
   // hangs) cannot converge; the weight steps on the straight rope can.
   strict.solver.max_cutbacks = 0;
+  strict.solver.snap_iterations = 0;
   const RunResult result = run_job(strict);
   ASSERT_FALSE(result.summary.ok);
   EXPECT_NE(result.summary.failure.find("cable 'rope' did not converge"), std::string::npos);
