@@ -24,6 +24,9 @@ TEST(Section, SquareAndStiffness) {
   const Section st = Section::from_stiffness(2e4, 1.5, 0.03);
   EXPECT_DOUBLE_EQ(st.axial_stiffness_N, 2e4);
   EXPECT_DOUBLE_EQ(st.bending_stiffness_Nm2, 1.5);
+  // Its stresses are those of the solid circle: a measured EA, EI imply no area.
+  EXPECT_DOUBLE_EQ(st.area_m2, std::numbers::pi * 9e-4);
+  EXPECT_DOUBLE_EQ(st.second_moment_m4, std::numbers::pi * 8.1e-7 / 4.0);
 }
 
 TEST(Section, RejectsNonPositive) {

@@ -2,6 +2,8 @@
 // contact body references and limits.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "job_test_support.h"
 
 namespace wiresim {
@@ -92,6 +94,20 @@ TEST(JobCable, StiffnessesGivenDirectlyAndMassPerLength) {
   EXPECT_EQ(c.axial_stiffness_N, 1.0e4);
   EXPECT_EQ(c.bending_stiffness_Nm2, 2.0);
   EXPECT_DOUBLE_EQ(c.weight_per_length_N_m, 2 * 9.81);
+}
+
+TEST(JobCable, OneStiffnessOverridesItsPartOfTheModulus) {
+  const Job job = parse_job(world_job_with("    youngs_modulus: 1.0e9\n",
+                                           "    youngs_modulus: 1.0e9\n    bending_stiffness: 2.0\n"),
+                            "good.yaml");
+  const CableSpec& c = job.cables[0];
+  const Section section = cable_section(c);
+  const double area = std::numbers::pi * c.radius_m * c.radius_m;
+  EXPECT_DOUBLE_EQ(section.axial_stiffness_N, 1.0e9 * area);
+  EXPECT_DOUBLE_EQ(section.bending_stiffness_Nm2, 2.0);
+  // Stresses on the solid circle, whatever gave the stiffnesses.
+  EXPECT_DOUBLE_EQ(section.area_m2, area);
+  EXPECT_DOUBLE_EQ(section.second_moment_m4, area * c.radius_m * c.radius_m / 4.0);
 }
 
 TEST(JobCable, WeightGivenTwice) {
