@@ -82,6 +82,17 @@ std::string svg_plot(const std::string& title, const std::string& unit,
          base64(line_plot_svg(plot)) + "'></div>\n";
 }
 
+// "" without snap-throughs in the motion, else " (motion: t = 1.250 s, 4.100 s)": the times a
+// loop jumped on the robot, worth a look at the frames.
+std::string motion_snap_through_times(const RunResult& result) {
+  std::string times;
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion || step.snap_throughs == 0) continue;
+    times += fmt::format("{}{:.3f} s", times.empty() ? "" : ", ", step.time_s);
+  }
+  return times.empty() ? "" : " (motion: t = " + times + ")";
+}
+
 }  // namespace
 
 Report make_report(const Job& job, const RunResult& result) {
@@ -168,10 +179,11 @@ std::string report_markdown(const Report& report) {
                       100.0 * c.margin, c.step, c.time_s, c.s_m, c.where);
   }
   md += fmt::format("\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step, "
-                    "{} cutbacks, {} unstable steps, {:.3f} s solve time.\n",
+                    "{} cutbacks, {} unstable steps, {} snap-throughs{}, {:.3f} s solve time.\n",
                     s.steps, s.motion_steps,
                     s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
-                    s.cutbacks, s.unstable_steps, s.solve_seconds);
+                    s.cutbacks, s.unstable_steps, s.snap_throughs,
+                    motion_snap_through_times(report.result), s.solve_seconds);
   return md;
 }
 
@@ -331,10 +343,12 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
   }
   const RunSummary& s = report.result.summary;
   html += fmt::format("<h2>Run</h2>\n<p>{} steps ({} motion), {:.2f} Newton iterations per motion "
-                      "step, {} cutbacks, {} unstable steps, solve time {:.3f} s. Job file: {}</p>\n",
+                      "step, {} cutbacks, {} unstable steps, {} snap-throughs{}, solve time {:.3f} s. "
+                      "Job file: {}</p>\n",
                       s.steps, s.motion_steps,
                       s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
-                      s.cutbacks, s.unstable_steps, s.solve_seconds,
+                      s.cutbacks, s.unstable_steps, s.snap_throughs,
+                      motion_snap_through_times(report.result), s.solve_seconds,
                       xml_escape(report.job.path.string()));
   return html + "</body></html>\n";
 }

@@ -2,6 +2,7 @@ find_package(PNG REQUIRED)
 wiresim_test(test_reports
   SOURCES
     compare_test.cc
+    documents_test.cc
     limit_checks_test.cc
     report_html_test.cc
   DEPS
