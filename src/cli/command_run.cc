@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <limits>
 #include <string>
 
 #include "cli/commands.h"
@@ -19,7 +18,6 @@
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
-#include "sim/step_metrics.h"
 
 namespace wiresim {
 namespace {
@@ -33,9 +31,23 @@ std::string step_label(const StepResult& step) {
   return fmt::format("{} {:.0f}%", phase_name(step.phase), 100.0 * step.phase_progress);
 }
 
-void print_summary(const Job& job, const RunResult& result, const std::filesystem::path& dir) {
-  const RunSummary& s = result.summary;
-  fmt::print("{}: {}\n", job.name, s.ok ? "finished" : "FAILED");
+// The step whose quantity q is worst: the largest, or the smallest with `smallest`.
+const reports::CableStepMetrics* worst_step(const reports::CableMetrics& cable,
+                                            reports::WorstPoint reports::CableStepMetrics::*q,
+                                            bool smallest = false) {
+  const reports::CableStepMetrics* worst = nullptr;
+  for (const reports::CableStepMetrics& step : cable.steps) {
+    const double value = (step.*q).value;
+    if (worst == nullptr || (smallest ? value < ((*worst).*q).value : value > ((*worst).*q).value)) {
+      worst = &step;
+    }
+  }
+  return worst;
+}
+
+void print_summary(const reports::Report& report, const std::filesystem::path& dir) {
+  const RunSummary& s = report.result.summary;
+  fmt::print("{}: {}\n", report.job.name, s.ok ? "finished" : "FAILED");
   fmt::print("  steps              {} ({} motion)\n", s.steps, s.motion_steps);
   fmt::print("  Newton iterations  {} ({:.2f} per motion step; thesis 9.9)\n", s.newton_iterations,
              s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0);
@@ -44,48 +56,34 @@ void print_summary(const Job& job, const RunResult& result, const std::filesyste
     fmt::print("  unstable steps     {} (tangent not positive definite)\n", s.unstable_steps);
   }
   if (s.snap_throughs > 0) {
-    fmt::print("  snap-throughs      {} ({} in the motion)\n", s.snap_throughs, s.motion_snap_throughs);
+    fmt::print("  snap-throughs      {} ({} in the motion)\n", s.snap_throughs,
+               s.motion_snap_throughs);
   }
   fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
-  for (size_t c = 0; c < job.cables.size(); ++c) {
-    CableStepWorst worst;
-    worst.min_bend_radius_m = std::numeric_limits<double>::infinity();
-    int stress_step = 0;
-    int radius_step = 0;
-    int contact_step = 0;
-    int clamp_step = 0;
-    for (const StepResult& step : result.steps) {
-      if (step.phase != Phase::kMotion) continue;
-      const CableStepWorst w = worst_of(step.cables[c]);
-      if (w.max_stress_Pa > worst.max_stress_Pa) {
-        worst.max_stress_Pa = w.max_stress_Pa;
-        stress_step = step.index;
-      }
-      if (w.min_bend_radius_m < worst.min_bend_radius_m) {
-        worst.min_bend_radius_m = w.min_bend_radius_m;
-        radius_step = step.index;
-      }
-      if (w.max_contact_line_force_N_m > worst.max_contact_line_force_N_m) {
-        worst.max_contact_line_force_N_m = w.max_contact_line_force_N_m;
-        worst.max_contact_body = w.max_contact_body;
-        contact_step = step.index;
-      }
-      if (w.max_clamp_force_N > worst.max_clamp_force_N) {
-        worst.max_clamp_force_N = w.max_clamp_force_N;
-        clamp_step = step.index;
-      }
+  using reports::CableStepMetrics;
+  for (const reports::CableMetrics& cable : report.metrics) {
+    fmt::print("  cable '{}' over the motion:\n", cable.cable);
+    const CableStepMetrics* stress = worst_step(cable, &CableStepMetrics::max_stress_Pa);
+    if (stress == nullptr) {
+      fmt::print("    no converged motion step\n");
+      continue;
     }
-    fmt::print("  cable '{}' over the motion:\n", job.cables[c].name);
-    fmt::print("    max stress          {:.4g} MPa (step {})\n", worst.max_stress_Pa * 1e-6,
-               stress_step);
-    fmt::print("    min bend radius     {:.4g} m (step {})\n", worst.min_bend_radius_m, radius_step);
-    if (!worst.max_contact_body.empty()) {
+    const CableStepMetrics* radius = worst_step(cable, &CableStepMetrics::min_bend_radius_m, true);
+    const CableStepMetrics* contact = worst_step(cable, &CableStepMetrics::max_contact_force_N_m);
+    const CableStepMetrics* clamp = worst_step(cable, &CableStepMetrics::max_clamp_force_N);
+    fmt::print("    max stress          {:.4g} MPa (step {}, s = {:.3f} m)\n",
+               stress->max_stress_Pa.value * 1e-6, stress->step, stress->max_stress_Pa.s_m);
+    fmt::print("    min bend radius     {:.4g} m (step {}, s = {:.3f} m)\n",
+               radius->min_bend_radius_m.value, radius->step, radius->min_bend_radius_m.s_m);
+    if (contact->max_contact_force_N_m.value > 0.0) {
       fmt::print("    max contact force   {:.4g} N/m on '{}' (step {})\n",
-                 worst.max_contact_line_force_N_m, worst.max_contact_body, contact_step);
+                 contact->max_contact_force_N_m.value, contact->max_contact_force_N_m.where,
+                 contact->step);
     } else {
       fmt::print("    max contact force   none\n");
     }
-    fmt::print("    max clamp force     {:.4g} N (step {})\n", worst.max_clamp_force_N, clamp_step);
+    fmt::print("    max clamp force     {:.4g} N at '{}' (step {})\n",
+               clamp->max_clamp_force_N.value, clamp->max_clamp_force_N.where, clamp->step);
   }
   if (!s.ok) fmt::print(stderr, "wiresim: error: {}\n", s.failure);
   fmt::print("  results            {}\n", dir.string());
@@ -158,7 +156,7 @@ int run_run(const RunOptions& options) {
                                                         compare ? &changes : nullptr,
                                                         options.baseline_dir));
   staged.commit();
-  print_summary(job, result, dir);
+  print_summary(report, dir);
   fmt::print("{}", render_line);
   for (const reports::LimitCheck& check : report.checks) {
     fmt::print("  {}\n", reports::describe(check));
