@@ -120,7 +120,7 @@ int run_run(const RunOptions& options) {
   }
 
   StagedDirectory staged(dir);
-  staged.write_file("results.json", results_to_json(job, result).dump(1) + "\n");
+  staged.write_file("results.json", results_json(job, result));
   staged.write_file("steps.csv", steps_csv(job, result));
   std::string render_line;
   if (!options.no_render && job.render.enabled) {

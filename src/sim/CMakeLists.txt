@@ -2,6 +2,7 @@ wiresim_library(wiresim_sim
   SOURCES
     bodies.cc
     cable_run.cc
+    json_writer.cc
     motion.cc
     output_dir.cc
     results_json.cc

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "sim/json_writer.h"
 #include "sim/step_metrics.h"
 
 namespace wiresim {
@@ -15,14 +17,11 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-
 Eigen::Vector3d vec(const json& j) {
   return Eigen::Vector3d(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
 }
 
 // JSON has no infinity: a straight cable's bend radius is written as null.
-json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 double from_null(const json& j) {
   return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
 }
@@ -34,41 +33,42 @@ Phase phase_from(const std::string& name) {
   throw std::runtime_error("unknown phase '" + name + "'");
 }
 
-json cable_step_json(const CableStepResult& c) {
-  json nodes = json::array();
-  json tangents = json::array();
-  for (const auto& p : c.nodes_W) nodes.push_back(vec(p));
-  for (const auto& t : c.tangents_W) tangents.push_back(vec(t));
-  json reactions = json::array();
+void write_cable_step(JsonWriter& w, const CableStepResult& c) {
+  w.begin_object();
+  w.key("nodes").begin_array();
+  for (const Eigen::Vector3d& p : c.nodes_W) w.value(p);
+  w.end_array();
+  w.key("tangents").begin_array();
+  for (const Eigen::Vector3d& t : c.tangents_W) w.value(t);
+  w.end_array();
+  w.key("reactions").begin_array();
   for (const ReactionResult& r : c.reactions) {
-    reactions.push_back({{"attachment", r.attachment}, {"force", vec(r.force_N)},
-                         {"moment", vec(r.moment_Nm)}});
+    w.begin_object().key("attachment").value(r.attachment).key("force").value(r.force_N);
+    w.key("moment").value(r.moment_Nm).end_object();
   }
-  json contact = json::array();
+  w.end_array();
+  w.key("contact").begin_array();
   for (const ContactResult& k : c.contact) {
-    contact.push_back({{"element", k.element}, {"gauss_point", k.gauss_point}, {"s", k.s_m},
-                       {"gap", k.gap_m}, {"line_force", k.line_force_N_m},
-                       {"weight", k.weight_m}, {"body", k.body}, {"point", vec(k.point_W)},
-                       {"normal", vec(k.normal_W)}});
+    w.begin_object().key("element").value(k.element).key("gauss_point").value(k.gauss_point);
+    w.key("s").value(k.s_m).key("gap").value(k.gap_m).key("line_force").value(k.line_force_N_m);
+    w.key("weight").value(k.weight_m).key("body").value(k.body).key("point").value(k.point_W);
+    w.key("normal").value(k.normal_W).end_object();
   }
-  json sections = json::array();
-  for (const SectionSample& s : c.sections) {
-    sections.push_back({{"s", s.s_m}, {"axial_strain", s.axial_strain},
-                        {"curvature", s.curvature_1_m}, {"axial_force", s.axial_force_N},
-                        {"bending_moment", s.bending_moment_Nm},
-                        {"bend_radius", finite_or_null(s.bend_radius_m)},
-                        {"stress_axial", s.stress_axial_Pa}, {"stress_bending", s.stress_bending_Pa},
-                        {"stress_max", s.stress_max_Pa}});
+  w.end_array();
+  w.key("sections").begin_array();
+  for (const SectionSample& x : c.sections) {
+    w.begin_object().key("s").value(x.s_m).key("axial_strain").value(x.axial_strain);
+    w.key("curvature").value(x.curvature_1_m).key("axial_force").value(x.axial_force_N);
+    w.key("bending_moment").value(x.bending_moment_Nm);
+    w.key("bend_radius").value(x.bend_radius_m);  // null when straight (infinite)
+    w.key("stress_axial").value(x.stress_axial_Pa).key("stress_bending").value(x.stress_bending_Pa);
+    w.key("stress_max").value(x.stress_max_Pa).end_object();
   }
-  return {{"nodes", nodes},
-          {"tangents", tangents},
-          {"reactions", reactions},
-          {"contact", contact},
-          {"sections", sections},
-          {"iterations", c.iterations},
-          {"cutbacks", c.cutbacks},
-          {"snap_throughs", c.snap_throughs},
-          {"negative_eigenvalues", c.negative_eigenvalues}};
+  w.end_array();
+  w.key("iterations").value(c.iterations).key("cutbacks").value(c.cutbacks);
+  w.key("snap_throughs").value(c.snap_throughs);
+  w.key("negative_eigenvalues").value(c.negative_eigenvalues);
+  w.end_object();
 }
 
 CableStepResult cable_step_from(const json& j) {
@@ -114,51 +114,51 @@ CableStepResult cable_step_from(const json& j) {
 
 }  // namespace
 
-json results_to_json(const Job& job, const RunResult& result) {
+std::string results_json(const Job& job, const RunResult& result) {
   const RunSummary& s = result.summary;
-  json summary = {{"status", s.ok ? "ok" : "failed"},
-                  {"steps", s.steps},
-                  {"motion_steps", s.motion_steps},
-                  {"newton_iterations", s.newton_iterations},
-                  {"motion_newton_iterations", s.motion_newton_iterations},
-                  {"iterations_per_motion_step",
-                   s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0},
-                  {"cutbacks", s.cutbacks},
-                  {"unstable_steps", s.unstable_steps},
-                  {"snap_throughs", s.snap_throughs},
-                  {"motion_snap_throughs", s.motion_snap_throughs},
-                  {"solve_seconds", s.solve_seconds}};
-  if (!s.ok) summary["failure"] = s.failure;
-  json cables = json::array();
+  JsonWriter w;
+  w.begin_object().line_break();
+  w.key("schema").value(kResultsSchema).line_break();
+  w.key("job").begin_object().key("name").value(job.name).key("path").value(job.path.string());
+  w.key("angle_unit").value(job.angles_in_degrees ? "deg" : "rad").end_object().line_break();
+  w.key("summary").begin_object().key("status").value(s.ok ? "ok" : "failed");
+  w.key("steps").value(s.steps).key("motion_steps").value(s.motion_steps);
+  w.key("newton_iterations").value(s.newton_iterations);
+  w.key("motion_newton_iterations").value(s.motion_newton_iterations);
+  w.key("iterations_per_motion_step")
+      .value(s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0);
+  w.key("cutbacks").value(s.cutbacks).key("unstable_steps").value(s.unstable_steps);
+  w.key("snap_throughs").value(s.snap_throughs);
+  w.key("motion_snap_throughs").value(s.motion_snap_throughs);
+  w.key("solve_seconds").value(s.solve_seconds);
+  if (!s.ok) w.key("failure").value(s.failure);
+  w.end_object().line_break();
+  w.key("cables").begin_array();
   for (const CableSpec& c : job.cables) {
-    json attachments = json::array();
+    w.begin_object().key("name").value(c.name).key("radius").value(c.radius_m);
+    w.key("length").value(c.length_m).key("elements").value(c.elements);
+    w.key("attachments").begin_array();
     for (const AttachmentSpec& a : c.attachments) {
-      attachments.push_back({{"name", a.name}, {"s", a.s_m}, {"link", a.link},
-                             {"clamp", a.tangent_L.has_value()}});
+      w.begin_object().key("name").value(a.name).key("s").value(a.s_m).key("link").value(a.link);
+      w.key("clamp").value(a.tangent_L.has_value()).end_object();
     }
-    cables.push_back({{"name", c.name}, {"radius", c.radius_m}, {"length", c.length_m},
-                      {"elements", c.elements}, {"attachments", attachments}});
+    w.end_array().end_object();
   }
-  json steps = json::array();
+  w.end_array().line_break();
+  w.key("steps").begin_array();
   for (const StepResult& step : result.steps) {
-    json step_cables = json::array();
-    for (const CableStepResult& c : step.cables) step_cables.push_back(cable_step_json(c));
-    steps.push_back({{"index", step.index},
-                     {"time", step.time_s},
-                     {"phase", phase_name(step.phase)},
-                     {"progress", step.phase_progress},
-                     {"joints", step.joints},
-                     {"iterations", step.iterations},
-                     {"cutbacks", step.cutbacks},
-                     {"snap_throughs", step.snap_throughs},
-                     {"cables", step_cables}});
+    w.line_break().begin_object();
+    w.key("index").value(step.index).key("time").value(step.time_s);
+    w.key("phase").value(phase_name(step.phase)).key("progress").value(step.phase_progress);
+    w.key("joints").value(step.joints).key("iterations").value(step.iterations);
+    w.key("cutbacks").value(step.cutbacks).key("snap_throughs").value(step.snap_throughs);
+    w.key("cables").begin_array();
+    for (const CableStepResult& c : step.cables) write_cable_step(w, c);
+    w.end_array().end_object();
   }
-  return {{"schema", kResultsSchema},
-          {"job", {{"name", job.name}, {"path", job.path.string()},
-                   {"angle_unit", job.angles_in_degrees ? "deg" : "rad"}}},
-          {"summary", summary},
-          {"cables", cables},
-          {"steps", steps}};
+  w.line_break().end_array().line_break();
+  w.end_object();
+  return w.take() + "\n";
 }
 
 RunResult read_results(const std::filesystem::path& path) {

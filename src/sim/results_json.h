@@ -3,7 +3,6 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "job/job.h"
@@ -13,8 +12,9 @@ namespace wiresim {
 
 inline constexpr const char* kResultsSchema = "wiresim.results/1";
 
-// The whole document. Numbers are written with full precision (round-trip exact).
-[[nodiscard]] nlohmann::json results_to_json(const Job& job, const RunResult& result);
+// The whole document, one step per line. Numbers are written in their shortest round-trip form
+// (reading them back gives the same doubles).
+[[nodiscard]] std::string results_json(const Job& job, const RunResult& result);
 
 // Reads a results.json back. Throws std::runtime_error naming the file on a missing file, bad
 // JSON or another schema.

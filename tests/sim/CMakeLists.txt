@@ -1,6 +1,7 @@
 wiresim_test(test_sim
   SOURCES
     configs_run_test.cc
+    json_writer_test.cc
     output_dir_test.cc
     run_test.cc
   DEPS

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "job/load_job.h"
@@ -104,8 +105,8 @@ TEST(Run, AFailingStepKeepsEveryConvergedStep) {
 
 TEST(Run, SameJobGivesTheSameResultsBitForBit) {
   const Job job = parse_job(rope_job(), "rope.yaml");
-  nlohmann::json a = results_to_json(job, run_job(job));
-  nlohmann::json b = results_to_json(job, run_job(job));
+  nlohmann::json a = nlohmann::json::parse(results_json(job, run_job(job)));
+  nlohmann::json b = nlohmann::json::parse(results_json(job, run_job(job)));
   a["summary"].erase("solve_seconds");
   b["summary"].erase("solve_seconds");
   EXPECT_EQ(a.dump(), b.dump());
@@ -118,7 +119,7 @@ TEST(Run, ResultsRoundTripThroughJson) {
       std::filesystem::temp_directory_path() / "wiresim_results_roundtrip.json";
   {
     std::ofstream out(path);
-    out << results_to_json(job, result).dump();
+    out << results_json(job, result);
   }
   const RunResult back = read_results(path);
   std::filesystem::remove(path);
@@ -127,7 +128,15 @@ TEST(Run, ResultsRoundTripThroughJson) {
   const CableStepResult& y = back.steps.back().cables[0];
   ASSERT_EQ(x.nodes_W.size(), y.nodes_W.size());
   for (size_t i = 0; i < x.nodes_W.size(); ++i) EXPECT_EQ(x.nodes_W[i], y.nodes_W[i]);
+  ASSERT_EQ(x.sections.size(), y.sections.size());
+  for (size_t i = 0; i < x.sections.size(); ++i) {
+    EXPECT_EQ(x.sections[i].stress_max_Pa, y.sections[i].stress_max_Pa);
+    EXPECT_EQ(x.sections[i].bend_radius_m, y.sections[i].bend_radius_m);
+  }
   EXPECT_EQ(worst_of(x).max_stress_Pa, worst_of(y).max_stress_Pa);
+  // The first weight step starts straight: infinite bend radii go out as null and come back.
+  const SectionSample& straight = back.steps.front().cables[0].sections.front();
+  EXPECT_EQ(straight.bend_radius_m, result.steps.front().cables[0].sections.front().bend_radius_m);
   EXPECT_EQ(back.summary.steps, result.summary.steps);
 }
 

@@ -1,0 +1,48 @@
+// A streaming JSON writer for the large result files: no document tree in memory, numbers in
+// their shortest round-trip form. (nlohmann::json builds a tree of maps first, which for the
+// default job's results took five times as long as the solve.)
+#pragma once
+
+#include <fmt/format.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wiresim {
+
+// Usage mirrors the document: begin_object(), key("a"), value(1.0), ..., end_object(). Commas
+// are placed by the writer. A non-finite number is written as null (JSON has no infinity).
+// Contract: keys only directly inside objects, values only after a key or inside arrays; take()
+// once every object and array is closed.
+class JsonWriter {
+ public:
+  JsonWriter& begin_object();
+  JsonWriter& end_object();
+  JsonWriter& begin_array();
+  JsonWriter& end_array();
+  JsonWriter& key(std::string_view name);
+  JsonWriter& value(double x);
+  JsonWriter& value(int x);
+  JsonWriter& value(bool x);
+  JsonWriter& value(std::string_view text);
+  JsonWriter& value(const char* text) { return value(std::string_view(text)); }
+  JsonWriter& null();
+  JsonWriter& value(const Eigen::Vector3d& v);  // [x, y, z]
+  JsonWriter& value(const std::vector<double>& xs);
+  // Starts the next element on a new line (readable, diffable files: one step per line).
+  JsonWriter& line_break();
+
+  [[nodiscard]] std::string take();
+
+ private:
+  void before_value();
+
+  fmt::memory_buffer out_;
+  std::vector<bool> has_elements_;  // per open object or array
+  bool after_key_ = false;
+  bool break_pending_ = false;
+};
+
+}  // namespace wiresim
