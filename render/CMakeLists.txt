@@ -19,6 +19,7 @@ add_library(wiresim_render STATIC
   renderer.cc
   tessellate.cc
   text_overlay.cc
+  video.cc
 )
 target_include_directories(wiresim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wiresim_render

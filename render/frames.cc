@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <stdexcept>
@@ -16,6 +16,7 @@
 #include "render/camera.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
+#include "render/video.h"
 #include "sim/motion.h"
 #include "sim/step_metrics.h"
 
@@ -287,6 +288,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
   Renderer renderer(spec.width, spec.height, render_options);
   const double aspect = double(spec.width) / spec.height;
   fs::create_directories(dir / "frames");
+  std::map<std::string, std::vector<VideoFrame>> video_frames;  // per view
   {
     PngEncoderPool pool(options.threads);
     std::vector<int> motion_steps;
@@ -305,6 +307,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
         pool.submit(renderer.render(scene_at(job, step, motion, context), camera),
                     (dir / name).string());
         summary.files.push_back(name);
+        video_frames[view].push_back({dir / name, step.time_s});
         ++summary.frames;
       }
     }
@@ -340,16 +343,15 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
   }
   summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // A video per view when ffmpeg is installed (never required). Frame numbers are step indices
-  // with gaps, hence the glob pattern.
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-    for (const CameraSpec& camera_spec : cameras) {
-      const std::string view = camera_spec.eye_W ? "user" : camera_spec.view;
-      const std::string command = fmt::format(
-          "ffmpeg -nostdin -y -loglevel error -framerate 25 -pattern_type glob -i '{}/frames/{}_*.png' "
-          "-pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '{}/{}.mp4'",
-          dir.string(), view, dir.string(), view);
-      if (std::system(command.c_str()) == 0) summary.files.push_back(view + ".mp4");
+  // A real-time video per view when ffmpeg is installed (never required).
+  if (video_encoder_available()) {
+    for (const auto& [view, frames] : video_frames) {
+      std::string error;
+      if (encode_video(frames, dir / (view + ".mp4"), error)) {
+        summary.files.push_back(view + ".mp4");
+      } else {
+        summary.warnings.push_back(view + ".mp4 not written: " + error);
+      }
     }
   }
   return summary;

@@ -20,11 +20,13 @@ struct FramesSummary {
   int frames = 0;          // PNG files written, contact sheet excluded
   double seconds = 0.0;    // wall time, PNG encoding included
   std::vector<std::string> files;  // relative to the output directory, in step order per view
+  std::vector<std::string> warnings;  // optional outputs that could not be written (videos)
 };
 
 // Writes <dir>/frames/<view>_<step:05d>.png for every job.render.every-th motion step (the last
 // one always) and every camera of job.render, and <dir>/contact_sheet.png. The colour range of
-// the field is fixed over the whole sequence, and so is the camera, so frames compare. Throws
+// the field is fixed over the whole sequence, and so is the camera, so frames compare. With ffmpeg
+// on PATH also <dir>/<view>.mp4, playing the motion in real time (render/video.h). Throws
 // std::runtime_error when OpenGL (OSMesa), the font or a file is not available.
 FramesSummary render_frames(const Job& job, const RunResult& result,
                             const std::filesystem::path& dir, const FramesOptions& options = {});

@@ -131,6 +131,12 @@ int run_run(const RunOptions& options) {
       render_line = fmt::format("  frames             {} in {:.2f} s ({:.1f} frames/s)\n",
                                 frames.frames, frames.seconds,
                                 frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
+      for (const std::string& file : frames.files) {
+        if (file.ends_with(".mp4")) render_line += fmt::format("  video              {}\n", file);
+      }
+      for (const std::string& warning : frames.warnings) {
+        render_line += fmt::format("  warning            {}\n", warning);
+      }
     } catch (const std::exception& e) {
       render_line = fmt::format("  frames             none: {}\n", e.what());
     }
@@ -188,10 +194,12 @@ int run_render(const RenderOptions& options) {
   const std::filesystem::path staging = dir / ".render.tmp";
   std::filesystem::remove_all(staging);
   const render::FramesSummary frames = render::render_frames(job, result, staging);
-  std::filesystem::remove_all(dir / "frames");
-  std::filesystem::rename(staging / "frames", dir / "frames");
-  if (std::filesystem::exists(staging / "contact_sheet.png")) {
-    std::filesystem::rename(staging / "contact_sheet.png", dir / "contact_sheet.png");
+  // Everything rendered (frames/, the contact sheet, videos) replaces its old version.
+  for (const std::filesystem::directory_entry& entry :
+       std::filesystem::directory_iterator(staging)) {
+    const std::filesystem::path target = dir / entry.path().filename();
+    std::filesystem::remove_all(target);
+    std::filesystem::rename(entry.path(), target);
   }
   std::filesystem::remove_all(staging);
   fmt::print("rendered {} frames in {:.2f} s ({:.1f} frames/s)\n", frames.frames, frames.seconds,

@@ -9,6 +9,7 @@ wiresim_library(wiresim_sim
     run.cc
     step_metrics.cc
   DEPS
+    wiresim_job
     wiresim_solver
     wiresim_robot
     wiresim_contact
