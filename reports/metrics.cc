@@ -12,6 +12,20 @@ void take_max(WorstPoint& worst, double value, double s, const std::string& wher
   if (value > worst.value) worst = {value, s, where};
 }
 
+// Where arc length s lies, in the words of the job: the attachment within half an element, or
+// the span between two attachments ("upper_arm - forearm"; "start" and "end" beyond them).
+std::string place_on_cable(const CableSpec& spec, double s, double h) {
+  const std::vector<AttachmentSpec>& a = spec.attachments;
+  for (const AttachmentSpec& attachment : a) {
+    if (std::abs(s - attachment.s_m) <= 0.5 * h) return attachment.name;
+  }
+  size_t next = 0;
+  while (next < a.size() && a[next].s_m < s) ++next;
+  const std::string before = next == 0 ? "start" : a[next - 1].name;
+  const std::string after = next == a.size() ? "end" : a[next].name;
+  return before + " - " + after;
+}
+
 CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
                               const CableStepResult& c) {
   CableStepMetrics m;
@@ -33,6 +47,10 @@ CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
   m.contact_force_per_body_N.assign(per_body.begin(), per_body.end());
   const int elements = static_cast<int>(c.nodes_W.size()) - 1;
   const double h = spec.length_m / elements;
+  for (WorstPoint* section_worst : {&m.max_stress_Pa, &m.max_axial_stress_Pa,
+                                    &m.max_bending_stress_Pa, &m.max_strain, &m.min_bend_radius_m}) {
+    section_worst->where = place_on_cable(spec, section_worst->s_m, h);
+  }
   std::vector<int> nodes;
   for (const AttachmentSpec& a : spec.attachments) {
     nodes.push_back(std::clamp(static_cast<int>(std::lround(a.s_m / h)), 0, elements));

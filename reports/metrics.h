@@ -14,7 +14,9 @@ namespace wiresim::reports {
 struct WorstPoint {
   double value = 0.0;
   double s_m = 0.0;      // arc length along the cable
-  std::string where;     // body (contact) or attachment (clamp) name; empty otherwise
+  // Contact: the body. Clamp: the attachment. Along the cable: the attachment within half an
+  // element, else the span between two ("upper_arm - forearm", "start"/"end" past the last).
+  std::string where;
 };
 
 // The quantities of one cable at one motion step.

@@ -3,6 +3,7 @@ wiresim_test(test_reports
   SOURCES
     compare_test.cc
     documents_test.cc
+    metrics_test.cc
     limit_checks_test.cc
     report_html_test.cc
   DEPS
