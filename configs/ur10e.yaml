@@ -45,10 +45,15 @@ cables:
     attachments:
       # 4.3 [C]; s of the intermediate clamps [C]: the chords at the CSV poses are 270-285 mm
       # (link 1 to 2), 370-630 mm (2 to 3) and 340-405 mm (3 to 6).
-      - {name: base_pin,      link: 1, position: [0, -100, 50]}
+      # Moved from 4.3's (0, -100, 50), which lies 40 mm inside the shoulder housing (link 2
+      # capsule along -y1): `wiresim validate` warned. Behind the shoulder, 12 mm clear [C].
+      - {name: base_pin,      link: 1, position: [-110, -100, 0]}
       - {name: upper_arm,     link: 2, position: [-300, -70, 175], tangent: [-1, 0, 0], s: 450}
       - {name: forearm,       link: 3, position: [-300, -55, 40],  tangent: [-1, 0, 0], s: 1350}
-      - {name: flange,        link: 6, position: [0, 50, -40],     tangent: [0, 0, 1]}
+      # 4.3's (0, 50, -40) holds the cable 3 mm inside the flange capsule (r 45), and further
+      # out at z = -40 it enters wrist 1: a bracket on the tool, 40 mm in front of the flange
+      # face, 60 mm off the axis [C].
+      - {name: flange,        link: 6, position: [0, 60, 40],      tangent: [0, 0, 1]}
     contact: {penalty: 1.0e6, bodies: all}
     limits: {min_bend_radius: 10d}   # 160 mm
 

@@ -1,13 +1,13 @@
 #include "render/video.h"
 
+#include <cstdlib>
+#include <fstream>
+#include <string_view>
+
 #include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <cstdlib>
-#include <fstream>
-#include <string_view>
 
 extern char** environ;
 
@@ -87,14 +87,15 @@ bool encode_video(const std::vector<VideoFrame>& frames, const fs::path& mp4, st
       return false;
     }
   }
-  const int status = run_program(
-      {"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "concat", "-safe", "0", "-i",
-       list.string(), "-vf",
-       fmt::format("fps={},pad=ceil(iw/2)*2:ceil(ih/2)*2", kVideoFramesPerSecond), "-pix_fmt",
-       "yuv420p", "-c:v", "libx264", mp4.string()});
+  const int status =
+      run_program({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "concat", "-safe", "0",
+                   "-i", list.string(), "-vf",
+                   fmt::format("fps={},pad=ceil(iw/2)*2:ceil(ih/2)*2", kVideoFramesPerSecond),
+                   "-pix_fmt", "yuv420p", "-c:v", "libx264", mp4.string()});
   fs::remove(list);
   if (status != 0) {
-    error = status < 0 ? "ffmpeg could not be started" : fmt::format("ffmpeg exited with {}", status);
+    error =
+        status < 0 ? "ffmpeg could not be started" : fmt::format("ffmpeg exited with {}", status);
     fs::remove(mp4);
     return false;
   }

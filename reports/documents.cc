@@ -144,6 +144,10 @@ json report_json(const Report& report) {
     }
     cables.push_back({{"name", m.cable}, {"steps", envelope}});
   }
+  json warnings = json::array();
+  for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
+    warnings.push_back(describe(e));
+  }
   const RunSummary& s = report.result.summary;
   return {{"schema", "wiresim.report/1"},
           {"job", report.job.name},
@@ -151,6 +155,7 @@ json report_json(const Report& report) {
           {"failure", s.failure},
           {"passed", all_passed(report.checks) && s.ok},
           {"checks", checks},
+          {"warnings", warnings},
           {"cables", cables},
           {"summary", {{"steps", s.steps}, {"motion_steps", s.motion_steps},
                        {"newton_iterations", s.newton_iterations},
@@ -184,6 +189,12 @@ std::string report_markdown(const Report& report) {
                     s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
                     s.cutbacks, s.unstable_steps, s.snap_throughs,
                     motion_snap_through_times(report.result), s.solve_seconds);
+  if (!report.result.embedded_attachments.empty()) {
+    md += "\n## Warnings\n\n";
+    for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
+      md += "- " + describe(e) + "\n";
+    }
+  }
   return md;
 }
 
@@ -220,6 +231,7 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
       "<style>body{{font-family:sans-serif;margin:24px;color:#222}}table{{border-collapse:collapse}}"
       "td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}th{{background:#f2f2f2}}"
       ".pass{{color:#1a7f37;font-weight:bold}}.fail{{color:#c62828;font-weight:bold}}"
+      ".warn{{color:#9a5b00}}"
       "img{{max-width:100%}}</style></head><body>\n<h1>wiresim report: {0}</h1>\n"
       "<p class='{1}'>{2}</p>\n",
       xml_escape(report.job.name), passed ? "pass" : "fail",
@@ -227,6 +239,9 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
   if (!report.result.summary.ok) {
     html += fmt::format("<p class='fail'>The run stopped: {}</p>\n",
                         xml_escape(report.result.summary.failure));
+  }
+  for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
+    html += fmt::format("<p class='warn'>Warning: {}</p>\n", xml_escape(describe(e)));
   }
   html += "<h2>Limits</h2>\n<table><tr><th>result</th><th>cable</th><th>limit</th><th>worst</th>"
           "<th>limit value</th><th>margin</th><th>step</th><th>time [s]</th><th>s [m]</th>"

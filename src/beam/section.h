@@ -11,8 +11,8 @@ namespace wiresim {
 // those of the equivalent homogeneous section (area_m2, second_moment_m4): sigma = N / A and
 // M * R / I, which is what a cable maker's fatigue data refer to.
 struct Section {
-  double axial_stiffness_N = 0.0;     // EA
-  double bending_stiffness_Nm2 = 0.0; // EI
+  double axial_stiffness_N = 0.0;      // EA
+  double bending_stiffness_Nm2 = 0.0;  // EI
   double area_m2 = 0.0;
   double second_moment_m4 = 0.0;
   // Distance from the centreline to the outermost fibre: the contact radius and the lever arm of

@@ -15,6 +15,8 @@
 #include "job/load_job.h"
 #include "render/frames.h"
 #include "reports/documents.h"
+#include "sim/attachment_clearance.h"
+#include "sim/motion.h"
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
@@ -49,7 +51,7 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
   const RunSummary& s = report.result.summary;
   fmt::print("{}: {}\n", report.job.name, s.ok ? "finished" : "FAILED");
   fmt::print("  steps              {} ({} motion)\n", s.steps, s.motion_steps);
-  fmt::print("  Newton iterations  {} ({:.2f} per motion step; thesis 9.9)\n", s.newton_iterations,
+  fmt::print("  Newton iterations  {} ({:.2f} per motion step)\n", s.newton_iterations,
              s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0);
   fmt::print("  cutbacks           {}\n", s.cutbacks);
   if (s.unstable_steps > 0) {
@@ -84,6 +86,9 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     }
     fmt::print("    max clamp force     {:.4g} N at '{}' (step {})\n",
                clamp->max_clamp_force_N.value, clamp->max_clamp_force_N.where, clamp->step);
+  }
+  for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
+    fmt::print("  warning            {}\n", describe(e));
   }
   if (!s.ok) fmt::print(stderr, "wiresim: error: {}\n", s.failure);
   fmt::print("  results            {}\n", dir.string());
@@ -215,6 +220,10 @@ int run_validate(const ValidateOptions& options) {
     fmt::print("{}: ok ({} cable(s), {} attachment(s), {} body(ies), {})\n", options.job_path,
                job.cables.size(), clamps, job.bodies.size(),
                job.robot ? fmt::format("{}-joint robot", job.robot->joints.size()) : "no robot");
+    // Geometry the schema cannot judge: clamps inside bodies over the motion (a warning).
+    for (const EmbeddedAttachment& e : embedded_attachments(job, Motion(job).plan().times)) {
+      fmt::print("warning: {}\n", describe(e));
+    }
     return 0;
   } catch (const JobError& e) {
     fmt::print(stderr, "{}\n", e.what());

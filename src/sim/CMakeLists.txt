@@ -1,5 +1,6 @@
 wiresim_library(wiresim_sim
   SOURCES
+    attachment_clearance.cc
     bodies.cc
     cable_run.cc
     json_writer.cc

@@ -119,6 +119,8 @@ JsonWriter& JsonWriter::line_break() {
   return *this;
 }
 
-std::string JsonWriter::take() { return fmt::to_string(out_); }
+std::string JsonWriter::take() {
+  return fmt::to_string(out_);
+}
 
 }  // namespace wiresim

@@ -3,12 +3,12 @@
 // default job's results took five times as long as the solve.)
 #pragma once
 
-#include <fmt/format.h>
-
-#include <Eigen/Core>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
+#include <fmt/format.h>
 
 namespace wiresim {
 

@@ -145,6 +145,13 @@ std::string results_json(const Job& job, const RunResult& result) {
     w.end_array().end_object();
   }
   w.end_array().line_break();
+  w.key("embedded_attachments").begin_array();
+  for (const EmbeddedAttachment& e : result.embedded_attachments) {
+    w.begin_object().key("cable").value(e.cable).key("attachment").value(e.attachment);
+    w.key("body").value(e.body).key("clearance").value(e.clearance_m).key("time").value(e.time_s);
+    w.end_object();
+  }
+  w.end_array().line_break();
   w.key("steps").begin_array();
   for (const StepResult& step : result.steps) {
     w.line_break().begin_object();
@@ -187,6 +194,12 @@ RunResult read_results(const std::filesystem::path& path) {
     result.summary.snap_throughs = s.value("snap_throughs", 0);
     result.summary.motion_snap_throughs = s.value("motion_snap_throughs", 0);
     result.summary.solve_seconds = s.at("solve_seconds").get<double>();
+    for (const json& e : j.value("embedded_attachments", json::array())) {
+      result.embedded_attachments.push_back(
+          {e.at("cable").get<std::string>(), e.at("attachment").get<std::string>(),
+           e.at("body").get<std::string>(), e.at("clearance").get<double>(),
+           e.at("time").get<double>()});
+    }
     for (const json& step : j.at("steps")) {
       StepResult r;
       r.index = step.at("index").get<int>();

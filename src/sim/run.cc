@@ -27,6 +27,7 @@ class Runner {
   RunResult run() {
     const auto start = std::chrono::steady_clock::now();
     const StepPlan plan = motion_.plan();
+    result_.embedded_attachments = embedded_attachments(job_, plan.times);
     planned_ = job_.solver.init_steps + 2 * job_.solver.weight_steps + plan.num_steps() + 1;
     const bool ok = weigh() && initialise() && move(plan);
     result_.summary.ok = ok;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "job/job.h"
+#include "sim/attachment_clearance.h"
 #include "sim/step_result.h"
 
 namespace wiresim {
@@ -31,6 +32,8 @@ struct RunSummary {
 struct RunResult {
   RunSummary summary;
   std::vector<StepResult> steps;
+  // Found before the solve: clamps that hold their cable inside a body at some motion step.
+  std::vector<EmbeddedAttachment> embedded_attachments;
 };
 
 // Called after every converged step with the step and the number of steps planned in all.

@@ -1,8 +1,9 @@
 // Adaptive stepping: cut a step that does not converge, grow back after easy steps.
 #pragma once
 
-#include <Eigen/Core>
 #include <functional>
+
+#include <Eigen/Core>
 
 #include "solver/constraints.h"
 #include "solver/newton.h"
@@ -10,9 +11,9 @@
 namespace wiresim {
 
 struct StepControlSettings {
-  int max_cutbacks = 10;     // halvings of one step before giving up (1/1024 of the step)
-  int easy_iterations = 5;   // a sub-step converging in at most this many iterations is easy
-  int easy_to_grow = 2;      // consecutive easy sub-steps before the sub-step size doubles
+  int max_cutbacks = 10;    // halvings of one step before giving up (1/1024 of the step)
+  int easy_iterations = 5;  // a sub-step converging in at most this many iterations is easy
+  int easy_to_grow = 2;     // consecutive easy sub-steps before the sub-step size doubles
   // Start each sub-step from the previous sub-step's change, scaled to the new size (a secant
   // predictor along the path). On a smooth path the first Newton iterate is then second-order
   // accurate in the step size, which saves about one iteration per step.
@@ -32,12 +33,12 @@ using StepSetup = std::function<void(double tau, Constraints& constraints)>;
 
 struct StepOutcome {
   bool converged = false;
-  int iterations = 0;   // Newton iterations over all sub-steps, failed attempts included
-  int substeps = 0;     // converged sub-steps
+  int iterations = 0;  // Newton iterations over all sub-steps, failed attempts included
+  int substeps = 0;    // converged sub-steps
   int cutbacks = 0;
-  int snap_throughs = 0; // sub-steps that converged only with the snap-through iteration budget
-  double reached = 0.0; // tau of the last converged sub-step
-  NewtonReport last;    // the last Newton report (the failing one on failure)
+  int snap_throughs = 0;  // sub-steps that converged only with the snap-through iteration budget
+  double reached = 0.0;   // tau of the last converged sub-step
+  NewtonReport last;      // the last Newton report (the failing one on failure)
 };
 
 // Advances a converged state u from tau = from to tau = to. When Newton fails on a sub-step, u

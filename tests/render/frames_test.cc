@@ -1,14 +1,14 @@
 // The image sequence of a run: which frames are written, and the real-time video.
 #include "render/frames.h"
 
-#include <gtest/gtest.h>
-#include <fmt/format.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "job/load_job.h"
 #include "render/video.h"

@@ -1,10 +1,11 @@
 // What the documents say about the run itself (beside the limit checks).
-#include <gtest/gtest.h>
+#include "reports/documents.h"
 
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "job/load_job.h"
-#include "reports/documents.h"
 #include "sim/run.h"
 
 namespace wiresim::reports {

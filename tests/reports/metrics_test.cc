@@ -1,10 +1,10 @@
 // Metrics name where along the cable the worst value lies, in the job's own words.
 #include "reports/metrics.h"
 
-#include <gtest/gtest.h>
-
 #include <limits>
 #include <utility>
+
+#include <gtest/gtest.h>
 
 namespace wiresim::reports {
 namespace {

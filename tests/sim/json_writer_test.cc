@@ -1,9 +1,9 @@
 #include "sim/json_writer.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace wiresim {
