@@ -17,6 +17,7 @@
 #include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/video.h"
+#include "job/cable_mesh.h"
 #include "sim/motion.h"
 #include "sim/step_metrics.h"
 
@@ -70,14 +71,20 @@ std::vector<double> dense_field(const Job& job, const CableSpec& spec, const Cab
   std::vector<double> field(static_cast<size_t>(samples), 0.0);
   const ColourField kind = job.render.field;
   if (kind == ColourField::kContactForce) {
-    const double ds = spec.length_m / (samples - 1);
+    // Samples are equally spaced in each element's xi (like the section samples and the tube's
+    // rings), elements possibly of different lengths.
+    const std::vector<double> node_s = cable_node_s(spec);
+    const int elements = static_cast<int>(node_s.size()) - 1;
     for (const ContactResult& k : c.contact) {
-      const int i = std::clamp(static_cast<int>(std::lround(k.s_m / ds)), 0, samples - 1);
+      const int e = std::clamp(k.element, 0, elements - 1);
+      const double within = (k.s_m - node_s[e]) / (node_s[e + 1] - node_s[e]);
+      const double x = (e + within) / elements;
+      const int i = std::clamp(static_cast<int>(std::lround(x * (samples - 1))), 0, samples - 1);
       field[i] = std::max(field[i], k.line_force_N_m);
     }
     return field;
   }
-  // Section samples are equally spaced in s: interpolate linearly between them.
+  // Section samples are equally spaced in each element's xi: interpolate linearly between them.
   const int n = static_cast<int>(c.sections.size());
   const double rho_min = min_bend_radius(spec);
   for (int i = 0; i < samples; ++i) {
@@ -93,9 +100,10 @@ std::vector<double> dense_field(const Job& job, const CableSpec& spec, const Cab
 RenderCable tube(const Job& job, const CableSpec& spec, const CableStepResult& c) {
   RenderCable cable;
   cable.radius_m = spec.radius_m;
+  const std::vector<double> node_s = cable_node_s(spec);
   const int elements = static_cast<int>(c.nodes_W.size()) - 1;
-  const double h = spec.length_m / elements;
   for (int e = 0; e < elements; ++e) {
+    const double h = node_s[e + 1] - node_s[e];
     for (int k = 0; k < kSamplesPerElement; ++k) {
       const double xi = -1.0 + 2.0 * k / kSamplesPerElement;
       const HermiteBasis b = hermite_basis(xi, h);
@@ -155,9 +163,11 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
     for (const ContactResult& k : result.contact) {
       scene.contacts.push_back({k.point_W, k.line_force_N_m, 1.2 * spec.radius_m});
     }
-    const double h = spec.length_m / (static_cast<int>(result.nodes_W.size()) - 1);
+    const std::vector<double> node_s = cable_node_s(spec);
     for (const AttachmentSpec& a : spec.attachments) {
-      const int node = static_cast<int>(std::lround(a.s_m / h));
+      // The mesh has a node at every attachment (job/cable_mesh.h).
+      const int node = static_cast<int>(std::lower_bound(node_s.begin(), node_s.end(), a.s_m) -
+                                        node_s.begin());
       scene.clamps.push_back(
           {result.nodes_W[node], result.tangents_W[node].normalized(), 1.6 * spec.radius_m});
     }

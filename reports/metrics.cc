@@ -5,6 +5,8 @@
 #include <limits>
 #include <map>
 
+#include "job/cable_mesh.h"
+
 namespace wiresim::reports {
 namespace {
 
@@ -14,8 +16,15 @@ void take_max(WorstPoint& worst, double value, double s, const std::string& wher
 
 // Where arc length s lies, in the words of the job: the attachment within half an element, or
 // the span between two attachments ("upper_arm - forearm"; "start" and "end" beyond them).
-std::string place_on_cable(const CableSpec& spec, double s, double h) {
+std::string place_on_cable(const CableSpec& spec, double s, const std::vector<double>& node_s) {
   const std::vector<AttachmentSpec>& a = spec.attachments;
+  const auto element_at = [&](double x) {
+    const auto above = std::upper_bound(node_s.begin(), node_s.end(), x);
+    const int e = static_cast<int>(above - node_s.begin()) - 1;
+    return std::clamp(e, 0, static_cast<int>(node_s.size()) - 2);
+  };
+  const int e = element_at(s);
+  const double h = node_s[e + 1] - node_s[e];
   for (const AttachmentSpec& attachment : a) {
     if (std::abs(s - attachment.s_m) <= 0.5 * h) return attachment.name;
   }
@@ -45,15 +54,16 @@ CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
     per_body[k.body] += k.weight_m * k.line_force_N_m;
   }
   m.contact_force_per_body_N.assign(per_body.begin(), per_body.end());
-  const int elements = static_cast<int>(c.nodes_W.size()) - 1;
-  const double h = spec.length_m / elements;
+  const std::vector<double> node_s = cable_node_s(spec);
   for (WorstPoint* section_worst : {&m.max_stress_Pa, &m.max_axial_stress_Pa,
                                     &m.max_bending_stress_Pa, &m.max_strain, &m.min_bend_radius_m}) {
-    section_worst->where = place_on_cable(spec, section_worst->s_m, h);
+    section_worst->where = place_on_cable(spec, section_worst->s_m, node_s);
   }
+  // The mesh has a node at every attachment (job/cable_mesh.h).
   std::vector<int> nodes;
   for (const AttachmentSpec& a : spec.attachments) {
-    nodes.push_back(std::clamp(static_cast<int>(std::lround(a.s_m / h)), 0, elements));
+    nodes.push_back(static_cast<int>(std::lower_bound(node_s.begin(), node_s.end(), a.s_m) -
+                                     node_s.begin()));
   }
   for (size_t a = 0; a < c.reactions.size() && a < spec.attachments.size(); ++a) {
     const double s = spec.attachments[a].s_m;
@@ -62,10 +72,10 @@ CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
   }
   // Tautness of each span between consecutive attachments: 1 = pulled straight.
   for (size_t a = 0; a + 1 < nodes.size(); ++a) {
-    const double length = (nodes[a + 1] - nodes[a]) * h;
+    const double length = node_s[nodes[a + 1]] - node_s[nodes[a]];
     if (length <= 0.0) continue;
     const double chord = (c.nodes_W[nodes[a + 1]] - c.nodes_W[nodes[a]]).norm();
-    take_max(m.max_tautness, chord / length, 0.5 * (nodes[a] + nodes[a + 1]) * h,
+    take_max(m.max_tautness, chord / length, 0.5 * (node_s[nodes[a]] + node_s[nodes[a + 1]]),
              spec.attachments[a].name + " - " + spec.attachments[a + 1].name);
   }
   m.iterations = c.iterations;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "beam/dof_layout.h"
 
@@ -34,20 +35,40 @@ Vec3 position(const Vec12& q, const HermiteBasis& b) {
 
 }  // namespace
 
+namespace {
+
+std::vector<double> uniform_nodes(int elements, double element_length_m) {
+  if (elements < 1) throw std::invalid_argument("contact: at least one element is needed");
+  std::vector<double> s(static_cast<size_t>(elements) + 1);
+  for (int i = 0; i <= elements; ++i) s[i] = i * element_length_m;
+  return s;
+}
+
+}  // namespace
+
 PenaltyContact::PenaltyContact(int elements, double element_length_m,
                                const ContactSettings& settings)
+    : PenaltyContact(uniform_nodes(elements, element_length_m), settings) {}
+
+PenaltyContact::PenaltyContact(std::vector<double> node_s_m, const ContactSettings& settings)
     : settings_(settings),
-      elements_(elements),
-      element_length_m_(element_length_m),
-      rule_(gauss_legendre(settings.gauss_points)),
-      candidate_count_(static_cast<size_t>(elements), 0),
-      active_(static_cast<size_t>(elements), 1) {
+      elements_(static_cast<int>(node_s_m.size()) - 1),
+      node_s_(std::move(node_s_m)),
+      rule_(gauss_legendre(settings.gauss_points)) {
+  if (elements_ < 1) throw std::invalid_argument("contact: at least one element is needed");
   if (!(settings.penalty_N_m2 > 0.0))
     throw std::invalid_argument("contact: penalty must be positive");
   if (!(settings.cable_radius_m >= 0.0))
     throw std::invalid_argument("contact: cable radius must be >= 0");
-  for (int g = 0; g < rule_.count; ++g)
-    basis_[g] = hermite_basis(rule_.points[g], element_length_m_);
+  candidate_count_.assign(static_cast<size_t>(elements_), 0);
+  active_.assign(static_cast<size_t>(elements_), 1);
+  basis_.resize(static_cast<size_t>(elements_));
+  for (int e = 0; e < elements_; ++e) {
+    if (!(element_length(e) > 0.0)) {
+      throw std::invalid_argument("contact: node arc lengths must increase");
+    }
+    for (int g = 0; g < rule_.count; ++g) basis_[e][g] = hermite_basis(rule_.points[g], element_length(e));
+  }
 }
 
 void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
@@ -62,10 +83,10 @@ void PenaltyContact::update_bounds() {
   for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
 }
 
-bool PenaltyContact::element_overlaps(const Vec12& q, const Aabb& body_bounds) const {
+bool PenaltyContact::element_overlaps(int e, const Vec12& q, const Aabb& body_bounds) const {
   // A cubic Hermite segment lies in the convex hull of its Bezier control points
   // x1, x1 + l t1 / 3, x2 - l t2 / 3, x2.
-  const double third = element_length_m_ / 3.0;
+  const double third = element_length(e) / 3.0;
   Aabb box;
   box.extend(Vec3(q.segment<3>(0)));
   box.extend(Vec3(q.segment<3>(0) + third * q.segment<3>(3)));
@@ -81,7 +102,7 @@ void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
     if (active_[e] != 0) {
       const Vec12 q = u.segment<12>(kDofsPerNode * e);
       for (size_t b = 0; b < nb; ++b) {
-        if (element_overlaps(q, body_bounds_[b]))
+        if (element_overlaps(e, q, body_bounds_[b]))
           candidates_[e * nb + count++] = static_cast<int>(b);
       }
     }
@@ -91,13 +112,13 @@ void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
 
 void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* tangent) const {
   const size_t nb = bodies_.size();
-  const double jacobian = 0.5 * element_length_m_;
+  const double jacobian = 0.5 * element_length(e);
   const double eps = settings_.penalty_N_m2 * penalty_scale_;
   const double radius = settings_.cable_radius_m;
   for (int c = 0; c < candidate_count_[e]; ++c) {
     const ContactBody& body = *bodies_[candidates_[e * nb + c]];
     for (int g = 0; g < rule_.count; ++g) {
-      const HermiteBasis& b = basis_[g];
+      const HermiteBasis& b = basis_[e][g];
       const SurfaceProjection proj = body.project(position(q, b));
       const double gap = proj.signed_distance - radius;
       if (gap >= 0.0) continue;
@@ -130,16 +151,16 @@ void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* 
 }
 
 double PenaltyContact::energy(const Eigen::VectorXd& u) const {
-  const double jacobian = 0.5 * element_length_m_;
   double total = 0.0;
   for (int e = 0; e < elements_; ++e) {
     if (active_[e] == 0) continue;
+    const double jacobian = 0.5 * element_length(e);
     const Vec12 q = u.segment<12>(kDofsPerNode * e);
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
-      if (!element_overlaps(q, body_bounds_[bi])) continue;
+      if (!element_overlaps(e, q, body_bounds_[bi])) continue;
       for (int g = 0; g < rule_.count; ++g) {
         const double gap =
-            bodies_[bi]->project(position(q, basis_[g])).signed_distance - settings_.cable_radius_m;
+            bodies_[bi]->project(position(q, basis_[e][g])).signed_distance - settings_.cable_radius_m;
         if (gap < 0.0) {
           total += settings_.penalty_N_m2 * penalty_scale_ * rule_.weights[g] * jacobian *
                    penalty_law(gap, settings_.smoothing_m).energy;
@@ -156,19 +177,19 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
     if (active_[e] == 0) continue;
     const Vec12 q = u.segment<12>(kDofsPerNode * e);
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
-      if (!element_overlaps(q, body_bounds_[bi])) continue;
+      if (!element_overlaps(e, q, body_bounds_[bi])) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const SurfaceProjection proj = bodies_[bi]->project(position(q, basis_[g]));
+        const SurfaceProjection proj = bodies_[bi]->project(position(q, basis_[e][g]));
         const double gap = proj.signed_distance - settings_.cable_radius_m;
         if (gap >= 0.0) continue;
         ContactSample sample;
         sample.element = e;
         sample.gauss_point = g;
-        sample.s_m = (e + 0.5 * (1.0 + rule_.points[g])) * element_length_m_;
+        sample.s_m = node_s_[e] + 0.5 * (1.0 + rule_.points[g]) * element_length(e);
         sample.gap_m = gap;
         sample.line_force_N_m = -settings_.penalty_N_m2 * penalty_scale_ *
                                 penalty_law(gap, settings_.smoothing_m).slope;
-        sample.weight_m = 0.5 * element_length_m_ * rule_.weights[g];
+        sample.weight_m = 0.5 * element_length(e) * rule_.weights[g];
         sample.body = static_cast<int>(bi);
         sample.point_W = proj.point_W;
         sample.normal_W = proj.normal_W;

@@ -45,7 +45,10 @@ struct ContactSample {
 // cable radius), so no Gauss point is projected on a far body.
 class PenaltyContact {
  public:
+  // A cable of `elements` equal elements of element_length_m.
   PenaltyContact(int elements, double element_length_m, const ContactSettings& settings);
+  // A cable whose nodes sit at these reference arc lengths (strictly increasing).
+  PenaltyContact(std::vector<double> node_s_m, const ContactSettings& settings);
 
   [[nodiscard]] const ContactSettings& settings() const { return settings_; }
 
@@ -80,14 +83,15 @@ class PenaltyContact {
   [[nodiscard]] double smallest_feature_size() const;
 
  private:
-  bool element_overlaps(const Vec12& q, const Aabb& body_bounds) const;
+  bool element_overlaps(int e, const Vec12& q, const Aabb& body_bounds) const;
+  [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
 
   ContactSettings settings_;
   double penalty_scale_ = 1.0;
   int elements_;
-  double element_length_m_;
+  std::vector<double> node_s_;
   GaussRule rule_;
-  std::array<HermiteBasis, GaussRule::kMaxPoints> basis_{};
+  std::vector<std::array<HermiteBasis, GaussRule::kMaxPoints>> basis_;  // per element
   std::vector<const ContactBody*> bodies_;
   std::vector<Aabb> body_bounds_;
   std::vector<int> candidates_;       // elements_ x bodies_ table

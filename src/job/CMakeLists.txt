@@ -2,6 +2,7 @@ find_package(yaml-cpp REQUIRED)
 
 wiresim_library(wiresim_job
   SOURCES
+    cable_mesh.cc
     cable_section.cc
     diagnostics.cc
     links.cc

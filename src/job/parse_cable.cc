@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "job/cable_mesh.h"
 #include "job/sections.h"
 #include "job/suggest.h"
 
@@ -162,6 +163,12 @@ std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size
   if (const auto v = map.require("attachments")) {
     if (auto a = parse_attachments(ctx, *v, cc, length, length_value))
       cable.attachments = std::move(*a);
+  }
+  if (cable.elements < cable_spans(cable)) {
+    report(ctx.diag, member_or_self(value, "elements"),
+           fmt::format("{} element(s) cannot mesh the {} spans between the attachments and the "
+                       "ends (the mesh has a node at every attachment): use at least {}",
+                       cable.elements, cable_spans(cable), cable_spans(cable)));
   }
   if (const auto v = map.get("contact")) cable.contact = parse_contact(ctx, *v, cc);
   if (const auto v = map.get("loads")) parse_loads(ctx, *v, length, cable);

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "job/cable_mesh.h"
+
 namespace wiresim {
 namespace {
 
@@ -28,21 +30,12 @@ NewtonSettings newton_settings(const SolverSpec& solver) {
 
 CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     : spec_(spec), bodies_(bodies), gravity_W_(job.gravity_W.normalized()) {
-  model_ = std::make_unique<CableModel>(cable_section(spec), spec.length_m, spec.elements,
+  model_ = std::make_unique<CableModel>(cable_section(spec), cable_node_s(spec),
                                         spec.gauss_points);
   system_ = std::make_unique<CableSystem>(*model_);
   constraints_ = Constraints(model_->nodes());
-  const double h = model_->element_length();
-
-  for (const AttachmentSpec& a : spec.attachments) {
-    const int node = static_cast<int>(std::lround(a.s_m / h));
-    if (!nodes_.empty() && node <= nodes_.back()) {
-      throw std::invalid_argument("cable '" + spec.name + "': attachments '" + a.name +
-                                  "' and the one before it fall on the same node; use more "
-                                  "elements");
-    }
-    nodes_.push_back(node);
-  }
+  // The mesh has a node at every attachment (job/cable_mesh.h).
+  for (const AttachmentSpec& a : spec.attachments) nodes_.push_back(model_->nearest_node(a.s_m));
   targets_.resize(nodes_.size());
 
   const Eigen::Vector3d weight_N_m = spec.weight_per_length_N_m * job.gravity_W.normalized();
@@ -52,7 +45,7 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     loads_.line_loads.push_back({[f](double) { return f; }});
   }
   for (const PointForceSpec& force : spec.point_forces) {
-    loads_.point_forces.push_back({static_cast<int>(std::lround(force.s_m / h)), force.force_N});
+    loads_.point_forces.push_back({model_->nearest_node(force.s_m), force.force_N});
   }
 
   const std::vector<const ContactBody*> touched = bodies.for_cable(spec, body_indices_);
@@ -65,18 +58,19 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     settings.curvature_term = spec.contact.curvature_term;
     settings.smoothing_m = spec.contact.smoothing_m < 0.0 ? 0.25 * spec.radius_m
                                                            : spec.contact.smoothing_m;
-    contact_ = std::make_unique<PenaltyContact>(spec.elements, h, settings);
+    contact_ = std::make_unique<PenaltyContact>(model_->node_arc_lengths(), settings);
     contact_->set_bodies(touched);
-    // A clamp sitting on a link's surface must not fight it: no contact next to attachments.
-    const double ignore = spec.contact.ignore_near_attachments_m < 0.0
-                              ? h
-                              : spec.contact.ignore_near_attachments_m;
-    const double slack = 1e-9 * h;
-    for (int e = 0; e < spec.elements; ++e) {
-      for (const AttachmentSpec& a : spec.attachments) {
-        if (e * h < a.s_m + ignore - slack && (e + 1) * h > a.s_m - ignore + slack) {
-          contact_->set_element_active(e, false);
-        }
+    // A clamp sitting on a link's surface must not fight it: no contact next to attachments
+    // (by default on the elements that meet at the attachment's node).
+    const double ignore = spec.contact.ignore_near_attachments_m;
+    const double slack = 1e-9 * model_->shortest_element_length();
+    for (int e = 0; e < model_->elements(); ++e) {
+      for (size_t a = 0; a < nodes_.size(); ++a) {
+        const bool next_to = e == nodes_[a] - 1 || e == nodes_[a];
+        const double s_a = spec.attachments[a].s_m;
+        const bool within = ignore >= 0.0 && model_->node_s(e) < s_a + ignore - slack &&
+                            model_->node_s(e + 1) > s_a - ignore + slack;
+        if (ignore < 0.0 ? next_to : within) contact_->set_element_active(e, false);
       }
     }
     system_->set_contact(contact_.get());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "job/cable_mesh.h"
 #include "sim/json_writer.h"
 #include "sim/step_metrics.h"
 
@@ -137,6 +138,7 @@ std::string results_json(const Job& job, const RunResult& result) {
   for (const CableSpec& c : job.cables) {
     w.begin_object().key("name").value(c.name).key("radius").value(c.radius_m);
     w.key("length").value(c.length_m).key("elements").value(c.elements);
+    w.key("node_s").value(cable_node_s(c));
     w.key("attachments").begin_array();
     for (const AttachmentSpec& a : c.attachments) {
       w.begin_object().key("name").value(a.name).key("s").value(a.s_m).key("link").value(a.link);

@@ -11,11 +11,16 @@
 
 namespace wiresim {
 
-// A cable of reference length length_m split into `elements` equal elements, DOFs laid out as in
-// beam/dof_layout.h.
+// A cable of reference length L split into elements, DOFs laid out as in beam/dof_layout.h.
+// Invariant: node arc lengths 0 = s_0 < s_1 < ... < s_n = L.
 class CableModel {
  public:
+  // `elements` equal elements.
   CableModel(const Section& section, double length_m, int elements, int gauss_points = 6,
+             AxialStrain axial_strain = AxialStrain::kMinimallyConstrained);
+  // Nodes at the given reference arc lengths (a mesh with a node at every clamp, see
+  // job/cable_mesh.h). Throws std::invalid_argument unless they increase strictly from 0.
+  CableModel(const Section& section, std::vector<double> node_s_m, int gauss_points = 6,
              AxialStrain axial_strain = AxialStrain::kMinimallyConstrained);
 
   [[nodiscard]] const Section& section() const { return section_; }
@@ -23,14 +28,19 @@ class CableModel {
   [[nodiscard]] int elements() const { return static_cast<int>(elements_.size()); }
   [[nodiscard]] int nodes() const { return elements() + 1; }
   [[nodiscard]] int dofs() const { return kDofsPerNode * nodes(); }
-  [[nodiscard]] double element_length() const { return length_m_ / elements(); }
+  [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
+  [[nodiscard]] double shortest_element_length() const { return shortest_; }
+  [[nodiscard]] double mean_element_length() const { return length_m_ / elements(); }
   [[nodiscard]] const BeamElement& element(int e) const { return elements_[e]; }
   // Reference arc length of node i, m.
-  [[nodiscard]] double node_s(int node) const { return node * element_length(); }
+  [[nodiscard]] double node_s(int node) const { return node_s_[node]; }
+  [[nodiscard]] const std::vector<double>& node_arc_lengths() const { return node_s_; }
   // Reference arc length of the point xi of element e, m.
   [[nodiscard]] double element_s(int e, double xi) const {
-    return (e + 0.5 * (1.0 + xi)) * element_length();
+    return node_s_[e] + 0.5 * (1.0 + xi) * element_length(e);
   }
+  // The node nearest to arc length s (the lower one of a tie).
+  [[nodiscard]] int nearest_node(double s_m) const;
 
   // The element nodal vector q = [x1, t1, x2, t2] of element e in the global state u.
   [[nodiscard]] static Vec12 element_dofs(const Eigen::VectorXd& u, int e) {
@@ -43,6 +53,8 @@ class CableModel {
  private:
   Section section_;
   double length_m_;
+  std::vector<double> node_s_;
+  double shortest_;
   std::vector<BeamElement> elements_;
 };
 

@@ -115,9 +115,9 @@ void NewtonSolver::to_local(const Constraints& constraints) {
 
 double NewtonSolver::weighted_norm(const Eigen::VectorXd& v, const Constraints& constraints,
                                    bool free) const {
-  // Tangent rows are conjugate to a unitless tangent (N m); dividing by the element length puts
+  // Tangent rows are conjugate to a unitless tangent (N m); dividing by an element length puts
   // them in newtons like the position rows.
-  const double inv_h = 1.0 / system_.model().element_length();
+  const double inv_h = 1.0 / system_.model().mean_element_length();
   double sum = 0.0;
   for (int a = 0; a < constraints.nodes(); ++a) {
     const NodeConstraint& c = constraints.node(a);
@@ -138,7 +138,6 @@ double NewtonSolver::limit_increment() {
   }
   if (!std::isfinite(limit)) return 1.0;
   const CableModel& model = system_.model();
-  const double eighth = model.element_length() / 8.0;
   double largest = 0.0;
   for (int i = 0; i < model.nodes(); ++i) {
     largest = std::max(largest, step_.segment<3>(kDofsPerNode * i).norm());
@@ -147,7 +146,8 @@ double NewtonSolver::limit_increment() {
     const int i0 = kDofsPerNode * e;
     // r(xi = 0) = (x1 + x2) / 2 + l (t1 - t2) / 8
     const Vec3 mid = 0.5 * (step_.segment<3>(i0) + step_.segment<3>(i0 + 6)) +
-                     eighth * (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
+                     (model.element_length(e) / 8.0) *
+                         (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
     largest = std::max(largest, mid.norm());
   }
   if (largest <= limit) return 1.0;
@@ -303,9 +303,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     const double reaction_scale = weighted_norm(local_residual_, constraints, false);
     report.force_scale_N = std::max({dead_scale, reaction_scale, bending_scale});
     // The residual cannot be smaller than the axial force of a few ulps of the coordinates: its
-    // floor grows with |x|_max / h. Asking for less would stall a large model at round-off.
+    // floor grows with |x|_max / h (the shortest h). Asking for less would stall a large model
+    // at round-off.
     const double roundoff_floor = kRoundoffUlps * std::numeric_limits<double>::epsilon() * axial_stiffness *
-                                  std::sqrt(double(nodes)) * coordinate_scale(u) / model.element_length();
+                                  std::sqrt(double(nodes)) * coordinate_scale(u) / model.shortest_element_length();
     const double free_residual = weighted_norm(local_residual_, constraints, true);
     const double relative_residual = free_residual / report.force_scale_N;
     report.relative_residual = relative_residual;

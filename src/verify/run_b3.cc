@@ -27,7 +27,7 @@ B3Row run_b3(int gauss_points, int elements) {
   settings.penalty_N_m2 = kPenalty;
   settings.gauss_points = gauss_points;
   settings.cable_radius_m = kRadius;
-  PenaltyContact contact(elements, model.element_length(), settings);
+  PenaltyContact contact(model.node_arc_lengths(), settings);
   contact.set_bodies({&floor});
   system.set_contact(&contact);
 

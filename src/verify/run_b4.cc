@@ -34,7 +34,7 @@ B4Row run_b4(int elements, int steps, bool curvature_term) {
   settings.penalty_N_m2 = penalty;
   settings.cable_radius_m = kBeamRadius;
   settings.curvature_term = curvature_term;
-  PenaltyContact contact(elements, model.element_length(), settings);
+  PenaltyContact contact(model.node_arc_lengths(), settings);
   contact.set_bodies({&cylinder});
   system.set_contact(&contact);
   system.set_loads(Loads{}, 1.0);

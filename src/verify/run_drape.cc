@@ -44,7 +44,7 @@ Drape drape_over(const ContactBody& body, const CableModel& model) {
   ContactSettings settings;
   settings.penalty_N_m2 = kPenalty;
   settings.cable_radius_m = kCableRadius;
-  PenaltyContact contact(model.elements(), model.element_length(), settings);
+  PenaltyContact contact(model.node_arc_lengths(), settings);
   contact.set_bodies({&body});
   system.set_contact(&contact);
   NewtonSettings newton_settings;

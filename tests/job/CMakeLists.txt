@@ -1,6 +1,7 @@
 wiresim_test(test_job
   SOURCES
     bodies_test.cc
+    cable_mesh_test.cc
     cable_test.cc
     configs_test.cc
     diagnostics_test.cc

@@ -41,6 +41,15 @@ TEST(JobCable, IntermediateSegmentTooShortPointsAtItsS) {
                       "is 0.5 m long, but they are 1 m apart");
 }
 
+TEST(JobCable, FewerElementsThanSpansBetweenTheAttachments) {
+  // Held at s = 0, 1 and 2 m: two spans, and the mesh has a node at every attachment.
+  const std::string job = test::with(three_attachments("{position: [1, 0, 0], s: 1}"),
+                                     "    length: 2\n", "    length: 2\n    elements: 1\n");
+  expect_single_error(job, 4, 15, "cables[0].elements",
+                      "1 element(s) cannot mesh the 2 spans between the attachments and the ends "
+                      "(the mesh has a node at every attachment): use at least 2");
+}
+
 TEST(JobCable, ZeroTangent) {
   expect_single_error(
       world_job_with("[0, 0, 0], tangent: [1, 0, 0]", "[0, 0, 0], tangent: [0, 0, 0]"), 7, 40,

@@ -11,8 +11,7 @@ namespace {
 // Residual = gradient of the total energy and tangent = gradient of the residual for a randomly
 // deformed 5-element cable with a line load, a point force and a point moment (central
 // differences, relative error < 1e-6).
-TEST(CableSystem, ResidualAndTangentAreConsistentWithTheEnergy) {
-  const CableModel model(Section::from_stiffness(40.0, 1.5, 0.02), 2.0, 5);
+void expect_consistent_with_the_energy(const CableModel& model) {
   CableSystem system(model);
   Loads loads;
   loads.line_loads.push_back({[](double s) { return Vec3(0.1 * s, -2.0, 0.5 * std::sin(s)); }});
@@ -56,6 +55,16 @@ TEST(CableSystem, ResidualAndTangentAreConsistentWithTheEnergy) {
       }
     }
   }
+}
+
+TEST(CableSystem, ResidualAndTangentAreConsistentWithTheEnergy) {
+  expect_consistent_with_the_energy(CableModel(Section::from_stiffness(40.0, 1.5, 0.02), 2.0, 5));
+}
+
+// The same on a graded mesh (elements of 0.1 to 0.8 m, as a node at every clamp gives).
+TEST(CableSystem, GradedMeshIsConsistentWithTheEnergy) {
+  expect_consistent_with_the_energy(
+      CableModel(Section::from_stiffness(40.0, 1.5, 0.02), {0.0, 0.1, 0.5, 1.3, 1.7, 2.0}));
 }
 
 TEST(CableSystem, DeadLoadIsTheConsistentNodalForce) {

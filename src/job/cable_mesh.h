@@ -1,0 +1,21 @@
+// The finite-element mesh of a cable: where its nodes are.
+#pragma once
+
+#include <vector>
+
+#include "job/job.h"
+
+namespace wiresim {
+
+// Reference arc lengths of the cable's nodes, 0 ... length: a node at every attachment's s
+// (where the clamp acts, exactly), and the job's element count spread over the spans between
+// them so that the longest element is as short as it can be (elements are as even as the
+// attachments allow). Throws std::invalid_argument naming the cable when there are fewer elements
+// than spans.
+[[nodiscard]] std::vector<double> cable_node_s(const CableSpec& cable);
+
+// The number of spans the attachments cut the cable into (free ends included): the fewest
+// elements a mesh can have.
+[[nodiscard]] int cable_spans(const CableSpec& cable);
+
+}  // namespace wiresim
