@@ -1,3 +1,5 @@
+find_package(Threads REQUIRED)
+
 wiresim_library(wiresim_sim
   SOURCES
     attachment_clearance.cc
@@ -16,4 +18,5 @@ wiresim_library(wiresim_sim
     wiresim_contact
     nlohmann_json::nlohmann_json
     fmt::fmt
+    Threads::Threads
 )

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <exception>
 #include <memory>
+#include <thread>
 
 #include "robot/slerp.h"
 #include "sim/bodies.h"
@@ -13,14 +15,26 @@
 namespace wiresim {
 namespace {
 
+// What one cable's solve moves along its path: the robot and the bodies. Every cable has its own,
+// so the cables (independent of each other) can be solved on threads of their own.
+struct World {
+  explicit World(const Job& job) : motion(job), bodies(job) { bodies.place(motion); }
+  void move_to(double time_s) {
+    motion.evaluate(time_s);
+    bodies.place(motion);
+  }
+  Motion motion;
+  Bodies bodies;
+};
+
 // Collects one step over all cables; a failure anywhere stops the run.
 class Runner {
  public:
   Runner(const Job& job, const StepObserver& observer)
-      : job_(job), observer_(observer), motion_(job), bodies_(job) {
-    bodies_.place(motion_);
+      : job_(job), observer_(observer), motion_(job) {
     for (const CableSpec& cable : job.cables) {
-      cables_.push_back(std::make_unique<CableRun>(job, cable, bodies_));
+      worlds_.push_back(std::make_unique<World>(job));
+      cables_.push_back(std::make_unique<CableRun>(job, cable, worlds_.back()->bodies));
     }
   }
 
@@ -40,7 +54,7 @@ class Runner {
   // Where every attachment is at t0, and the straight cable the run starts from.
   void mount() {
     motion_.evaluate(motion_.start_time());
-    bodies_.place(motion_);
+    for (auto& world : worlds_) world->move_to(motion_.start_time());
     mounted_.resize(cables_.size());
     straight_.resize(cables_.size());
     for (size_t c = 0; c < cables_.size(); ++c) {
@@ -133,13 +147,11 @@ class Runner {
     for (int k = 1; k <= plan.num_steps(); ++k) {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
-        s.move_world = [this](double t) {
-          motion_.evaluate(t);
-          bodies_.place(motion_);
-        };
-        s.targets = [this, c](double, std::vector<AttachmentTarget>& out) {
+        World& world = *worlds_[c];
+        s.move_world = [&world](double t) { world.move_to(t); };
+        s.targets = [this, c, &world](double, std::vector<AttachmentTarget>& out) {
           const std::vector<AttachmentSpec>& specs = cables_[c]->spec().attachments;
-          for (size_t i = 0; i < out.size(); ++i) out[i] = motion_.target(specs[i]);
+          for (size_t i = 0; i < out.size(); ++i) out[i] = world.motion.target(specs[i]);
         };
         return s;
       };
@@ -150,11 +162,31 @@ class Runner {
     return true;
   }
 
+  // Advances every cable over [from, to]: cable 0 on this thread, each other one on a thread of
+  // its own (they share nothing; the result does not depend on the threads).
   template <typename MakeSetup>
   bool step(Phase phase, double from, double to, const MakeSetup& make_setup, double time_s) {
-    std::vector<StepOutcome> outcomes;
+    std::vector<PhaseSetup> setups;
+    for (size_t c = 0; c < cables_.size(); ++c) setups.push_back(make_setup(c));
+    std::vector<StepOutcome> outcomes(cables_.size());
+    std::vector<std::exception_ptr> errors(cables_.size());
+    const auto advance = [&](size_t c) {
+      try {
+        outcomes[c] = cables_[c]->advance(from, to, setups[c]);
+      } catch (...) {
+        errors[c] = std::current_exception();
+      }
+    };
+    {
+      std::vector<std::jthread> others;
+      for (size_t c = 1; c < cables_.size(); ++c) others.emplace_back(advance, c);
+      advance(0);
+    }
+    for (const std::exception_ptr& error : errors) {
+      if (error) std::rethrow_exception(error);
+    }
     for (size_t c = 0; c < cables_.size(); ++c) {
-      const StepOutcome outcome = cables_[c]->advance(from, to, make_setup(c));
+      const StepOutcome& outcome = outcomes[c];
       if (!outcome.converged) {
         const int index = static_cast<int>(result_.steps.size());
         result_.summary.failure = fmt::format(
@@ -167,7 +199,6 @@ class Runner {
             describe(outcome.last.outcome), outcome.last.iterations);
         return false;
       }
-      outcomes.push_back(outcome);
     }
     record(phase, to, time_s, outcomes);
     return true;
@@ -209,8 +240,8 @@ class Runner {
 
   const Job& job_;
   const StepObserver& observer_;
-  Motion motion_;
-  Bodies bodies_;
+  Motion motion_;  // the robot as the steps record it; each cable moves its own World
+  std::vector<std::unique_ptr<World>> worlds_;  // per cable
   std::vector<std::unique_ptr<CableRun>> cables_;
   std::vector<std::vector<AttachmentTarget>> mounted_;
   std::vector<std::vector<AttachmentTarget>> straight_;

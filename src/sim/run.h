@@ -41,7 +41,8 @@ using StepObserver = std::function<void(const StepResult& step, int planned_step
 
 // Runs every step of the job. Never throws for a solver failure: the result then holds every
 // converged step and summary.ok = false with the reason. Deterministic: the same job gives the
-// same result bit for bit. Cables are independent of each other and solved one after the other.
+// same result bit for bit. Cables are independent of each other; each is solved on a thread of its
+// own (the result does not depend on the threads).
 [[nodiscard]] RunResult run_job(const Job& job, const StepObserver& observer = {});
 
 }  // namespace wiresim

@@ -97,5 +97,30 @@ TEST(ConfigsRun, Ur10eRunsThroughItsSnapThroughsInEquilibrium) {
   }
 }
 
+// Cables are independent and solved on threads of their own: two cables in one job give, bit for
+// bit, what each gives alone.
+TEST(ConfigsRun, TwoCablesGiveWhatEachGivesAlone) {
+  const Job b5 = load_job(config("thesis_robot_b5.yaml"));
+  Job coarse = b5;
+  coarse.cables[0].name = "coarse";
+  coarse.cables[0].elements = 12;
+  Job both = b5;
+  both.cables.push_back(coarse.cables[0]);
+  const RunResult alone_a = run_job(b5);
+  const RunResult alone_b = run_job(coarse);
+  const RunResult together = run_job(both);
+  ASSERT_TRUE(together.summary.ok) << together.summary.failure;
+  ASSERT_EQ(together.steps.size(), alone_a.steps.size());
+  ASSERT_EQ(together.steps.size(), alone_b.steps.size());
+  for (size_t k = 0; k < together.steps.size(); ++k) {
+    const StepResult& step = together.steps[k];
+    ASSERT_EQ(step.cables.size(), 2u);
+    EXPECT_EQ(step.cables[0].nodes_W, alone_a.steps[k].cables[0].nodes_W) << "step " << k;
+    EXPECT_EQ(step.cables[1].nodes_W, alone_b.steps[k].cables[0].nodes_W) << "step " << k;
+    EXPECT_EQ(step.iterations,
+              alone_a.steps[k].cables[0].iterations + alone_b.steps[k].cables[0].iterations);
+  }
+}
+
 }  // namespace
 }  // namespace wiresim
