@@ -9,8 +9,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-extern char** environ;
-
 namespace wiresim::render {
 namespace {
 
@@ -19,6 +17,7 @@ namespace fs = std::filesystem;
 // Runs argv[0] from PATH with stdin closed off; returns its exit status (-1 if it did not run).
 int run_program(const std::vector<std::string>& args) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
