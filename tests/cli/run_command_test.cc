@@ -106,4 +106,35 @@ TEST_F(RunCommand, ExistingOutputIsReplacedOnlyByASuccessfulRunOrAFinishedFailur
   EXPECT_TRUE(fs::exists(out / "results.json"));
 }
 
+// A clamp 45 mm inside a ball (cable radius 5 mm) is a job problem the solver cannot see:
+// `validate` and `run` say so, and the run still goes ahead.
+TEST_F(RunCommand, AClampInsideABodyIsAWarning) {
+  const fs::path job = dir_ / "ball.yaml";
+  std::ofstream(job) << R"(name: ball
+bodies:
+  - {name: ball, sphere: {center: [0, 0, 0], radius: 0.1}}
+cables:
+  - name: rope
+    length: 1.0
+    radius: 0.005
+    youngs_modulus: 1.0e9
+    weight_per_length: 1
+    attachments:
+      - {name: a, position: [-0.6, 0, 0], tangent: [1, 0, 0]}
+      - {name: b, position: [0, 0, 0.06]}
+render: {enabled: false}
+)";
+  const std::string warning =
+      "cable 'rope': attachment 'b' holds the cable 45.0 mm inside body 'ball' at t = 0.000 s";
+  const CommandRun validate = wiresim("validate " + job.string());
+  EXPECT_EQ(validate.exit_code, 0) << validate.out;
+  EXPECT_NE(validate.out.find("warning: " + warning), std::string::npos) << validate.out;
+  const fs::path out = dir_ / "out_ball";
+  const CommandRun run = wiresim("run -q " + job.string() + " -o " + out.string());
+  EXPECT_NE(run.out.find(warning), std::string::npos) << run.out;
+  std::ifstream in(out / "report.md");
+  const std::string report(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(report.find("## Warnings\n\n- " + warning), std::string::npos) << report;
+}
+
 }  // namespace
