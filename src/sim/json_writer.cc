@@ -20,33 +20,18 @@ void JsonWriter::before_value() {
   }
 }
 
-JsonWriter& JsonWriter::begin_object() {
+JsonWriter& JsonWriter::open(char bracket) {
   before_value();
-  out_.push_back('{');
+  out_.push_back(bracket);
   has_elements_.push_back(false);
   return *this;
 }
 
-JsonWriter& JsonWriter::end_object() {
+JsonWriter& JsonWriter::close(char bracket) {
   has_elements_.pop_back();
   if (break_pending_) out_.push_back('\n');
   break_pending_ = false;
-  out_.push_back('}');
-  return *this;
-}
-
-JsonWriter& JsonWriter::begin_array() {
-  before_value();
-  out_.push_back('[');
-  has_elements_.push_back(false);
-  return *this;
-}
-
-JsonWriter& JsonWriter::end_array() {
-  has_elements_.pop_back();
-  if (break_pending_) out_.push_back('\n');
-  break_pending_ = false;
-  out_.push_back(']');
+  out_.push_back(bracket);
   return *this;
 }
 
