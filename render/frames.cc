@@ -55,6 +55,7 @@ std::string field_label(ColourField field) {
 // Everything fixed over the sequence: body meshes, the field range, the camera bounds.
 struct SequenceContext {
   std::vector<std::shared_ptr<const RenderMesh>> meshes;  // per job body (null unless a mesh)
+  std::vector<std::vector<double>> node_s;                // per cable: its mesh
   double field_max = 0.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
@@ -66,14 +67,14 @@ double min_bend_radius(const CableSpec& cable) {
   return 20.0 * cable.radius_m;
 }
 
-std::vector<double> dense_field(const Job& job, const CableSpec& spec, const CableStepResult& c,
+std::vector<double> dense_field(const Job& job, const CableSpec& spec,
+                                const std::vector<double>& node_s, const CableStepResult& c,
                                 int samples) {
   std::vector<double> field(static_cast<size_t>(samples), 0.0);
   const ColourField kind = job.render.field;
   if (kind == ColourField::kContactForce) {
     // Samples are equally spaced in each element's xi (like the section samples and the tube's
     // rings), elements possibly of different lengths.
-    const std::vector<double> node_s = cable_node_s(spec);
     const int elements = static_cast<int>(node_s.size()) - 1;
     for (const ContactResult& k : c.contact) {
       const int e = std::clamp(k.element, 0, elements - 1);
@@ -97,10 +98,11 @@ std::vector<double> dense_field(const Job& job, const CableSpec& spec, const Cab
   return field;
 }
 
-RenderCable tube(const Job& job, const CableSpec& spec, const CableStepResult& c) {
+// node_s: the cable's mesh (job/cable_mesh.h).
+RenderCable tube(const Job& job, const CableSpec& spec, const std::vector<double>& node_s,
+                 const CableStepResult& c) {
   RenderCable cable;
   cable.radius_m = spec.radius_m;
-  const std::vector<double> node_s = cable_node_s(spec);
   const int elements = static_cast<int>(c.nodes_W.size()) - 1;
   for (int e = 0; e < elements; ++e) {
     const double h = node_s[e + 1] - node_s[e];
@@ -121,7 +123,7 @@ RenderCable tube(const Job& job, const CableSpec& spec, const CableStepResult& c
   }
   cable.centreline_W.push_back(c.nodes_W.back());
   cable.tangents_W.push_back(c.tangents_W.back().normalized());
-  cable.field = dense_field(job, spec, c, static_cast<int>(cable.centreline_W.size()));
+  cable.field = dense_field(job, spec, node_s, c, static_cast<int>(cable.centreline_W.size()));
   return cable;
 }
 
@@ -158,16 +160,13 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
   for (size_t c = 0; c < step.cables.size(); ++c) {
     const CableSpec& spec = job.cables[c];
     const CableStepResult& result = step.cables[c];
-    scene.cables.push_back(tube(job, spec, result));
+    const std::vector<double>& node_s = context.node_s[c];
+    scene.cables.push_back(tube(job, spec, node_s, result));
     for (double v : scene.cables.back().field) worst = std::max(worst, v);
     for (const ContactResult& k : result.contact) {
       scene.contacts.push_back({k.point_W, k.line_force_N_m, 1.2 * spec.radius_m});
     }
-    const std::vector<double> node_s = cable_node_s(spec);
-    for (const AttachmentSpec& a : spec.attachments) {
-      // The mesh has a node at every attachment (job/cable_mesh.h).
-      const int node = static_cast<int>(std::lower_bound(node_s.begin(), node_s.end(), a.s_m) -
-                                        node_s.begin());
+    for (const int node : attachment_nodes(spec, node_s)) {
       scene.clamps.push_back(
           {result.nodes_W[node], result.tangents_W[node].normalized(), 1.6 * spec.radius_m});
     }
@@ -200,6 +199,7 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
 
 SequenceContext sequence_context(const Job& job, const RunResult& result, Motion& motion) {
   SequenceContext context;
+  for (const CableSpec& cable : job.cables) context.node_s.push_back(cable_node_s(cable));
   for (const BodySpec& spec : job.bodies) {
     std::shared_ptr<const RenderMesh> mesh;
     if (spec.shape == BodyShape::kMesh) {
@@ -219,7 +219,7 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
         context.lo = context.lo.cwiseMin(p);
         context.hi = context.hi.cwiseMax(p);
       }
-      for (double v : dense_field(job, job.cables[c], step.cables[c], 64)) {
+      for (double v : dense_field(job, job.cables[c], context.node_s[c], step.cables[c], 64)) {
         context.field_max = std::max(context.field_max, v);
       }
     }

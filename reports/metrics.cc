@@ -59,12 +59,7 @@ CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
                                     &m.max_bending_stress_Pa, &m.max_strain, &m.min_bend_radius_m}) {
     section_worst->where = place_on_cable(spec, section_worst->s_m, node_s);
   }
-  // The mesh has a node at every attachment (job/cable_mesh.h).
-  std::vector<int> nodes;
-  for (const AttachmentSpec& a : spec.attachments) {
-    nodes.push_back(static_cast<int>(std::lower_bound(node_s.begin(), node_s.end(), a.s_m) -
-                                     node_s.begin()));
-  }
+  const std::vector<int> nodes = attachment_nodes(spec, node_s);
   for (size_t a = 0; a < c.reactions.size() && a < spec.attachments.size(); ++a) {
     const double s = spec.attachments[a].s_m;
     take_max(m.max_clamp_force_N, c.reactions[a].force_N.norm(), s, c.reactions[a].attachment);

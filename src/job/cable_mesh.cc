@@ -1,5 +1,6 @@
 #include "job/cable_mesh.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace wiresim {
@@ -17,6 +18,15 @@ std::vector<double> span_ends(const CableSpec& cable) {
 }
 
 }  // namespace
+
+std::vector<int> attachment_nodes(const CableSpec& cable, const std::vector<double>& node_s) {
+  std::vector<int> nodes;
+  for (const AttachmentSpec& a : cable.attachments) {
+    nodes.push_back(static_cast<int>(std::lower_bound(node_s.begin(), node_s.end(), a.s_m) -
+                                     node_s.begin()));
+  }
+  return nodes;
+}
 
 int cable_spans(const CableSpec& cable) { return static_cast<int>(span_ends(cable).size()) - 1; }
 

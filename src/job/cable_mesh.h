@@ -14,6 +14,10 @@ namespace wiresim {
 // than spans.
 [[nodiscard]] std::vector<double> cable_node_s(const CableSpec& cable);
 
+// The node of every attachment (in the cable's order) in a mesh from cable_node_s().
+[[nodiscard]] std::vector<int> attachment_nodes(const CableSpec& cable,
+                                                const std::vector<double>& node_s);
+
 // The number of spans the attachments cut the cable into (free ends included): the fewest
 // elements a mesh can have.
 [[nodiscard]] int cable_spans(const CableSpec& cable);
