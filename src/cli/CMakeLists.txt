@@ -1,5 +1,7 @@
 add_executable(wiresim
   command_compare.cc
+  command_render.cc
+  command_validate.cc
   command_run.cc
   command_verify.cc
   main.cc
