@@ -1,17 +1,18 @@
-# Default job: a 4 m dress pack on a KUKA KR 120 R2700 (SPEC B6, thesis 6.2.3 example 2).
-# Sources: ../shared/robot-cable-data.md, cited by section below. [S] = from a named source,
-# [C] = our documented choice (the thesis does not print its frames, radii or trajectory).
+# Default job: a 4 m dress pack on a KUKA KR 120 R2700 (benchmark B6: Barzanooni 2019, 6.2.3,
+# example 2). Sources: docs/robots.md, cited by section below. [S] = from a named public source,
+# [T] = from the thesis, [C] = our documented choice (the thesis does not print its frames,
+# radii or trajectory).
 name: KR 120 R2700 dress pack
 description: >-
-  SPEC B6 with the robot-cable-data.md section 1.3 DH table, envelope set T and the section 3
-  trajectory; realistic link-3 clamp on the forearm tube.
+  Thesis example 2 (6.2.3) with the DH table, envelope set T and trajectory of docs/robots.md
+  section 1; realistic link-3 clamp on the forearm tube.
 units: {angle: deg, length: mm}  # every length below is mm, every angle deg (forces stay SI)
 gravity: [0, 0, -1]              # direction only; the weight is weight_per_length
 
 robot:
   base: {position: [0, 0, 0], rpy: [0, 0, 0]}  # frame 0 = KUKA $ROBROOT on the floor, z up
   # Modified (Craig) DH, theta_i = sign_i * A_i + offset_i with the controller's A_i
-  # (robot-cable-data.md 1.3 [C], verified against the ros-industrial URDF [V]).
+  # (docs/robots.md 1.3 [C], verified against the ros-industrial URDF [V]).
   # Limits and speeds: KR 210 R2700 extra URDF (1.2 [S]); the KR 120 is faster, so these are
   # the conservative choice for the speed check.
   joints:
@@ -23,7 +24,7 @@ robot:
     # z6 points back into the wrist (1.3): the link-6 clamp then lies on the tool.
     - {name: A6, a: 0,    alpha: -90, d: -215, sign: 1,  offset: 0,  limits: [-350, 350], max_speed: 219}
 
-# Contact envelopes, set T of robot-cable-data.md section 2 [C]: capsules in DH link frames.
+# Contact envelopes, set T of docs/robots.md 1.4 [C]: capsules in DH link frames.
 bodies:
   - {name: floor, link: world, plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
   - {name: base_foot,     link: 0, capsule: {p0: [-300, -215, 190], p1: [-300, 215, 190], radius: 190}}
@@ -42,7 +43,7 @@ bodies:
   - {name: flange,        link: 6, capsule: {p0: [0, 0, 25],        p1: [0, 0, 10],       radius: 70}}
   - {name: tool_rod,      link: 6, capsule: {p0: [0, 0, 0],         p1: [0, 0, -185],     radius: 20}}
 
-# Waypoints of robot-cable-data.md section 3 [C]: the thesis key poses (SPEC B6, KUKA axis
+# Waypoints of docs/robots.md 1.6 [C]: the thesis key poses (table 6.4 [T], KUKA axis
 # values) at t = 37 k / 500 s for their steps k, then a hold to 37 s. Stop interpolation: a
 # cubic with zero end velocities per segment, so the robot rests at every key pose.
 trajectory:
@@ -60,40 +61,40 @@ trajectory:
 
 cables:
   - name: dress_pack
-    length: 4000             # SPEC B6: L = 4 m
-    elements: 25             # SPEC B6
+    length: 4000             # [T] L = 4 m
+    elements: 25             # [T]
     gauss_points: 6
-    radius: 20               # SPEC B5/B6: 0.02 m
+    radius: 20               # [T] 0.02 m
     youngs_modulus: 1.0e7    # Pa (SI whatever `units` says): EI = 1.26 N m^2, EA = 1.26e4 N
-    weight_per_length: 57    # N/m (5.81 kg/m, robot-cable-data.md section 5)
+    weight_per_length: 57    # N/m [T] (5.81 kg/m, docs/robots.md 1.7)
     attachments:
-      # SPEC B6 / thesis table 6.3: 100 mm before A3 on the upper arm, pointing back to A2.
+      # [T] table 6.3: 100 mm before A3 on the upper arm, pointing back to A2.
       - {name: upper_arm_clamp, link: 2, position: [1050, 0, 82.2], tangent: [-1, 0, 0]}
-      # robot-cable-data.md 1.4 "Doubtful" [C]: the thesis point (41, -300, 50) lies inside the
-      # real forearm tube and its tangent points across the forearm. As that note suggests, the
-      # clamp sits on top of the arm tube, tangent along the forearm toward the wrist. The note's
+      # docs/robots.md 1.5 [C]: the thesis point (41, -300, 50) lies inside the real forearm
+      # tube and its tangent points across the forearm, so the clamp sits on top of the arm
+      # tube, tangent along the forearm toward the wrist. A first choice of
       # x = 41 - 160 = -119 is 78 mm *below* the axis-4 line (x3 = -41), 17 mm inside the
       # slim (set T, r = 75) tube once the 20 mm cable radius counts; x = +79 puts the centreline
       # 120 mm from the tube axis: the cable lies 25 mm clear of the tube [C].
       # s = 1.2 m [C]: the straight distance from the upper-arm clamp is 244-322 mm over the key
       # poses, so the elbow loop has room to bend at 10 d.
       - {name: forearm_clamp, link: 3, position: [79, -300, 0], tangent: [0, -1, 0], s: 1200}
-      # SPEC B6: on the tool, 80 mm in front of the flange face, t = (0, -1/2, -sqrt(3)/2).
+      # [T] table 6.3: on the tool, 80 mm in front of the flange face, t = (0, -1/2, -sqrt(3)/2).
       - {name: tool_clamp, link: 6, position: [30, 27.2, -80], tangent: [0, -0.5, -0.8660254037844386]}
     contact:
-      penalty: 1.0e6         # N/m^2 (SPEC B6: epsilon_c = 1e6)
+      penalty: 1.0e6         # N/m^2 ([T] epsilon_c = 1e6)
       # The force sets in smoothly over the first 5 mm (a quarter of the radius, the default):
       # with 25 elements (160 mm) the contact zone (EI/eps)^(1/4) = 33 mm is shorter than an
       # element, and Gauss points would otherwise jump in and out of contact between iterations.
       smoothing: auto
       bodies: all
       curvature_term: true
-      # robot-cable-data.md section 2: the link-2 clamp comes within 6-13 mm of the link-3
-      # envelopes at steps 234-433; ignore contact within one element of a clamp.
+      # docs/robots.md 1.4: the link-2 clamp comes within 6-13 mm of the link-3 envelopes at
+      # steps 234-433; ignore contact within one element of a clamp.
       ignore_near_attachments: auto
 
 solver:
-  init_steps: 40             # SPEC B6: 40 initialisation steps
+  init_steps: 40             # [T] 40 initialisation steps
   weight_steps: 5
   max_iterations: 30
   max_cutbacks: 10
@@ -101,7 +102,7 @@ solver:
   increment_tolerance: 1.0e-6
   max_increment: auto        # the smallest body's feature size (the 20 mm tool rod)
 
-# Pass/fail limits [C], from robot-cable-data.md section 5 where it has numbers.
+# Pass/fail limits [C], from the cable makers' rules of docs/robots.md 1.7 where they have numbers.
 limits:
   min_bend_radius: 10d       # dynamic robot cables: 10 x diameter = 400 mm here
   max_stress: 5.0e6          # Pa

@@ -1,4 +1,5 @@
-# SPEC B5 (thesis 6.2.3, example 1): the cable wraps around link 4 while joint 4 turns once.
+# Benchmark B5 (Barzanooni 2019, 6.2.3, example 1; docs/robots.md section 2): the cable wraps
+# around link 4 while joint 4 turns once.
 # DH rows from thesis table 6.2 (Craig's layout: row i lists d_i, a_i, alpha_i, and the
 # transform into frame i uses a_{i-1}, alpha_{i-1}), so a1 = 0.9, alpha1 = 90 deg sit in row 2.
 name: thesis robot B5
@@ -20,7 +21,7 @@ bodies:
   # capsule of radius 0.2 m leaves 0.024 m - 0.02 m (cable radius) = 4 mm of clearance there.
   - {name: forearm, link: 4, capsule: {p0: [0, 0, -1.9], p1: [0, 0, -0.1], radius: 0.2}}
 
-# Link 4 turns 2 pi in 100 steps (SPEC B5); every other joint stays at 0 [C]. The 100 s are a
+# Link 4 turns 2 pi in 100 steps (thesis); every other joint stays at 0 [C]. The 100 s are a
 # choice: the job is quasi-static, only the step count matters.
 trajectory:
   interpolation: stop
@@ -32,7 +33,7 @@ trajectory:
 
 cables:
   - name: cable
-    length: 4.0              # SPEC B5
+    length: 4.0              # thesis
     elements: 16
     radius: 0.02
     youngs_modulus: 1.0e7    # Pa
@@ -43,4 +44,4 @@ cables:
     contact: {penalty: 1.0e6}
 
 solver:
-  init_steps: 20             # SPEC B5
+  init_steps: 20             # thesis

@@ -1,6 +1,6 @@
-# Universal Robots UR10e with one cable from the base to the flange (robot-cable-data.md 4).
-# Standard DH from UR's published table [S], converted to modified DH (4.1 [V]). Capsules and
-# the cable layout are our choices (4.2, 4.3 [C]) and not yet checked against UR's dimension
+# Universal Robots UR10e with one cable from the base to the flange (docs/robots.md section 3).
+# Standard DH from UR's published table [S], converted to modified DH (3.1 [V]). Capsules and
+# the cable layout are our choices (3.2, 3.3 [C]) and not yet checked against UR's dimension
 # drawing, so treat contact results as indicative.
 name: UR10e single cable
 units: {angle: deg, length: mm}
@@ -35,24 +35,25 @@ trajectory:
 
 cables:
   - name: tool_cable
-    length: 2200             # 4.3 [C]
-    diameter: 16             # 4.3 [C]
+    length: 2200             # 3.3 [C]
+    diameter: 16             # 3.3 [C]
     elements: 20
-    # Single robot cable, OD 16 mm (section 5 [S*]): EI and EA given directly, in SI.
+    # Single robot cable, OD 16 mm (3.3, catalogue range [S]): EI and EA given directly, in SI.
     axial_stiffness: 2.0e4   # N
     bending_stiffness: 0.05  # N m^2
     mass_per_length: 0.35    # kg/m
     attachments:
-      # 4.3 [C]; s of the intermediate clamps [C]: the chords at the CSV poses are 270-285 mm
+      # 3.3 [C]; s of the intermediate clamps [C]: the chords at the CSV poses are 270-285 mm
       # (link 1 to 2), 370-630 mm (2 to 3) and 340-405 mm (3 to 6).
-      # Moved from 4.3's (0, -100, 50), which lies 40 mm inside the shoulder housing (link 2
-      # capsule along -y1): `wiresim validate` warned. Behind the shoulder, 12 mm clear [C].
+      # Moved from the first layout's (0, -100, 50), which lies 40 mm inside the shoulder
+      # housing (link 2 capsule along -y1): `wiresim validate` warned. Behind the shoulder,
+      # 12 mm clear [C].
       - {name: base_pin,      link: 1, position: [-110, -100, 0]}
       - {name: upper_arm,     link: 2, position: [-300, -70, 175], tangent: [-1, 0, 0], s: 450}
       - {name: forearm,       link: 3, position: [-300, -55, 40],  tangent: [-1, 0, 0], s: 1350}
-      # 4.3's (0, 50, -40) holds the cable 3 mm inside the flange capsule (r 45), and further
-      # out at z = -40 it enters wrist 1: a bracket on the tool, 40 mm in front of the flange
-      # face, 60 mm off the axis [C].
+      # The first layout's (0, 50, -40) holds the cable 3 mm inside the flange capsule (r 45),
+      # and further out at z = -40 it enters wrist 1: a bracket on the tool, 40 mm in front of
+      # the flange face, 60 mm off the axis [C].
       - {name: flange,        link: 6, position: [0, 60, 40],      tangent: [0, 0, 1]}
     contact: {penalty: 1.0e6, bodies: all}
     limits: {min_bend_radius: 10d}   # 160 mm

@@ -1,6 +1,6 @@
-# SPEC B4 (thesis 5.4.2, app. B): a beam twisted once around a rigid cylinder. The end at s = L
-# moves on a circle around the cylinder axis in 100 steps; the exact final shape is the helix
-# (h phi, r cos phi, r sin phi), phi in [0, 2 pi], with
+# Benchmark B4 (Barzanooni 2019, 5.4.2, app. B; docs/verification.md): a beam twisted once around
+# a rigid cylinder. The end at s = L moves on a circle around the cylinder axis in 100 steps; the
+# exact final shape is the helix (h phi, r cos phi, r sin phi), phi in [0, 2 pi], with
 #   r = R_b + R_c - |g0| = 0.019 (g0 = -0.1 R_b), h = sqrt((L / 2 pi)^2 - r^2) = 0.7955478601,
 #   epsilon_c = -EI h^2 r / ((h^2 + r^2)^3 g0) = 371.907803 N/m^2 with EI = E pi R_b^4 / 4.
 # End conditions that make the helix exact [C]: both ends are clamped with the helix tangent
@@ -133,4 +133,4 @@ cables:
 
 trajectory:
   duration: 1.0              # s; only the step count matters (quasi-static)
-  steps: 100                 # N = 100 (SPEC B4)
+  steps: 100                 # N = 100 (thesis)
