@@ -1,6 +1,6 @@
-// The product's speed against the thesis (SPEC B6: 9.9 Newton iterations per motion step and
-// 83.3 s for the KR 120 job on a 2.2 GHz i7 of 2011): the whole solve of the default job, and one
-// rendered and PNG-encoded 1280x720 frame of it.
+// The product's speed against the thesis (6.2.3, example 2: 9.9 Newton iterations per motion
+// step and 83.3 s for the KR 120 job on a 2.2 GHz i7 of 2011): the whole solve of the default
+// job, and one rendered and PNG-encoded 1280x720 frame of it.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The torsion-free geometrically exact Kirchhoff beam element (Meier et al. 2015; SPEC §2).
+// The torsion-free geometrically exact Kirchhoff beam element (Meier, Popp, Wall 2015).
 #pragma once
 
 #include <Eigen/Core>

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
 
   wiresim::VerifyOptions verify;
   CLI::App* verify_cmd = app.add_subcommand(
-      "verify", "Run the verification suite (SPEC benchmarks with acceptance bounds)");
+      "verify", "Run the verification suite (the thesis' benchmarks with acceptance bounds)");
   verify_cmd->add_option("case", verify.case_name, "Case name or 'all' (see --list)")->default_val("all");
   verify_cmd->add_flag("--json", verify.json, "Print one JSON object per case instead of tables");
   verify_cmd->add_flag("--list", verify.list, "List the cases and exit");

@@ -1,4 +1,4 @@
-// Penalty contact of a cable's Gauss points with rigid bodies (GPTAS; SPEC §3).
+// Penalty contact of a cable's Gauss points with rigid bodies (GPTAS, thesis ch. 5).
 #pragma once
 
 #include <Eigen/Core>

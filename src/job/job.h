@@ -96,7 +96,7 @@ struct ContactSpec {
   double smoothing_m = -1.0;
   int gauss_points = 0;                  // 0 = the beam's rule
   // Gauss points within this arc length of a clamp or pin are ignored: a clamp sitting on a link
-  // surface must not fight it (robot-cable-data.md §2). Default (< 0): the two elements that
+  // surface must not fight it (docs/robots.md 1.4). Default (< 0): the two elements that
   // meet at the attachment's node.
   double ignore_near_attachments_m = -1.0;
 };

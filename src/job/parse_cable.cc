@@ -11,7 +11,7 @@
 namespace wiresim::job_detail {
 namespace {
 
-constexpr double kStandardGravity = 9.81;  // m/s^2, for mass_per_length (SPEC: 57 N/m = 5.81 kg/m)
+constexpr double kStandardGravity = 9.81;  // m/s^2, for mass_per_length (57 N/m = 5.81 kg/m)
 
 ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& cc) {
   ContactSpec c;

@@ -1,4 +1,4 @@
-// The `robot:` block: base and tool transforms and the modified-DH joint table (SPEC §5).
+// The `robot:` block: base and tool transforms and the modified-DH joint table (job-format.md).
 #include <limits>
 #include <set>
 #include <stdexcept>

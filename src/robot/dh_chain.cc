@@ -61,7 +61,8 @@ Eigen::Isometry3d DhChain::link_transform(const DhJoint& joint, double q) {
   const double d = joint.type == JointType::kPrismatic ? driven : joint.d;
   const double ct = std::cos(theta), st = std::sin(theta);
   const double ca = std::cos(joint.alpha_prev), sa = std::sin(joint.alpha_prev);
-  // SPEC §5 (6.2), written out so no intermediate products are formed.
+  // RotX(alpha) TransX(a) RotZ(theta) TransZ(d) (thesis eq. 6.2), written out so no
+  // intermediate products are formed.
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() << ct, -st, 0.0,  //
       st * ca, ct * ca, -sa,   //

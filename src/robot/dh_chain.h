@@ -1,4 +1,4 @@
-// Serial robot arm described by modified (Craig) Denavit-Hartenberg rows (SPEC §5, thesis 6.1).
+// Serial robot arm described by modified (Craig) Denavit-Hartenberg rows (Craig 2005; thesis 6.1).
 #pragma once
 
 #include <Eigen/Core>
@@ -35,7 +35,7 @@ struct DhJoint {
 };
 
 // Frame 0 is the robot base (KUKA $ROBROOT), placed in the world by X_W0. Frame n is the last
-// link (the flange for the tables in robot-cable-data.md); the tool frame T is fixed to it by
+// link (the flange for the tables in docs/robots.md); the tool frame T is fixed to it by
 // X_NT. Immutable after construction and thread-safe.
 class DhChain {
  public:

@@ -1,5 +1,5 @@
 // Solution step times for a trajectory: the user's uniform grid, refined where the robot moves
-// fast (SPEC §5, thesis 6.2.3), so no step moves a joint by more than a set increment.
+// fast (thesis 6.2.3), so no step moves a joint by more than a set increment.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Joint-space motion q(t) through timed waypoints, piecewise cubic (SPEC §5, thesis 6.2.3).
+// Joint-space motion q(t) through timed waypoints, piecewise cubic (thesis 6.2.3).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,7 +16,7 @@ struct Waypoint {
 
 enum class Interpolation {
   // Each segment is a cubic with zero velocity at both ends: the robot stops at every waypoint
-  // (the default KR 120 job, robot-cable-data.md §3). Peak speed 1.5 dq/dt at mid-segment.
+  // (the default KR 120 job, docs/robots.md 1.6). Peak speed 1.5 dq/dt at mid-segment.
   kStop,
   // One C2 cubic spline through all waypoints, at rest at the first and the last (clamped).
   kSpline,

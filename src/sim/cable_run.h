@@ -42,7 +42,7 @@ class CableRun {
   [[nodiscard]] const CableModel& model() const { return *model_; }
   [[nodiscard]] const std::vector<int>& attachment_nodes() const { return nodes_; }
 
-  // The straight, unstressed cable the run starts from (SPEC §4, wiring initialisation): through
+  // The straight, unstressed cable the run starts from (thesis 6.2.2, wiring init): through
   // the first attachment's target, horizontal, towards the last attachment. Also returns, per attachment, where it sits on that straight cable.
   void start_straight(const std::vector<AttachmentTarget>& mounted,
                       std::vector<AttachmentTarget>& on_straight);

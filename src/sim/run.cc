@@ -94,7 +94,7 @@ class Runner {
     return true;
   }
 
-  // Phase 2 (init, SPEC §4 wiring initialisation): the attachments travel from the straight
+  // Phase 2 (init, thesis 6.2.2 wiring initialisation): the attachments travel from the straight
   // cable to their mounted pose at t0 without contact (the straight cable may pass through links
   // and the floor); then contact is switched on with its penalty ramped from zero, so whatever
   // still overlaps a body is pushed out to the nearest surface gradually.

@@ -1,4 +1,4 @@
-// The whole simulation of a job (SPEC §4): wiring initialisation from the straight cable to its
+// The whole simulation of a job (thesis 6.2): wiring initialisation from the straight cable to its
 // mounted shape, the weight ramp, then the robot's motion under displacement control.
 #pragma once
 

@@ -29,7 +29,7 @@ struct ContactResult {
   Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();
 };
 
-// Section quantities at one point along the cable (post-processing of SPEC §2).
+// Section quantities at one point along the cable (thesis eq. 6.11, 6.12).
 struct SectionSample {
   double s_m = 0.0;
   double axial_strain = 0.0;

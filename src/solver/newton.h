@@ -22,7 +22,7 @@ struct NewtonSettings {
   // the tolerance means the same for a 1 mm signal cable and a 60 mm dress pack.
   double residual_tolerance = 1e-8;
   double increment_tolerance = 1e-6;
-  // Increment limiting (SPEC §3): an update that moves a node or element midpoint by more than
+  // Increment limiting (thesis 6.2): an update that moves a node or element midpoint by more than
   // this is scaled down to it, so the cable cannot jump through a body between two iterations.
   // It applies to every update, the displacement-control predictor included (the rest of the
   // prescribed motion is then applied by the next iterations).

@@ -82,7 +82,8 @@ CaseResult verify_b1() {
   result.name = "b1";
   result.passed = true;
   nlohmann::json rows = nlohmann::json::array();
-  std::string table = "B1 pure bending: relative L2 error (SPEC §6), quarter circle of radius 2L/pi\n";
+  std::string table =
+      "B1 pure bending (thesis 4.4.1): relative L2 error, quarter circle of radius 2L/pi\n";
   table += "(last column: the thesis element without minimally constrained strains, which locks)\n";
   table += fmt::format("{:>11} {:>9} {:>12} {:>12} {:>7} {:>14}\n", "L/R", "elements", "L2 error",
                        "bound", "iters", "thesis element");

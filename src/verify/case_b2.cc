@@ -72,7 +72,7 @@ CaseResult verify_b2() {
   result.name = "b2";
   result.passed = true;
   nlohmann::json rows = nlohmann::json::array();
-  std::string table = "B2 3D line load: 40 load steps (SPEC §6)\n";
+  std::string table = "B2 3D line load: 40 load steps (thesis 4.4.2)\n";
   table += fmt::format("{:>9} {:>6} {:>7} {:>9} {:>12} {:>12} {:>12}\n", "elements", "steps",
                        "iters", "per step", "mid x", "mid y", "mid z");
   std::vector<B2Row> all;

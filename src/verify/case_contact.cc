@@ -25,7 +25,7 @@ double order(double coarse, double fine, double ratio) {
 CaseResult verify_b3() {
   CaseResult result{"b3", true, {}, {}};
   nlohmann::json rows = nlohmann::json::array();
-  std::string text = "B3 contact patch test: beam on a plane, gap must be -p/eps (SPEC §6)\n";
+  std::string text = "B3 contact patch test: beam on a plane, gap must be -p/eps (thesis 5.4.1)\n";
   text += fmt::format("{:>13} {:>9} {:>15} {:>18}\n", "gauss points", "elements",
                       "contact points", "max rel gap error");
   for (int points = 1; points <= 6; ++points) {
@@ -50,7 +50,8 @@ CaseResult verify_b3() {
 CaseResult verify_b4() {
   CaseResult result{"b4", true, {}, {}};
   nlohmann::json rows = nlohmann::json::array();
-  std::string text = "B4 beam twisted around a rigid cylinder into a helix, 100 steps (SPEC §6)\n";
+  std::string text =
+      "B4 beam twisted around a rigid cylinder into a helix (thesis 5.4.2), 100 steps\n";
   text += fmt::format("{:>9} {:>12} {:>7} {:>9} {:>22}\n", "elements", "L2 error", "iters",
                       "per step", "per step w/o curvature");
   std::vector<B4Row> all;

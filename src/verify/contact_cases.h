@@ -1,4 +1,4 @@
-// The contact benchmarks of `wiresim verify` (SPEC §6 B3, B4) and the mesh-vs-analytic-body
+// The contact benchmarks of `wiresim verify` (B3, B4: thesis 5.4) and the mesh-vs-analytic-body
 // comparison, as plain functions the tests call with their own parameters.
 #pragma once
 

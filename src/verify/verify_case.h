@@ -1,4 +1,5 @@
-// The verification suite: SPEC benchmarks with their acceptance bounds (`wiresim verify`).
+// The verification suite: benchmarks with their acceptance bounds (`wiresim verify`,
+// docs/verification.md).
 #pragma once
 
 #include <nlohmann/json.hpp>

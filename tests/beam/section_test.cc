@@ -8,7 +8,7 @@ namespace wiresim {
 namespace {
 
 TEST(Section, CircularMatchesThesisCable) {
-  // Thesis cable (robot-cable-data.md §5): r = 20 mm, E = 1e7 Pa -> EI = 1.2566 N m^2, EA = 1.2566e4 N.
+  // Thesis cable (docs/robots.md 1.7): r = 20 mm, E = 1e7 Pa -> EI = 1.2566 N m^2, EA = 1.2566e4 N.
   const Section s = Section::circular(1e7, 0.02);
   EXPECT_NEAR(s.area_m2, std::numbers::pi * 4e-4, 1e-15);
   EXPECT_NEAR(s.bending_stiffness_Nm2, 1e7 * std::numbers::pi * 1.6e-7 / 4.0, 1e-12);

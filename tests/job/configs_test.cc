@@ -1,5 +1,5 @@
 // The example jobs in configs/ load, and their numbers arrive in SI as the files and the data
-// document (robot-cable-data.md) state them.
+// document (docs/robots.md) state them.
 #include <fstream>
 #include <iterator>
 #include <numbers>
@@ -70,7 +70,7 @@ TEST(JobConfigs, Kr120RobotInSi) {
   ASSERT_TRUE(job.robot);
   const std::vector<DhJoint>& j = job.robot->joints;
   ASSERT_EQ(j.size(), 6u);
-  // robot-cable-data.md 1.3: d1 = 675 mm, alpha1 = 90 deg, A3 offset 90 deg, d6 = -215 mm.
+  // docs/robots.md 1.3: d1 = 675 mm, alpha1 = 90 deg, A3 offset 90 deg, d6 = -215 mm.
   EXPECT_DOUBLE_EQ(j[0].d, 0.675);
   EXPECT_DOUBLE_EQ(j[1].a_prev, 0.350);
   EXPECT_DOUBLE_EQ(j[1].alpha_prev, std::numbers::pi / 2);
@@ -135,7 +135,7 @@ TEST(JobConfigs, Kr120BodiesTrajectoryAndCable) {
   ASSERT_TRUE(c.attachments[2].tangent_L);
   EXPECT_NEAR(c.attachments[2].tangent_L->norm(), 1.0, 1e-15);
   EXPECT_NEAR(c.attachments[2].tangent_L->z(), -std::sqrt(3.0) / 2, 1e-15);
-  // "10d" with d = 40 mm: 400 mm (robot-cable-data.md 5); the job keeps the factor.
+  // "10d" with d = 40 mm: 400 mm (docs/robots.md 1.7); the job keeps the factor.
   ASSERT_TRUE(c.limits.min_bend_radius_m);
   EXPECT_DOUBLE_EQ(*c.limits.min_bend_radius_m, 0.4);
   EXPECT_EQ(job.limits.min_bend_radius_diameters, 10.0);
@@ -151,7 +151,7 @@ TEST(JobConfigs, Kr120BodiesTrajectoryAndCable) {
 TEST(JobConfigs, Kr120ReachIsCheckedWithTheRobotAtTheFirstWaypoint) {
   // With the forearm clamp at s = 200 mm the first piece is shorter than the 244.2 mm between
   // the two clamps at step 0, a distance from an independent forward-kinematics script (the
-  // robot-cable-data.md 1.3 table at A = (0, -120, 140, 0, -20, 0) deg).
+  // docs/robots.md 1.3 table at A = (0, -120, 140, 0, -20, 0) deg).
   std::ifstream in(source_dir() / "configs" / "kr120_r2700.yaml");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // The script's clamp point was (-119, -300, 0) mm; the job now has it on top of the tube.
@@ -171,7 +171,7 @@ TEST(JobConfigs, ThesisB5) {
   const Job job = load_config("thesis_robot_b5.yaml");
   ASSERT_TRUE(job.robot);
   ASSERT_EQ(job.robot->joints.size(), 6u);
-  // SPEC B5: a2 = 3.0, alpha2 = pi in the row into frame 3; d4 = 2.0.
+  // Thesis table 6.2: a2 = 3.0, alpha2 = pi in the row into frame 3; d4 = 2.0.
   EXPECT_DOUBLE_EQ(job.robot->joints[2].a_prev, 3.0);
   EXPECT_DOUBLE_EQ(job.robot->joints[2].alpha_prev, std::numbers::pi);
   EXPECT_DOUBLE_EQ(job.robot->joints[3].d, 2.0);

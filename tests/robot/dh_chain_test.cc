@@ -61,7 +61,7 @@ TEST(DhChain, PrismaticJointWithBaseTransform) {
 }
 
 TEST(DhChain, LinkTransformIsTheSpecMatrix) {
-  // SPEC §5 (6.2) element by element, theta = 0.4, alpha = 0.7, a = 0.3, d = 0.25.
+  // Thesis eq. 6.2 element by element, theta = 0.4, alpha = 0.7, a = 0.3, d = 0.25.
   DhJoint j;
   j.a_prev = 0.3;
   j.alpha_prev = 0.7;

@@ -28,7 +28,7 @@ struct UrdfPoses {
   Eigen::Isometry3d X_W6;  // link_6: origin on the flange face.
 };
 
-// The ros-industrial kuka_experimental kr210r2700extra URDF (robot-cable-data.md §1.1, joint
+// The ros-industrial kuka_experimental kr210r2700extra URDF (docs/robots.md 1.1, joint
 // origins and axes exactly as in kr210r2700extra_macro.xacro), written as the URDF semantics
 // define it: X_parent_child = Trans(origin) Rot(axis, q). Nothing here uses DH.
 UrdfPoses urdf_kr210r2700extra(const Eigen::VectorXd& q) {
@@ -44,7 +44,7 @@ UrdfPoses urdf_kr210r2700extra(const Eigen::VectorXd& q) {
 }
 
 TEST(Kr120, HomePoseFlangeAndWristFromDataDocument) {
-  // robot-cable-data.md §1.3 checks: flange (1765, 0, 1784) mm, wrist (1550, 0, 1784) mm.
+  // docs/robots.md 1.3 checks: flange (1765, 0, 1784) mm, wrist (1550, 0, 1784) mm.
   const DhChain robot = test::kr120_r2700();
   const std::vector<Eigen::Isometry3d> X_WL = robot.link_poses(kuka_axes_deg(0, -90, 90, 0, 0, 0));
   ASSERT_EQ(X_WL.size(), 7u);

@@ -1,5 +1,5 @@
 // Built-in robots for the tests only (production robots live in YAML configs). Tables from
-// /work/shared/robot-cable-data.md, converted once here: mm -> m, deg -> rad.
+// docs/robots.md, converted once here: mm -> m, deg -> rad.
 #pragma once
 
 #include <numbers>
@@ -29,7 +29,7 @@ inline DhJoint revolute(const char* name, double a_prev_mm, double alpha_prev_de
   return j;
 }
 
-// KUKA KR 120 R2700: robot-cable-data.md §1.3 (table) and §1.2 (KR 210 R2700 extra limits).
+// KUKA KR 120 R2700: docs/robots.md 1.3 (table) and 1.2 (KR 210 R2700 extra limits).
 inline DhChain kr120_r2700() {
   return DhChain({
       revolute("A1", 0, 0, 675, -1, 0, -185, 185, 123),
@@ -41,7 +41,7 @@ inline DhChain kr120_r2700() {
   });
 }
 
-// Universal Robots UR10e: robot-cable-data.md §4.1, modified-DH table, UR data-sheet limits.
+// Universal Robots UR10e: docs/robots.md 3.1, modified-DH table, UR data-sheet limits.
 inline DhChain ur10e() {
   return DhChain({
       revolute("base", 0, 0, 180.7, 1, 0, -360, 360, 120),

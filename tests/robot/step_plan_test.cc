@@ -77,7 +77,7 @@ TEST(StepPlan, StepSizeGridEndsWithAShorterStep) {
 }
 
 TEST(StepPlan, Kr120DefaultJobOnTheThesisGrid) {
-  // Thesis grid t_k = 37 k / 500 s (robot-cable-data.md §1.4); waypoint 2.886 s is step 39.
+  // Thesis grid t_k = 37 k / 500 s (docs/robots.md 1.6); waypoint 2.886 s is step 39.
   // A1 peaks at 39 deg/s in the first segment: 2.9 deg per 0.074 s step, so with 1 degree that
   // stretch must be refined, while the slow middle segments (< 10 deg/s) keep one sub-step.
   const std::vector<Waypoint> w = {

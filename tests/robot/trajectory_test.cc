@@ -41,7 +41,7 @@ TEST(TrajectoryStop, ZeroVelocityAtInteriorWaypointsAndPeakIsOnePointFiveSlope) 
   EXPECT_NEAR(traj.velocity(2.0)[0], 0.0, 1e-15);
   EXPECT_NEAR(traj.velocity(2.0 - 1e-12)[0], 0.0, 1e-10);
   EXPECT_NEAR(traj.velocity(2.0 + 1e-12)[0], 0.0, 1e-10);
-  // Peak |qdot| = 1.5 |dq| / dt (robot-cable-data.md §3), at mid-segment.
+  // Peak |qdot| = 1.5 |dq| / dt (docs/robots.md 1.6), at mid-segment.
   EXPECT_NEAR(traj.peak_speed(0.0, 2.0)[0], 1.5 * 1.0 / 2.0, 1e-14);
   EXPECT_NEAR(traj.peak_speed(2.0, 2.5)[0], 1.5 * 2.0 / 0.5, 1e-14);
   EXPECT_NEAR(traj.peak_speed(-10.0, 10.0)[0], 6.0, 1e-14);
@@ -153,7 +153,7 @@ TEST(TrajectorySpline, PositionCheckFindsOvershootBetweenWaypoints) {
                   .empty());
 }
 
-// robot-cable-data.md §3: the default KR 120 job, in KUKA axis degrees.
+// docs/robots.md 1.6: the default KR 120 job, in KUKA axis degrees.
 std::vector<Waypoint> kr120_default_job() {
   const double rows[7][7] = {{0.000, 0, -120, 140, 0, -20, 0},
                              {2.886, -75.3, -55.7, 109.3, 14.2, -55.7, -8.2},

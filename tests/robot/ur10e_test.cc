@@ -12,7 +12,7 @@ using test::deg;
 
 // Classic (standard) DH, written independently of DhChain:
 // X_{i-1,i} = RotZ(theta_i) TransZ(d_i) TransX(a_i) RotX(alpha_i), with UR's official parameters
-// (robot-cable-data.md §4.1), in m and rad.
+// (docs/robots.md 3.1), in m and rad.
 Eigen::Isometry3d ur10e_standard_dh(const Eigen::VectorXd& q) {
   const double a[6] = {0, -0.6127, -0.57155, 0, 0, 0};
   const double d[6] = {0.1807, 0, 0, 0.17415, 0.11985, 0.11655};

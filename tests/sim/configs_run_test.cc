@@ -55,7 +55,7 @@ TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
 }
 
 TEST(ConfigsRun, B4JobEndsOnTheAnalyticHelix) {
-  // SPEC B4 written as a job (configs/benchmarks/b4_helix.yaml): the end clamp travels once
+  // B4 (thesis 5.4.2) as a job (configs/benchmarks/b4_helix.yaml): the end clamp travels once
   // around the cylinder on a path; the final shape is the helix (h phi, r cos phi, r sin phi).
   const Job job = load_job(config("benchmarks/b4_helix.yaml"));
   const RunResult result = run_job(job);

@@ -1,4 +1,5 @@
-// The contact benchmarks (SPEC §6 B3, B4) and the mesh comparison, with issue #3's bounds.
+// The contact benchmarks (B3, B4: thesis 5.4; docs/verification.md) and the mesh comparison,
+// with issue #3's bounds.
 #include <gtest/gtest.h>
 
 #include <cmath>
