@@ -4,6 +4,7 @@ add_executable(wiresim
   command_validate.cc
   command_run.cc
   command_verify.cc
+  help.cc
   main.cc
   progress.cc
 )

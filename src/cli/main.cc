@@ -4,11 +4,13 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/help.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"wiresim: quasi-static simulation of cables and hoses on moving industrial robots"};
   app.set_version_flag("--version", std::string(WIRESIM_VERSION));
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);  // none: print the help
 
   wiresim::VerifyOptions verify;
   CLI::App* verify_cmd = app.add_subcommand(
@@ -16,6 +18,7 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("case", verify.case_name, "Case name or 'all' (see --list)")->default_val("all");
   verify_cmd->add_flag("--json", verify.json, "Print one JSON object per case instead of tables");
   verify_cmd->add_flag("--list", verify.list, "List the cases and exit");
+  verify_cmd->footer(wiresim::verify_help_footer());
 
   wiresim::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "Simulate a job: results, frames and report in DIR");
@@ -27,11 +30,13 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress output, only the summary");
   run_cmd->add_option("--baseline", run.baseline_dir,
                       "A previous run's output directory: report.html lists what changed");
+  run_cmd->footer(wiresim::run_help_footer());
 
   wiresim::RenderOptions render;
   CLI::App* render_cmd =
       app.add_subcommand("render", "Re-render the frames of a finished run from DIR/results.json");
   render_cmd->add_option("dir", render.results_dir, "Output directory of `wiresim run`")->required();
+  render_cmd->footer(wiresim::render_help_footer());
 
   wiresim::CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand(
@@ -41,16 +46,23 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--tolerance", compare.tolerance,
                           "Relative change below which a result counts as unchanged")
       ->default_val(1e-6);
+  compare_cmd->footer(wiresim::compare_help_footer());
 
   wiresim::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Check a job file without running it");
   validate_cmd->add_option("job", validate.job_path, "YAML job file")->required();
+  validate_cmd->footer(wiresim::validate_help_footer());
+  app.footer(wiresim::main_help_footer());
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  if (app.get_subcommands().empty()) {
+    std::fputs(app.help().c_str(), stdout);
+    return wiresim::kExitOk;
   }
   try {
     if (verify_cmd->parsed()) return wiresim::run_verify(verify);

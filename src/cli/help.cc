@@ -1,0 +1,82 @@
+#include "cli/help.h"
+
+#include <fmt/format.h>
+
+#include "cli/exit_codes.h"
+
+namespace wiresim {
+namespace {
+
+std::string code(int value, const char* meaning) {
+  return fmt::format("  {}  {}\n", value, meaning);
+}
+
+std::string example(const char* lines) {
+  return fmt::format("\nExample:\n{}", lines);
+}
+
+}  // namespace
+
+std::string main_help_footer() {
+  return "Each command's --help lists its options, exit codes and an example.\n\n"
+         "Exit codes:\n" +
+         code(kExitOk, "success (every limit passed, every bound held, nothing got worse)") +
+         code(kExitLimitViolated,
+              "a limit violated (run), a bound missed (verify), something worse (compare)") +
+         code(kExitBadInput, "bad input: job file, arguments or results file; nothing written") +
+         code(kExitSolverFailure, "solver failure: the converged steps are kept") +
+         code(kExitOutputError,
+              "the output cannot be written (the path and the reason are named)") +
+         example(
+             "  wiresim run configs/kr120_r2700.yaml    simulate the default job, then open\n"
+             "                                          out/kr120_r2700/report.html\n"
+             "  wiresim verify all                      check the installation\n") +
+         "\nDocumentation: README.md and docs/ in the wiresim source tree.\n";
+}
+
+std::string run_help_footer() {
+  return "Exit codes:\n" + code(kExitOk, "the run finished and every limit passed") +
+         code(kExitLimitViolated,
+              "the run finished and a limit is violated; results and report are written") +
+         code(kExitBadInput,
+              "bad input (FILE:LINE:COLUMN: key.path: message for each problem); nothing written") +
+         code(kExitSolverFailure,
+              "a step did not converge; the converged steps are written, status \"failed\"") +
+         code(kExitOutputError,
+              "the output cannot be written (the path and the reason are named)") +
+         example(
+             "  wiresim run configs/kr120_r2700.yaml -o out/kr120\n"
+             "  (then open out/kr120/report.html; the default job violates two limits: exit 1)\n");
+}
+
+std::string validate_help_footer() {
+  return "Exit codes:\n" + code(kExitOk, "the job is valid (warnings, if any, are printed)") +
+         code(kExitBadInput, "bad input: FILE:LINE:COLUMN: key.path: message for each problem") +
+         example("  wiresim validate configs/ur10e.yaml\n");
+}
+
+std::string render_help_footer() {
+  return "Exit codes:\n" + code(kExitOk, "the frames (and videos) of DIR were rendered again") +
+         code(kExitBadInput, "DIR/results.json or its job file cannot be read") +
+         code(kExitOutputError,
+              "the frames cannot be written (the path and the reason are named)") +
+         example("  wiresim render out/kr120_r2700\n");
+}
+
+std::string compare_help_footer() {
+  return "Exit codes:\n" + code(kExitOk, "nothing got worse beyond the tolerance") +
+         code(kExitLimitViolated, "a result got worse beyond the tolerance") +
+         code(kExitBadInput, "a run's files cannot be read") +
+         example("  wiresim compare out/before out/after --tolerance 1e-3\n");
+}
+
+std::string verify_help_footer() {
+  return "Exit codes:\n" + code(kExitOk, "every case passed its acceptance bounds") +
+         code(kExitLimitViolated, "a case missed a bound") +
+         code(kExitBadInput, "an unknown case name") +
+         example(
+             "  wiresim verify all\n"
+             "  wiresim verify b4 --json\n");
+}
+
+}  // namespace wiresim
