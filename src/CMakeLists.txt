@@ -1,5 +1,6 @@
 # One library per room. A room links only the rooms below it, so a lower layer can never
-# include a higher one: beam -> contact -> solver -> robot -> job -> sim -> verify -> cli.
+# include a higher one: beam -> contact -> solver -> robot -> job -> sim -> verify -> reports ->
+# render -> cli (reports/ and render/ are top-level folders; tests/layering checks the includes).
 function(wiresim_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
