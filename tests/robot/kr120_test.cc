@@ -54,22 +54,22 @@ TEST(Kr120, HomePoseFlangeAndWristFromDataDocument) {
 }
 
 TEST(Kr120, ZeroPoseFlangeFromDataDocumentAndFlangeFrameConvention) {
-  // §1.3: all zero puts the flange at (2915, 0, 634) mm; z6 points back into the wrist (-x_W)
-  // and x6 is "up" at zero.
+  // docs/robots.md 1.3: all zero puts the flange at (2915, 0, 634) mm; z6 points back into the
+  // wrist (-x_W) and x6 is "up" at zero.
   const DhChain robot = test::kr120_r2700();
   const Eigen::Isometry3d X_W6 = robot.flange_pose(Eigen::VectorXd::Zero(6));
   EXPECT_NEAR((X_W6.translation() - Eigen::Vector3d(2.915, 0, 0.634)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((X_W6.linear().col(2) - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((X_W6.linear().col(0) - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-12);
-  // Frame 2's z axis is the A2 axis pointing to the robot's right, -y_URDF (§1.3, frame 2).
+  // Frame 2's z axis is the A2 axis pointing to the robot's right, -y_URDF (robots.md 1.3, frame 2).
   const std::vector<Eigen::Isometry3d> X_WL = robot.link_poses(Eigen::VectorXd::Zero(6));
   EXPECT_NEAR((X_WL[2].linear().col(2) - Eigen::Vector3d(0, -1, 0)).norm(), 0.0, 1e-12);
 }
 
 TEST(Kr120, DhMatchesUrdfChainForRandomJointVectors) {
   // Independent model: the URDF chain. Positions of the wrist and the flange must agree; the
-  // flange orientations must differ by one constant rotation, derived by hand from §1.3 (at
-  // zero, link_6 = world axes while x6 = +z, y6 = +y, z6 = -x): columns of R_U6_D6.
+  // flange orientations must differ by one constant rotation, derived by hand from robots.md 1.3
+  // (at zero, link_6 = world axes while x6 = +z, y6 = +y, z6 = -x): columns of R_U6_D6.
   Eigen::Matrix3d R_U6_D6;
   R_U6_D6 << 0, 0, -1,  //
       0, 1, 0,          //
@@ -93,7 +93,7 @@ TEST(Kr120, DhMatchesUrdfChainForRandomJointVectors) {
 }
 
 TEST(Kr120, PositionLimitViolationsAreListedNotThrown) {
-  // §1.2: A2 range is -140 .. -5 deg; A5 is +-125 deg.
+  // docs/robots.md 1.2: A2 range is -140 .. -5 deg; A5 is +-125 deg.
   const DhChain robot = test::kr120_r2700();
   EXPECT_TRUE(robot.check_position_limits(kuka_axes_deg(0, -90, 90, 0, 0, 0)).empty());
   const std::vector<LimitViolation> v =

@@ -172,8 +172,9 @@ std::vector<Waypoint> kr120_default_job() {
 }
 
 TEST(TrajectoryStop, Kr120DefaultJobSpeedsMatchDataDocument) {
-  // §3 lists the worst axis per segment as a fraction of the KR 210 R2700 extra speed limit:
-  // 0.32 (A1 39 deg/s), 0.04, 0.05, 0.07, 0.15 (A4 26.7 deg/s), 0 (hold); rounded to 0.01.
+  // docs/robots.md 1.6 lists the worst axis per segment as a fraction of the KR 210 R2700 extra
+  // speed limit: 0.32 (A1 39 deg/s), 0.04, 0.05, 0.07, 0.15 (A4 26.7 deg/s), 0 (hold); rounded
+  // to 0.01.
   const DhChain robot = test::kr120_r2700();
   const Trajectory traj(kr120_default_job(), Interpolation::kStop);
   const Eigen::VectorXd limits = robot.speed_limits();

@@ -26,7 +26,7 @@ Eigen::Isometry3d ur10e_standard_dh(const Eigen::VectorXd& q) {
 }
 
 TEST(Ur10e, ArmStraightUpFromDataDocument) {
-  // §4.1: q = (0, -90, 0, -90, 0, 0) deg -> flange (0, -290.7, 1484.8) mm and
+  // docs/robots.md 3.1: q = (0, -90, 0, -90, 0, 0) deg -> flange (0, -290.7, 1484.8) mm and
   // R = [[-1, 0, 0], [0, 0, -1], [0, -1, 0]].
   Eigen::VectorXd q(6);
   q << 0, deg(-90), 0, deg(-90), 0, 0;
