@@ -1,7 +1,6 @@
-# Default job: a 4 m dress pack on a KUKA KR 120 R2700 (benchmark B6: Barzanooni 2019, 6.2.3,
-# example 2). Sources: docs/robots.md, cited by section below. [S] = from a named public source,
-# [T] = from the thesis, [C] = our documented choice (the thesis does not print its frames,
-# radii or trajectory).
+# Default job: a 4 m dress pack on a KUKA KR 120 R2700 (B6: Barzanooni 2019, 6.2.3, example 2).
+# Sources: docs/robots.md, by section. [S] = from a named public source, [T] = from the thesis,
+# [C] = our documented choice (the thesis does not print its frames, radii or trajectory).
 name: KR 120 R2700 dress pack
 description: >-
   Thesis example 2 (6.2.3) with the DH table, envelope set T and trajectory of docs/robots.md

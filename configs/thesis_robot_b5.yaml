@@ -1,5 +1,4 @@
-# Benchmark B5 (Barzanooni 2019, 6.2.3, example 1; docs/robots.md section 2): the cable wraps
-# around link 4 while joint 4 turns once.
+# B5 (Barzanooni 2019, 6.2.3, example 1; docs/robots.md 2): the cable wraps around link 4.
 # DH rows from thesis table 6.2 (Craig's layout: row i lists d_i, a_i, alpha_i, and the
 # transform into frame i uses a_{i-1}, alpha_{i-1}), so a1 = 0.9, alpha1 = 90 deg sit in row 2.
 name: thesis robot B5

@@ -45,9 +45,8 @@ cables:
     attachments:
       # 3.3 [C]; s of the intermediate clamps [C]: the chords at the CSV poses are 270-285 mm
       # (link 1 to 2), 370-630 mm (2 to 3) and 340-405 mm (3 to 6).
-      # Moved from the first layout's (0, -100, 50), which lies 40 mm inside the shoulder
-      # housing (link 2 capsule along -y1): `wiresim validate` warned. Behind the shoulder,
-      # 12 mm clear [C].
+      # Moved from the first layout's (0, -100, 50), 40 mm inside the shoulder housing (link 2
+      # capsule along -y1; `wiresim validate` warned): behind the shoulder, 12 mm clear [C].
       - {name: base_pin,      link: 1, position: [-110, -100, 0]}
       - {name: upper_arm,     link: 2, position: [-300, -70, 175], tangent: [-1, 0, 0], s: 450}
       - {name: forearm,       link: 3, position: [-300, -55, 40],  tangent: [-1, 0, 0], s: 1350}

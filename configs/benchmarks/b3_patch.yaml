@@ -1,8 +1,7 @@
-# Benchmark B3 (Barzanooni 2019, 5.4.1; docs/verification.md): beam contact patch test. A straight
-# beam lies on a rigid plane under a uniform line load; the exact solution is a rigid shift into
-# the plane by p / epsilon_c, so the gap is g = -p / epsilon_c = -1e-6 at every point (exact to
-# round-off with >= 2 contact Gauss points per element). Thesis numbers are unit-free; read here
-# as SI.
+# B3 (Barzanooni 2019, 5.4.1; docs/verification.md): beam contact patch test. A straight beam
+# lies on a rigid plane under a uniform line load; the exact solution is a rigid shift into the
+# plane by p / epsilon_c, so the gap is g = -p / epsilon_c = -1e-6 at every point (exact to
+# round-off with >= 2 contact Gauss points per element). Thesis numbers unit-free; read as SI.
 name: B3 beam contact patch test
 units: {length: m}
 gravity: [0, -1, 0]
