@@ -1,5 +1,7 @@
-// `wiresim render DIR`: re-renders the frames of a finished run from DIR/results.json. Exit 0 ok,
-// 2 unreadable results.
+// `wiresim render DIR`: re-renders the frames of a finished run from DIR/results.json. DIR is
+// replaced as a whole, atomically, like `wiresim run` replaces it. Exit 0 ok, 2 unreadable
+// results or DIR not a wiresim output (or the working directory or a parent, a symbolic link),
+// 4 the output cannot be written (path and reason named).
 #include <fmt/format.h>
 
 #include <exception>
@@ -9,8 +11,10 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "job/load_job.h"
 #include "render/frames.h"
+#include "sim/output_dir.h"
 #include "sim/results_json.h"
 
 namespace wiresim {
@@ -31,21 +35,20 @@ int run_render(const RenderOptions& options) {
     fmt::print(stderr, "wiresim: error: {}\n", e.what());
     return 2;
   }
-  // Frames go to a staging folder first; the old frames are replaced only when all are done.
-  const std::filesystem::path staging = dir / ".render.tmp";
-  std::filesystem::remove_all(staging);
-  const render::FramesSummary frames = render::render_frames(job, result, staging);
-  // Everything rendered (frames/, the contact sheet, videos) replaces its old version.
-  for (const std::filesystem::directory_entry& entry :
-       std::filesystem::directory_iterator(staging)) {
-    const std::filesystem::path target = dir / entry.path().filename();
-    std::filesystem::remove_all(target);
-    std::filesystem::rename(entry.path(), target);
-  }
-  std::filesystem::remove_all(staging);
+  // Frames go to a staging copy of DIR (StagedDirectory: the same checks, cleanup and atomic
+  // replacement as `wiresim run`); what was not re-rendered is carried over from the old DIR.
+  StagingOptions staging_options;
+  staging_options.replace_empty = false;
+  staging_options.must_exist = true;
+  staging_options.protected_dirs.push_back(
+      {std::filesystem::absolute(job.path).parent_path(), "the folder of the job file"});
+  StagedDirectory staged(dir, staging_options);
+  const render::FramesSummary frames = render::render_frames(job, result, staged.path());
+  staged.carry_over_previous();
+  staged.commit();
   fmt::print("rendered {} frames in {:.2f} s ({:.1f} frames/s)\n", frames.frames, frames.seconds,
              frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace wiresim

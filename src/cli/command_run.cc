@@ -1,6 +1,9 @@
-// `wiresim run JOB.yaml [-o DIR]`: load and check the job, simulate every step, write the results
-// atomically, print a summary. Exit 0 ok, 2 bad input (nothing written), 3 solver failure (the
-// converged steps are written, status "failed").
+// `wiresim run JOB.yaml [-o DIR]`: load and check the job and the output directory, simulate
+// every step, write the results atomically, print a summary. Exit 0 ok, 1 a limit violated, 2 bad
+// input (nothing written; DIR not a wiresim output, the job's folder, the working directory or a
+// parent, a file or a symbolic link), 3 solver failure (the converged steps are written, status
+// "failed"; a run without any converged step keeps a previous output instead), 4 the output
+// cannot be written (path and reason named; found before the solve where possible).
 #include <fmt/format.h>
 
 #include <cmath>
@@ -11,6 +14,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/progress.h"
 #include "job/load_job.h"
 #include "render/frames.h"
@@ -102,11 +106,23 @@ int run_run(const RunOptions& options) {
     job = load_job(options.job_path);
   } catch (const JobError& e) {
     fmt::print(stderr, "{}\nwiresim: the job was rejected; nothing was written\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
   const std::filesystem::path dir =
       options.output_dir.empty() ? default_output(options.job_path)
                                  : std::filesystem::path(options.output_dir);
+  // Before the solve: a folder that must not be replaced (UnsafeOutput, exit 2) or cannot be
+  // written (OutputError, exit 4) costs the user no solving time.
+  StagingOptions staging;
+  staging.protected_dirs.push_back(
+      {std::filesystem::absolute(job.path).parent_path(), "the folder of the job file"});
+  StagedDirectory staged(dir, staging);
+  if (staged.restored_interrupted()) {
+    fmt::print(stderr,
+               "wiresim: note: {} is the previous output again (a run was killed while it "
+               "replaced it)\n",
+               dir.string());
+  }
 
   RunResult result;
   {
@@ -119,12 +135,19 @@ int run_run(const RunOptions& options) {
       progress.finish();
       fmt::print(stderr, "{}: {}\nwiresim: the job was rejected; nothing was written\n",
                  options.job_path, e.what());
-      return 2;
+      return kExitBadInput;
     }
     progress.finish();
   }
+  // Nothing converged: an output with no step would only replace a previous one that shows
+  // something. Without a previous one it is written, so that the user sees why.
+  if (!result.summary.ok && result.steps.empty() && staged.has_previous()) {
+    fmt::print("{}: FAILED before its first converged step\n", job.name);
+    fmt::print(stderr, "wiresim: error: {}\nwiresim: the previous output in {} is kept unchanged\n",
+               result.summary.failure, dir.string());
+    return kExitSolverFailure;
+  }
 
-  StagedDirectory staged(dir);
   staged.write_file("results.json", results_json(job, result));
   staged.write_file("steps.csv", steps_csv(job, result));
   std::string render_line;
@@ -174,9 +197,9 @@ int run_run(const RunOptions& options) {
   }
   if (result.summary.ok && !reports::all_passed(report.checks)) {
     fmt::print(stderr, "wiresim: a limit is violated (see {})\n", (dir / "report.md").string());
-    return 1;
+    return kExitLimitViolated;
   }
-  return result.summary.ok ? 0 : 3;
+  return result.summary.ok ? kExitOk : kExitSolverFailure;
 }
 
 }  // namespace wiresim

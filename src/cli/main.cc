@@ -2,8 +2,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "sim/output_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"wiresim: quasi-static simulation of cables and hoses on moving industrial robots"};
@@ -21,8 +24,8 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "Simulate a job: results, frames and report in DIR");
   run_cmd->add_option("job", run.job_path, "YAML job file")->required();
   run_cmd->add_option("-o,--output", run.output_dir,
-                      "Output directory (default out/<job file stem>/); replaced only when the new "
-                      "run has finished");
+                      "Output directory (default out/<job file stem>/); replaced as a whole, only "
+                      "when wiresim wrote it, once the new run has finished");
   run_cmd->add_flag("--no-render", run.no_render, "Do not render frames");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress output, only the summary");
   run_cmd->add_option("--baseline", run.baseline_dir,
@@ -50,7 +53,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? wiresim::kExitOk : wiresim::kExitBadInput;
   }
   try {
     if (verify_cmd->parsed()) return wiresim::run_verify(verify);
@@ -58,9 +61,19 @@ int main(int argc, char** argv) {
     if (validate_cmd->parsed()) return wiresim::run_validate(validate);
     if (render_cmd->parsed()) return wiresim::run_render(render);
     if (compare_cmd->parsed()) return wiresim::run_compare(compare);
+  } catch (const wiresim::UnsafeOutput& e) {
+    std::fprintf(stderr, "wiresim: error: %s\n", e.what());
+    return wiresim::kExitBadInput;
+  } catch (const wiresim::OutputError& e) {
+    std::fprintf(stderr, "wiresim: error: %s\n", e.what());
+    return wiresim::kExitOutputError;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Its what() names the path(s) and the reason.
+    std::fprintf(stderr, "wiresim: error: %s\n", e.what());
+    return wiresim::kExitOutputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wiresim: error: %s\n", e.what());
-    return 3;
+    return wiresim::kExitSolverFailure;
   }
-  return 2;
+  return wiresim::kExitBadInput;
 }

@@ -8,6 +8,8 @@ wiresim_library(wiresim_sim
     json_writer.cc
     motion.cc
     output_dir.cc
+    output_error.cc
+    output_marker.cc
     results_json.cc
     run.cc
     step_metrics.cc

@@ -95,12 +95,12 @@ TEST_F(RunCommand, SolverFailureExitsThreeAndKeepsConvergedSteps) {
 
 TEST_F(RunCommand, ExistingOutputIsReplacedOnlyByASuccessfulRunOrAFinishedFailure) {
   const fs::path out = dir_ / "out_replace";
-  fs::create_directories(out);
-  std::ofstream(out / "old.txt") << "old";
+  const fs::path good = write_job("good2.yaml", "");
+  ASSERT_EQ(wiresim("run -q " + good.string() + " -o " + out.string()).exit_code, 0);
+  std::ofstream(out / "old.txt") << "old";  // inside a wiresim output: replaced with it
   const fs::path bad = write_job("bad2.yaml", ", weight_steps: -1");
   EXPECT_EQ(wiresim("run -q " + bad.string() + " -o " + out.string()).exit_code, 2);
   EXPECT_TRUE(fs::exists(out / "old.txt"));  // a rejected job leaves the old results alone
-  const fs::path good = write_job("good2.yaml", "");
   EXPECT_EQ(wiresim("run -q " + good.string() + " -o " + out.string()).exit_code, 0);
   EXPECT_FALSE(fs::exists(out / "old.txt"));
   EXPECT_TRUE(fs::exists(out / "results.json"));

@@ -52,7 +52,7 @@ TEST(StagedDirectory, WithoutCommitNothingIsLeft) {
     staged.write_file("a.txt", "partial");
   }
   EXPECT_FALSE(fs::exists(root / "job"));
-  EXPECT_TRUE(fs::is_empty(root));
+  EXPECT_FALSE(fs::exists(root));  // the parent it created goes too
   fs::remove_all(root);
 }
 
