@@ -1,5 +1,7 @@
-// The subcommands of the wiresim command line. Each returns the process exit code:
-// 0 success, 1 a limit or acceptance bound violated, 2 bad input, 3 solver failure.
+// The subcommands of the wiresim command line. Each returns the process exit code
+// (cli/exit_codes.h): 0 success, 1 a limit or acceptance bound violated, 2 bad input, 3 solver
+// failure, 4 the output cannot be written. `run` and `render` throw UnsafeOutput (exit 2) and
+// OutputError (exit 4) from sim/output_error.h, which main() maps.
 #pragma once
 
 #include <string>
