@@ -93,19 +93,55 @@ std::string motion_snap_through_times(const RunResult& result) {
   return times.empty() ? "" : " (motion: t = " + times + ")";
 }
 
+// The columns of one check in the report tables: "—" where a value does not exist.
+struct Cells {
+  std::string margin;
+  std::string step;
+  std::string time;
+  std::string s;
+  std::string note;
+};
+
+Cells table_cells(const LimitCheck& c) {
+  Cells cells{"—", "—", "—", "—", ""};
+  if (c.step >= 0) {
+    cells.step = std::to_string(c.step);
+    cells.time = fmt::format("{:.3f}", c.time_s);
+    cells.s = fmt::format("{:.3f}", c.s_m);
+  }
+  if (c.status == CheckStatus::kNotEvaluated) {
+    cells.note = c.reason;
+    if (c.step >= 0) cells.note += " (worst, step, time and s are over the converged steps)";
+  } else {
+    cells.margin = fmt::format("{:.1f} %", 100.0 * c.margin);
+  }
+  return cells;
+}
+
 }  // namespace
 
 Report make_report(const Job& job, const RunResult& result) {
   Report report{job, result, compute_metrics(job, result), {}};
-  report.checks = check_limits(job, report.metrics);
+  report.checks = check_limits(job, report.metrics, result);
   return report;
 }
 
 std::string describe(const LimitCheck& c) {
-  const bool minimum = c.limit.rfind("min_", 0) == 0;
+  if (c.status == CheckStatus::kNotEvaluated) {
+    std::string text = fmt::format("not evaluated cable '{}' {} (limit {}): {}", c.cable, c.limit,
+                                   fmt_value(c.limit_value, c.unit), c.reason);
+    if (c.step >= 0) {
+      text += fmt::format("; over the converged steps the worst is {} at step {}, t = {:.3f} s, "
+                          "s = {:.3f} m",
+                          fmt_value(c.worst_value, c.unit), c.step, c.time_s, c.s_m);
+      if (!c.where.empty()) text += fmt::format(" ({})", c.where);
+    }
+    return text;
+  }
+  const bool passed = c.passed();
   std::string text = fmt::format(
-      "{} cable '{}' {}: worst {} {} limit {}", c.passed ? "pass" : "FAIL", c.cable, c.limit,
-      fmt_value(c.worst_value, c.unit), minimum ? (c.passed ? ">=" : "<") : (c.passed ? "<=" : ">"),
+      "{} cable '{}' {}: worst {} {} limit {}", status_label(c.status), c.cable, c.limit,
+      fmt_value(c.worst_value, c.unit), c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
       fmt_value(c.limit_value, c.unit));
   if (c.step >= 0) {
     text += fmt::format(" at step {}, t = {:.3f} s, s = {:.3f} m", c.step, c.time_s, c.s_m);
@@ -119,7 +155,8 @@ json report_json(const Report& report) {
   for (const LimitCheck& c : report.checks) {
     checks.push_back({{"cable", c.cable}, {"limit", c.limit}, {"unit", c.unit},
                       {"limit_value", c.limit_value}, {"worst_value", finite_or_null(c.worst_value)},
-                      {"margin", c.margin}, {"passed", c.passed}, {"step", c.step},
+                      {"margin", finite_or_null(c.margin)}, {"passed", c.passed()},
+                      {"status", status_key(c.status)}, {"reason", c.reason}, {"step", c.step},
                       {"time", c.time_s}, {"s", c.s_m}, {"where", c.where}});
   }
   json cables = json::array();
@@ -142,18 +179,30 @@ json report_json(const Report& report) {
                           {"iterations", s.iterations}, {"cutbacks", s.cutbacks},
                           {"unstable", s.unstable}});
     }
-    cables.push_back({{"name", m.cable}, {"steps", envelope}});
+    // Where each quantity is worst over the motion: what `wiresim compare` compares.
+    json worst = json::object();
+    for (const QuantityInfo& q : kQuantities) {
+      const CableStepMetrics* step = worst_step(m, q.member, q.minimum);
+      if (step == nullptr) continue;
+      const WorstPoint& w = (*step).*q.member;
+      worst[q.key] = {{"value", finite_or_null(w.value)}, {"step", step->step},
+                      {"time", step->time_s}, {"s", w.s_m}, {"where", w.where}};
+    }
+    cables.push_back({{"name", m.cable}, {"steps", envelope}, {"worst", worst}});
   }
   json warnings = json::array();
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     warnings.push_back(describe(e));
   }
   const RunSummary& s = report.result.summary;
+  const CheckCounts counts = count_checks(report.checks);
   return {{"schema", "wiresim.report/1"},
           {"job", report.job.name},
           {"status", s.ok ? "ok" : "failed"},
           {"failure", s.failure},
           {"passed", all_passed(report.checks) && s.ok},
+          {"counts", {{"passed", counts.passed}, {"failed", counts.failed},
+                      {"not_evaluated", counts.not_evaluated}}},
           {"checks", checks},
           {"warnings", warnings},
           {"cables", cables},
@@ -169,19 +218,20 @@ json report_json(const Report& report) {
 std::string report_markdown(const Report& report) {
   const RunSummary& s = report.result.summary;
   std::string md = fmt::format("# wiresim report: {}\n\n", report.job.name);
-  md += fmt::format("**{}** — run {}, {} of {} limit checks passed.\n\n",
+  md += fmt::format("**{}** — run {}, {}.\n\n",
                     all_passed(report.checks) && s.ok ? "PASS" : "FAIL",
                     s.ok ? "finished" : "FAILED: " + s.failure,
-                    std::count_if(report.checks.begin(), report.checks.end(),
-                                  [](const LimitCheck& c) { return c.passed; }),
-                    report.checks.size());
-  md += "| result | cable | limit | worst | limit value | margin | step | time [s] | s [m] | where |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|\n";
+                    describe(count_checks(report.checks)));
+  md += "| result | cable | limit | worst | limit value | margin | step | time [s] | s [m] | where "
+        "| note |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const LimitCheck& c : report.checks) {
-    md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} % | {} | {:.3f} | {:.3f} | {} |\n",
-                      c.passed ? "pass" : "**FAIL**", c.cable, c.limit,
-                      fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
-                      100.0 * c.margin, c.step, c.time_s, c.s_m, c.where);
+    const Cells cells = table_cells(c);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      c.status == CheckStatus::kFailed ? "**FAIL**" : status_label(c.status),
+                      c.cable, c.limit, fmt_value(c.worst_value, c.unit),
+                      fmt_value(c.limit_value, c.unit), cells.margin, cells.step, cells.time,
+                      cells.s, c.where, cells.note);
   }
   md += fmt::format("\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step, "
                     "{} cutbacks, {} unstable steps, {} snap-throughs{}, {:.3f} s solve time.\n",
@@ -199,15 +249,15 @@ std::string report_markdown(const Report& report) {
 }
 
 std::string junit_xml(const Report& report) {
-  int failures = 0;
-  for (const LimitCheck& c : report.checks) failures += c.passed ? 0 : 1;
+  const CheckCounts counts = count_checks(report.checks);
   const bool run_failed = !report.result.summary.ok;
+  const int tests = counts.total() + 1;
+  const int failures = counts.failed + (run_failed ? 1 : 0);
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  xml += fmt::format("<testsuites name=\"wiresim\" tests=\"{}\" failures=\"{}\">\n",
-                     report.checks.size() + 1, failures + (run_failed ? 1 : 0));
-  xml += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\">\n",
-                     xml_escape(report.job.name), report.checks.size() + 1,
-                     failures + (run_failed ? 1 : 0));
+  xml += fmt::format("<testsuites name=\"wiresim\" tests=\"{}\" failures=\"{}\" errors=\"{}\">\n",
+                     tests, failures, counts.not_evaluated);
+  xml += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\">\n",
+                     xml_escape(report.job.name), tests, failures, counts.not_evaluated);
   xml += "    <testcase classname=\"run\" name=\"solver\">";
   if (run_failed) {
     xml += fmt::format("<failure message=\"{}\"/>", xml_escape(report.result.summary.failure));
@@ -216,7 +266,12 @@ std::string junit_xml(const Report& report) {
   for (const LimitCheck& c : report.checks) {
     xml += fmt::format("    <testcase classname=\"{}\" name=\"{}\">", xml_escape(c.cable),
                        xml_escape(c.limit));
-    if (!c.passed) xml += fmt::format("<failure message=\"{}\"/>", xml_escape(describe(c)));
+    // A check that could not be judged is an error of the test, never a pass.
+    if (c.status == CheckStatus::kFailed) {
+      xml += fmt::format("<failure message=\"{}\"/>", xml_escape(describe(c)));
+    } else if (c.status == CheckStatus::kNotEvaluated) {
+      xml += fmt::format("<error message=\"{}\"/>", xml_escape(describe(c)));
+    }
     xml += "</testcase>\n";
   }
   xml += "  </testsuite>\n</testsuites>\n";
@@ -226,16 +281,18 @@ std::string junit_xml(const Report& report) {
 std::string report_html(const Report& report, const std::string& key_frame_png,
                         const std::vector<Change>* baseline, const std::string& baseline_dir) {
   const bool passed = all_passed(report.checks) && report.result.summary.ok;
+  const std::string counts = describe(count_checks(report.checks));
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>wiresim: {0}</title>"
       "<style>body{{font-family:sans-serif;margin:24px;color:#222}}table{{border-collapse:collapse}}"
       "td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}th{{background:#f2f2f2}}"
       ".pass{{color:#1a7f37;font-weight:bold}}.fail{{color:#c62828;font-weight:bold}}"
-      ".warn{{color:#9a5b00}}"
+      ".warn{{color:#9a5b00}}.na{{color:#9a5b00;font-weight:bold}}"
       "img{{max-width:100%}}</style></head><body>\n<h1>wiresim report: {0}</h1>\n"
       "<p class='{1}'>{2}</p>\n",
       xml_escape(report.job.name), passed ? "pass" : "fail",
-      passed ? "PASS: every limit holds" : "FAIL: see the table");
+      passed ? "PASS: " + counts
+             : (report.result.summary.ok ? "FAIL: " : "FAIL: the run stopped; ") + counts);
   if (!report.result.summary.ok) {
     html += fmt::format("<p class='fail'>The run stopped: {}</p>\n",
                         xml_escape(report.result.summary.failure));
@@ -245,13 +302,19 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
   }
   html += "<h2>Limits</h2>\n<table><tr><th>result</th><th>cable</th><th>limit</th><th>worst</th>"
           "<th>limit value</th><th>margin</th><th>step</th><th>time [s]</th><th>s [m]</th>"
-          "<th>where</th></tr>\n";
+          "<th>where</th><th>note</th></tr>\n";
   for (const LimitCheck& c : report.checks) {
+    const Cells cells = table_cells(c);
+    const char* css = c.status == CheckStatus::kPassed   ? "pass"
+                      : c.status == CheckStatus::kFailed ? "fail"
+                                                         : "na";
     html += fmt::format("<tr><td class='{}'>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                        "<td>{:.1f} %</td><td>{}</td><td>{:.3f}</td><td>{:.3f}</td><td>{}</td></tr>\n",
-                        c.passed ? "pass" : "fail", c.passed ? "pass" : "FAIL", xml_escape(c.cable),
-                        c.limit, fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
-                        100.0 * c.margin, c.step, c.time_s, c.s_m, xml_escape(c.where));
+                        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                        "<td style='text-align:left'>{}</td></tr>\n",
+                        css, status_label(c.status), xml_escape(c.cable), c.limit,
+                        fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
+                        cells.margin, cells.step, cells.time, cells.s, xml_escape(c.where),
+                        xml_escape(cells.note));
   }
   html += "</table>\n";
   if (baseline != nullptr) {

@@ -1,5 +1,7 @@
 #include "reports/limit_checks.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -7,64 +9,102 @@
 namespace wiresim::reports {
 namespace {
 
-using Field = WorstPoint CableStepMetrics::*;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The step where field is worst (largest, or smallest for a minimum).
+// Where a run that did not finish stopped: the step that failed (its index is the number of
+// converged steps) and how far the motion got.
+std::string where_the_run_stopped(const RunResult& result) {
+  const StepResult* last_motion = nullptr;
+  for (const StepResult& step : result.steps) {
+    if (step.phase == Phase::kMotion) last_motion = &step;
+  }
+  const std::string stopped = fmt::format("the run stopped at step {}", result.steps.size());
+  if (last_motion == nullptr) return stopped + ", before the first motion step";
+  return stopped + fmt::format(", after t = {:.3f} s of the motion", last_motion->time_s);
+}
+
+// The worst value of `quantity` over the converged steps and its verdict by value alone.
 LimitCheck check(const CableMetrics& cable, const std::string& name, const std::string& unit,
-                 double limit, Field field, bool is_minimum) {
+                 double limit, StepQuantity quantity, const RunResult& result) {
   LimitCheck c;
   c.cable = cable.cable;
   c.limit = name;
   c.unit = unit;
   c.limit_value = limit;
-  c.worst_value = is_minimum ? std::numeric_limits<double>::infinity() : 0.0;
-  for (const CableStepMetrics& step : cable.steps) {
-    const WorstPoint& w = step.*field;
-    const bool worse = is_minimum ? w.value < c.worst_value : w.value > c.worst_value;
-    if (c.step >= 0 && !worse) continue;
+  c.worst_value = kNaN;
+  c.margin = kNaN;
+  const bool minimum = c.is_minimum();
+  if (const CableStepMetrics* worst = worst_step(cable, quantity, minimum)) {
+    const WorstPoint& w = (*worst).*quantity;
     c.worst_value = w.value;
-    c.step = step.step;
-    c.time_s = step.time_s;
+    c.step = worst->step;
+    c.time_s = worst->time_s;
     c.s_m = w.s_m;
     c.where = w.where;
+    if (minimum) {
+      // Straight everywhere (+infinity): reported as a full margin, as for a zero maximum.
+      c.margin = std::isfinite(c.worst_value) ? (c.worst_value - limit) / limit : 1.0;
+    } else {
+      c.margin = (limit - c.worst_value) / limit;
+    }
+    c.status = (minimum ? c.worst_value < limit : c.worst_value > limit) ? CheckStatus::kFailed
+                                                                       : CheckStatus::kPassed;
   }
-  if (is_minimum) {
-    c.margin = std::isfinite(c.worst_value) ? (c.worst_value - limit) / limit : 1.0;
-    c.passed = !(c.worst_value < limit);
-  } else {
-    c.margin = (limit - c.worst_value) / limit;
-    c.passed = !(c.worst_value > limit);
+  // A violation in a converged step stands whatever happened later; a pass needs every step.
+  if (c.status == CheckStatus::kFailed) return c;
+  if (cable.steps.empty()) {
+    c.status = CheckStatus::kNotEvaluated;
+    c.reason = result.summary.ok ? "no converged motion step"
+                                 : "no converged motion step: " + where_the_run_stopped(result);
+  } else if (const CableStepMetrics* nan = first_nan(cable, quantity)) {
+    c.status = CheckStatus::kNotEvaluated;
+    c.reason = fmt::format("the value at step {} (t = {:.3f} s) is not a number", nan->step,
+                           nan->time_s);
+  } else if (!result.summary.ok) {
+    c.status = CheckStatus::kNotEvaluated;
+    c.reason = where_the_run_stopped(result);
   }
   return c;
 }
 
 }  // namespace
 
-std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetrics>& metrics) {
+const char* status_key(CheckStatus status) {
+  switch (status) {
+    case CheckStatus::kPassed: return "passed";
+    case CheckStatus::kFailed: return "failed";
+    case CheckStatus::kNotEvaluated: return "not_evaluated";
+  }
+  return "not_evaluated";
+}
+
+const char* status_label(CheckStatus status) {
+  switch (status) {
+    case CheckStatus::kPassed: return "pass";
+    case CheckStatus::kFailed: return "FAIL";
+    case CheckStatus::kNotEvaluated: return "not evaluated";
+  }
+  return "not evaluated";
+}
+
+std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetrics>& metrics,
+                                     const RunResult& result) {
   std::vector<LimitCheck> out;
   for (size_t i = 0; i < job.cables.size() && i < metrics.size(); ++i) {
     const LimitsSpec& l = job.cables[i].limits;
     const CableMetrics& m = metrics[i];
-    if (const std::optional<double> radius = min_bend_radius_limit_m(job.cables[i])) {
-      out.push_back(check(m, "min_bend_radius", "m", *radius, &CableStepMetrics::min_bend_radius_m, true));
-    }
-    if (l.max_stress_Pa) {
-      out.push_back(check(m, "max_stress", "Pa", *l.max_stress_Pa, &CableStepMetrics::max_stress_Pa, false));
-    }
-    if (l.max_strain) {
-      out.push_back(check(m, "max_strain", "", *l.max_strain, &CableStepMetrics::max_strain, false));
-    }
-    if (l.max_contact_force_N_m) {
-      out.push_back(check(m, "max_contact_force", "N/m", *l.max_contact_force_N_m,
-                          &CableStepMetrics::max_contact_force_N_m, false));
-    }
-    if (l.max_clamp_force_N) {
-      out.push_back(check(m, "max_clamp_force", "N", *l.max_clamp_force_N,
-                          &CableStepMetrics::max_clamp_force_N, false));
-    }
-    if (l.max_tautness) {
-      out.push_back(check(m, "max_tautness", "", *l.max_tautness, &CableStepMetrics::max_tautness, false));
-    }
+    const auto add = [&](const char* name, const char* unit, const std::optional<double>& limit,
+                         StepQuantity quantity) {
+      if (limit) out.push_back(check(m, name, unit, *limit, quantity, result));
+    };
+    add("min_bend_radius", "m", min_bend_radius_limit_m(job.cables[i]),
+        &CableStepMetrics::min_bend_radius_m);
+    add("max_stress", "Pa", l.max_stress_Pa, &CableStepMetrics::max_stress_Pa);
+    add("max_strain", "", l.max_strain, &CableStepMetrics::max_strain);
+    add("max_contact_force", "N/m", l.max_contact_force_N_m,
+        &CableStepMetrics::max_contact_force_N_m);
+    add("max_clamp_force", "N", l.max_clamp_force_N, &CableStepMetrics::max_clamp_force_N);
+    add("max_tautness", "", l.max_tautness, &CableStepMetrics::max_tautness);
   }
   return out;
 }
@@ -79,9 +119,30 @@ std::optional<double> min_bend_radius_limit_m(const CableSpec& cable) {
 
 bool all_passed(const std::vector<LimitCheck>& checks) {
   for (const LimitCheck& c : checks) {
-    if (!c.passed) return false;
+    if (!c.passed()) return false;
   }
   return true;
+}
+
+CheckCounts count_checks(const std::vector<LimitCheck>& checks) {
+  CheckCounts counts;
+  for (const LimitCheck& c : checks) {
+    switch (c.status) {
+      case CheckStatus::kPassed: ++counts.passed; break;
+      case CheckStatus::kFailed: ++counts.failed; break;
+      case CheckStatus::kNotEvaluated: ++counts.not_evaluated; break;
+    }
+  }
+  return counts;
+}
+
+std::string describe(const CheckCounts& counts) {
+  if (counts.total() == 0) return "no limits are set";
+  std::string text = fmt::format("{} of {} limit check{} passed", counts.passed, counts.total(),
+                                 counts.total() == 1 ? "" : "s");
+  if (counts.failed > 0) text += fmt::format(", {} failed", counts.failed);
+  if (counts.not_evaluated > 0) text += fmt::format(", {} not evaluated", counts.not_evaluated);
+  return text;
 }
 
 }  // namespace wiresim::reports

@@ -1,4 +1,6 @@
-// The job's limits checked against the metrics: one pass/fail line per limit and cable.
+// The job's limits checked against the metrics: one verdict per limit and cable. A verdict is
+// passed or failed only where it was judged over the whole motion; anything else is "not
+// evaluated" with the reason, so a run that could not be judged never reads as a pass.
 #pragma once
 
 #include <optional>
@@ -7,31 +9,62 @@
 
 #include "job/job.h"
 #include "reports/metrics.h"
+#include "sim/run.h"
 
 namespace wiresim::reports {
+
+enum class CheckStatus { kPassed, kFailed, kNotEvaluated };
+
+// "passed", "failed", "not_evaluated" (report.json); for people: "pass", "FAIL", "not evaluated".
+[[nodiscard]] const char* status_key(CheckStatus status);
+[[nodiscard]] const char* status_label(CheckStatus status);
 
 struct LimitCheck {
   std::string cable;
   std::string limit;      // "min_bend_radius", "max_stress", ...
   std::string unit;       // of limit_value and worst_value, SI
   double limit_value = 0.0;
+  // The worst value over the converged motion steps; NaN when there is none. For a check that
+  // is not evaluated it is information about the part that converged, not a verdict.
   double worst_value = 0.0;
   // Distance to the limit on the safe side, relative to it: (limit - worst) / limit for a
-  // maximum, (worst - limit) / limit for a minimum. Negative = violated.
+  // maximum, (worst - limit) / limit for a minimum. Negative = violated; NaN without a value.
   double margin = 0.0;
-  bool passed = true;
-  int step = -1;          // the worst step (StepResult::index), -1 without motion steps
+  CheckStatus status = CheckStatus::kNotEvaluated;
+  std::string reason;     // not evaluated: why, as a sentence fragment; else empty
+  int step = -1;          // the worst step (StepResult::index), -1 without converged motion steps
   double time_s = 0.0;
   double s_m = 0.0;       // where along the cable
   std::string where;      // body or attachment, when it applies
+
+  [[nodiscard]] bool passed() const { return status == CheckStatus::kPassed; }
+  [[nodiscard]] bool is_minimum() const { return limit.rfind("min_", 0) == 0; }
 };
 
 // Every limit set for every cable (job-wide limits with the cable's overrides), in the order
 // min_bend_radius, max_stress, max_strain, max_contact_force, max_clamp_force, max_tautness.
+// A check is failed when a converged motion step violates it (also in a run that stopped
+// early); passed only when the run finished (result.summary.ok) and no step violates it; not
+// evaluated otherwise: no converged motion step, a NaN value, or a run that stopped before the
+// end of the motion.
 [[nodiscard]] std::vector<LimitCheck> check_limits(const Job& job,
-                                                   const std::vector<CableMetrics>& metrics);
+                                                   const std::vector<CableMetrics>& metrics,
+                                                   const RunResult& result);
 
 [[nodiscard]] bool all_passed(const std::vector<LimitCheck>& checks);
+
+struct CheckCounts {
+  int passed = 0;
+  int failed = 0;
+  int not_evaluated = 0;
+  [[nodiscard]] int total() const { return passed + failed + not_evaluated; }
+};
+
+[[nodiscard]] CheckCounts count_checks(const std::vector<LimitCheck>& checks);
+
+// "2 of 2 limit checks passed", "1 of 3 limit checks passed, 1 failed, 1 not evaluated",
+// "no limits are set".
+[[nodiscard]] std::string describe(const CheckCounts& counts);
 
 // The cable's minimum bend radius limit in metres ("10d" converted with its diameter), if set.
 [[nodiscard]] std::optional<double> min_bend_radius_limit_m(const CableSpec& cable);

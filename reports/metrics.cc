@@ -10,8 +10,10 @@
 namespace wiresim::reports {
 namespace {
 
+// A NaN wins and stays: a value that cannot be judged must not hide behind its neighbours.
 void take_max(WorstPoint& worst, double value, double s, const std::string& where = "") {
-  if (value > worst.value) worst = {value, s, where};
+  if (std::isnan(worst.value)) return;
+  if (value > worst.value || std::isnan(value)) worst = {value, s, where};
 }
 
 // Where arc length s lies, in the words of the job: the attachment within half an element, or
@@ -46,7 +48,10 @@ CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
     take_max(m.max_axial_stress_Pa, std::abs(s.stress_axial_Pa), s.s_m);
     take_max(m.max_bending_stress_Pa, s.stress_bending_Pa, s.s_m);
     take_max(m.max_strain, std::abs(s.axial_strain), s.s_m);
-    if (s.bend_radius_m < m.min_bend_radius_m.value) m.min_bend_radius_m = {s.bend_radius_m, s.s_m, ""};
+    if (!std::isnan(m.min_bend_radius_m.value) &&
+        (s.bend_radius_m < m.min_bend_radius_m.value || std::isnan(s.bend_radius_m))) {
+      m.min_bend_radius_m = {s.bend_radius_m, s.s_m, ""};
+    }
   }
   std::map<std::string, double> per_body;
   for (const ContactResult& k : c.contact) {
@@ -91,6 +96,25 @@ std::vector<CableMetrics> compute_metrics(const Job& job, const RunResult& resul
     }
   }
   return out;
+}
+
+const CableStepMetrics* worst_step(const CableMetrics& cable, StepQuantity quantity,
+                                   bool minimum) {
+  const CableStepMetrics* worst = nullptr;
+  for (const CableStepMetrics& step : cable.steps) {
+    const double value = (step.*quantity).value;
+    if (std::isnan(value)) continue;
+    const double so_far = worst == nullptr ? 0.0 : ((*worst).*quantity).value;
+    if (worst == nullptr || (minimum ? value < so_far : value > so_far)) worst = &step;
+  }
+  return worst;
+}
+
+const CableStepMetrics* first_nan(const CableMetrics& cable, StepQuantity quantity) {
+  for (const CableStepMetrics& step : cable.steps) {
+    if (std::isnan((step.*quantity).value)) return &step;
+  }
+  return nullptr;
 }
 
 }  // namespace wiresim::reports

@@ -2,6 +2,7 @@
 // and, for the worst step of each, where along the cable and on which body it happens.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,36 @@ struct CableMetrics {
 
 // Metrics of every cable over the motion steps of the result. Pure function of the data.
 [[nodiscard]] std::vector<CableMetrics> compute_metrics(const Job& job, const RunResult& result);
+
+// One quantity of CableStepMetrics, e.g. &CableStepMetrics::max_stress_Pa.
+using StepQuantity = WorstPoint CableStepMetrics::*;
+
+// The motion step where `quantity` is worst: the largest, or the smallest with `minimum`; the
+// first of equal ones. A NaN value is never the worst (see has_nan). nullptr without steps.
+[[nodiscard]] const CableStepMetrics* worst_step(const CableMetrics& cable, StepQuantity quantity,
+                                                 bool minimum);
+
+// The first step whose `quantity` is NaN, or nullptr: a value that cannot be judged.
+[[nodiscard]] const CableStepMetrics* first_nan(const CableMetrics& cable, StepQuantity quantity);
+
+// The quantities a run is judged by, with their report.json key, SI unit and direction.
+struct QuantityInfo {
+  const char* key;   // report.json cables[].steps[] and cables[].worst key
+  const char* unit;  // "" for ratios
+  bool minimum;      // smaller is worse (bend radius); otherwise larger is worse
+  StepQuantity member;
+};
+
+inline constexpr std::array<QuantityInfo, 9> kQuantities = {{
+    {"max_stress", "Pa", false, &CableStepMetrics::max_stress_Pa},
+    {"max_axial_stress", "Pa", false, &CableStepMetrics::max_axial_stress_Pa},
+    {"max_bending_stress", "Pa", false, &CableStepMetrics::max_bending_stress_Pa},
+    {"max_strain", "", false, &CableStepMetrics::max_strain},
+    {"min_bend_radius", "m", true, &CableStepMetrics::min_bend_radius_m},
+    {"max_contact_force", "N/m", false, &CableStepMetrics::max_contact_force_N_m},
+    {"max_clamp_force", "N", false, &CableStepMetrics::max_clamp_force_N},
+    {"max_clamp_moment", "N m", false, &CableStepMetrics::max_clamp_moment_Nm},
+    {"max_tautness", "", false, &CableStepMetrics::max_tautness},
+}};
 
 }  // namespace wiresim::reports

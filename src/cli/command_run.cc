@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "cli/progress.h"
 #include "job/load_job.h"
 #include "render/frames.h"
@@ -33,20 +34,6 @@ std::string step_label(const StepResult& step) {
   return fmt::format("{} {:.0f}%", phase_name(step.phase), 100.0 * step.phase_progress);
 }
 
-// The step whose quantity q is worst: the largest, or the smallest with `smallest`.
-const reports::CableStepMetrics* worst_step(const reports::CableMetrics& cable,
-                                            reports::WorstPoint reports::CableStepMetrics::*q,
-                                            bool smallest = false) {
-  const reports::CableStepMetrics* worst = nullptr;
-  for (const reports::CableStepMetrics& step : cable.steps) {
-    const double value = (step.*q).value;
-    if (worst == nullptr || (smallest ? value < ((*worst).*q).value : value > ((*worst).*q).value)) {
-      worst = &step;
-    }
-  }
-  return worst;
-}
-
 void print_summary(const reports::Report& report, const std::filesystem::path& dir) {
   const RunSummary& s = report.result.summary;
   fmt::print("{}: {}\n", report.job.name, s.ok ? "finished" : "FAILED");
@@ -64,15 +51,21 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
   fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
   using reports::CableStepMetrics;
   for (const reports::CableMetrics& cable : report.metrics) {
-    fmt::print("  cable '{}' over the motion:\n", cable.cable);
-    const CableStepMetrics* stress = worst_step(cable, &CableStepMetrics::max_stress_Pa);
-    if (stress == nullptr) {
+    // A run that stopped shows what converged, and says so.
+    fmt::print("  cable '{}' over the {}:\n", cable.cable,
+               s.ok ? "motion" : "converged part of the motion (the run stopped)");
+    const CableStepMetrics* stress =
+        reports::worst_step(cable, &CableStepMetrics::max_stress_Pa, false);
+    const CableStepMetrics* radius =
+        reports::worst_step(cable, &CableStepMetrics::min_bend_radius_m, true);
+    const CableStepMetrics* contact =
+        reports::worst_step(cable, &CableStepMetrics::max_contact_force_N_m, false);
+    const CableStepMetrics* clamp =
+        reports::worst_step(cable, &CableStepMetrics::max_clamp_force_N, false);
+    if (stress == nullptr || radius == nullptr || contact == nullptr || clamp == nullptr) {
       fmt::print("    no converged motion step\n");
       continue;
     }
-    const CableStepMetrics* radius = worst_step(cable, &CableStepMetrics::min_bend_radius_m, true);
-    const CableStepMetrics* contact = worst_step(cable, &CableStepMetrics::max_contact_force_N_m);
-    const CableStepMetrics* clamp = worst_step(cable, &CableStepMetrics::max_clamp_force_N);
     fmt::print("    max stress          {:.4g} MPa (step {}, s = {:.3f} m)\n",
                stress->max_stress_Pa.value * 1e-6, stress->step, stress->max_stress_Pa.s_m);
     fmt::print("    min bend radius     {:.4g} m (step {}, s = {:.3f} m)\n",
@@ -172,11 +165,17 @@ int run_run(const RunOptions& options) {
   for (const reports::LimitCheck& check : report.checks) {
     fmt::print("  {}\n", reports::describe(check));
   }
-  if (result.summary.ok && !reports::all_passed(report.checks)) {
-    fmt::print(stderr, "wiresim: a limit is violated (see {})\n", (dir / "report.md").string());
-    return 1;
+  const reports::CheckCounts counts = reports::count_checks(report.checks);
+  fmt::print("  limits             {}\n", reports::describe(counts));
+  // A run that stopped is a solver failure whatever its checks say (they are not all judged).
+  if (!result.summary.ok) return kExitSolverFailure;
+  if (counts.failed > 0 || counts.not_evaluated > 0) {
+    fmt::print(stderr, "wiresim: {} (see {})\n",
+               counts.failed > 0 ? "a limit is violated" : "a limit could not be evaluated",
+               (dir / "report.md").string());
+    return kExitLimitViolated;
   }
-  return result.summary.ok ? 0 : 3;
+  return kExitOk;
 }
 
 }  // namespace wiresim

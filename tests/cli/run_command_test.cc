@@ -137,4 +137,68 @@ render: {enabled: false}
   EXPECT_NE(report.find("## Warnings\n\n- " + warning), std::string::npos) << report;
 }
 
+// A cable of E = 1 Pa cannot carry its weight: the first step never converges. Nothing was
+// judged, so no document may show a pass: every limit is "not evaluated", and exit 3.
+TEST_F(RunCommand, AFirstStepThatCannotConvergeEvaluatesNoLimit) {
+  const fs::path job = dir_ / "limp.yaml";
+  std::ofstream(job) << R"(name: limp
+cables:
+  - name: rope
+    length: 1.2
+    radius: 0.005
+    youngs_modulus: 1
+    weight_per_length: 10
+    attachments:
+      - {name: a, position: [0, 0, 0], tangent: [1, 0, 0]}
+      - {name: b, position: [1, 0, 0]}
+    contact: {enabled: false}
+limits: {min_bend_radius: 10d, max_stress: 1.0e7, max_clamp_force: 100}
+render: {enabled: false}
+)";
+  const fs::path out = dir_ / "out_limp";
+  const CommandRun r = wiresim("run -q " + job.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  for (const char* limit : {"min_bend_radius", "max_stress", "max_clamp_force"}) {
+    EXPECT_NE(r.out.find(std::string("not evaluated cable 'rope' ") + limit +
+                         " (limit "),
+              std::string::npos)
+        << r.out;
+  }
+  EXPECT_EQ(r.out.find("pass cable"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("margin"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 of 3 limit checks passed, 3 not evaluated"), std::string::npos) << r.out;
+
+  std::ifstream md_in(out / "report.md");
+  const std::string md(std::istreambuf_iterator<char>(md_in), {});
+  EXPECT_NE(md.find("**FAIL**"), std::string::npos) << md;
+  EXPECT_NE(md.find("0 of 3 limit checks passed, 3 not evaluated"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| pass |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| not evaluated | rope | max_stress |"), std::string::npos) << md;
+
+  std::ifstream json_in(out / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(json_in);
+  EXPECT_FALSE(report["passed"].get<bool>());
+  ASSERT_EQ(report["checks"].size(), 3u);
+  for (const nlohmann::json& check : report["checks"]) {
+    EXPECT_EQ(check["status"], "not_evaluated") << check;
+    EXPECT_FALSE(check["passed"].get<bool>()) << check;
+    EXPECT_TRUE(check["worst_value"].is_null()) << check;
+    EXPECT_NE(check["reason"].get<std::string>().find("the run stopped at step 0"),
+              std::string::npos)
+        << check;
+  }
+
+  std::ifstream junit_in(out / "junit.xml");
+  const std::string junit(std::istreambuf_iterator<char>(junit_in), {});
+  size_t errors = 0;
+  for (size_t at = junit.find("<error message=\"not evaluated"); at != std::string::npos;
+       at = junit.find("<error message=\"not evaluated", at + 1)) {
+    ++errors;
+  }
+  EXPECT_EQ(errors, 3u) << junit;
+  EXPECT_EQ(junit.find("classname=\"rope\" name=\"max_stress\"></testcase>"), std::string::npos)
+      << junit;
+  EXPECT_NE(junit.find("tests=\"4\" failures=\"1\" errors=\"3\""), std::string::npos) << junit;
+}
+
 }  // namespace

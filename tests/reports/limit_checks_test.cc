@@ -13,6 +13,7 @@
 
 #include "job/load_job.h"
 #include "reports/documents.h"
+#include "sim/run.h"
 #include "sim/results_json.h"
 #include "support/run_command.h"
 
@@ -135,6 +136,87 @@ TEST_F(Limits, LooseBendRadiusPasses) {
   const fs::path out = dir_ / "loose";
   EXPECT_EQ(wiresim("run -q " + job.string() + " -o " + out.string()).exit_code, 0);
   EXPECT_EQ(slurp(out / "junit.xml").find("<failure"), std::string::npos);
+}
+
+// A run that stopped in the motion: a limit already violated stays failed, one that held over
+// the converged steps is not evaluated (the rest of the motion is unknown), with where it stopped
+// and the worst value of the converged part as information.
+TEST(LimitVerdicts, AStoppedRunKeepsItsFailuresAndJudgesNoPass) {
+  const Job job = parse_job(job_text("5.0"), "drape.yaml");  // 5 m: violated at every step
+  RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  const reports::Report complete = reports::make_report(job, result);
+  ASSERT_EQ(complete.checks.size(), 2u);
+  EXPECT_EQ(complete.checks[0].status, reports::CheckStatus::kFailed);
+  EXPECT_EQ(complete.checks[1].status, reports::CheckStatus::kPassed);
+  EXPECT_EQ(reports::describe(reports::count_checks(complete.checks)),
+            "1 of 2 limit checks passed, 1 failed");
+
+  // Keep the steps up to the second motion step, as if the third had not converged.
+  size_t keep = 0;
+  int motion = 0;
+  while (keep < result.steps.size() && motion < 2) {
+    if (result.steps[keep++].phase == Phase::kMotion) ++motion;
+  }
+  ASSERT_EQ(motion, 2);
+  const double last_time = result.steps[keep - 1].time_s;
+  result.steps.resize(keep);
+  result.summary.ok = false;
+  result.summary.failure = "step " + std::to_string(keep) + ": did not converge";
+  const reports::Report stopped = reports::make_report(job, result);
+  ASSERT_EQ(stopped.checks.size(), 2u);
+  const reports::LimitCheck& radius = stopped.checks[0];
+  const reports::LimitCheck& clamp = stopped.checks[1];
+  EXPECT_EQ(radius.status, reports::CheckStatus::kFailed);
+  EXPECT_LT(radius.worst_value, 5.0);
+  EXPECT_EQ(clamp.status, reports::CheckStatus::kNotEvaluated);
+  EXPECT_FALSE(clamp.passed());
+  char expected_reason[96];
+  std::snprintf(expected_reason, sizeof expected_reason,
+                "the run stopped at step %zu, after t = %.3f s of the motion", keep, last_time);
+  EXPECT_EQ(clamp.reason, expected_reason);
+  // The worst over the converged part is kept, as information.
+  EXPECT_GT(clamp.worst_value, 0.0);
+  EXPECT_GE(clamp.step, 0);
+  EXPECT_LE(clamp.time_s, last_time);
+  EXPECT_EQ(reports::describe(reports::count_checks(stopped.checks)),
+            "0 of 2 limit checks passed, 1 failed, 1 not evaluated");
+  const std::string line = reports::describe(clamp);
+  EXPECT_EQ(line.rfind("not evaluated cable 'rope' max_clamp_force (limit 1000 N): the run stopped",
+                       0),
+            0u)
+      << line;
+  EXPECT_NE(line.find("over the converged steps the worst is"), std::string::npos) << line;
+  const nlohmann::json json = reports::report_json(stopped);
+  EXPECT_EQ(json["checks"][0]["status"], "failed");
+  EXPECT_EQ(json["checks"][1]["status"], "not_evaluated");
+  EXPECT_FALSE(json["checks"][1]["passed"].get<bool>());
+  EXPECT_EQ(json["checks"][1]["reason"], expected_reason);
+  EXPECT_FALSE(json["passed"].get<bool>());
+  EXPECT_EQ(json["counts"]["not_evaluated"], 1);
+  const std::string junit = reports::junit_xml(stopped);
+  EXPECT_NE(junit.find("failures=\"2\" errors=\"1\""), std::string::npos) << junit;
+  EXPECT_NE(junit.find("name=\"max_clamp_force\"><error message=\"not evaluated"),
+            std::string::npos)
+      << junit;
+  EXPECT_NE(reports::report_markdown(stopped).find(
+                "| not evaluated | rope | max_clamp_force |"),
+            std::string::npos);
+}
+
+// A value that is not a number cannot pass a limit, however the comparison happens to fall.
+TEST(LimitVerdicts, ANotANumberValueIsNotEvaluated) {
+  const Job job = parse_job(job_text("0.001"), "drape.yaml");
+  RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  StepResult& last = result.steps.back();
+  ASSERT_EQ(last.phase, Phase::kMotion);
+  for (SectionSample& s : last.cables[0].sections) s.bend_radius_m = std::nan("");
+  const reports::Report report = reports::make_report(job, result);
+  ASSERT_EQ(report.checks.size(), 2u);
+  EXPECT_EQ(report.checks[0].status, reports::CheckStatus::kNotEvaluated);
+  EXPECT_NE(report.checks[0].reason.find("is not a number"), std::string::npos);
+  EXPECT_EQ(report.checks[1].status, reports::CheckStatus::kPassed);
 }
 
 }  // namespace
