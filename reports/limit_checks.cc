@@ -1,10 +1,10 @@
 #include "reports/limit_checks.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <limits>
 #include <optional>
+
+#include <fmt/format.h>
 
 namespace wiresim::reports {
 namespace {
@@ -48,7 +48,7 @@ LimitCheck check(const CableMetrics& cable, const std::string& name, const std::
       c.margin = (limit - c.worst_value) / limit;
     }
     c.status = (minimum ? c.worst_value < limit : c.worst_value > limit) ? CheckStatus::kFailed
-                                                                       : CheckStatus::kPassed;
+                                                                         : CheckStatus::kPassed;
   }
   // A violation in a converged step stands whatever happened later; a pass needs every step.
   if (c.status == CheckStatus::kFailed) return c;
@@ -58,8 +58,8 @@ LimitCheck check(const CableMetrics& cable, const std::string& name, const std::
                                  : "no converged motion step: " + where_the_run_stopped(result);
   } else if (const CableStepMetrics* nan = first_nan(cable, quantity)) {
     c.status = CheckStatus::kNotEvaluated;
-    c.reason = fmt::format("the value at step {} (t = {:.3f} s) is not a number", nan->step,
-                           nan->time_s);
+    c.reason =
+        fmt::format("the value at step {} (t = {:.3f} s) is not a number", nan->step, nan->time_s);
   } else if (!result.summary.ok) {
     c.status = CheckStatus::kNotEvaluated;
     c.reason = where_the_run_stopped(result);
@@ -71,18 +71,24 @@ LimitCheck check(const CableMetrics& cable, const std::string& name, const std::
 
 const char* status_key(CheckStatus status) {
   switch (status) {
-    case CheckStatus::kPassed: return "passed";
-    case CheckStatus::kFailed: return "failed";
-    case CheckStatus::kNotEvaluated: return "not_evaluated";
+    case CheckStatus::kPassed:
+      return "passed";
+    case CheckStatus::kFailed:
+      return "failed";
+    case CheckStatus::kNotEvaluated:
+      return "not_evaluated";
   }
   return "not_evaluated";
 }
 
 const char* status_label(CheckStatus status) {
   switch (status) {
-    case CheckStatus::kPassed: return "pass";
-    case CheckStatus::kFailed: return "FAIL";
-    case CheckStatus::kNotEvaluated: return "not evaluated";
+    case CheckStatus::kPassed:
+      return "pass";
+    case CheckStatus::kFailed:
+      return "FAIL";
+    case CheckStatus::kNotEvaluated:
+      return "not evaluated";
   }
   return "not evaluated";
 }
@@ -128,9 +134,15 @@ CheckCounts count_checks(const std::vector<LimitCheck>& checks) {
   CheckCounts counts;
   for (const LimitCheck& c : checks) {
     switch (c.status) {
-      case CheckStatus::kPassed: ++counts.passed; break;
-      case CheckStatus::kFailed: ++counts.failed; break;
-      case CheckStatus::kNotEvaluated: ++counts.not_evaluated; break;
+      case CheckStatus::kPassed:
+        ++counts.passed;
+        break;
+      case CheckStatus::kFailed:
+        ++counts.failed;
+        break;
+      case CheckStatus::kNotEvaluated:
+        ++counts.not_evaluated;
+        break;
     }
   }
   return counts;

@@ -21,8 +21,8 @@ enum class CheckStatus { kPassed, kFailed, kNotEvaluated };
 
 struct LimitCheck {
   std::string cable;
-  std::string limit;      // "min_bend_radius", "max_stress", ...
-  std::string unit;       // of limit_value and worst_value, SI
+  std::string limit;  // "min_bend_radius", "max_stress", ...
+  std::string unit;   // of limit_value and worst_value, SI
   double limit_value = 0.0;
   // The worst value over the converged motion steps; NaN when there is none. For a check that
   // is not evaluated it is information about the part that converged, not a verdict.
@@ -31,11 +31,11 @@ struct LimitCheck {
   // maximum, (worst - limit) / limit for a minimum. Negative = violated; NaN without a value.
   double margin = 0.0;
   CheckStatus status = CheckStatus::kNotEvaluated;
-  std::string reason;     // not evaluated: why, as a sentence fragment; else empty
-  int step = -1;          // the worst step (StepResult::index), -1 without converged motion steps
+  std::string reason;  // not evaluated: why, as a sentence fragment; else empty
+  int step = -1;       // the worst step (StepResult::index), -1 without converged motion steps
   double time_s = 0.0;
-  double s_m = 0.0;       // where along the cable
-  std::string where;      // body or attachment, when it applies
+  double s_m = 0.0;   // where along the cable
+  std::string where;  // body or attachment, when it applies
 
   [[nodiscard]] bool passed() const { return status == CheckStatus::kPassed; }
   [[nodiscard]] bool is_minimum() const { return limit.rfind("min_", 0) == 0; }

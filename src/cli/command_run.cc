@@ -17,6 +17,7 @@
 #include "render/frames.h"
 #include "reports/documents.h"
 #include "sim/attachment_clearance.h"
+#include "sim/job_json.h"
 #include "sim/motion.h"
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
@@ -119,6 +120,7 @@ int run_run(const RunOptions& options) {
 
   StagedDirectory staged(dir);
   staged.write_file("results.json", results_json(job, result));
+  staged.write_file("job.json", job_json(job));
   staged.write_file("steps.csv", steps_csv(job, result));
   std::string render_line;
   if (!options.no_render && job.render.enabled) {

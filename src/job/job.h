@@ -192,6 +192,7 @@ struct Job {
   std::string description;     // `description:`, free text for reports; may be empty
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0.0, 0.0, -1.0);  // unit direction of weight
   bool angles_in_degrees = true;  // how joint values are written in results (job's unit)
+  bool lengths_in_mm = false;     // the file's length unit (job.json is written in it)
   std::optional<RobotSpec> robot;
   TrajectorySpec trajectory;
   std::vector<BodySpec> bodies;

@@ -47,6 +47,7 @@ Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesy
 
   Context ctx{diag, parse_units(diag, map.get("units")), path.parent_path()};
   job.angles_in_degrees = ctx.units.degrees();
+  job.lengths_in_mm = ctx.units.length_name == "mm";
   if (const auto v = map.get("name")) {
     if (const auto s = read_string(diag, *v)) job.name = *s;
   }

@@ -5,6 +5,7 @@ wiresim_library(wiresim_sim
     attachment_clearance.cc
     bodies.cc
     cable_run.cc
+    job_json.cc
     json_writer.cc
     motion.cc
     output_dir.cc

@@ -2,6 +2,7 @@ wiresim_test(test_sim
   SOURCES
     attachment_clearance_test.cc
     configs_run_test.cc
+    job_json_test.cc
     json_writer_test.cc
     output_dir_test.cc
     run_test.cc
