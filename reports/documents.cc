@@ -64,17 +64,22 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// One plot of the report: a series against time (or arc length) with the limit, via cairo.
-std::string svg_plot(const std::string& title, const std::string& unit,
-                     const std::vector<std::pair<double, double>>& points,
-                     const std::optional<double>& limit, const std::string& x_label = "time [s]") {
-  if (points.empty()) return "";
+using Points = std::vector<std::pair<double, double>>;
+
+// One plot of the report: a series against time (or arc length) with the limit, via cairo, and
+// the baseline run's curve beneath it when there is one.
+std::string svg_plot(const std::string& title, const std::string& unit, const Points& points,
+                     const std::optional<double>& limit, const std::string& x_label = "time [s]",
+                     const Points& baseline = {}) {
+  if (points.empty() && baseline.empty()) return "";
   PlotSpec plot;
   plot.title = title;
   plot.x_label = x_label;
   plot.y_label = fmt::format("{} [{}]", title, unit.empty() ? "-" : unit);
-  plot.series_name = x_label.rfind("time", 0) == 0 ? "envelope" : "along the cable";
+  const bool over_time = x_label.rfind("time", 0) == 0;
+  plot.series_name = !baseline.empty() ? "this run" : over_time ? "envelope" : "along the cable";
   plot.points = points;
+  plot.baseline_points = baseline;
   plot.limit = limit;
   // As an image of its own: cairo names its glyphs alike in every SVG, so inline SVGs would
   // borrow each other's letters.
@@ -278,8 +283,21 @@ std::string junit_xml(const Report& report) {
   return xml;
 }
 
+Baseline make_baseline(const std::filesystem::path& baseline_dir,
+                       const std::filesystem::path& run_dir) {
+  Baseline baseline;
+  baseline.dir = baseline_dir.string();
+  try {
+    // A baseline is a reference to look at: cables of one run only are listed, not an error.
+    baseline.comparison = compare_runs(baseline_dir, run_dir, CompareOptions{1e-6, true});
+  } catch (const CompareError& e) {
+    baseline.error = e.what();
+  }
+  return baseline;
+}
+
 std::string report_html(const Report& report, const std::string& key_frame_png,
-                        const std::vector<Change>* baseline, const std::string& baseline_dir) {
+                        const Baseline* baseline) {
   const bool passed = all_passed(report.checks) && report.result.summary.ok;
   const std::string counts = describe(count_checks(report.checks));
   std::string html = fmt::format(
@@ -317,74 +335,103 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
                         xml_escape(cells.note));
   }
   html += "</table>\n";
+  const RunComparison* comparison =
+      baseline != nullptr && baseline->comparison ? &*baseline->comparison : nullptr;
   if (baseline != nullptr) {
-    html += fmt::format("<h2>Changes against {}</h2>\n", xml_escape(baseline_dir));
-    if (baseline->empty()) html += "<p>No input differs and no result moved beyond the tolerance.</p>\n";
-    for (const Change& c : *baseline) {
-      html += fmt::format("<p class='{}'>{}</p>\n", c.worse ? "fail" : "", xml_escape(describe(c)));
+    html += fmt::format("<h2>Changes against {}</h2>\n", xml_escape(baseline->dir));
+    if (comparison == nullptr) {
+      html += fmt::format("<p class='warn'>No comparison: {}</p>\n", xml_escape(baseline->error));
+    } else {
+      for (const std::string& line : describe(*comparison)) {
+        const char* css = line.rfind("WORSE", 0) == 0    ? "fail"
+                          : line.rfind("BETTER", 0) == 0 ? "pass"
+                                                         : "";
+        html += fmt::format("<p class='{}'>{}</p>\n", css, xml_escape(line));
+      }
+      html += "<p>In the plots the baseline is dashed, this run solid.</p>\n";
     }
   }
   for (size_t i = 0; i < report.metrics.size(); ++i) {
     const CableMetrics& m = report.metrics[i];
     const LimitsSpec& l = report.job.cables[i].limits;
+    const BaselineCable* old = comparison != nullptr ? comparison->old_cable(m.cable) : nullptr;
     html += fmt::format("<h2>Cable '{}' over the motion</h2>\n", xml_escape(m.cable));
-    const auto series = [&](auto value) {
-      std::vector<std::pair<double, double>> out;
-      for (const CableStepMetrics& s : m.steps) out.emplace_back(s.time_s, value(s));
+    // This run's curve of one quantity and the baseline's, through `scale` (MPa, 1/radius).
+    const auto curves = [&](size_t q, auto scale) {
+      std::pair<Points, Points> out;
+      for (const CableStepMetrics& s : m.steps) {
+        out.first.emplace_back(s.time_s, scale((s.*kQuantities[q].member).value));
+      }
+      if (old != nullptr) {
+        for (const auto& [time, values] : old->steps) {
+          out.second.emplace_back(time, scale(values[q]));
+        }
+      }
       return out;
     };
+    const auto same = [](double x) { return x; };
+    const auto mega = [](double x) { return x * 1e-6; };
+    const auto inverse = [](double x) { return 1.0 / x; };
     const std::optional<double> radius = min_bend_radius_limit_m(report.job.cables[i]);
-    html += svg_plot("max combined stress", "MPa",
-                     series([](const CableStepMetrics& s) { return s.max_stress_Pa.value * 1e-6; }),
-                     l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt);
-    html += svg_plot("1 / min bend radius (curvature)", "1/m",
-                     series([](const CableStepMetrics& s) { return 1.0 / s.min_bend_radius_m.value; }),
-                     radius ? std::optional<double>(1.0 / *radius) : std::nullopt);
-    html += svg_plot("max contact line force", "N/m",
-                     series([](const CableStepMetrics& s) { return s.max_contact_force_N_m.value; }),
-                     l.max_contact_force_N_m);
-    html += svg_plot("max clamp force", "N",
-                     series([](const CableStepMetrics& s) { return s.max_clamp_force_N.value; }),
-                     l.max_clamp_force_N);
-    html += svg_plot("tautness (chord / length)", "-",
-                     series([](const CableStepMetrics& s) { return s.max_tautness.value; }),
-                     l.max_tautness);
+    const auto plot = [&](const char* title, const char* unit, std::pair<Points, Points> c,
+                          const std::optional<double>& limit) {
+      html += svg_plot(title, unit, c.first, limit, "time [s]", c.second);
+    };
+    plot("max combined stress", "MPa", curves(0, mega),
+         l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt);
+    plot("1 / min bend radius (curvature)", "1/m", curves(4, inverse),
+         radius ? std::optional<double>(1.0 / *radius) : std::nullopt);
+    plot("max contact line force", "N/m", curves(5, same), l.max_contact_force_N_m);
+    plot("max clamp force", "N", curves(6, same), l.max_clamp_force_N);
+    plot("tautness (chord / length)", "-", curves(8, same), l.max_tautness);
   }
   // Along the cable at the step of its largest stress: where it is worst.
   for (size_t i = 0; i < report.metrics.size(); ++i) {
     const CableMetrics& m = report.metrics[i];
-    if (m.steps.empty()) continue;
-    const auto worst = std::max_element(
-        m.steps.begin(), m.steps.end(), [](const CableStepMetrics& a, const CableStepMetrics& b) {
-          return a.max_stress_Pa.value < b.max_stress_Pa.value;
-        });
+    const CableStepMetrics* worst = worst_step(m, &CableStepMetrics::max_stress_Pa, false);
+    if (worst == nullptr) continue;
     const StepResult* step = nullptr;
     for (const StepResult& r : report.result.steps) {
       if (r.index == worst->step) step = &r;
     }
     if (step == nullptr || i >= step->cables.size()) continue;
     const CableStepResult& c = step->cables[i];
-    std::vector<std::pair<double, double>> stress;
-    std::vector<std::pair<double, double>> curvature;
+    Points stress;
+    Points curvature;
     for (const SectionSample& s : c.sections) {
       stress.emplace_back(s.s_m, s.stress_max_Pa * 1e-6);
       curvature.emplace_back(s.s_m, s.curvature_1_m);
     }
-    std::vector<std::pair<double, double>> contact;
+    Points contact;
     for (const ContactResult& k : c.contact) contact.emplace_back(k.s_m, k.line_force_N_m);
     std::sort(contact.begin(), contact.end());
+    // The baseline at its own largest-stress step.
+    const BaselineCable* old = comparison != nullptr ? comparison->old_cable(m.cable) : nullptr;
+    Points old_stress;
+    Points old_curvature;
+    Points old_contact;
+    std::string old_step;
+    if (old != nullptr && old->worst_stress_step >= 0) {
+      for (const auto& [s_m, x] : old->stress_Pa) old_stress.emplace_back(s_m, x * 1e-6);
+      old_curvature = old->curvature_1_m;
+      old_contact = old->contact_N_m;
+      old_step = fmt::format("; the baseline's dashed at its step {}, t = {:.3f} s",
+                             old->worst_stress_step, old->worst_stress_time_s);
+    }
     html += fmt::format("<h2>Cable '{}' along its length at step {} (t = {:.3f} s, its largest "
-                        "stress)</h2>\n", xml_escape(m.cable), worst->step, worst->time_s);
+                        "stress{})</h2>\n", xml_escape(m.cable), worst->step, worst->time_s,
+                        old_step);
     const LimitsSpec& l = report.job.cables[i].limits;
     const std::optional<double> radius = min_bend_radius_limit_m(report.job.cables[i]);
     html += svg_plot("combined stress", "MPa", stress,
                      l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt,
-                     "arc length s [m]");
+                     "arc length s [m]", old_stress);
     html += svg_plot("curvature 1/rho", "1/m", curvature,
-                     radius ? std::optional<double>(1.0 / *radius) : std::nullopt, "arc length s [m]");
-    if (!contact.empty()) {
+                     radius ? std::optional<double>(1.0 / *radius) : std::nullopt,
+                     "arc length s [m]", old_curvature);
+    if (!contact.empty() || !old_contact.empty()) {
       html += svg_plot("contact line force", "N/m", contact, l.max_contact_force_N_m,
-                       "arc length s [m]");
+                       "arc length s [m]", old_contact);
     }
   }
   // The job's parameters, so the document stands on its own.

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,14 +26,27 @@ struct Report {
 
 [[nodiscard]] Report make_report(const Job& job, const RunResult& result);
 
+// A reference run for the report (`wiresim run --baseline DIR`): the comparison with it, or why
+// there is none.
+struct Baseline {
+  std::string dir;
+  std::optional<RunComparison> comparison;
+  std::string error;  // set when the runs cannot be compared
+};
+
+// Compares the finished run in run_dir (its results.json, report.json and job.json written) with
+// the one in baseline_dir. Cables of one run only are listed, not an error. Never throws for
+// files that cannot be compared: that is Baseline::error.
+[[nodiscard]] Baseline make_baseline(const std::filesystem::path& baseline_dir,
+                                     const std::filesystem::path& run_dir);
+
 [[nodiscard]] nlohmann::json report_json(const Report& report);
 [[nodiscard]] std::string report_markdown(const Report& report);
 [[nodiscard]] std::string junit_xml(const Report& report);
-// key_frame_png: PNG bytes to embed (the contact sheet), may be empty. baseline: the changes
-// against a reference run (`wiresim run --baseline DIR`), shown as a section when given.
+// key_frame_png: PNG bytes to embed (the contact sheet), may be empty. baseline: a reference run
+// (`wiresim run --baseline DIR`): its changes as a section, its curves dashed in the plots.
 [[nodiscard]] std::string report_html(const Report& report, const std::string& key_frame_png,
-                                      const std::vector<Change>* baseline = nullptr,
-                                      const std::string& baseline_dir = "");
+                                      const Baseline* baseline = nullptr);
 
 // One line per check for the terminal, e.g.
 // "FAIL cable 'x' min_bend_radius: 0.062 m < 0.4 m at step 576, t = 28.56 s, s = 2.31 m".

@@ -47,13 +47,15 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
   double x1 = 1.0;
   double y1 = 0.0;
   bool any = false;
-  for (const auto& [x, y] : plot.points) {
-    if (!std::isfinite(y)) continue;
-    if (!any) x0 = x1 = x;
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y1 = std::max(y1, y);
-    any = true;
+  for (const auto* series : {&plot.points, &plot.baseline_points}) {
+    for (const auto& [x, y] : *series) {
+      if (!std::isfinite(y)) continue;
+      if (!any) x0 = x1 = x;
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y1 = std::max(y1, y);
+      any = true;
+    }
   }
   if (plot.limit) y1 = std::max(y1, *plot.limit);
   if (!(x1 > x0)) x1 = x0 + 1.0;
@@ -98,23 +100,34 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
   cairo_rotate(cr, -M_PI / 2.0);
   text(cr, 0.0, 0.0, plot.y_label, 0.5);
   cairo_restore(cr);
-  // The series, then the limit.
+  // The baseline (dashed, lighter), the series over it, then the limit.
+  const auto polyline = [&](const std::vector<std::pair<double, double>>& points) {
+    bool pen_down = false;
+    for (const auto& [x, y] : points) {
+      if (!std::isfinite(y)) {
+        pen_down = false;
+        continue;
+      }
+      if (pen_down) {
+        cairo_line_to(cr, X(x), Y(std::min(y, y1)));
+      } else {
+        cairo_move_to(cr, X(x), Y(std::min(y, y1)));
+        pen_down = true;
+      }
+    }
+    cairo_stroke(cr);
+  };
+  const double baseline_dash[] = {3.0, 3.0};
+  if (!plot.baseline_points.empty()) {
+    cairo_set_source_rgb(cr, 0.45, 0.55, 0.75);
+    cairo_set_line_width(cr, 1.6);
+    cairo_set_dash(cr, baseline_dash, 2, 0.0);
+    polyline(plot.baseline_points);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
   cairo_set_source_rgb(cr, 0.12, 0.37, 0.75);
   cairo_set_line_width(cr, 1.6);
-  bool pen_down = false;
-  for (const auto& [x, y] : plot.points) {
-    if (!std::isfinite(y)) {
-      pen_down = false;
-      continue;
-    }
-    if (pen_down) {
-      cairo_line_to(cr, X(x), Y(std::min(y, y1)));
-    } else {
-      cairo_move_to(cr, X(x), Y(std::min(y, y1)));
-      pen_down = true;
-    }
-  }
-  cairo_stroke(cr);
+  polyline(plot.points);
   if (plot.limit) {
     const double dash[] = {6.0, 4.0};
     cairo_set_source_rgb(cr, 0.84, 0.15, 0.16);
@@ -124,27 +137,27 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
   }
-  // Legend, top right.
-  double lx = right - 170.0;
+  // Legend, top right: this run, the baseline, the limit.
+  const bool with_baseline = !plot.baseline_points.empty();
+  double lx = right - 170.0 - (with_baseline ? 100.0 : 0.0);
   const double ly = 14.0;
-  cairo_set_line_width(cr, 2.0);
-  cairo_set_source_rgb(cr, 0.12, 0.37, 0.75);
-  cairo_move_to(cr, lx, ly);
-  cairo_line_to(cr, lx + 18.0, ly);
-  cairo_stroke(cr);
-  cairo_set_source_rgb(cr, 0.13, 0.13, 0.13);
-  text(cr, lx + 22.0, ly + 4.0, plot.series_name, 0.0);
-  if (plot.limit) {
-    lx += 110.0;
-    const double dash[] = {6.0, 4.0};
-    cairo_set_source_rgb(cr, 0.84, 0.15, 0.16);
-    cairo_set_dash(cr, dash, 2, 0.0);
+  const auto entry = [&](double r, double g, double b, const double* dash, const std::string& name,
+                         double advance) {
+    cairo_set_line_width(cr, 2.0);
+    cairo_set_source_rgb(cr, r, g, b);
+    cairo_set_dash(cr, dash, dash != nullptr ? 2 : 0, 0.0);
     cairo_move_to(cr, lx, ly);
     cairo_line_to(cr, lx + 18.0, ly);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
-    text(cr, lx + 22.0, ly + 4.0, "limit", 0.0);
-  }
+    cairo_set_source_rgb(cr, 0.13, 0.13, 0.13);
+    text(cr, lx + 22.0, ly + 4.0, name, 0.0);
+    lx += advance;
+  };
+  entry(0.12, 0.37, 0.75, nullptr, plot.series_name, 110.0);
+  if (with_baseline) entry(0.45, 0.55, 0.75, baseline_dash, plot.baseline_name, 100.0);
+  const double limit_dash[] = {6.0, 4.0};
+  if (plot.limit) entry(0.84, 0.15, 0.16, limit_dash, "limit", 0.0);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   cairo_surface_destroy(surface);

@@ -1,5 +1,5 @@
-// Line plots for the report, drawn with cairo into SVG: axes with ticks, units, a legend, and
-// an optional horizontal limit line.
+// Line plots for the report, drawn with cairo into SVG: axes with ticks, units, a legend, an
+// optional horizontal limit line and an optional baseline curve (a reference run, dashed).
 #pragma once
 
 #include <optional>
@@ -14,7 +14,9 @@ struct PlotSpec {
   std::string x_label;   // with unit, e.g. "time [s]"
   std::string y_label;   // with unit
   std::string series_name;
-  std::vector<std::pair<double, double>> points;  // non-finite y values are skipped
+  std::vector<std::pair<double, double>> points;  // non-finite y values are skipped; solid
+  std::vector<std::pair<double, double>> baseline_points;  // dashed, beneath; empty = none
+  std::string baseline_name = "baseline";
   std::optional<double> limit;
 };
 

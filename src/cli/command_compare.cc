@@ -1,31 +1,28 @@
-// `wiresim compare OLD_DIR NEW_DIR [--tolerance T]`: exit 0 when nothing got worse beyond the
-// tolerance, 1 when something did, 2 when a run's files cannot be read.
-#include <fmt/format.h>
-
+// `wiresim compare OLD_DIR NEW_DIR [--tolerance T] [--allow-missing]`: exit 0 when nothing got
+// worse beyond the tolerance, 1 when something did (a pass became a fail, the run now fails, a
+// result moved in its unsafe direction), 2 when the runs cannot be compared (a file missing,
+// unreadable or corrupt, cables that do not match, a bad tolerance).
 #include <exception>
 
+#include <fmt/format.h>
+
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "reports/compare.h"
 
 namespace wiresim {
 
 int run_compare(const CompareOptions& options) {
-  std::vector<reports::Change> changes;
+  reports::RunComparison comparison;
   try {
-    changes = reports::compare_runs(options.old_dir, options.new_dir, options.tolerance);
+    comparison = reports::compare_runs(options.old_dir, options.new_dir,
+                                       {options.tolerance, options.allow_missing});
   } catch (const std::exception& e) {
     fmt::print(stderr, "wiresim: error: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
-  bool worse = false;
-  for (const reports::Change& c : changes) {
-    fmt::print("{}\n", reports::describe(c));
-    worse = worse || c.worse;
-  }
-  if (changes.empty()) {
-    fmt::print("no change beyond a relative {:.3g}\n", options.tolerance);
-  }
-  return worse ? 1 : 0;
+  for (const std::string& line : reports::describe(comparison)) fmt::print("{}\n", line);
+  return comparison.worse() ? kExitLimitViolated : kExitOk;
 }
 
 }  // namespace wiresim

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "cli/commands.h"
@@ -149,18 +150,16 @@ int run_run(const RunOptions& options) {
   staged.write_file("report.json", reports::report_json(report).dump(1) + "\n");
   staged.write_file("report.md", reports::report_markdown(report));
   staged.write_file("junit.xml", reports::junit_xml(report));
-  std::vector<reports::Change> changes;
-  const bool compare = !options.baseline_dir.empty();
-  if (compare) {
-    try {
-      changes = reports::compare_runs(options.baseline_dir, staged.path(), 1e-6);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "wiresim: warning: no comparison with the baseline: {}\n", e.what());
+  std::optional<reports::Baseline> baseline;
+  if (!options.baseline_dir.empty()) {
+    baseline = reports::make_baseline(options.baseline_dir, staged.path());
+    if (!baseline->error.empty()) {
+      fmt::print(stderr, "wiresim: warning: no comparison with the baseline: {}\n",
+                 baseline->error);
     }
   }
-  staged.write_file("report.html", reports::report_html(report, key_frames,
-                                                        compare ? &changes : nullptr,
-                                                        options.baseline_dir));
+  staged.write_file("report.html",
+                    reports::report_html(report, key_frames, baseline ? &*baseline : nullptr));
   staged.commit();
   print_summary(report, dir);
   fmt::print("{}", render_line);

@@ -33,7 +33,8 @@ int run_render(const RenderOptions& options);
 struct CompareOptions {
   std::string old_dir;
   std::string new_dir;
-  double tolerance = 1e-6;
+  double tolerance = 1e-6;     // relative; finite and >= 0
+  bool allow_missing = false;  // list cables of one run only instead of exit 2
 };
 
 int run_compare(const CompareOptions& options);

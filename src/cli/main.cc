@@ -1,6 +1,8 @@
 // The wiresim command line.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "cli/commands.h"
@@ -38,9 +40,25 @@ int main(int argc, char** argv) {
       "compare", "What moved between two runs of a job (exit 1 when something got worse)");
   compare_cmd->add_option("old", compare.old_dir, "Output directory of the reference run")->required();
   compare_cmd->add_option("new", compare.new_dir, "Output directory of the new run")->required();
-  compare_cmd->add_option("--tolerance", compare.tolerance,
-                          "Relative change below which a result counts as unchanged")
-      ->default_val(1e-6);
+  compare_cmd
+      ->add_option("--tolerance", compare.tolerance,
+                   "Relative change up to which a result counts as unchanged (finite, >= 0)")
+      ->default_val(1e-6)
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            // strtod reads "nan" and "inf" too; a tolerance must be a real, non-negative number.
+            char* end = nullptr;
+            const double x = std::strtod(text.c_str(), &end);
+            if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x) || x < 0.0) {
+              return "the tolerance must be a finite number >= 0 (a relative change such as "
+                     "1e-6), got '" + text + "'";
+            }
+            return "";
+          },
+          "FINITE >= 0"));
+  compare_cmd->add_flag("--allow-missing", compare.allow_missing,
+                        "Compare the cables both runs have and list the others (without it, a "
+                        "cable in one run only is an error, exit 2)");
 
   wiresim::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Check a job file without running it");

@@ -427,6 +427,7 @@ std::string job_json(const Job& job) {
 }
 
 std::string job_value_unit(const nlohmann::ordered_json& document, const std::string& key_path) {
+  if (!document.is_object()) return "";
   const std::vector<PathStep> steps = split(key_path);
   const Json* value = &document;
   std::vector<const PathStep*> keys;  // the named steps, outermost first
@@ -441,9 +442,14 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
     }
   }
   if (!value->is_number() || keys.empty()) return "";
-  const Json& units = document.value("units", Json::object());
-  const std::string length_unit = units.value("length", "m");
-  const std::string angle_unit = units.value("angle", "deg");
+  // A hand-edited document may hold anything: read what is there, defaults for the rest.
+  const auto word = [](const Json& object, const char* key, const char* otherwise) {
+    const auto it = object.is_object() ? object.find(key) : object.end();
+    return it != object.end() && it->is_string() ? it->get<std::string>() : std::string(otherwise);
+  };
+  const Json* units = document.contains("units") ? &document["units"] : nullptr;
+  const std::string length_unit = units != nullptr ? word(*units, "length", "m") : "m";
+  const std::string angle_unit = units != nullptr ? word(*units, "angle", "deg") : "deg";
   const std::string& key = keys.back()->key;
   const std::string parent = keys.size() >= 2 ? keys[keys.size() - 2]->key : "";
   // A joint's own values follow its type: robot.joints[i].offset, limits, max_speed and
@@ -458,7 +464,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
         !(*joints)[joint].is_object()) {
       return "";
     }
-    return (*joints)[joint].value("type", "revolute") == "prismatic" ? length_unit : angle_unit;
+    return word((*joints)[joint], "type", "revolute") == "prismatic" ? length_unit : angle_unit;
   };
   if (!steps.empty() && steps[0].key == "robot" && steps.size() >= 3 && steps[1].key == "joints" &&
       steps[2].key.empty() && has({"offset", "limits", "max_speed"}, key)) {
