@@ -2,6 +2,7 @@
 // and, for the worst step of each, where along the cable and on which body it happens.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,7 @@ namespace wiresim::reports {
 // One quantity at one step: its worst value along the cable and where.
 struct WorstPoint {
   double value = 0.0;
-  double s_m = 0.0;      // arc length along the cable
+  double s_m = 0.0;  // arc length along the cable
   // Contact: the body. Clamp: the attachment. Along the cable: the attachment within half an
   // element, else the span between two ("upper_arm - forearm", "start"/"end" past the last).
   std::string where;
@@ -21,17 +22,17 @@ struct WorstPoint {
 
 // The quantities of one cable at one motion step.
 struct CableStepMetrics {
-  int step = 0;          // StepResult::index
+  int step = 0;  // StepResult::index
   double time_s = 0.0;
   WorstPoint max_stress_Pa;
   WorstPoint max_axial_stress_Pa;
   WorstPoint max_bending_stress_Pa;
-  WorstPoint max_strain;            // |axial strain|
-  WorstPoint min_bend_radius_m;     // value = +infinity when straight everywhere
+  WorstPoint max_strain;         // |axial strain|
+  WorstPoint min_bend_radius_m;  // value = +infinity when straight everywhere
   WorstPoint max_contact_force_N_m;
   WorstPoint max_clamp_force_N;
   WorstPoint max_clamp_moment_Nm;
-  WorstPoint max_tautness;          // chord / cable length of the tautest attachment span
+  WorstPoint max_tautness;  // chord / cable length of the tautest attachment span
   std::vector<std::pair<std::string, double>> contact_force_per_body_N;  // total, by body
   int iterations = 0;
   int cutbacks = 0;
@@ -45,5 +46,36 @@ struct CableMetrics {
 
 // Metrics of every cable over the motion steps of the result. Pure function of the data.
 [[nodiscard]] std::vector<CableMetrics> compute_metrics(const Job& job, const RunResult& result);
+
+// One quantity of CableStepMetrics, e.g. &CableStepMetrics::max_stress_Pa.
+using StepQuantity = WorstPoint CableStepMetrics::*;
+
+// The motion step where `quantity` is worst: the largest, or the smallest with `minimum`; the
+// first of equal ones. A NaN value is never the worst (see has_nan). nullptr without steps.
+[[nodiscard]] const CableStepMetrics* worst_step(const CableMetrics& cable, StepQuantity quantity,
+                                                 bool minimum);
+
+// The first step whose `quantity` is NaN, or nullptr: a value that cannot be judged.
+[[nodiscard]] const CableStepMetrics* first_nan(const CableMetrics& cable, StepQuantity quantity);
+
+// The quantities a run is judged by, with their report.json key, SI unit and direction.
+struct QuantityInfo {
+  const char* key;   // report.json cables[].steps[] and cables[].worst key
+  const char* unit;  // "" for ratios
+  bool minimum;      // smaller is worse (bend radius); otherwise larger is worse
+  StepQuantity member;
+};
+
+inline constexpr std::array<QuantityInfo, 9> kQuantities = {{
+    {"max_stress", "Pa", false, &CableStepMetrics::max_stress_Pa},
+    {"max_axial_stress", "Pa", false, &CableStepMetrics::max_axial_stress_Pa},
+    {"max_bending_stress", "Pa", false, &CableStepMetrics::max_bending_stress_Pa},
+    {"max_strain", "", false, &CableStepMetrics::max_strain},
+    {"min_bend_radius", "m", true, &CableStepMetrics::min_bend_radius_m},
+    {"max_contact_force", "N/m", false, &CableStepMetrics::max_contact_force_N_m},
+    {"max_clamp_force", "N", false, &CableStepMetrics::max_clamp_force_N},
+    {"max_clamp_moment", "N m", false, &CableStepMetrics::max_clamp_moment_Nm},
+    {"max_tautness", "", false, &CableStepMetrics::max_tautness},
+}};
 
 }  // namespace wiresim::reports

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "cli/commands.h"
@@ -20,6 +21,7 @@
 #include "render/frames.h"
 #include "reports/documents.h"
 #include "sim/attachment_clearance.h"
+#include "sim/job_json.h"
 #include "sim/motion.h"
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
@@ -35,20 +37,6 @@ std::filesystem::path default_output(const std::string& job_path) {
 std::string step_label(const StepResult& step) {
   if (step.phase == Phase::kMotion) return fmt::format("motion t = {:.3f} s", step.time_s);
   return fmt::format("{} {:.0f}%", phase_name(step.phase), 100.0 * step.phase_progress);
-}
-
-// The step whose quantity q is worst: the largest, or the smallest with `smallest`.
-const reports::CableStepMetrics* worst_step(const reports::CableMetrics& cable,
-                                            reports::WorstPoint reports::CableStepMetrics::*q,
-                                            bool smallest = false) {
-  const reports::CableStepMetrics* worst = nullptr;
-  for (const reports::CableStepMetrics& step : cable.steps) {
-    const double value = (step.*q).value;
-    if (worst == nullptr || (smallest ? value < ((*worst).*q).value : value > ((*worst).*q).value)) {
-      worst = &step;
-    }
-  }
-  return worst;
 }
 
 void print_summary(const reports::Report& report, const std::filesystem::path& dir) {
@@ -68,15 +56,21 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
   fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
   using reports::CableStepMetrics;
   for (const reports::CableMetrics& cable : report.metrics) {
-    fmt::print("  cable '{}' over the motion:\n", cable.cable);
-    const CableStepMetrics* stress = worst_step(cable, &CableStepMetrics::max_stress_Pa);
-    if (stress == nullptr) {
+    // A run that stopped shows what converged, and says so.
+    fmt::print("  cable '{}' over the {}:\n", cable.cable,
+               s.ok ? "motion" : "converged part of the motion (the run stopped)");
+    const CableStepMetrics* stress =
+        reports::worst_step(cable, &CableStepMetrics::max_stress_Pa, false);
+    const CableStepMetrics* radius =
+        reports::worst_step(cable, &CableStepMetrics::min_bend_radius_m, true);
+    const CableStepMetrics* contact =
+        reports::worst_step(cable, &CableStepMetrics::max_contact_force_N_m, false);
+    const CableStepMetrics* clamp =
+        reports::worst_step(cable, &CableStepMetrics::max_clamp_force_N, false);
+    if (stress == nullptr || radius == nullptr || contact == nullptr || clamp == nullptr) {
       fmt::print("    no converged motion step\n");
       continue;
     }
-    const CableStepMetrics* radius = worst_step(cable, &CableStepMetrics::min_bend_radius_m, true);
-    const CableStepMetrics* contact = worst_step(cable, &CableStepMetrics::max_contact_force_N_m);
-    const CableStepMetrics* clamp = worst_step(cable, &CableStepMetrics::max_clamp_force_N);
     fmt::print("    max stress          {:.4g} MPa (step {}, s = {:.3f} m)\n",
                stress->max_stress_Pa.value * 1e-6, stress->step, stress->max_stress_Pa.s_m);
     fmt::print("    min bend radius     {:.4g} m (step {}, s = {:.3f} m)\n",
@@ -149,6 +143,7 @@ int run_run(const RunOptions& options) {
   }
 
   staged.write_file("results.json", results_json(job, result));
+  staged.write_file("job.json", job_json(job));
   staged.write_file("steps.csv", steps_csv(job, result));
   std::string render_line;
   if (!options.no_render && job.render.enabled) {
@@ -177,29 +172,33 @@ int run_run(const RunOptions& options) {
   staged.write_file("report.json", reports::report_json(report).dump(1) + "\n");
   staged.write_file("report.md", reports::report_markdown(report));
   staged.write_file("junit.xml", reports::junit_xml(report));
-  std::vector<reports::Change> changes;
-  const bool compare = !options.baseline_dir.empty();
-  if (compare) {
-    try {
-      changes = reports::compare_runs(options.baseline_dir, staged.path(), 1e-6);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "wiresim: warning: no comparison with the baseline: {}\n", e.what());
+  std::optional<reports::Baseline> baseline;
+  if (!options.baseline_dir.empty()) {
+    baseline = reports::make_baseline(options.baseline_dir, staged.path());
+    if (!baseline->error.empty()) {
+      fmt::print(stderr, "wiresim: warning: no comparison with the baseline: {}\n",
+                 baseline->error);
     }
   }
-  staged.write_file("report.html", reports::report_html(report, key_frames,
-                                                        compare ? &changes : nullptr,
-                                                        options.baseline_dir));
+  staged.write_file("report.html",
+                    reports::report_html(report, key_frames, baseline ? &*baseline : nullptr));
   staged.commit();
   print_summary(report, dir);
   fmt::print("{}", render_line);
   for (const reports::LimitCheck& check : report.checks) {
     fmt::print("  {}\n", reports::describe(check));
   }
-  if (result.summary.ok && !reports::all_passed(report.checks)) {
-    fmt::print(stderr, "wiresim: a limit is violated (see {})\n", (dir / "report.md").string());
+  const reports::CheckCounts counts = reports::count_checks(report.checks);
+  fmt::print("  limits             {}\n", reports::describe(counts));
+  // A run that stopped is a solver failure whatever its checks say (they are not all judged).
+  if (!result.summary.ok) return kExitSolverFailure;
+  if (counts.failed > 0 || counts.not_evaluated > 0) {
+    fmt::print(stderr, "wiresim: {} (see {})\n",
+               counts.failed > 0 ? "a limit is violated" : "a limit could not be evaluated",
+               (dir / "report.md").string());
     return kExitLimitViolated;
   }
-  return result.summary.ok ? kExitOk : kExitSolverFailure;
+  return kExitOk;
 }
 
 }  // namespace wiresim

@@ -2,6 +2,7 @@ wiresim_test(test_cli
   SOURCES
     help_test.cc
     output_safety_test.cc
+    compare_command_test.cc
     run_command_test.cc
     verify_command_test.cc
   DEPS
