@@ -10,6 +10,7 @@ wiresim_library(wiresim_contact
     plane.cc
     sphere.cc
     stl_reader.cc
+    untrusted_file.cc
     triangle_closest_point.cc
     triangle_mesh.cc
   DEPS

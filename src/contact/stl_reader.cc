@@ -1,6 +1,5 @@
 #include "contact/stl_reader.h"
 
-#include <Eigen/Geometry>
 #include <array>
 #include <bit>
 #include <cctype>
@@ -13,6 +12,10 @@
 #include <stdexcept>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Geometry>
+
+#include "contact/untrusted_file.h"
 
 namespace wiresim {
 namespace {
@@ -92,8 +95,8 @@ class Tokenizer {
 
 class AsciiParser {
  public:
-  AsciiParser(const std::filesystem::path& path, std::string_view text)
-      : path_(path), tokens_(text) {}
+  AsciiParser(const std::filesystem::path& path, std::string_view text, std::size_t max_facets)
+      : path_(path), tokens_(text), max_facets_(max_facets) {}
 
   std::vector<Vector3d> parse() {
     expect("solid");
@@ -102,6 +105,9 @@ class AsciiParser {
       if (tokens_.at_end()) error("unexpected end of file, expected 'facet' or 'endsolid'");
       const std::string_view word = tokens_.next();
       if (word == "facet") {
+        if (corners_.size() / 3 >= max_facets_) {
+          error("more than " + std::to_string(max_facets_) + " facets, the most a mesh may have");
+        }
         parse_facet();
       } else if (word == "endsolid") {
         tokens_.skip_line();
@@ -109,7 +115,7 @@ class AsciiParser {
         expect("solid");  // several solids in one file
         tokens_.skip_line();
       } else {
-        error("expected 'facet' or 'endsolid', found '" + std::string(word) + "'");
+        error("expected 'facet' or 'endsolid', found '" + excerpt(word) + "'");
       }
     }
     return std::move(corners_);
@@ -138,7 +144,7 @@ class AsciiParser {
     if (tokens_.at_end()) error("unexpected end of file, expected '" + std::string(keyword) + "'");
     const std::string_view word = tokens_.next();
     if (word != keyword) {
-      error("expected '" + std::string(keyword) + "', found '" + std::string(word) + "'");
+      error("expected '" + std::string(keyword) + "', found '" + excerpt(word) + "'");
     }
   }
 
@@ -150,7 +156,7 @@ class AsciiParser {
     double value = 0.0;
     const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
     if (ec != std::errc() || end != word.data() + word.size()) {
-      error("expected a number, found '" + std::string(original) + "'");
+      error("expected a number, found '" + excerpt(original) + "'");
     }
     return value;
   }
@@ -161,6 +167,7 @@ class AsciiParser {
 
   const std::filesystem::path& path_;
   Tokenizer tokens_;
+  std::size_t max_facets_;
   std::vector<Vector3d> corners_;
 };
 
@@ -186,11 +193,14 @@ void check_indices(const std::filesystem::path& path, const IndexedMesh& mesh) {
 
 }  // namespace
 
-IndexedMesh read_stl(const std::filesystem::path& path, double weld_tolerance) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open for reading");
-  const std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) fail(path, "read error");
+StlFile read_stl_file(const std::filesystem::path& path, double weld_tolerance,
+                      const StlLimits& limits) {
+  std::string data;
+  try {
+    data = read_regular_file(path, limits.max_bytes);
+  } catch (const std::runtime_error& e) {
+    fail(path, e.what());
+  }
   if (data.empty()) fail(path, "file is empty");
 
   std::vector<Vector3d> corners;
@@ -202,9 +212,13 @@ IndexedMesh read_stl(const std::filesystem::path& path, double weld_tolerance) {
   }
   if (binary) {
     if (declared == 0) fail(path, "binary STL with zero facets");
+    if (declared > limits.max_facets) {
+      fail(path, "binary STL with " + std::to_string(declared) + " facets, more than the " +
+                     std::to_string(limits.max_facets) + " a mesh may have");
+    }
     corners = parse_binary(path, data, declared);
   } else if (starts_with_solid(data)) {
-    corners = AsciiParser(path, data).parse();
+    corners = AsciiParser(path, data, limits.max_facets).parse();
     if (corners.empty()) fail(path, "ASCII STL with zero facets");
   } else if (data.size() < kHeaderBytes + 4) {
     fail(path, "too short for a binary STL (" + std::to_string(data.size()) +
@@ -215,7 +229,14 @@ IndexedMesh read_stl(const std::filesystem::path& path, double weld_tolerance) {
                    " bytes) but the file has " + std::to_string(data.size()) +
                    " bytes: truncated or corrupt");
   }
-  return weld_vertices(corners, weld_tolerance);
+  StlFile out;
+  out.facets = corners.size() / 3;
+  out.mesh = weld_vertices(corners, weld_tolerance);
+  return out;
+}
+
+IndexedMesh read_stl(const std::filesystem::path& path, double weld_tolerance) {
+  return read_stl_file(path, weld_tolerance).mesh;
 }
 
 void write_stl_ascii(const std::filesystem::path& path, const IndexedMesh& mesh,

@@ -5,4 +5,4 @@ wiresim_library(wiresim_robot
     limit_violation.cc
     step_plan.cc
     trajectory.cc
-  DEPS Eigen3::Eigen)
+  DEPS wiresim_contact Eigen3::Eigen)

@@ -2,10 +2,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+
+#include "contact/untrusted_file.h"
 
 namespace wiresim {
 namespace {
@@ -15,12 +16,16 @@ struct Field {
   std::size_t column = 1;  // 1-based.
 };
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
 
-std::vector<Field> split(std::string_view line) {
+// At most max_fields + 1 fields: a row with more is an error anyway, and a line of a million
+// commas must not become a million fields.
+std::vector<Field> split(std::string_view line, std::size_t max_fields) {
   std::vector<Field> fields;
   std::size_t start = 0;
-  while (true) {
+  while (fields.size() <= max_fields) {
     const std::size_t comma = line.find(',', start);
     const std::size_t end = comma == std::string_view::npos ? line.size() : comma;
     std::size_t b = start, e = end;
@@ -40,17 +45,29 @@ std::vector<Field> split(std::string_view line) {
   throw std::runtime_error(out.str());
 }
 
+enum class Parsed { kOk, kNotANumber, kNotFinite, kOutOfRange };
+
 // std::from_chars, which is locale-independent, but also accepting a leading '+'.
-bool parse_number(std::string_view text, double& value) {
+Parsed parse_number(std::string_view text, double& value) {
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return false;
+  if (text.empty()) return Parsed::kNotANumber;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return ec == std::errc() && ptr == text.data() + text.size() && std::isfinite(value);
+  if (ptr != text.data() + text.size()) return Parsed::kNotANumber;
+  if (ec == std::errc::result_out_of_range) return Parsed::kOutOfRange;
+  if (ec != std::errc()) return Parsed::kNotANumber;
+  return std::isfinite(value) ? Parsed::kOk : Parsed::kNotFinite;
 }
 
 }  // namespace
 
-WaypointTable parse_waypoints_csv(std::string_view text, std::string_view source) {
+int WaypointTable::column_of(std::size_t waypoint, std::size_t field) const {
+  const std::size_t fields =
+      waypoints.empty() ? 1 : static_cast<std::size_t>(waypoints[0].q.size()) + 1;
+  return columns[waypoint * fields + field];
+}
+
+WaypointTable parse_waypoints_csv(std::string_view text, std::string_view source,
+                                  const CsvLimits& limits) {
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   WaypointTable table;
   std::size_t num_fields = 0;  // Set by the first non-empty line.
@@ -58,29 +75,39 @@ WaypointTable parse_waypoints_csv(std::string_view text, std::string_view source
   std::size_t pos = 0;
   while (pos <= text.size()) {
     const std::size_t newline = text.find('\n', pos);
-    std::string_view line = text.substr(pos, newline == std::string_view::npos
-                                                 ? std::string_view::npos
-                                                 : newline - pos);
+    std::string_view line = text.substr(
+        pos, newline == std::string_view::npos ? std::string_view::npos : newline - pos);
     pos = newline == std::string_view::npos ? text.size() + 1 : newline + 1;
     ++line_number;
     line = line.substr(0, line.find('#'));
     if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
 
-    const std::vector<Field> fields = split(line);
+    const std::vector<Field> fields = split(line, limits.max_columns);
     if (num_fields == 0) {
       num_fields = fields.size();
       if (num_fields < 2) {
         fail(source, line_number, 1,
              "expected a time column and at least one joint column, found 1 field");
       }
+      if (num_fields > limits.max_columns) {
+        fail(source, line_number, fields[limits.max_columns].column,
+             "more than " + std::to_string(limits.max_columns) +
+                 " columns (time and the joints), the most a waypoint file may have");
+      }
       double ignored = 0.0;
-      if (!parse_number(fields[0].text, ignored)) {
+      if (parse_number(fields[0].text, ignored) == Parsed::kNotANumber) {
         if (fields[0].text != "time") {
           fail(source, line_number, fields[0].column,
-               "header must start with 'time', found '" + std::string(fields[0].text) + "'");
+               "header must start with 'time', found '" + excerpt(fields[0].text) + "'");
         }
         for (std::size_t i = 1; i < fields.size(); ++i) {
-          if (fields[i].text.empty()) fail(source, line_number, fields[i].column, "empty joint name");
+          if (fields[i].text.empty())
+            fail(source, line_number, fields[i].column, "empty joint name");
+          if (!is_printable_text(fields[i].text)) {
+            fail(source, line_number, fields[i].column,
+                 "joint name '" + excerpt(fields[i].text) +
+                     "' is not printable UTF-8 text (control characters or invalid bytes)");
+          }
           table.joint_names.emplace_back(fields[i].text);
         }
         continue;
@@ -89,46 +116,58 @@ WaypointTable parse_waypoints_csv(std::string_view text, std::string_view source
     if (fields.size() != num_fields) {
       std::ostringstream out;
       out << "expected " << num_fields << " fields (time and " << num_fields - 1
-          << " joints), found " << fields.size();
+          << " joints), found "
+          << (fields.size() > limits.max_columns ? "more" : std::to_string(fields.size()));
       fail(source, line_number, 1, out.str());
+    }
+    if (table.waypoints.size() >= limits.max_rows) {
+      fail(source, line_number, 1,
+           "more than " + std::to_string(limits.max_rows) +
+               " waypoint rows, the most a waypoint file may have");
     }
     Waypoint w;
     w.q.resize(static_cast<Eigen::Index>(num_fields - 1));
     for (std::size_t i = 0; i < fields.size(); ++i) {
       double value = 0.0;
-      if (!parse_number(fields[i].text, value)) {
-        std::string what = i == 0 ? std::string("time")
-                                  : (table.joint_names.empty() ? "joint " + std::to_string(i)
-                                                               : table.joint_names[i - 1]);
+      const Parsed parsed = parse_number(fields[i].text, value);
+      if (parsed != Parsed::kOk) {
+        const std::string what =
+            i == 0 ? std::string("time")
+                   : (table.joint_names.empty() ? "joint " + std::to_string(i)
+                                                : excerpt(table.joint_names[i - 1]));
         fail(source, line_number, fields[i].column,
-             "bad number '" + std::string(fields[i].text) + "' in column " +
-                 std::to_string(i + 1) + " (" + what + ")");
+             "bad number '" + excerpt(fields[i].text) + "' in column " + std::to_string(i + 1) +
+                 " (" + what + ")" +
+                 (parsed == Parsed::kOutOfRange ? ": beyond the range of a double" : ""));
       }
       if (i == 0) {
         w.time = value;
       } else {
         w.q[static_cast<Eigen::Index>(i - 1)] = value;
       }
+      table.columns.push_back(static_cast<int>(fields[i].column));
     }
     if (!table.waypoints.empty() && !(w.time > table.waypoints.back().time)) {
       std::ostringstream out;
-      out << "time " << w.time << " is not after the previous row's " << table.waypoints.back().time
-          << " (times must increase strictly)";
+      out << "time " << excerpt(fields[0].text) << " is not after the previous row's "
+          << table.waypoints.back().time << " (times must increase strictly)";
       fail(source, line_number, fields[0].column, out.str());
     }
     table.waypoints.push_back(std::move(w));
+    table.lines.push_back(static_cast<int>(line_number));
   }
   if (table.waypoints.empty()) fail(source, line_number, 1, "no waypoint rows");
   return table;
 }
 
-WaypointTable read_waypoints_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open waypoint file '" + path.string() + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("cannot read waypoint file '" + path.string() + "'");
-  return parse_waypoints_csv(buffer.str(), path.string());
+WaypointTable read_waypoints_csv(const std::filesystem::path& path, const CsvLimits& limits) {
+  std::string text;
+  try {
+    text = read_regular_file(path, limits.max_bytes);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("waypoint file '" + path.string() + "': " + e.what());
+  }
+  return parse_waypoints_csv(text, path.string(), limits);
 }
 
 }  // namespace wiresim

@@ -21,7 +21,8 @@ struct StepPlanOptions {
   double max_joint_increment = 0.017453292519943295;
   // Optional per-joint override of max_joint_increment (size num_joints), for mixed joint types.
   Eigen::VectorXd max_joint_increments;
-  // Guard against a typo (a tiny increment) producing an unbounded plan.
+  // Guard against a typo (a tiny increment) producing an unbounded plan: the most steps a plan
+  // may have (times.size() - 1).
   int max_total_steps = 1'000'000;
 };
 
@@ -43,5 +44,30 @@ struct StepPlan {
 // Throws std::invalid_argument for inconsistent options and std::runtime_error when the plan
 // would exceed max_total_steps.
 [[nodiscard]] StepPlan plan_steps(const Trajectory& trajectory, const StepPlanOptions& options);
+
+// How many steps plan_steps(trajectory, options) makes, counted without building the plan, so a
+// job's checks can reject a plan too large to run in time proportional to what it may have, not
+// to what it asks for. exceeded: the plan would have more than max_total_steps steps, counting
+// stopped there; the rest says where.
+struct StepCount {
+  long long steps = 0;  // the plan's steps; when exceeded, more than max_total_steps
+  bool exceeded = false;
+  bool grid_exceeded = false;  // the user grid alone has more than max_total_steps steps
+  // When exceeded by refinement: the grid interval where the count passed the limit, the joint
+  // that needed the most sub-steps there, its peak speed (rad/s or m/s) and the sub-steps.
+  double interval_start = 0.0;
+  double interval_end = 0.0;
+  int joint = -1;
+  double peak_speed = 0.0;
+  double substeps = 0.0;
+};
+// Same errors as plan_steps for inconsistent options (std::invalid_argument); never
+// std::runtime_error.
+[[nodiscard]] StepCount count_steps(const Trajectory& trajectory, const StepPlanOptions& options);
+
+// The number of steps of the user grid alone over a duration (options.step_count, or
+// ceil(duration / step_size) as plan_steps rounds it, at least 1), as a double so that an absurd
+// step size cannot overflow an integer. 0 for a zero duration.
+[[nodiscard]] double grid_step_count(double duration, const StepPlanOptions& options);
 
 }  // namespace wiresim
