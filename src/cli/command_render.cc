@@ -23,7 +23,8 @@ int run_render(const RenderOptions& options) {
     result = read_results(dir / "results.json");
     std::ifstream in(dir / "results.json");
     const nlohmann::json header = nlohmann::json::parse(in);
-    job = load_job(header.at("job").at("path").get<std::string>());
+    job = load_job(header.at("job").at("path").get<std::string>(),
+                   LoadOptions{options.allow_outside});
   } catch (const JobError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 2;

@@ -99,10 +99,13 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
 int run_run(const RunOptions& options) {
   Job job;
   try {
-    job = load_job(options.job_path);
+    job = load_job(options.job_path, LoadOptions{options.allow_outside});
   } catch (const JobError& e) {
     fmt::print(stderr, "{}\nwiresim: the job was rejected; nothing was written\n", e.what());
     return 2;
+  }
+  for (const JobDiagnostic& warning : job.warnings) {
+    fmt::print(stderr, "{}\n", format_warning(warning));
   }
   const std::filesystem::path dir =
       options.output_dir.empty() ? default_output(options.job_path)

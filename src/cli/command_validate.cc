@@ -10,12 +10,13 @@ namespace wiresim {
 
 int run_validate(const ValidateOptions& options) {
   try {
-    const Job job = load_job(options.job_path);
+    const Job job = load_job(options.job_path, LoadOptions{options.allow_outside});
     int clamps = 0;
     for (const CableSpec& c : job.cables) clamps += static_cast<int>(c.attachments.size());
     fmt::print("{}: ok ({} cable(s), {} attachment(s), {} body(ies), {})\n", options.job_path,
                job.cables.size(), clamps, job.bodies.size(),
                job.robot ? fmt::format("{}-joint robot", job.robot->joints.size()) : "no robot");
+    for (const JobDiagnostic& warning : job.warnings) fmt::print("{}\n", format_warning(warning));
     // Geometry the schema cannot judge: clamps inside bodies over the motion (a warning).
     for (const EmbeddedAttachment& e : embedded_attachments(job, Motion(job).plan().times)) {
       fmt::print("warning: {}\n", describe(e));

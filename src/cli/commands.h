@@ -19,13 +19,15 @@ struct RunOptions {
   std::string output_dir;  // empty: out/<job file stem>/
   bool no_render = false;
   bool quiet = false;
-  std::string baseline_dir;  // a previous run to compare with in report.html
+  std::string baseline_dir;    // a previous run to compare with in report.html
+  bool allow_outside = false;  // the job may name files outside its folder (job/load_job.h)
 };
 
 int run_run(const RunOptions& options);
 
 struct RenderOptions {
   std::string results_dir;
+  bool allow_outside = false;
 };
 
 int run_render(const RenderOptions& options);
@@ -40,6 +42,7 @@ int run_compare(const CompareOptions& options);
 
 struct ValidateOptions {
   std::string job_path;
+  bool allow_outside = false;
 };
 
 int run_validate(const ValidateOptions& options);

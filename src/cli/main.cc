@@ -27,11 +27,15 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress output, only the summary");
   run_cmd->add_option("--baseline", run.baseline_dir,
                       "A previous run's output directory: report.html lists what changed");
+  constexpr const char* kAllowOutside =
+      "Let the job read files (meshes, CSV) outside its own folder tree";
+  run_cmd->add_flag("--allow-outside", run.allow_outside, kAllowOutside);
 
   wiresim::RenderOptions render;
   CLI::App* render_cmd =
       app.add_subcommand("render", "Re-render the frames of a finished run from DIR/results.json");
   render_cmd->add_option("dir", render.results_dir, "Output directory of `wiresim run`")->required();
+  render_cmd->add_flag("--allow-outside", render.allow_outside, kAllowOutside);
 
   wiresim::CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand(
@@ -45,6 +49,7 @@ int main(int argc, char** argv) {
   wiresim::ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand("validate", "Check a job file without running it");
   validate_cmd->add_option("job", validate.job_path, "YAML job file")->required();
+  validate_cmd->add_flag("--allow-outside", validate.allow_outside, kAllowOutside);
 
   try {
     app.parse(argc, argv);

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
@@ -157,6 +158,10 @@ class AsciiParser {
     const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
     if (ec != std::errc() || end != word.data() + word.size()) {
       error("expected a number, found '" + excerpt(original) + "'");
+    }
+    // A subnormal coordinate is no geometry; its products would lose all precision.
+    if (value != 0.0 && std::abs(value) < std::numeric_limits<double>::min()) {
+      error("coordinate '" + excerpt(original) + "' is subnormal (too close to zero); write 0");
     }
     return value;
   }

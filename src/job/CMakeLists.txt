@@ -14,6 +14,8 @@ wiresim_library(wiresim_job
     parse_robot.cc
     parse_settings.cc
     parse_trajectory.cc
+    planned_motion.cc
+    plausibility.cc
     suggest.cc
     units.cc
     yaml_guard.cc

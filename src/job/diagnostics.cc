@@ -14,6 +14,10 @@ std::string format_diagnostic(const JobDiagnostic& d) {
   return out + ": " + d.message;
 }
 
+std::string format_warning(const JobDiagnostic& d) {
+  return format_diagnostic(JobDiagnostic{d.mark, "warning: " + d.message});
+}
+
 namespace {
 std::string join_lines(const std::vector<JobDiagnostic>& diagnostics) {
   std::string out;
@@ -53,14 +57,36 @@ void Diagnostics::error(SourceMark where, std::string message) {
   list_.push_back({std::move(where), std::move(message)});
 }
 
+namespace {
+
+// Stable: problems found at the same place keep the order they were found in.
+void sort_by_position(std::vector<JobDiagnostic>& list) {
+  std::stable_sort(list.begin(), list.end(), [](const JobDiagnostic& a, const JobDiagnostic& b) {
+    return std::pair(a.mark.line, a.mark.column) < std::pair(b.mark.line, b.mark.column);
+  });
+}
+
+}  // namespace
+
+void Diagnostics::warning(const YAML::Mark& yaml_mark, std::string key_path, std::string message) {
+  warning(mark(yaml_mark, std::move(key_path)), std::move(message));
+}
+
+void Diagnostics::warning(SourceMark where, std::string message) {
+  if (warnings_.size() < kMaxDiagnostics)
+    warnings_.push_back({std::move(where), std::move(message)});
+}
+
+std::vector<JobDiagnostic> Diagnostics::warnings() const {
+  std::vector<JobDiagnostic> sorted = warnings_;
+  sort_by_position(sorted);
+  return sorted;
+}
+
 void Diagnostics::throw_if_any() const {
   if (list_.empty()) return;
   std::vector<JobDiagnostic> sorted = list_;
-  // Stable: problems found at the same place keep the order they were found in.
-  std::stable_sort(
-      sorted.begin(), sorted.end(), [](const JobDiagnostic& a, const JobDiagnostic& b) {
-        return std::pair(a.mark.line, a.mark.column) < std::pair(b.mark.line, b.mark.column);
-      });
+  sort_by_position(sorted);
   if (dropped_ > 0) {
     SourceMark where;
     where.file = file_;

@@ -22,6 +22,11 @@ class Diagnostics {
 
   void error(const YAML::Mark& mark, std::string key_path, std::string message);
   void error(SourceMark mark, std::string message);
+  // Something doubtful that does not reject the job (Job::warnings).
+  void warning(const YAML::Mark& mark, std::string key_path, std::string message);
+  void warning(SourceMark mark, std::string message);
+  // The warnings so far, sorted by position.
+  [[nodiscard]] std::vector<JobDiagnostic> warnings() const;
 
   [[nodiscard]] bool empty() const { return list_.empty(); }
   [[nodiscard]] std::size_t count() const { return list_.size(); }
@@ -36,6 +41,7 @@ class Diagnostics {
   std::string file_;
   std::vector<JobDiagnostic> list_;
   std::size_t dropped_ = 0;
+  std::vector<JobDiagnostic> warnings_;
 };
 
 }  // namespace wiresim::job_detail

@@ -7,12 +7,13 @@
 // conversion happens once, in the loader.
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "beam/section.h"
 #include "robot/dh_chain.h"
@@ -23,9 +24,17 @@ namespace wiresim {
 // Where a value came from in the job file, for messages that point the user at it.
 struct SourceMark {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based
+  int line = 0;          // 1-based; 0 when unknown
+  int column = 0;        // 1-based
   std::string key_path;  // e.g. "cables[0].attachments[1].link"
+};
+
+// One problem found in a job file: where (file, 1-based line and column of the offending value
+// or key, key path) and what, as one readable sentence. An error rejects the job; a warning
+// (Job::warnings) does not.
+struct JobDiagnostic {
+  SourceMark mark;
+  std::string message;
 };
 
 // Link index of bodies and attachments fixed in the world rather than on a robot link.
@@ -40,8 +49,9 @@ enum class BodyShape { kPlane, kSphere, kCylinder, kCapsule, kBox, kMesh };
 //  - cylinder (flat caps) and capsule (hemispherical caps): axis z_B from z = -length_m/2 to
 //    +length_m/2, radius_m. (The file gives p0, p1, radius; the loader builds X_LB.)
 //  - box: centred at the origin, half_extents_m along the B axes;
-//  - mesh: the STL file mesh_path (absolute, resolved against the job file's folder), vertices
-//    multiplied by mesh_scale, then placed by X_LB.
+//  - mesh: the STL file mesh_path (canonical: absolute, symlinks resolved; relative names are
+//    resolved against the job file's folder), vertices multiplied by mesh_scale, then placed by
+//    X_LB. The loader has read it and found usable triangles in it.
 struct BodySpec {
   std::string name;  // unique in the job
   BodyShape shape = BodyShape::kSphere;
@@ -67,9 +77,9 @@ struct AttachmentKey {
 struct AttachmentSpec {
   std::string name;
   int link = kWorldLink;
-  Eigen::Vector3d p_L = Eigen::Vector3d::Zero();      // in the link frame, m
-  std::optional<Eigen::Vector3d> tangent_L;           // unit, in the link frame
-  double s_m = 0.0;                                   // arc length along the cable, m
+  Eigen::Vector3d p_L = Eigen::Vector3d::Zero();  // in the link frame, m
+  std::optional<Eigen::Vector3d> tangent_L;       // unit, in the link frame
+  double s_m = 0.0;                               // arc length along the cable, m
   // World attachments only: piecewise-linear motion (positions lerped, tangents slerped) over
   // time; empty = fixed at p_L / tangent_L. Times strictly increasing.
   std::vector<AttachmentKey> path;
@@ -88,13 +98,13 @@ struct PointForceSpec {
 
 struct ContactSpec {
   bool enabled = true;
-  double penalty_N_m2 = 1.0e6;           // epsilon_c: line force per unit penetration, N/m / m
-  std::vector<std::string> bodies;       // names; empty = every body in the job
-  bool curvature_term = true;            // the dn/dr term of the tangent (thesis: off)
+  double penalty_N_m2 = 1.0e6;      // epsilon_c: line force per unit penetration, N/m / m
+  std::vector<std::string> bodies;  // names; empty = every body in the job
+  bool curvature_term = true;       // the dn/dr term of the tangent (thesis: off)
   // Width of the smooth onset of the penalty force, m (ContactSettings::smoothing_m); < 0 =
   // automatic, a quarter of the cable radius; 0 = the thesis' law (force eps <g>).
   double smoothing_m = -1.0;
-  int gauss_points = 0;                  // 0 = the beam's rule
+  int gauss_points = 0;  // 0 = the beam's rule
   // Gauss points within this arc length of a clamp or pin are ignored: a clamp sitting on a link
   // surface must not fight it (robot-cable-data.md §2). Default (< 0): the two elements that
   // meet at the attachment's node.
@@ -103,13 +113,13 @@ struct ContactSpec {
 
 // Pass/fail limits (reports/). Every field optional; unset = not checked.
 struct LimitsSpec {
-  std::optional<double> min_bend_radius_m;      // "10d" is converted with the cable diameter
+  std::optional<double> min_bend_radius_m;          // "10d" is converted with the cable diameter
   std::optional<double> min_bend_radius_diameters;  // the "10d" form, kept for messages
   std::optional<double> max_stress_Pa;
   std::optional<double> max_strain;
   std::optional<double> max_contact_force_N_m;  // line force, N/m
   std::optional<double> max_clamp_force_N;
-  std::optional<double> max_tautness;           // chord length / cable length between attachments
+  std::optional<double> max_tautness;  // chord length / cable length between attachments
 };
 
 struct CableSpec {
@@ -117,11 +127,11 @@ struct CableSpec {
   double length_m = 0.0;
   int elements = 16;
   int gauss_points = 6;
-  double radius_m = 0.0;            // outer radius: contact gap and bending stress
-  double youngs_modulus_Pa = 0.0;   // with radius_m gives EA, EI of a solid circle ...
-  std::optional<double> axial_stiffness_N;      // ... unless EA and EI are given directly
+  double radius_m = 0.0;                    // outer radius: contact gap and bending stress
+  double youngs_modulus_Pa = 0.0;           // with radius_m gives EA, EI of a solid circle ...
+  std::optional<double> axial_stiffness_N;  // ... unless EA and EI are given directly
   std::optional<double> bending_stiffness_Nm2;
-  double weight_per_length_N_m = 0.0;  // along `gravity`
+  double weight_per_length_N_m = 0.0;       // along `gravity`
   std::vector<AttachmentSpec> attachments;  // sorted by s_m; at least two
   std::vector<LineLoadSpec> line_loads;
   std::vector<PointForceSpec> point_forces;
@@ -143,10 +153,10 @@ struct RobotSpec {
 struct TrajectorySpec {
   std::vector<Waypoint> waypoints;  // SI (rad / m); empty for a job without a robot
   Interpolation interpolation = Interpolation::kStop;
-  int step_count = 0;               // exactly one of step_count and step_size_s is > 0
+  int step_count = 0;  // exactly one of step_count and step_size_s is > 0
   double step_size_s = 0.0;
   double max_joint_increment_rad = 0.017453292519943295;  // refinement where the robot is fast
-  double duration_s = 0.0;          // jobs without a robot: length of the motion (world paths)
+  double duration_s = 0.0;  // jobs without a robot: length of the motion (world paths)
   // A job without a robot and without attachment paths has no motion: step_count and
   // step_size_s are both 0 and only the initialisation and weight steps run.
 };
@@ -179,8 +189,8 @@ struct RenderSpec {
   bool enabled = true;
   int width = 1280;
   int height = 720;
-  int every = 1;          // render every N-th step
-  int supersample = 2;    // anti-aliasing factor
+  int every = 1;        // render every N-th step
+  int supersample = 2;  // anti-aliasing factor
   ColourField field = ColourField::kStress;
   std::vector<CameraSpec> cameras;  // default: one iso camera
   bool show_frames = false;
@@ -199,6 +209,10 @@ struct Job {
   SolverSpec solver;
   LimitsSpec limits;  // job-wide (each cable also carries its merged copy)
   RenderSpec render;
+  // What the loader found doubtful without rejecting the job, in file order: values far from
+  // practice (job/plausibility.h), spans stretched over the planned motion, dropped mesh
+  // triangles. `wiresim validate` and `wiresim run` print them; they do not change exit codes.
+  std::vector<JobDiagnostic> warnings;
 };
 
 }  // namespace wiresim

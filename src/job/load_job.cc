@@ -10,16 +10,57 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "contact/untrusted_file.h"
+#include "job/planned_motion.h"
 #include "job/sections.h"
 #include "job/yaml_guard.h"
 
 namespace wiresim {
 namespace job_detail {
 
-std::filesystem::path Context::resolve(const std::string& file) const {
+namespace {
+
+// Whether the canonical path lies in the canonical folder root or below it.
+bool inside(const std::filesystem::path& path, const std::filesystem::path& root) {
+  const std::filesystem::path relative = path.lexically_relative(root);
+  return !relative.empty() && *relative.begin() != "..";
+}
+
+// The folder, absolute and canonical as far as it exists; "" is the current folder.
+std::filesystem::path canonical_folder(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::path absolute =
+      folder.empty() ? std::filesystem::current_path(ec) : std::filesystem::absolute(folder, ec);
+  if (ec) return folder;  // relative: no canonical path lies inside it
+  std::filesystem::path canonical = std::filesystem::weakly_canonical(absolute, ec);
+  return ec ? absolute.lexically_normal() : canonical;
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> Context::input_file(const Value& value,
+                                                         const std::string& file,
+                                                         std::string_view what) const {
   std::filesystem::path p(file);
-  if (p.is_relative()) p = base_dir / p;
-  return std::filesystem::absolute(p).lexically_normal();
+  if (p.is_relative()) p = root_dir / p;
+  std::error_code ec;
+  std::filesystem::path canonical;
+  if (!ec) canonical = std::filesystem::weakly_canonical(p, ec);
+  if (ec) {
+    report(diag, value,
+           fmt::format("cannot resolve {} '{}': {}", what, excerpt(file), ec.message()));
+    return std::nullopt;
+  }
+  if (!allow_outside && !inside(canonical, root_dir)) {
+    report(diag, value,
+           fmt::format("{} '{}' lies outside the job file's folder {} (it resolves to {}); a job "
+                       "may name only files in its own folder tree, unless wiresim is run with "
+                       "--allow-outside",
+                       what, excerpt(file), excerpt(root_dir.string(), 200),
+                       excerpt(canonical.string(), 200)));
+    return std::nullopt;
+  }
+  return canonical;
 }
 
 namespace {
@@ -31,10 +72,16 @@ std::vector<Eigen::Isometry3d> start_poses(const RobotSpec& robot, const Traject
   return chain.link_poses(traj.waypoints.front().q);
 }
 
-Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesystem::path& path) {
+Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesystem::path& path,
+               const LoadOptions& options) {
   Job job;
   job.path = path;
   job.name = path.stem().string();
+  if (!is_printable_text(path.string())) {
+    // Every output names the job file; JSON and the reports need text.
+    diag.error(SourceMark{diag.file(), 0, 0, ""},
+               "the job file's name is not printable UTF-8 text; rename the file");
+  }
   const Value root{root_node, "", YAML::Mark()};
   if (root_node.IsNull()) {
     diag.error(YAML::Mark(), "", "the job file is empty; it needs at least 'cables'");
@@ -45,13 +92,14 @@ Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesy
                        "cables", "solver", "limits", "render", "x-*"});
   if (!map.is_map()) return job;
 
-  Context ctx{diag, parse_units(diag, map.get("units")), path.parent_path()};
+  Context ctx{diag, parse_units(diag, map.get("units")), canonical_folder(path.parent_path()),
+              options.allow_outside};
   job.angles_in_degrees = ctx.units.degrees();
   if (const auto v = map.get("name")) {
     if (const auto s = read_string(diag, *v)) job.name = *s;
   }
   if (const auto v = map.get("description")) {
-    if (const auto s = read_string(diag, *v)) job.description = *s;
+    if (const auto s = read_string(diag, *v, true)) job.description = *s;
   }
   if (const auto v = map.get("gravity")) {
     if (const auto g = read_direction(diag, *v)) job.gravity_W = *g;
@@ -95,16 +143,23 @@ Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesy
   }
   finish_motion(ctx, trajectory, links.has_robot, job.cables, cables_ok, root);
   job.trajectory = std::move(trajectory.spec);
+  // The planned motion needs every part of the job; with an error anywhere it is not checked
+  // (its findings would follow from that error).
+  if (diag.empty()) check_planned_motion(ctx, job, trajectory, root);
   return job;
 }
 
 }  // namespace
 }  // namespace job_detail
 
-Job parse_job(std::string_view yaml_text, const std::filesystem::path& path_for_messages) {
+Job parse_job(std::string_view yaml_text, const std::filesystem::path& path_for_messages,
+              const LoadOptions& options) {
   using job_detail::Diagnostics;
   Diagnostics diag(path_for_messages.string());
-  if (!job_detail::check_yaml_limits(yaml_text, diag)) diag.throw_if_any();
+  if (!job_detail::check_no_nul(yaml_text, diag) ||
+      !job_detail::check_yaml_limits(yaml_text, diag)) {
+    diag.throw_if_any();
+  }
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));
@@ -112,31 +167,24 @@ Job parse_job(std::string_view yaml_text, const std::filesystem::path& path_for_
     diag.error(e.mark, "", "YAML syntax error: " + e.msg);
     diag.throw_if_any();
   }
-  Job job = job_detail::parse_root(diag, root, path_for_messages);
+  Job job = job_detail::parse_root(diag, root, path_for_messages, options);
   diag.throw_if_any();
+  job.warnings = diag.warnings();
   return job;
 }
 
-Job load_job(const std::filesystem::path& path) {
+Job load_job(const std::filesystem::path& path, const LoadOptions& options) {
   job_detail::Diagnostics diag(path.string());
-  const auto fail = [&](const std::string& message) {
-    diag.error(SourceMark{path.string(), 0, 0, ""}, message);
+  std::string text;
+  try {
+    // A regular file of at most the guard's size: a FIFO or a device is refused at once.
+    text = read_regular_file(path, job_detail::YamlLimits{}.max_bytes);
+  } catch (const std::runtime_error& e) {
+    diag.error(SourceMark{path.string(), 0, 0, ""},
+               std::string("cannot read the job file: ") + e.what());
     diag.throw_if_any();
-  };
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) fail("cannot read the job file: " + ec.message());
-  // Checked before reading so a huge file costs nothing; the guard checks the text again.
-  if (size > job_detail::YamlLimits{}.max_bytes) {
-    fail(fmt::format("file is {} bytes, more than the {} a job file may have", size,
-                     job_detail::YamlLimits{}.max_bytes));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(std::string("cannot open the job file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) fail("cannot read the job file");
-  return parse_job(text.str(), path);
+  return parse_job(text, path, options);
 }
 
 }  // namespace wiresim

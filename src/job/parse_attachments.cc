@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "contact/untrusted_file.h"
 #include "job/sections.h"
 
 namespace wiresim::job_detail {
@@ -30,17 +31,23 @@ bool parse_path(Context& ctx, const Value& value, AttachmentSpec& a) {
     AttachmentKey key;
     const auto tv = map.require("time");
     // A plain double and a flag: GCC's -Wmaybe-uninitialized misreads an optional<double> here.
-    const std::optional<double> t_read = non_negative_number(ctx.diag, tv);
+    const std::optional<double> t_read = non_negative_number(ctx.diag, tv, bounds::kTime);
     const bool has_t = t_read.has_value();
     const double t = t_read.value_or(0.0);
     if (has_t && !a.path.empty() && !(t > a.path.back().time_s)) {
       report(
           ctx.diag, *tv,
           fmt::format("time {} is not after the previous key's {} (times must increase strictly)",
-                      tv->node.Scalar(), a.path.back().time_s));
+                      as_written(*tv), a.path.back().time_s));
+    } else if (has_t && !a.path.empty() && t - a.path.back().time_s < bounds::kMinTimeStep_s) {
+      report(ctx.diag, *tv,
+             fmt::format("time {} is only {:.3g} s after the previous key's {}: keys must be at "
+                         "least {:g} s apart",
+                         as_written(*tv), t - a.path.back().time_s, a.path.back().time_s,
+                         bounds::kMinTimeStep_s));
     }
     const auto pv = map.require("position");
-    const auto p = pv ? read_vec3(ctx.diag, *pv, ctx.units.length) : std::nullopt;
+    const auto p = pv ? read_vec3(ctx.diag, *pv, ctx.units.coordinate()) : std::nullopt;
     const auto dv = map.get("tangent");
     if (with_tangent && *with_tangent != dv.has_value()) {
       report(ctx.diag, dv ? *dv : k,
@@ -88,12 +95,14 @@ std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::si
     if (ctx.diag.count() == before) parse_path(ctx, *pv, a);
   } else {
     if (const auto v = map.require("position")) {
-      if (const auto p = read_vec3(ctx.diag, *v, ctx.units.length)) a.p_L = *p;
+      if (const auto p = read_vec3(ctx.diag, *v, ctx.units.coordinate())) a.p_L = *p;
     }
     if (const auto v = map.get("tangent")) a.tangent_L = read_direction(ctx.diag, *v);
   }
   if (out.s_value) {
-    if (const auto s = non_negative_number(ctx.diag, out.s_value, ctx.units.length)) a.s_m = *s;
+    if (const auto s = non_negative_number(ctx.diag, out.s_value, ctx.units.coordinate())) {
+      a.s_m = *s;
+    }
   }
   if (ctx.diag.count() != before) return std::nullopt;
   return out;
@@ -124,7 +133,7 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
     if (parsed.back() && !names.insert(parsed.back()->spec.name).second) {
       report(ctx.diag, member_or_self(list[i], "name"),
              fmt::format("attachment name '{}' is used twice in this cable",
-                         parsed.back()->spec.name));
+                         excerpt(parsed.back()->spec.name)));
     }
   }
   // Arc lengths: ends default to 0 and the length; every other one must be written.
@@ -157,10 +166,10 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
                          ctx.units.format_length(p->spec.s_m), ctx.units.format_length(*length_m)));
       continue;
     }
-    if (previous && !(p->spec.s_m > previous->spec.s_m)) {
+    if (previous && !(p->spec.s_m - previous->spec.s_m >= bounds::kMinSize_m)) {
       report(ctx.diag, p->s_value ? *p->s_value : p->where,
              fmt::format("s = {} is not after the previous attachment's s = {} (attachments are "
-                         "listed in increasing s)",
+                         "listed in increasing s, at least 1 µm apart)",
                          ctx.units.format_length(p->spec.s_m),
                          ctx.units.format_length(previous->spec.s_m)));
       continue;

@@ -4,14 +4,14 @@
 
 #include <fmt/format.h>
 
+#include "contact/untrusted_file.h"
 #include "job/cable_mesh.h"
+#include "job/plausibility.h"
 #include "job/sections.h"
 #include "job/suggest.h"
 
 namespace wiresim::job_detail {
 namespace {
-
-constexpr double kStandardGravity = 9.81;  // m/s^2, for mass_per_length (SPEC: 57 N/m = 5.81 kg/m)
 
 ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& cc) {
   ContactSpec c;
@@ -25,19 +25,21 @@ ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& 
   if (const auto v = map.get("curvature_term")) {
     if (const auto b = read_bool(ctx.diag, *v)) c.curvature_term = *b;
   }
-  if (const auto p = positive_number(ctx.diag, map.get("penalty"))) c.penalty_N_m2 = *p;
+  if (const auto p = positive_number(ctx.diag, map.get("penalty"), bounds::kPenalty)) {
+    c.penalty_N_m2 = *p;
+  }
   if (const auto n = int_in_range(ctx.diag, map.get("gauss_points"), 1, 12)) c.gauss_points = *n;
   if (const auto v = map.get("ignore_near_attachments"); v && !v->is_word("auto")) {
     if (!v->is_number()) {
       report_expected(ctx.diag, *v, "'auto' or a length");
-    } else if (const auto d = non_negative_number(ctx.diag, v, ctx.units.length)) {
+    } else if (const auto d = non_negative_number(ctx.diag, v, ctx.units.coordinate())) {
       c.ignore_near_attachments_m = *d;
     }
   }
   if (const auto v = map.get("smoothing"); v && !v->is_word("auto")) {
     if (!v->is_number()) {
       report_expected(ctx.diag, *v, "'auto' or a length");
-    } else if (const auto d = non_negative_number(ctx.diag, v, ctx.units.length)) {
+    } else if (const auto d = non_negative_number(ctx.diag, v, ctx.units.coordinate())) {
       c.smoothing_m = *d;
     }
   }
@@ -56,11 +58,11 @@ ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& 
       const auto name = read_string(ctx.diag, item);
       if (!name) continue;
       if (!seen.insert(*name).second) {
-        report(ctx.diag, item, fmt::format("body '{}' is listed twice", *name));
+        report(ctx.diag, item, fmt::format("body '{}' is listed twice", excerpt(*name)));
       } else if (cc.body_names != nullptr && cc.body_names->count(*name) == 0) {
         const auto guess = closest_match(*name, known);
         report(ctx.diag, item,
-               fmt::format("there is no body named '{}'{}", *name,
+               fmt::format("there is no body named '{}'{}", excerpt(*name),
                            guess           ? fmt::format(" (did you mean '{}'?)", *guess)
                            : known.empty() ? std::string(" (the job has no bodies)")
                                            : "; bodies are " + quoted_list(known)));
@@ -80,7 +82,9 @@ void parse_loads(Context& ctx, const Value& value, std::optional<double> length_
     const bool single = v->node.IsSequence() && v->node.size() > 0 && v->node[0].IsScalar();
     const std::vector<Value> list = single ? std::vector<Value>{*v} : items(ctx.diag, *v);
     for (const Value& f : list) {
-      if (const auto force = read_vec3(ctx.diag, f)) cable.line_loads.push_back({*force});
+      if (const auto force = read_vec3(ctx.diag, f, bounds::kLineLoad)) {
+        cable.line_loads.push_back({*force});
+      }
     }
   }
   if (const auto v = map.get("point")) {
@@ -88,17 +92,40 @@ void parse_loads(Context& ctx, const Value& value, std::optional<double> length_
       const MapReader pm(ctx.diag, item, {"s", "force"});
       if (!pm.is_map()) continue;
       const auto sv = pm.require("s");
-      const auto s = non_negative_number(ctx.diag, sv, ctx.units.length);
+      const auto s = non_negative_number(ctx.diag, sv, ctx.units.coordinate());
       if (s && length_m && *s > *length_m * (1.0 + 1e-12)) {
         report(ctx.diag, *sv,
                fmt::format("s = {} lies beyond the cable's end (length {})",
                            ctx.units.format_length(*s), ctx.units.format_length(*length_m)));
       }
       const auto fv = pm.require("force");
-      const auto force = fv ? read_vec3(ctx.diag, *fv) : std::nullopt;
+      const auto force = fv ? read_vec3(ctx.diag, *fv, bounds::kForce) : std::nullopt;
       if (s && force) cable.point_forces.push_back({*s, *force});
     }
   }
+}
+
+// EA and EI as the solver will use them (given, or from E and the radius) within their bounds:
+// a section derived from in-bounds E and radius can still be far too weak or stiff to compute
+// with (E = 1 Pa on a 1 µm radius gives EA = 3e-12 N). Reported at E, which made them.
+void check_derived_stiffness(Context& ctx, const MapReader& map, const CableSpec& cable) {
+  const auto E_value = map.get("youngs_modulus");
+  if (!E_value || cable.youngs_modulus_Pa <= 0.0 || cable.radius_m <= 0.0) return;
+  const double r = cable.radius_m;
+  const double area = std::numbers::pi * r * r;
+  const auto check = [&](bool given, double value, const Quantity& q, std::string_view name,
+                         std::string_view formula) {
+    if (given || (value >= q.min_si && value <= q.max_si)) return;
+    report(ctx.diag, *E_value,
+           fmt::format("with radius {} this modulus gives {} = {} = {:.3g} {}, outside the {:g} "
+                       "... {:g} {} a cable section may have",
+                       ctx.units.format_length(r), name, formula, value, q.unit, q.min_si, q.max_si,
+                       q.unit));
+  };
+  check(cable.axial_stiffness_N.has_value(), cable.youngs_modulus_Pa * area,
+        bounds::kAxialStiffness, "EA", "E pi r^2");
+  check(cable.bending_stiffness_Nm2.has_value(), cable.youngs_modulus_Pa * area * r * r / 4.0,
+        bounds::kBendingStiffness, "EI", "E pi r^4 / 4");
 }
 
 // The section: radius (or diameter), E or EA + EI, weight. Returns false on a problem.
@@ -106,15 +133,14 @@ void parse_section(Context& ctx, const MapReader& map, CableSpec& cable) {
   Diagnostics& diag = ctx.diag;
   const auto size_key = map.one_of({"radius", "diameter"}, true);
   if (size_key) {
-    const double half = *size_key == "diameter" ? 0.5 : 1.0;
-    if (const auto r = positive_number(diag, map.get(*size_key), ctx.units.length * half)) {
-      cable.radius_m = *r;
-    }
+    Quantity size = ctx.units.size();
+    if (*size_key == "diameter") size.si_per_unit *= 0.5;  // bounds on the radius
+    if (const auto r = positive_number(diag, map.get(*size_key), size)) cable.radius_m = *r;
   }
   // Stiffnesses and weights are SI whatever `units:` says (Pa, N, N m^2, N/m, kg/m).
-  const auto E = positive_number(diag, map.get("youngs_modulus"));
-  const auto EA = positive_number(diag, map.get("axial_stiffness"));
-  const auto EI = positive_number(diag, map.get("bending_stiffness"));
+  const auto E = positive_number(diag, map.get("youngs_modulus"), bounds::kYoungsModulus);
+  const auto EA = positive_number(diag, map.get("axial_stiffness"), bounds::kAxialStiffness);
+  const auto EI = positive_number(diag, map.get("bending_stiffness"), bounds::kBendingStiffness);
   cable.axial_stiffness_N = EA;
   cable.bending_stiffness_Nm2 = EI;
   if (E) {
@@ -129,10 +155,12 @@ void parse_section(Context& ctx, const MapReader& map, CableSpec& cable) {
       cable.youngs_modulus_Pa = *EA / (std::numbers::pi * cable.radius_m * cable.radius_m);
     }
   }
+  check_derived_stiffness(ctx, map, cable);
   const auto weight_key = map.one_of({"weight_per_length", "mass_per_length"}, false);
   if (weight_key) {
-    const double g = *weight_key == "mass_per_length" ? kStandardGravity : 1.0;
-    if (const auto w = non_negative_number(diag, map.get(*weight_key), g)) {
+    const Quantity& q =
+        *weight_key == "mass_per_length" ? bounds::kMassPerLength : bounds::kWeightPerLength;
+    if (const auto w = non_negative_number(diag, map.get(*weight_key), q)) {
       cable.weight_per_length_N_m = *w;
     }
   }
@@ -154,7 +182,7 @@ std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size
     if (const auto s = read_string(ctx.diag, *v)) cable.name = *s;
   }
   const auto length_value = map.require("length");
-  const auto length = positive_number(ctx.diag, length_value, ctx.units.length);
+  const auto length = positive_number(ctx.diag, length_value, ctx.units.size());
   if (length) cable.length_m = *length;
   if (const auto n = int_in_range(ctx.diag, map.get("elements"), 1, 100'000)) cable.elements = *n;
   if (const auto n = int_in_range(ctx.diag, map.get("gauss_points"), 1, 12))
@@ -179,6 +207,7 @@ std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size
     cable.limits.min_bend_radius_m = *cable.limits.min_bend_radius_diameters * 2.0 * cable.radius_m;
   }
   if (ctx.diag.count() != before) return std::nullopt;
+  warn_implausible_section(ctx, map, cable);
   return cable;
 }
 
@@ -197,7 +226,7 @@ std::optional<std::vector<CableSpec>> parse_cables(Context& ctx, const Value& va
     if (!cable) continue;
     if (!names.insert(cable->name).second) {
       report(ctx.diag, member_or_self(list[i], "name"),
-             fmt::format("cable name '{}' is used twice", cable->name));
+             fmt::format("cable name '{}' is used twice", excerpt(cable->name)));
     }
     cables.push_back(std::move(*cable));
   }

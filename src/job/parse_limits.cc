@@ -27,29 +27,30 @@ std::optional<double> parse_diameters(const std::string& text) {
 void read_min_bend_radius(Context& ctx, const Value& v, LimitsSpec& limits) {
   if (v.node.IsScalar() && v.node.Tag() == "?") {
     if (const auto k = parse_diameters(v.node.Scalar())) {
-      if (*k > 0.0) {
+      if (!(*k > 0.0)) {
+        report(ctx.diag, v, "must be positive, got " + as_written(v));
+      } else if (!(*k <= bounds::kDiameters.max_si)) {
+        report(
+            ctx.diag, v,
+            fmt::format("must be at most {:g}d, got {}", bounds::kDiameters.max_si, as_written(v)));
+      } else {
         limits.min_bend_radius_diameters = *k;
         limits.min_bend_radius_m.reset();  // set per cable from its diameter
-      } else {
-        report(ctx.diag, v, "must be positive, got " + v.node.Scalar());
       }
       return;
     }
   }
-  double x = 0.0;
-  const std::string& text = v.node.IsScalar() ? v.node.Scalar() : std::string();
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-  if (!v.node.IsScalar() || v.node.Tag() != "?" || ec != std::errc() ||
-      ptr != text.data() + text.size()) {
+  if (!v.is_number() || v.node.Tag() != "?") {
     report(
         ctx.diag, v,
         fmt::format("expected a length or a multiple of the cable diameter such as '10d', got {}",
                     describe(v.node)));
     return;
   }
-  if (!require_positive(ctx.diag, v, x)) return;
-  limits.min_bend_radius_m = x * ctx.units.length;
-  limits.min_bend_radius_diameters.reset();
+  if (const auto x = positive_number(ctx.diag, v, ctx.units.size())) {
+    limits.min_bend_radius_m = *x;
+    limits.min_bend_radius_diameters.reset();
+  }
 }
 
 }  // namespace
@@ -69,27 +70,22 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
     }
   }
   // Forces and stresses are SI whatever `units:` says (N, Pa, N/m).
-  const auto positive = [&](std::string_view key, std::optional<double>& field) {
+  const auto positive = [&](std::string_view key, std::optional<double>& field,
+                            const Quantity& quantity) {
     const auto v = map.get(key);
     if (!v) return;
     if (clears(*v)) {
       field.reset();
-    } else if (const auto x = positive_number(ctx.diag, v)) {
+    } else if (const auto x = positive_number(ctx.diag, v, quantity)) {
       field = *x;
     }
   };
-  positive("max_stress", limits.max_stress_Pa);
-  positive("max_strain", limits.max_strain);
-  positive("max_contact_force", limits.max_contact_force_N_m);
-  positive("max_clamp_force", limits.max_clamp_force_N);
-  positive("max_tautness", limits.max_tautness);
-  if (const auto v = map.get("max_tautness");
-      v && limits.max_tautness && *limits.max_tautness > 1.0) {
-    report(
-        ctx.diag, *v,
-        "must be at most 1 (the chord can never exceed the cable length), got " + v->node.Scalar());
-    limits.max_tautness.reset();
-  }
+  positive("max_stress", limits.max_stress_Pa, bounds::kStress);
+  positive("max_strain", limits.max_strain, bounds::kStrain);
+  positive("max_contact_force", limits.max_contact_force_N_m, bounds::kLineForce);
+  positive("max_clamp_force", limits.max_clamp_force_N, bounds::kClampForce);
+  // At most 1: the chord can never exceed the cable length (the bound says so).
+  positive("max_tautness", limits.max_tautness, bounds::kTautness);
   return limits;
 }
 

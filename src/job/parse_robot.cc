@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "contact/untrusted_file.h"
 #include "job/sections.h"
 
 namespace wiresim::job_detail {
@@ -28,14 +29,14 @@ std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t
   }
   const bool revolute = j.type == JointType::kRevolute;
   // The joint's own variable is in angle units for a revolute joint, length units otherwise.
-  const double q_unit = revolute ? ctx.units.angle : ctx.units.length;
-  const auto number = [&](std::string_view key, double scale, double& out) {
+  const Quantity q_unit = ctx.units.joint_value(revolute);
+  const auto number = [&](std::string_view key, const Quantity& quantity, double& out) {
     if (const auto v = map.get(key)) {
-      if (const auto x = read_number(ctx.diag, *v)) out = *x * scale;
+      if (const auto x = read_quantity(ctx.diag, *v, quantity)) out = *x;
     }
   };
-  number("a", ctx.units.length, j.a_prev);
-  number("alpha", ctx.units.angle, j.alpha_prev);
+  number("a", ctx.units.coordinate(), j.a_prev);
+  number("alpha", ctx.units.angles(), j.alpha_prev);
   // The driven parameter comes from q and offset; a constant for it here would be a second
   // offset (DhChain rejects that), so the key is not accepted at all.
   const std::string_view driven = revolute ? "theta" : "d";
@@ -45,9 +46,9 @@ std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t
                        revolute ? "revolute" : "prismatic", driven));
   }
   if (revolute) {
-    number("d", ctx.units.length, j.d);
+    number("d", ctx.units.coordinate(), j.d);
   } else {
-    number("theta", ctx.units.angle, j.theta);
+    number("theta", ctx.units.angles(), j.theta);
   }
   number("offset", q_unit, j.offset);
   if (const auto v = map.get("sign")) {
@@ -55,7 +56,7 @@ std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t
       if (*s == 1.0 || *s == -1.0) {
         j.sign = *s;
       } else {
-        report(ctx.diag, *v, "must be 1 or -1, got " + v->node.Scalar());
+        report(ctx.diag, *v, "must be 1 or -1, got " + as_written(*v));
       }
     }
   }
@@ -63,15 +64,16 @@ std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t
     if (const auto lim = read_numbers(ctx.diag, *v, 2, q_unit)) {
       if ((*lim)[0] > (*lim)[1]) {
         report(ctx.diag, *v,
-               fmt::format("lower limit {} is above upper limit {}", v->node[0].Scalar(),
-                           v->node[1].Scalar()));
+               fmt::format("lower limit {} is above upper limit {}",
+                           as_written(v->item(0, v->node[0])), as_written(v->item(1, v->node[1]))));
       } else {
         j.lower = (*lim)[0];
         j.upper = (*lim)[1];
       }
     }
   }
-  if (const auto speed = positive_number(ctx.diag, map.get("max_speed"), q_unit)) {
+  if (const auto speed =
+          positive_number(ctx.diag, map.get("max_speed"), ctx.units.joint_speed(revolute))) {
     j.max_speed = *speed;
   }
   if (ctx.diag.count() != before) return std::nullopt;
@@ -97,13 +99,19 @@ std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value) {
     if (joints->node.IsSequence() && rows.empty()) {
       report(ctx.diag, *joints, "a robot needs at least one joint");
     }
+    if (rows.size() > static_cast<std::size_t>(bounds::kMaxJoints)) {
+      report(ctx.diag, *joints,
+             fmt::format("a robot may have at most {} joints, got {}", bounds::kMaxJoints,
+                         rows.size()));
+      return std::nullopt;
+    }
     std::set<std::string> names;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       std::optional<DhJoint> j = parse_joint(ctx, rows[i], i);
       if (!j) continue;
       if (!names.insert(j->name).second) {
         report(ctx.diag, member_or_self(rows[i], "name"),
-               fmt::format("joint name '{}' is used twice", j->name));
+               fmt::format("joint name '{}' is used twice", excerpt(j->name)));
       }
       robot.joints.push_back(std::move(*j));
     }

@@ -10,9 +10,10 @@ namespace wiresim::job_detail {
 
 SolverSpec parse_solver(Context& ctx, const Value& value) {
   SolverSpec s;
-  const MapReader map(ctx.diag, value,
-                      {"init_steps", "weight_steps", "max_iterations", "max_cutbacks",
-                       "snap_iterations", "residual_tolerance", "increment_tolerance", "max_increment"});
+  const MapReader map(
+      ctx.diag, value,
+      {"init_steps", "weight_steps", "max_iterations", "max_cutbacks", "snap_iterations",
+       "residual_tolerance", "increment_tolerance", "max_increment"});
   if (!map.is_map()) return s;
   constexpr int kMany = 1'000'000;
   if (const auto n = int_in_range(ctx.diag, map.get("init_steps"), 1, kMany)) s.init_steps = *n;
@@ -25,10 +26,11 @@ SolverSpec parse_solver(Context& ctx, const Value& value) {
   if (const auto n = int_in_range(ctx.diag, map.get("snap_iterations"), 0, 10'000)) {
     s.snap_iterations = *n;
   }
-  if (const auto x = positive_number(ctx.diag, map.get("residual_tolerance"))) {
+  if (const auto x = positive_number(ctx.diag, map.get("residual_tolerance"), bounds::kTolerance)) {
     s.residual_tolerance = *x;
   }
-  if (const auto x = positive_number(ctx.diag, map.get("increment_tolerance"))) {
+  if (const auto x =
+          positive_number(ctx.diag, map.get("increment_tolerance"), bounds::kTolerance)) {
     s.increment_tolerance = *x;
   }
   if (const auto v = map.get("max_increment")) {
@@ -37,7 +39,7 @@ SolverSpec parse_solver(Context& ctx, const Value& value) {
     } else if (v->is_word("off")) {
       s.max_increment_m = 0.0;
     } else if (v->is_number()) {
-      if (const auto d = positive_number(ctx.diag, v, ctx.units.length)) s.max_increment_m = *d;
+      if (const auto d = positive_number(ctx.diag, v, ctx.units.size())) s.max_increment_m = *d;
     } else {
       report_expected(ctx.diag, *v, "'auto', 'off' or a length");
     }
@@ -53,24 +55,28 @@ std::optional<CameraSpec> parse_camera(Context& ctx, const Value& value) {
   const std::size_t before = ctx.diag.count();
   CameraSpec cam;
   cam.view = "user";
-  if (const auto v = map.require("eye")) cam.eye_W = read_vec3(ctx.diag, *v, ctx.units.length);
-  if (const auto v = map.require("target"))
-    cam.target_W = read_vec3(ctx.diag, *v, ctx.units.length);
+  if (const auto v = map.require("eye")) {
+    cam.eye_W = read_vec3(ctx.diag, *v, ctx.units.coordinate());
+  }
+  if (const auto v = map.require("target")) {
+    cam.target_W = read_vec3(ctx.diag, *v, ctx.units.coordinate());
+  }
   if (const auto v = map.get("up")) {
     if (const auto up = read_direction(ctx.diag, *v)) cam.up_W = *up;
   }
   if (const auto v = map.get("fov")) {
-    if (const auto fov = positive_number(ctx.diag, v, ctx.units.angle)) {
+    if (const auto fov = positive_number(ctx.diag, v, ctx.units.angles())) {
       const double deg = *fov * 180.0 / std::numbers::pi;
-      if (deg < 170.0) {
+      if (deg >= 0.1 && deg < 170.0) {
         cam.fov_deg = deg;
       } else {
-        report(ctx.diag, *v, "a field of view must be below 170 degrees, got " + v->node.Scalar());
+        report(ctx.diag, *v,
+               "a field of view must be between 0.1 and 170 degrees, got " + as_written(*v));
       }
     }
   }
-  if (cam.eye_W && cam.target_W && (*cam.eye_W - *cam.target_W).norm() == 0.0) {
-    report(ctx.diag, value, "eye and target are the same point");
+  if (cam.eye_W && cam.target_W && (*cam.eye_W - *cam.target_W).norm() < bounds::kMinSize_m) {
+    report(ctx.diag, value, "eye and target are the same point (less than 1 µm apart)");
   }
   if (ctx.diag.count() != before) return std::nullopt;
   return cam;

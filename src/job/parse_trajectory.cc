@@ -5,24 +5,42 @@
 
 #include <fmt/format.h>
 
+#include "contact/untrusted_file.h"
+#include "job/planned_motion.h"
 #include "job/sections.h"
 #include "robot/csv_waypoints.h"
 
 namespace wiresim::job_detail {
 namespace {
 
-// SI factor of each joint's value: angle unit for revolute joints, length unit for prismatic.
-Eigen::VectorXd joint_scales(const Context& ctx, const RobotSpec& robot) {
-  Eigen::VectorXd s(static_cast<Eigen::Index>(robot.joints.size()));
-  for (std::size_t i = 0; i < robot.joints.size(); ++i) {
-    s[static_cast<Eigen::Index>(i)] =
-        robot.joints[i].type == JointType::kRevolute ? ctx.units.angle : ctx.units.length;
+// How many problems in a CSV file are reported before the rest of it is left unchecked: a file
+// of a million rows written in the wrong unit is one mistake.
+constexpr int kMaxCsvProblems = 10;
+
+bool revolute(const RobotSpec& robot, std::size_t j) {
+  return robot.joints[j].type == JointType::kRevolute;
+}
+
+// Times increase strictly and by at least bounds::kMinTimeStep_s: a waypoint a subnormal or
+// rounding-noise step after the previous one makes an infinite speed.
+std::optional<std::string> spacing_problem(std::string_view written, double time, double previous) {
+  if (!(time > previous)) {
+    return fmt::format(
+        "time {} is not after the previous waypoint's {} (times must increase "
+        "strictly)",
+        written, previous);
   }
-  return s;
+  if (time - previous < bounds::kMinTimeStep_s) {
+    return fmt::format(
+        "time {} is only {:.3g} s after the previous waypoint's {}: waypoints must "
+        "be at least {:g} s apart",
+        written, time - previous, previous, bounds::kMinTimeStep_s);
+  }
+  return std::nullopt;
 }
 
 std::vector<Waypoint> parse_inline_waypoints(Context& ctx, const Value& value,
-                                             const RobotSpec* robot) {
+                                             const RobotSpec* robot, WaypointOrigin& origin) {
   std::vector<Waypoint> out;
   const std::vector<Value> rows = items(ctx.diag, value);
   if (value.node.IsSequence() && rows.empty())
@@ -34,12 +52,11 @@ std::vector<Waypoint> parse_inline_waypoints(Context& ctx, const Value& value,
     const auto time_value = map.require("time");
     const auto joints_value = map.require("joints");
     std::optional<double> time;
-    if (time_value) time = read_number(ctx.diag, *time_value);
-    if (time && previous_time && !(*time > *previous_time)) {
-      report(ctx.diag, *time_value,
-             fmt::format("time {} is not after the previous waypoint's {} (times must increase "
-                         "strictly)",
-                         time_value->node.Scalar(), *previous_time));
+    if (time_value) time = read_quantity(ctx.diag, *time_value, bounds::kTime);
+    if (time && previous_time) {
+      if (const auto problem = spacing_problem(as_written(*time_value), *time, *previous_time)) {
+        report(ctx.diag, *time_value, *problem);
+      }
     }
     if (time) previous_time = *time;
     if (!time || !joints_value) continue;
@@ -53,25 +70,45 @@ std::vector<Waypoint> parse_inline_waypoints(Context& ctx, const Value& value,
                            joints_value->node.size(), n));
         continue;
       }
-      q = read_numbers(ctx.diag, *joints_value, n);
-      if (q) *q = q->cwiseProduct(joint_scales(ctx, *robot));
+      const std::vector<Value> values = items(ctx.diag, *joints_value);
+      if (values.size() != static_cast<std::size_t>(n)) continue;
+      q = Eigen::VectorXd(n);
+      for (std::size_t j = 0; j < values.size(); ++j) {
+        const auto x =
+            read_quantity(ctx.diag, values[j], ctx.units.joint_value(revolute(*robot, j)));
+        if (x) {
+          (*q)[static_cast<Eigen::Index>(j)] = *x;
+        } else {
+          q.reset();
+          break;
+        }
+      }
     } else {
       // Robot broken: still check the values are numbers, but the count cannot be checked.
       for (const Value& x : items(ctx.diag, *joints_value)) (void)read_number(ctx.diag, x);
     }
-    if (q) out.push_back(Waypoint{*time, *q});
+    if (q) {
+      out.push_back(Waypoint{*time, *q});
+      origin.rows.push_back(row);
+    }
   }
   return out;
 }
 
-std::vector<Waypoint> read_csv_waypoints(Context& ctx, const Value& value, const RobotSpec* robot) {
+std::vector<Waypoint> read_csv_waypoints(Context& ctx, const Value& value, const RobotSpec* robot,
+                                         WaypointOrigin& origin) {
   const auto file = read_string(ctx.diag, value);
   if (!file) return {};
+  const auto path = ctx.input_file(value, *file, "waypoint file");
+  if (!path) return {};
   WaypointTable table;
   try {
-    table = read_waypoints_csv(ctx.resolve(*file));
+    // Read here rather than by read_waypoints_csv: the message names the file as the job does.
+    const CsvLimits limits;
+    table = parse_waypoints_csv(read_regular_file(*path, limits.max_bytes), path->string(), limits);
   } catch (const std::exception& e) {
-    report(ctx.diag, value, fmt::format("cannot use waypoint file '{}': {}", *file, e.what()));
+    report(ctx.diag, value,
+           fmt::format("cannot use waypoint file '{}': {}", excerpt(*file), e.what()));
     return {};
   }
   if (robot == nullptr) return {};
@@ -79,11 +116,46 @@ std::vector<Waypoint> read_csv_waypoints(Context& ctx, const Value& value, const
   if (table.waypoints.front().q.size() != n) {
     report(ctx.diag, value,
            fmt::format("waypoint file '{}' has {} joint columns, but the robot has {} joints",
-                       *file, table.waypoints.front().q.size(), n));
+                       excerpt(*file), table.waypoints.front().q.size(), n));
     return {};
   }
-  const Eigen::VectorXd scale = joint_scales(ctx, *robot);
-  for (Waypoint& w : table.waypoints) w.q = w.q.cwiseProduct(scale);
+  origin.csv = value;
+  origin.csv_file = *file;
+  origin.csv_lines = std::move(table.lines);
+  origin.csv_columns = std::move(table.columns);
+  // The reader returns the numbers as written; here they get their units and bounds.
+  int problems = 0;
+  const auto problem_at = [&](std::size_t k, int field, const std::string& message) {
+    report_at_waypoint(ctx, origin, k, field, message);
+    return ++problems >= kMaxCsvProblems;
+  };
+  std::vector<Quantity> quantities;
+  for (std::size_t j = 0; j < robot->joints.size(); ++j) {
+    quantities.push_back(ctx.units.joint_value(revolute(*robot, j)));
+  }
+  for (std::size_t k = 0; k < table.waypoints.size(); ++k) {
+    Waypoint& w = table.waypoints[k];
+    const std::string written_time = fmt::format("{}", w.time);
+    std::optional<std::string> problem = quantity_problem(w.time, written_time, bounds::kTime);
+    if (!problem && k > 0)
+      problem = spacing_problem(written_time, w.time, table.waypoints[k - 1].time);
+    if (problem && problem_at(k, 0, *problem)) break;
+    bool stop = false;
+    for (Eigen::Index j = 0; j < n && !stop; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      if (const auto bad = quantity_problem(w.q[j], fmt::format("{}", w.q[j]), quantities[ju])) {
+        stop = problem_at(k, static_cast<int>(j) + 1,
+                          fmt::format("joint '{}': {}", excerpt(robot->joints[ju].name), *bad));
+      }
+      w.q[j] *= quantities[ju].si_per_unit;
+    }
+    if (stop) break;
+  }
+  if (problems >= kMaxCsvProblems) {
+    report(ctx.diag, value,
+           fmt::format("waypoint file '{}': the rest of the file is not checked after {} problems",
+                       excerpt(*file), problems));
+  }
   return std::move(table.waypoints);
 }
 
@@ -110,12 +182,12 @@ ParsedTrajectory parse_trajectory(Context& ctx, const std::optional<Value>& valu
     }
     const auto source = map.one_of({"waypoints", "csv"}, true);
     if (source == "waypoints") {
-      spec.waypoints = parse_inline_waypoints(ctx, *map.get("waypoints"), robot);
+      spec.waypoints = parse_inline_waypoints(ctx, *map.get("waypoints"), robot, out.origin);
     } else if (source == "csv") {
-      spec.waypoints = read_csv_waypoints(ctx, *map.get("csv"), robot);
+      spec.waypoints = read_csv_waypoints(ctx, *map.get("csv"), robot, out.origin);
     }
-    if (const auto inc =
-            positive_number(ctx.diag, map.get("max_joint_increment"), ctx.units.angle)) {
+    out.increment = map.get("max_joint_increment");
+    if (const auto inc = positive_number(ctx.diag, out.increment, ctx.units.angle_step())) {
       spec.max_joint_increment_rad = *inc;
     }
     if (const auto v = map.get("duration")) {
@@ -132,10 +204,12 @@ ParsedTrajectory parse_trajectory(Context& ctx, const std::optional<Value>& valu
   }
 
   const auto grid = map.one_of({"steps", "step_size"}, true);
+  if (grid) out.grid = map.get(*grid);
   if (grid == "steps") {
-    if (const auto n = int_in_range(ctx.diag, map.get("steps"), 1, 1'000'000)) spec.step_count = *n;
+    if (const auto n = int_in_range(ctx.diag, out.grid, 1, kMaxMotionSteps)) spec.step_count = *n;
   } else if (grid == "step_size") {
-    if (const auto h = positive_number(ctx.diag, map.get("step_size"))) spec.step_size_s = *h;
+    if (const auto h = positive_number(ctx.diag, out.grid, bounds::kTimeStep))
+      spec.step_size_s = *h;
   }
   out.ok = ctx.diag.count() == before;
   return out;
@@ -168,7 +242,7 @@ void finish_motion(Context& ctx, ParsedTrajectory& trajectory, bool robot_presen
     return;
   }
   if (trajectory.duration) {
-    if (const auto d = positive_number(ctx.diag, trajectory.duration)) {
+    if (const auto d = positive_number(ctx.diag, trajectory.duration, bounds::kTimeStep)) {
       trajectory.spec.duration_s = *d;
     }
   } else if (has_paths) {
@@ -177,6 +251,37 @@ void finish_motion(Context& ctx, ParsedTrajectory& trajectory, bool robot_presen
     report(ctx.diag, *trajectory.block,
            "give 'duration': this job has no robot and no attachment paths, so nothing sets the "
            "length of the motion");
+  }
+}
+
+void report_at_waypoint(Context& ctx, const WaypointOrigin& origin, std::size_t k, int field,
+                        const std::string& message, bool as_warning) {
+  const auto emit = [&](const Value& where, const std::string& text) {
+    if (as_warning) {
+      ctx.diag.warning(where.mark(), where.path, text);
+    } else {
+      report(ctx.diag, where, text);
+    }
+  };
+  if (origin.csv) {
+    const std::size_t fields =
+        origin.csv_lines.empty() ? 1 : origin.csv_columns.size() / origin.csv_lines.size();
+    emit(*origin.csv,
+         fmt::format("{}:{}:{}: {}", excerpt(origin.csv_file), origin.csv_lines[k],
+                     origin.csv_columns[k * fields + static_cast<std::size_t>(field)], message));
+    return;
+  }
+  const Value& row = origin.rows[k];
+  if (field == 0) {
+    emit(member_or_self(row, "time"), message);
+    return;
+  }
+  const Value joints = member_or_self(row, "joints");
+  const auto j = static_cast<std::size_t>(field - 1);
+  if (joints.node.IsSequence() && j < joints.node.size()) {
+    emit(joints.item(j, joints.node[j]), message);
+  } else {
+    emit(joints, message);
   }
 }
 

@@ -20,9 +20,18 @@ namespace wiresim::job_detail {
 struct Context {
   Diagnostics& diag;
   Units units;
-  std::filesystem::path base_dir;  // folder of the job file: relative file names start here
+  // The job file's folder, canonical (absolute, symlinks resolved): relative file names start
+  // here, and the files a job names must lie inside it ...
+  std::filesystem::path root_dir;
+  bool allow_outside = false;  // ... unless this is set (LoadOptions::allow_outside)
 
-  [[nodiscard]] std::filesystem::path resolve(const std::string& file) const;
+  // The canonical path (absolute, symlinks resolved) of the file a job names at value (`what`:
+  // "mesh file", "waypoint file"), relative names taken from root_dir. nullopt, reported at
+  // value, when the path cannot be resolved or lies outside root_dir (and outside is not
+  // allowed); the file is then neither opened nor quoted.
+  [[nodiscard]] std::optional<std::filesystem::path> input_file(const Value& value,
+                                                                const std::string& file,
+                                                                std::string_view what) const;
 };
 
 // What bodies and attachments may be fixed to.
@@ -40,13 +49,32 @@ struct LinkRange {
 // constructing a DhChain.
 [[nodiscard]] std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value);
 
+// Where a robot job's waypoints were written: inline (each waypoint's mapping) or in a CSV file
+// (the `csv` key and the file's own positions), for messages about the motion they make.
+struct WaypointOrigin {
+  std::vector<Value> rows;       // inline: waypoints[k]
+  std::optional<Value> csv;      // CSV: the `csv` key ...
+  std::string csv_file;          // ... the file as the job names it ...
+  std::vector<int> csv_lines;    // ... and where each waypoint's fields start in it
+  std::vector<int> csv_columns;  // (WaypointTable::lines, columns)
+};
+
 struct ParsedTrajectory {
   TrajectorySpec spec;
   bool ok = false;
-  bool given = false;             // a trajectory block exists
-  std::optional<Value> block;     // for later reports
-  std::optional<Value> duration;  // jobs without a robot: as written, checked later
+  bool given = false;              // a trajectory block exists
+  std::optional<Value> block;      // for later reports
+  std::optional<Value> duration;   // jobs without a robot: as written, checked later
+  std::optional<Value> grid;       // `steps` or `step_size` as written
+  std::optional<Value> increment;  // `max_joint_increment` as written
+  WaypointOrigin origin;
 };
+
+// Reports message (an error, or a warning with as_warning) at where waypoint k's field was
+// written: field 0 is its time, field 1 + j its value of joint j. For a CSV file the report is at
+// the `csv` key and the message starts with the file's line and column.
+void report_at_waypoint(Context& ctx, const WaypointOrigin& origin, std::size_t k, int field,
+                        const std::string& message, bool as_warning = false);
 
 // robot: the parsed robot, or nullptr when the job has none or it is broken (robot_present
 // tells which). Waypoint values are converted per joint type.
@@ -58,6 +86,13 @@ struct ParsedTrajectory {
 // that depend on them are skipped rather than reported as a second, misleading problem).
 void finish_motion(Context& ctx, ParsedTrajectory& trajectory, bool robot_present,
                    const std::vector<CableSpec>& cables, bool cables_ok, const Value& root);
+
+// The motion the job plans, checked before anything is solved (job/planned_motion.cc): the
+// memory budget of the run's results, the step plan, every planned step's robot pose and
+// attachment positions; reports errors at the keys that cause them and adds warnings for spans
+// that would have to stretch. Called only for a job without errors so far.
+void check_planned_motion(Context& ctx, Job& job, const ParsedTrajectory& trajectory,
+                          const Value& root);
 
 // Bodies; names_out receives every name read (also of broken bodies, so that contact.bodies
 // is not reported again for a body that has an error of its own).

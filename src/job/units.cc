@@ -1,5 +1,7 @@
 #include "job/units.h"
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -8,6 +10,31 @@ namespace wiresim::job_detail {
 
 std::string Units::format_length(double metres) const {
   return fmt::format("{:.4g} {}", metres / length, length_name);
+}
+
+Quantity Units::coordinate() const {
+  return {length_name, length, bounds::kMaxCoordinate_m, 0.0};
+}
+
+Quantity Units::size() const {
+  return {length_name, length, bounds::kMaxCoordinate_m, bounds::kMinSize_m};
+}
+
+Quantity Units::angles() const {
+  return {angle_name, angle, bounds::kMaxAngle_rad, 0.0};
+}
+
+Quantity Units::angle_step() const {
+  return {angle_name, angle, bounds::kMaxAngle_rad, bounds::kMinAngleIncrement_rad};
+}
+
+Quantity Units::joint_value(bool revolute) const {
+  return revolute ? angles() : coordinate();
+}
+
+Quantity Units::joint_speed(bool revolute) const {
+  return {(revolute ? angle_name : length_name) + "/s", revolute ? angle : length,
+          bounds::kMaxSpeed_per_s, 0.0};
 }
 
 Units parse_units(Diagnostics& diag, const std::optional<Value>& value) {
@@ -48,12 +75,12 @@ std::optional<Eigen::Isometry3d> parse_pose(Diagnostics& diag, const Value& valu
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   bool ok = true;
   if (const auto v = map.get("position")) {
-    const auto p = read_vec3(diag, *v, units.length);
+    const auto p = read_vec3(diag, *v, units.coordinate());
     ok = ok && p.has_value();
     if (p) X.translation() = *p;
   }
   if (const auto v = map.get("rpy")) {
-    const auto rpy = read_vec3(diag, *v, units.angle);
+    const auto rpy = read_vec3(diag, *v, units.angles());
     ok = ok && rpy.has_value();
     if (rpy) X.linear() = rotation_from_rpy(*rpy);
   }
@@ -62,7 +89,7 @@ std::optional<Eigen::Isometry3d> parse_pose(Diagnostics& diag, const Value& valu
 }
 
 std::optional<Eigen::Vector3d> read_direction(Diagnostics& diag, const Value& value) {
-  const auto v = read_vec3(diag, value);
+  const auto v = read_vec3(diag, value, bounds::kDirectionComponent);
   if (!v) return std::nullopt;
   const double n = v->norm();
   // Directions are written with O(1) components; anything this short is a zero vector.
@@ -71,7 +98,11 @@ std::optional<Eigen::Vector3d> read_direction(Diagnostics& diag, const Value& va
            fmt::format("must be a non-zero direction, got a vector of length {:g}", n));
     return std::nullopt;
   }
-  return Eigen::Vector3d(*v / n);
+  Eigen::Vector3d unit = *v / n;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(unit[i]) < std::numeric_limits<double>::min()) unit[i] = 0.0;
+  }
+  return unit;
 }
 
 }  // namespace wiresim::job_detail

@@ -18,6 +18,15 @@ struct Units {
   [[nodiscard]] bool degrees() const { return angle_name == "deg"; }
   // "1520 mm": an SI length written back in the file's unit, for messages.
   [[nodiscard]] std::string format_length(double metres) const;
+
+  // The file's lengths and angles with their bounds (job/bounds.h).
+  [[nodiscard]] Quantity coordinate() const;  // positions, DH lengths, arc lengths: |x| <= 10 km
+  [[nodiscard]] Quantity size() const;        // radii, lengths: 1 µm ... 10 km
+  [[nodiscard]] Quantity angles() const;      // |a| <= 1000 turns
+  [[nodiscard]] Quantity angle_step() const;  // max_joint_increment: 1e-6 rad ... 1000 turns
+  // A joint's value q (angle or length), and its speed (per second).
+  [[nodiscard]] Quantity joint_value(bool revolute) const;
+  [[nodiscard]] Quantity joint_speed(bool revolute) const;
 };
 
 // Reads `units:` (absent = defaults: deg, m).
@@ -34,7 +43,8 @@ struct Units {
 [[nodiscard]] std::optional<Eigen::Isometry3d> parse_pose(Diagnostics& diag, const Value& value,
                                                           const Units& units);
 
-// A non-zero direction, normalised; nullopt (reported) for a zero or non-finite vector.
+// A non-zero direction (components within ±1e6), normalised; nullopt (reported) for a zero,
+// non-finite or out-of-bounds vector. Components that normalise to a subnormal become 0.
 [[nodiscard]] std::optional<Eigen::Vector3d> read_direction(Diagnostics& diag, const Value& value);
 
 }  // namespace wiresim::job_detail

@@ -10,6 +10,7 @@
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
+#include <yaml-cpp/yaml.h>
 
 namespace wiresim::job_detail {
 namespace {
@@ -96,7 +97,84 @@ class LimitScanner final : public YAML::EventHandler {
   std::unordered_map<YAML::anchor_t, std::size_t> sizes_;
 };
 
+// The key path of the last node (key or value) that starts at or before offset: the value a
+// byte at offset belongs to, or the key it follows.
+class PathAt {
+ public:
+  explicit PathAt(std::size_t offset) : offset_(offset) {}
+  void visit(const YAML::Node& node, const std::string& path, int depth) {
+    consider(node.Mark(), path);
+    if (depth > 64) return;
+    if (node.IsMap()) {
+      for (const auto& kv : node) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+        const std::string child = path.empty() ? key : path + "." + key;
+        consider(kv.first.Mark(), child);
+        visit(kv.second, child, depth + 1);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        visit(node[i], fmt::format("{}[{}]", path, i), depth + 1);
+      }
+    }
+  }
+  [[nodiscard]] const std::string& path() const { return best_path_; }
+
+ private:
+  void consider(const YAML::Mark& mark, const std::string& path) {
+    if (mark.is_null() || mark.pos < 0) return;
+    const auto pos = static_cast<std::size_t>(mark.pos);
+    if (pos <= offset_ && (!found_ || pos >= best_pos_)) {
+      found_ = true;
+      best_pos_ = pos;
+      best_path_ = path;
+    }
+  }
+  std::size_t offset_;
+  bool found_ = false;
+  std::size_t best_pos_ = 0;
+  std::string best_path_;
+};
+
 }  // namespace
+
+bool check_no_nul(std::string_view text, Diagnostics& diag) {
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string_view::npos) return true;
+  YAML::Mark mark;
+  mark.pos = static_cast<int>(nul);
+  mark.line = 0;
+  mark.column = 0;
+  for (std::size_t i = 0; i < nul; ++i) {
+    if (text[i] == '\n') {
+      ++mark.line;
+      mark.column = 0;
+    } else {
+      ++mark.column;
+    }
+  }
+  // Which value it is in: parse the text with the NULs made spaces (only if that is safe to
+  // parse at all; otherwise the position alone must do).
+  std::string spaced(text);
+  for (char& c : spaced) {
+    if (c == '\0') c = ' ';
+  }
+  std::string key_path;
+  Diagnostics scratch(diag.file());
+  if (check_yaml_limits(spaced, scratch)) {
+    try {
+      PathAt finder(nul);
+      finder.visit(YAML::Load(spaced), "", 0);
+      key_path = finder.path();
+    } catch (const YAML::Exception&) {
+      key_path.clear();
+    }
+  }
+  diag.error(mark, key_path,
+             "a raw NUL byte (\\0) is in the file, which YAML does not allow: is it a binary "
+             "file, or was text pasted with one?");
+  return false;
+}
 
 bool check_yaml_limits(std::string_view text, Diagnostics& diag, const YamlLimits& limits) {
   if (text.size() > limits.max_bytes) {

@@ -25,4 +25,9 @@ struct YamlLimits {
 [[nodiscard]] bool check_yaml_limits(std::string_view text, Diagnostics& diag,
                                      const YamlLimits& limits = {});
 
+// Returns true if the text holds no raw NUL byte. Otherwise adds one diagnostic at the first
+// NUL's line and column, naming it, with the key path of the value it stands in when the rest
+// of the file parses (YAML forbids the byte, and yaml-cpp would misreport it), and returns false.
+[[nodiscard]] bool check_no_nul(std::string_view text, Diagnostics& diag);
+
 }  // namespace wiresim::job_detail

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "contact/untrusted_file.h"
 #include "job/suggest.h"
 
 namespace wiresim::job_detail {
@@ -20,15 +21,80 @@ bool may_be_number(const YAML::Node& node) {
   return tag == "?" || tag == "tag:yaml.org,2002:float" || tag == "tag:yaml.org,2002:int";
 }
 
-bool parse_double(std::string_view text, double& out) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return false;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && ptr == text.data() + text.size();
+enum class NumberText { kNumber, kNotANumber, kTooLarge, kTooSmall, kNotFinite };
+
+// Where the leading digit of a decimal number sits (10^e), from its text alone: how an
+// out-of-range number is told apart into too large (1e400) and too small (1e-400).
+long long decimal_exponent(std::string_view text) {
+  std::size_t i = 0;
+  if (i < text.size() && (text[i] == '-' || text[i] == '+')) ++i;
+  long long integer_digits = 0;
+  long long leading_fraction_zeros = 0;
+  bool nonzero = false;
+  for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i) {
+    if (text[i] != '0') nonzero = true;
+    if (nonzero) ++integer_digits;
+  }
+  if (i < text.size() && text[i] == '.') {
+    for (++i; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i) {
+      if (!nonzero && text[i] == '0') ++leading_fraction_zeros;
+      if (text[i] != '0') nonzero = true;
+    }
+  }
+  long long exponent = 0;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    std::string_view digits = text.substr(i + 1);
+    const bool negative = !digits.empty() && digits.front() == '-';
+    if (!digits.empty() && (digits.front() == '-' || digits.front() == '+'))
+      digits.remove_prefix(1);
+    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), exponent);
+    if (ec == std::errc::result_out_of_range) exponent = 1'000'000'000;
+    if (negative) exponent = -exponent;
+  }
+  const long long lead = integer_digits > 0 ? integer_digits - 1 : -(leading_fraction_zeros + 1);
+  return lead + exponent;
 }
 
-std::string shortened(const std::string& text) {
-  return text.size() <= 40 ? text : text.substr(0, 37) + "...";
+NumberText parse_double(std::string_view text, double& out) {
+  std::string_view body = text;
+  if (!body.empty() && body.front() == '+') body.remove_prefix(1);
+  if (body.empty()) return NumberText::kNotANumber;
+  // YAML 1.2 core schema spells infinity and not-a-number so; from_chars spells them inf, nan.
+  std::string_view unsigned_body = body.front() == '-' ? body.substr(1) : body;
+  for (std::string_view word : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"}) {
+    if (unsigned_body == word) return NumberText::kNotFinite;
+  }
+  const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), out);
+  if (ptr != body.data() + body.size()) return NumberText::kNotANumber;
+  if (ec == std::errc::result_out_of_range) {
+    return decimal_exponent(body) > 0 ? NumberText::kTooLarge : NumberText::kTooSmall;
+  }
+  if (ec != std::errc()) return NumberText::kNotANumber;
+  if (!std::isfinite(out)) return NumberText::kNotFinite;
+  return NumberText::kNumber;
+}
+
+bool is_number_text(const YAML::Node& node) {
+  double ignored = 0.0;
+  return node.IsScalar() && may_be_number(node) &&
+         parse_double(node.Scalar(), ignored) != NumberText::kNotANumber;
+}
+
+bool is_subnormal(double x) {
+  return x != 0.0 && std::abs(x) < std::numeric_limits<double>::min();
+}
+
+std::string subnormal_message(std::string_view written) {
+  return fmt::format(
+      "{} is a subnormal number, too close to zero for a physical value (smallest "
+      "normal {:g}); write 0 or a physical value",
+      written, std::numeric_limits<double>::min());
+}
+
+// "1e+07 mm": a bound in the file's unit.
+std::string in_unit(double si, const Quantity& q) {
+  const double x = si / q.si_per_unit;
+  return q.unit.empty() ? fmt::format("{:.6g}", x) : fmt::format("{:.6g} {}", x, q.unit);
 }
 
 }  // namespace
@@ -44,8 +110,7 @@ bool Value::is_word(std::string_view word) const {
 }
 
 bool Value::is_number() const {
-  double ignored = 0.0;
-  return node.IsScalar() && may_be_number(node) && parse_double(node.Scalar(), ignored);
+  return is_number_text(node);
 }
 
 Value Value::child(std::string_view key, const YAML::Node& child_node,
@@ -79,19 +144,20 @@ std::string describe(const YAML::Node& node) {
     case YAML::NodeType::Map:
       return "a mapping";
     case YAML::NodeType::Scalar: {
-      double ignored = 0.0;
-      if (may_be_number(node) && parse_double(node.Scalar(), ignored)) {
-        return "the number " + node.Scalar();
-      }
+      if (is_number_text(node)) return "the number " + excerpt(node.Scalar());
       if (node.Tag() == "?" && (node.Scalar() == "true" || node.Scalar() == "false")) {
         return "the boolean " + node.Scalar();
       }
-      return "a string '" + shortened(node.Scalar()) + "'";
+      return "a string '" + excerpt(node.Scalar()) + "'";
     }
     case YAML::NodeType::Undefined:
       break;
   }
   return "nothing";
+}
+
+std::string as_written(const Value& value) {
+  return value.node.IsScalar() ? excerpt(value.node.Scalar()) : describe(value.node);
 }
 
 void report(Diagnostics& diag, const Value& value, std::string message) {
@@ -123,6 +189,13 @@ void MapReader::collect(const YAML::Node& node, bool merged,
       continue;
     }
     const std::string& name = key.Scalar();
+    if (!is_printable_text(name)) {
+      diag_.error(key.Mark(), self_.path,
+                  "key '" + excerpt(name) +
+                      "' is not printable UTF-8 text (control characters "
+                      "or invalid bytes)");
+      continue;
+    }
     if (name == "<<" && key.Tag() == "?") {
       merges.push_back(kv.second);
       continue;
@@ -131,7 +204,7 @@ void MapReader::collect(const YAML::Node& node, bool merged,
     if (const Value* first = find(name)) {
       if (!merged) {
         diag_.error(key.Mark(), value.path,
-                    fmt::format("key '{}' is given twice (first on line {})", name,
+                    fmt::format("key '{}' is given twice (first on line {})", excerpt(name),
                                 first->key_mark.line + 1));
       }
       continue;
@@ -148,9 +221,10 @@ void MapReader::collect(const YAML::Node& node, bool merged,
       }
       const std::optional<std::string> guess = closest_match(name, words);
       if (guess) suggested_.push_back(*guess);
-      diag_.error(key.Mark(), value.path,
-                  guess ? fmt::format("unknown key '{}' (did you mean '{}'?)", name, *guess)
-                        : fmt::format("unknown key '{}'; expected {}", name, quoted_list(words)));
+      diag_.error(
+          key.Mark(), value.path,
+          guess ? fmt::format("unknown key '{}' (did you mean '{}'?)", excerpt(name), *guess)
+                : fmt::format("unknown key '{}'; expected {}", excerpt(name), quoted_list(words)));
       continue;
     }
     entries_.emplace_back(name, value);
@@ -231,16 +305,66 @@ std::vector<Value> items(Diagnostics& diag, const Value& value) {
 
 std::optional<double> read_number(Diagnostics& diag, const Value& value) {
   double x = 0.0;
-  if (!value.node.IsScalar() || !may_be_number(value.node) ||
-      !parse_double(value.node.Scalar(), x)) {
-    report_expected(diag, value, "a number");
-    return std::nullopt;
+  const NumberText kind = value.node.IsScalar() && may_be_number(value.node)
+                              ? parse_double(value.node.Scalar(), x)
+                              : NumberText::kNotANumber;
+  switch (kind) {
+    case NumberText::kNotANumber:
+      report_expected(diag, value, "a number");
+      return std::nullopt;
+    case NumberText::kTooLarge:
+      report(diag, value,
+             fmt::format("{} is beyond the range of a double (largest {:g})", as_written(value),
+                         std::numeric_limits<double>::max()));
+      return std::nullopt;
+    case NumberText::kTooSmall:
+      report(diag, value,
+             fmt::format("{} is too close to zero for a double (smallest normal {:g}); write 0 "
+                         "or a physical value",
+                         as_written(value), std::numeric_limits<double>::min()));
+      return std::nullopt;
+    case NumberText::kNotFinite:
+      report(diag, value, "must be a finite number, got " + as_written(value));
+      return std::nullopt;
+    case NumberText::kNumber:
+      break;
   }
-  if (!std::isfinite(x)) {
-    report(diag, value, "must be a finite number, got " + value.node.Scalar());
+  if (is_subnormal(x)) {
+    report(diag, value, subnormal_message(as_written(value)));
     return std::nullopt;
   }
   return x;
+}
+
+std::optional<std::string> quantity_problem(double x, std::string_view written, const Quantity& q) {
+  if (!std::isfinite(x)) return fmt::format("must be a finite number, got {}", written);
+  if (is_subnormal(x)) return subnormal_message(written);
+  const double si = x * q.si_per_unit;
+  const double magnitude = std::abs(si);
+  if (!(magnitude <= q.max_si)) {
+    return x < 0.0 ? fmt::format("must be at least -{}, got {}", in_unit(q.max_si, q), written)
+                   : fmt::format("must be at most {}, got {}", in_unit(q.max_si, q), written);
+  }
+  if (si != 0.0 && magnitude < q.min_si) {
+    return fmt::format("must be at least {} in size, got {}", in_unit(q.min_si, q), written);
+  }
+  if (is_subnormal(si)) {
+    return fmt::format(
+        "{} {} is too close to zero once converted to SI; write 0 or a physical "
+        "value",
+        written, q.unit);
+  }
+  return std::nullopt;
+}
+
+std::optional<double> read_quantity(Diagnostics& diag, const Value& value, const Quantity& q) {
+  const auto x = read_number(diag, value);
+  if (!x) return std::nullopt;
+  if (const auto problem = quantity_problem(*x, as_written(value), q)) {
+    report(diag, value, *problem);
+    return std::nullopt;
+  }
+  return *x * q.si_per_unit;
 }
 
 std::optional<int> read_int(Diagnostics& diag, const Value& value) {
@@ -251,7 +375,7 @@ std::optional<int> read_int(Diagnostics& diag, const Value& value) {
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
     if (ec == std::errc() && ptr == text.data() + text.size()) return n;
     if (ec == std::errc::result_out_of_range) {
-      report(diag, value, "integer out of range: " + value.node.Scalar());
+      report(diag, value, as_written(value) + " is beyond the range of an integer");
       return std::nullopt;
     }
   }
@@ -268,16 +392,35 @@ std::optional<bool> read_bool(Diagnostics& diag, const Value& value) {
   return std::nullopt;
 }
 
-std::optional<std::string> read_string(Diagnostics& diag, const Value& value) {
+std::optional<std::string> read_string(Diagnostics& diag, const Value& value, bool multiline) {
   if (!value.node.IsScalar() || value.node.Scalar().empty()) {
     report_expected(diag, value, "a non-empty string");
     return std::nullopt;
   }
-  return value.node.Scalar();
+  const std::string& text = value.node.Scalar();
+  bool printable = true;
+  if (multiline) {
+    // Line breaks and tabs are text here; every other control character is not.
+    std::string flat = text;
+    for (char& c : flat) {
+      if (c == '\n' || c == '\t' || c == '\r') c = ' ';
+    }
+    printable = is_printable_text(flat);
+  } else {
+    printable = is_printable_text(text);
+  }
+  if (!printable) {
+    report(diag, value,
+           fmt::format("'{}' is not printable UTF-8 text: it holds a control character or bytes "
+                       "that are not UTF-8 (shown escaped)",
+                       excerpt(text)));
+    return std::nullopt;
+  }
+  return text;
 }
 
 std::optional<Eigen::VectorXd> read_numbers(Diagnostics& diag, const Value& value, int n,
-                                            double scale) {
+                                            const Quantity& quantity) {
   if (!value.node.IsSequence() || value.node.size() != static_cast<std::size_t>(n)) {
     report_expected(diag, value, fmt::format("a sequence of {} numbers", n));
     return std::nullopt;
@@ -285,9 +428,10 @@ std::optional<Eigen::VectorXd> read_numbers(Diagnostics& diag, const Value& valu
   Eigen::VectorXd out(n);
   bool ok = true;
   for (int i = 0; i < n; ++i) {
-    const auto x = read_number(diag, value.item(static_cast<std::size_t>(i), value.node[i]));
+    const auto x =
+        read_quantity(diag, value.item(static_cast<std::size_t>(i), value.node[i]), quantity);
     if (x) {
-      out[i] = *x * scale;
+      out[i] = *x;
     } else {
       ok = false;
     }
@@ -296,8 +440,9 @@ std::optional<Eigen::VectorXd> read_numbers(Diagnostics& diag, const Value& valu
   return out;
 }
 
-std::optional<Eigen::Vector3d> read_vec3(Diagnostics& diag, const Value& value, double scale) {
-  const auto v = read_numbers(diag, value, 3, scale);
+std::optional<Eigen::Vector3d> read_vec3(Diagnostics& diag, const Value& value,
+                                         const Quantity& quantity) {
+  const auto v = read_numbers(diag, value, 3, quantity);
   if (!v) return std::nullopt;
   return Eigen::Vector3d(*v);
 }
@@ -314,20 +459,20 @@ std::optional<std::string> read_choice(Diagnostics& diag, const Value& value,
   }
   const std::optional<std::string> guess = closest_match(word, choices);
   report(diag, value,
-         fmt::format("'{}' is not one of {}{}", shortened(word), quoted_list(choices),
+         fmt::format("'{}' is not one of {}{}", excerpt(word), quoted_list(choices),
                      guess ? fmt::format(" (did you mean '{}'?)", *guess) : std::string()));
   return std::nullopt;
 }
 
 bool require_positive(Diagnostics& diag, const Value& value, double x) {
   if (x > 0.0) return true;
-  report(diag, value, "must be positive, got " + value.node.Scalar());
+  report(diag, value, "must be positive, got " + as_written(value));
   return false;
 }
 
 bool require_non_negative(Diagnostics& diag, const Value& value, double x) {
   if (x >= 0.0) return true;
-  report(diag, value, "must not be negative, got " + value.node.Scalar());
+  report(diag, value, "must not be negative, got " + as_written(value));
   return false;
 }
 
@@ -341,19 +486,19 @@ bool require_in_range(Diagnostics& diag, const Value& value, int x, int lo, int 
 }
 
 std::optional<double> positive_number(Diagnostics& diag, const std::optional<Value>& v,
-                                      double scale) {
+                                      const Quantity& quantity) {
   if (!v) return std::nullopt;
   const auto x = read_number(diag, *v);
   if (!x || !require_positive(diag, *v, *x)) return std::nullopt;
-  return *x * scale;
+  return read_quantity(diag, *v, quantity);
 }
 
 std::optional<double> non_negative_number(Diagnostics& diag, const std::optional<Value>& v,
-                                          double scale) {
+                                          const Quantity& quantity) {
   if (!v) return std::nullopt;
   const auto x = read_number(diag, *v);
   if (!x || !require_non_negative(diag, *v, *x)) return std::nullopt;
-  return *x * scale;
+  return read_quantity(diag, *v, quantity);
 }
 
 std::optional<int> int_in_range(Diagnostics& diag, const std::optional<Value>& v, int lo, int hi) {

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "job/bounds.h"
 #include "job/diagnostics.h"
 
 namespace wiresim::job_detail {
@@ -41,7 +42,8 @@ struct Value {
   [[nodiscard]] bool is_scalar() const { return node.IsScalar(); }
   // A plain (unquoted, untagged) scalar equal to word: keywords such as `world`, `auto`.
   [[nodiscard]] bool is_word(std::string_view word) const;
-  // A scalar that read_number would accept (finite or not).
+  // A scalar written as a number (finite or not, in the range of a double or not): one that
+  // read_number reports as a bad number rather than as "expected a number".
   [[nodiscard]] bool is_number() const;
   [[nodiscard]] Value child(std::string_view key, const YAML::Node& node,
                             const YAML::Mark& key_mark) const;
@@ -53,7 +55,11 @@ struct Value {
 [[nodiscard]] Value member_or_self(const Value& v, std::string_view key);
 
 // "a string 'abc'", "a sequence", "a mapping", "an empty value": for "expected X, got Y".
+// Scalars are quoted in at most 40 characters with non-printables escaped (excerpt()).
 [[nodiscard]] std::string describe(const YAML::Node& node);
+
+// The scalar as written, for a message: at most 40 characters, non-printables escaped.
+[[nodiscard]] std::string as_written(const Value& value);
 
 void report(Diagnostics& diag, const Value& value, std::string message);
 void report_expected(Diagnostics& diag, const Value& value, std::string_view expected);
@@ -94,15 +100,29 @@ class MapReader {
 // The items of a sequence (empty, with a report, if the value is not one).
 [[nodiscard]] std::vector<Value> items(Diagnostics& diag, const Value& value);
 
+// A finite number that is zero or normal (a subnormal such as 4.9e-324 is never a physical value
+// and would poison every product it enters). A number beyond the range of a double (1e400) is
+// reported as such, not as text.
 [[nodiscard]] std::optional<double> read_number(Diagnostics& diag, const Value& value);
+// read_number converted to SI with quantity.si_per_unit and checked against its bounds
+// (job/bounds.h): |x| <= max_si, a non-zero |x| >= min_si, and normal after the conversion.
+[[nodiscard]] std::optional<double> read_quantity(Diagnostics& diag, const Value& value,
+                                                  const Quantity& quantity);
+// What is wrong with a number x (as written, spelt `written` for the message) as a quantity,
+// or nullopt when it is fine: the checks of read_quantity, for numbers read elsewhere (CSV files).
+[[nodiscard]] std::optional<std::string> quantity_problem(double x, std::string_view written,
+                                                          const Quantity& quantity);
 [[nodiscard]] std::optional<int> read_int(Diagnostics& diag, const Value& value);
 [[nodiscard]] std::optional<bool> read_bool(Diagnostics& diag, const Value& value);
-[[nodiscard]] std::optional<std::string> read_string(Diagnostics& diag, const Value& value);
-// A sequence of exactly n numbers, each multiplied by scale.
+// A non-empty string of valid UTF-8 without control characters (a name, a file name); with
+// multiline, tabs and line breaks are allowed too (free text such as a description).
+[[nodiscard]] std::optional<std::string> read_string(Diagnostics& diag, const Value& value,
+                                                     bool multiline = false);
+// A sequence of exactly n quantities, in SI.
 [[nodiscard]] std::optional<Eigen::VectorXd> read_numbers(Diagnostics& diag, const Value& value,
-                                                          int n, double scale = 1.0);
+                                                          int n, const Quantity& quantity);
 [[nodiscard]] std::optional<Eigen::Vector3d> read_vec3(Diagnostics& diag, const Value& value,
-                                                       double scale = 1.0);
+                                                       const Quantity& quantity);
 // One of the words in choices; suggests the nearest for a typo.
 [[nodiscard]] std::optional<std::string> read_choice(Diagnostics& diag, const Value& value,
                                                      const std::vector<std::string_view>& choices);
@@ -112,13 +132,13 @@ bool require_positive(Diagnostics& diag, const Value& value, double x);
 bool require_non_negative(Diagnostics& diag, const Value& value, double x);
 bool require_in_range(Diagnostics& diag, const Value& value, int x, int lo, int hi);
 
-// A number read and range-checked in one go: nullopt if absent or bad.
+// A quantity read, sign-checked and bounds-checked in one go, in SI: nullopt if absent or bad.
 [[nodiscard]] std::optional<double> positive_number(Diagnostics& diag,
                                                     const std::optional<Value>& v,
-                                                    double scale = 1.0);
+                                                    const Quantity& quantity);
 [[nodiscard]] std::optional<double> non_negative_number(Diagnostics& diag,
                                                         const std::optional<Value>& v,
-                                                        double scale = 1.0);
+                                                        const Quantity& quantity);
 [[nodiscard]] std::optional<int> int_in_range(Diagnostics& diag, const std::optional<Value>& v,
                                               int lo, int hi);
 

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "robot/slerp.h"
+#include "job/planned_motion.h"
 
 namespace wiresim {
 
@@ -13,38 +13,15 @@ Motion::Motion(const Job& job) : job_(job) {
   if (job.robot) {
     chain_.emplace(job.robot->joints, job.robot->X_W0, job.robot->X_NT);
     trajectory_.emplace(job.trajectory.waypoints, job.trajectory.interpolation);
-    start_time_ = trajectory_->start_time();
-    end_time_ = trajectory_->end_time();
-  } else {
-    end_time_ = job.trajectory.duration_s;
-    for (const CableSpec& cable : job.cables) {
-      for (const AttachmentSpec& a : cable.attachments) {
-        if (!a.path.empty()) end_time_ = std::max(end_time_, a.path.back().time_s);
-      }
-    }
   }
+  const MotionInterval interval = motion_interval(job);
+  start_time_ = interval.start_s;
+  end_time_ = interval.end_s;
   evaluate(start_time_);
 }
 
 StepPlan Motion::plan() const {
-  StepPlanOptions options;
-  options.step_count = job_.trajectory.step_count;
-  options.step_size = job_.trajectory.step_size_s;
-  options.max_joint_increment = job_.trajectory.max_joint_increment_rad;
-  if (trajectory_) return plan_steps(*trajectory_, options);
-  // No robot: a uniform grid over the world paths.
-  StepPlan plan;
-  int steps = options.step_count;
-  if (steps <= 0 && options.step_size > 0.0) {
-    steps = static_cast<int>(std::ceil((end_time_ - start_time_) / options.step_size - 1e-9));
-  }
-  if (end_time_ <= start_time_) steps = 0;
-  for (int k = 0; k <= steps; ++k) {
-    plan.times.push_back(steps == 0 ? start_time_
-                                    : start_time_ + (end_time_ - start_time_) * k / steps);
-    plan.grid_index.push_back(k);
-  }
-  return plan;
+  return plan_motion(job_);
 }
 
 void Motion::evaluate(double time_s) {
@@ -71,24 +48,9 @@ AttachmentTarget Motion::target(const AttachmentSpec& a) const {
     return target;
   }
   // A world attachment on a keyframed path: positions lerped, tangents slerped.
-  const std::vector<AttachmentKey>& path = a.path;
-  if (time_s_ <= path.front().time_s || path.size() == 1) {
-    target.p_W = path.front().p_W;
-    target.tangent_W = path.front().tangent_W;
-    return target;
-  }
-  if (time_s_ >= path.back().time_s) {
-    target.p_W = path.back().p_W;
-    target.tangent_W = path.back().tangent_W;
-    return target;
-  }
-  const auto next = std::upper_bound(path.begin(), path.end(), time_s_,
-                                     [](double t, const AttachmentKey& k) { return t < k.time_s; });
-  const AttachmentKey& k1 = *next;
-  const AttachmentKey& k0 = *(next - 1);
-  const double tau = (time_s_ - k0.time_s) / (k1.time_s - k0.time_s);
-  target.p_W = (1.0 - tau) * k0.p_W + tau * k1.p_W;
-  if (k0.tangent_W && k1.tangent_W) target.tangent_W = slerp(*k0.tangent_W, *k1.tangent_W, tau);
+  const PathPoint point = path_point(a.path, time_s_);
+  target.p_W = point.p_W;
+  target.tangent_W = point.tangent_W;
   return target;
 }
 
