@@ -12,6 +12,7 @@ wiresim_test(test_contact
     test_stl_reader.cc
     test_triangle_closest_point.cc
     test_triangle_mesh.cc
+    test_untrusted_file.cc
   DEPS
     wiresim_contact
 )

@@ -1,10 +1,12 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "contact/mesh_shapes.h"
 #include "contact/stl_reader.h"
@@ -152,6 +154,90 @@ TEST_F(StlTest, ZeroFacetsEmptyAndMissingFiles) {
   expect_error(write_text("empty.stl", ""), "empty");
   expect_error(write_text("garbage.stl", "not an stl"), "not ASCII");
   expect_error(dir_ / "missing.stl", "cannot open");
+}
+
+// A job may name a FIFO or a device as its mesh: refused at once, not read forever.
+TEST_F(StlTest, OnlyRegularFilesAreRead) {
+  const fs::path fifo = dir_ / "pipe.stl";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_error(fifo, "it is a FIFO (named pipe), not a regular file");
+  try {
+    (void)read_stl("/dev/zero");
+    ADD_FAILURE() << "no error for /dev/zero";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("it is a character device, not a regular file"),
+              std::string::npos)
+        << e.what();
+  }
+  expect_error(dir_, "it is a directory");
+}
+
+TEST_F(StlTest, SizeAndFacetLimits) {
+  const fs::path binary = dir_ / "box.stl";
+  write_stl_binary(binary, make_box_mesh(Vector3d::Ones()));  // 12 facets, 684 bytes
+  StlLimits limits;
+  limits.max_facets = 11;
+  try {
+    (void)read_stl_file(binary, 0.0, limits);
+    ADD_FAILURE() << "more facets than the limit were read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("binary STL with 12 facets, more than the 11"),
+              std::string::npos)
+        << e.what();
+  }
+  limits.max_facets = 1;
+  const fs::path ascii = write_text("two.stl", "solid t\n" + kFacet + kFacet + "endsolid t\n");
+  try {
+    (void)read_stl_file(ascii, 0.0, limits);
+    ADD_FAILURE() << "more facets than the limit were read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 9: more than 1 facets"), std::string::npos)
+        << e.what();
+  }
+  limits = StlLimits{};
+  limits.max_bytes = 683;
+  try {
+    (void)read_stl_file(binary, 0.0, limits);
+    ADD_FAILURE() << "a file above the size limit was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("it is 684 bytes, more than the 683 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_stl_file(binary).facets, 12u);
+}
+
+TEST_F(StlTest, FacetsCountsWhatWeldingDrops) {
+  // The second facet has two equal corners: welded away, still counted as read.
+  std::string text = "solid w\n" + kFacet + kFacet + "endsolid w\n";
+  text.replace(text.rfind("vertex 1 0 0"), 12, "vertex 0 0 0");
+  const StlFile stl = read_stl_file(write_text("weld.stl", text));
+  EXPECT_EQ(stl.facets, 2u);
+  EXPECT_EQ(stl.mesh.triangles.size(), 1u);
+}
+
+TEST_F(StlTest, MessagesQuoteShortExcerpts) {
+  const std::string huge(5'000'000, 'q');
+  const std::string text =
+      "solid x\n  facet normal 0 0 1\n    outer loop\n      vertex 0 " + huge + " 0\n";
+  try {
+    (void)read_stl(write_text("huge.stl", text));
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("expected a number, found '" + std::string(40, 'q') + "...'"),
+              std::string::npos);
+    EXPECT_LT(message.size(), 300u);
+  }
+  std::string nul = "solid x\n" + kFacet + "endsolid x\n";
+  nul.replace(nul.find("endloop"), 7, std::string("end\0loop", 8));
+  expect_error(write_text("nul.stl", nul), "expected 'endloop', found 'end\\0loop'");
+}
+
+TEST_F(StlTest, SubnormalCoordinateIsRejected) {
+  std::string text = "solid s\n" + kFacet + "endsolid s\n";
+  text.replace(text.find("vertex 1 0 0"), 12, "vertex 1 4.9e-324 0");
+  expect_error(write_text("subnormal.stl", text), "coordinate '4.9e-324' is subnormal");
 }
 
 }  // namespace

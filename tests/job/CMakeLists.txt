@@ -1,12 +1,16 @@
 wiresim_test(test_job
   SOURCES
     bodies_test.cc
+    bounds_test.cc
     cable_mesh_test.cc
     cable_test.cc
     configs_test.cc
     diagnostics_test.cc
+    files_test.cc
     keys_and_types_test.cc
     motion_test.cc
+    planned_motion_test.cc
+    plausibility_test.cc
     robot_test.cc
     units_test.cc
     yaml_reader_test.cc

@@ -1,9 +1,10 @@
 // Step planning: the user grid survives, fast stretches are refined, increments are bounded.
 #include "robot/step_plan.h"
 
-#include <gtest/gtest.h>
-
+#include <cmath>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "robot_tables.h"
 
@@ -20,9 +21,9 @@ Trajectory one_joint(double t1, double dq) {
 double largest_increment(const Trajectory& traj, const StepPlan& plan) {
   double largest = 0.0;
   for (std::size_t i = 0; i + 1 < plan.times.size(); ++i) {
-    largest = std::max(largest, (traj.position(plan.times[i + 1]) - traj.position(plan.times[i]))
-                                    .cwiseAbs()
-                                    .maxCoeff());
+    largest = std::max(
+        largest,
+        (traj.position(plan.times[i + 1]) - traj.position(plan.times[i])).cwiseAbs().maxCoeff());
   }
   return largest;
 }
@@ -116,6 +117,79 @@ TEST(StepPlan, PerJointIncrementsAndErrors) {
   options.max_joint_increments = Eigen::VectorXd::Constant(1, 0.1);
   // ceil(1.5 * 0.5 / 0.1) = 8 sub-steps in each half.
   EXPECT_EQ(plan_steps(traj, options).num_steps(), 16);
+}
+
+// The limit is the plan's step count: exactly max_total_steps steps are allowed (a job with
+// `steps: 1000000` used to fail in the run), one more is not.
+TEST(StepPlan, MaxTotalStepsIsTheMostStepsAPlanMayHave) {
+  const Trajectory slow = one_joint(1.0, 1e-6);
+  StepPlanOptions options;
+  options.step_count = 1000;
+  options.max_total_steps = 1000;
+  EXPECT_EQ(plan_steps(slow, options).num_steps(), 1000);
+  options.max_total_steps = 999;
+  EXPECT_THROW((void)plan_steps(slow, options), std::runtime_error);
+  options.step_count = 0;
+  options.step_size = 0.001;  // ceil(1 / 0.001) = 1000 grid steps
+  EXPECT_THROW((void)plan_steps(slow, options), std::runtime_error);
+  options.max_total_steps = 1000;
+  EXPECT_EQ(plan_steps(slow, options).num_steps(), 1000);
+}
+
+// count_steps says what plan_steps would build, without building it.
+TEST(StepPlan, CountMatchesThePlan) {
+  // The default job's waypoints (as in Kr120DefaultJobOnTheThesisGrid).
+  const Trajectory kr({{0.0, Eigen::Vector<double, 6>(0, deg(-120), deg(140), 0, deg(-20), 0)},
+                       {2.886, Eigen::Vector<double, 6>(deg(-75.3), deg(-55.7), deg(109.3),
+                                                        deg(14.2), deg(-55.7), deg(-8.2))},
+                       {4.514, Eigen::Vector<double, 6>(deg(-75.2), deg(-60.1), deg(109.4),
+                                                        deg(15.1), deg(-51.5), deg(-9.6))},
+                       {37.0, Eigen::Vector<double, 6>(deg(-75.2), deg(-60.1), deg(109.4),
+                                                       deg(15.1), deg(-51.5), deg(-9.6))}},
+                      Interpolation::kStop);
+  for (const int grid : {1, 7, 500}) {
+    for (const double increment : {deg(0.25), deg(1.0), deg(10.0)}) {
+      StepPlanOptions options;
+      options.step_count = grid;
+      options.max_joint_increment = increment;
+      const StepCount count = count_steps(kr, options);
+      EXPECT_FALSE(count.exceeded);
+      EXPECT_EQ(count.steps, plan_steps(kr, options).num_steps()) << grid << " " << increment;
+    }
+  }
+  StepPlanOptions by_size;
+  by_size.step_size = 0.3;
+  EXPECT_EQ(count_steps(kr, by_size).steps, plan_steps(kr, by_size).num_steps());
+  const Trajectory hold({{3.0, Eigen::VectorXd::Zero(2)}}, Interpolation::kStop);
+  EXPECT_EQ(count_steps(hold, by_size).steps, 0);
+}
+
+TEST(StepPlan, CountSaysWhereThePlanGrowsTooLarge) {
+  // Joint 1 moves 2 rad in 1 s between t = 1 and 2 (peak 3 rad/s); before and after it rests.
+  const Trajectory traj({{0.0, Eigen::Vector2d(0, 0)},
+                         {1.0, Eigen::Vector2d(0, 0)},
+                         {2.0, Eigen::Vector2d(0.1, 2.0)},
+                         {3.0, Eigen::Vector2d(0.1, 2.0)}},
+                        Interpolation::kStop);
+  StepPlanOptions options;
+  options.step_count = 3;
+  options.max_joint_increment = 1e-6;  // 3e6 sub-steps in [1, 2]
+  options.max_total_steps = 1000;
+  const StepCount count = count_steps(traj, options);
+  ASSERT_TRUE(count.exceeded);
+  EXPECT_FALSE(count.grid_exceeded);
+  EXPECT_EQ(count.interval_start, 1.0);
+  EXPECT_EQ(count.interval_end, 2.0);
+  EXPECT_EQ(count.joint, 1);
+  EXPECT_DOUBLE_EQ(count.peak_speed, 3.0);
+  EXPECT_DOUBLE_EQ(count.substeps, 3e6);
+  // A grid that alone is too large is found without walking it.
+  options.step_count = 0;
+  options.step_size = 1e-9;
+  const StepCount grid = count_steps(traj, options);
+  EXPECT_TRUE(grid.exceeded);
+  EXPECT_TRUE(grid.grid_exceeded);
+  EXPECT_EQ(grid_step_count(3.0, options), std::ceil(3.0 / 1e-9 - 1e-9));
 }
 
 TEST(StepPlan, SingleWaypointGivesOneStep) {
