@@ -27,6 +27,9 @@ std::optional<std::string> closest_match(std::string_view word,
   std::optional<std::string> best;
   std::size_t best_distance = 0;
   for (std::string_view c : candidates) {
+    // The distance is at least the difference in length: a long word cannot be a typo of c.
+    const std::size_t longer = std::max(word.size(), c.size());
+    if (longer - std::min(word.size(), c.size()) > 2) continue;
     const std::size_t d = edit_distance(word, c);
     if (d <= 2 && 2 * d < word.size() && (!best || d < best_distance)) {
       best = std::string(c);

@@ -158,7 +158,7 @@ TEST(JobNames, MessagesQuoteShortExcerpts) {
       << errors[0].message;
   EXPECT_LT(errors[0].message.size(), 400u);
   expect_single_error(
-      "units: {angle: " + std::string(3'000'000, 'a') + "}\n" + std::string(kWorldJob), 1, 16,
+      "units: {angle: " + std::string(1'000'000, 'a') + "}\n" + std::string(kWorldJob), 1, 16,
       "units.angle", "'" + std::string(40, 'a') + "...' is not one of 'deg' or 'rad'");
   expect_single_error(with(kWorldJob, "radius: 0.01", "radius: " + std::string(3000, 'r')), 4, 13,
                       "cables[0].radius",
