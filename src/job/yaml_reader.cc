@@ -346,7 +346,9 @@ std::optional<std::string> quantity_problem(double x, std::string_view written, 
                    : fmt::format("must be at most {}, got {}", in_unit(q.max_si, q), written);
   }
   if (si != 0.0 && magnitude < q.min_si) {
-    return fmt::format("must be at least {} in size, got {}", in_unit(q.min_si, q), written);
+    return x > 0.0 ? fmt::format("must be at least {}, got {}", in_unit(q.min_si, q), written)
+                   : fmt::format("must be 0 or at least {} in size, got {}", in_unit(q.min_si, q),
+                                 written);
   }
   if (is_subnormal(si)) {
     return fmt::format(

@@ -37,12 +37,12 @@ TEST(JobBounds, SubnormalNumbersAreRejected) {
 
 TEST(JobBounds, SizesHaveAFloorAndACeiling) {
   expect_single_error(with(kWorldJob, "radius: 0.01", "radius: 1e-7"), 4, 13, "cables[0].radius",
-                      "must be at least 1e-06 m in size, got 1e-7");
+                      "must be at least 1e-06 m, got 1e-7");
   expect_single_error(with(kWorldJob, "length: 2", "length: 1e5"), 3, 13, "cables[0].length",
                       "must be at most 10000 m, got 1e5");
   // The bound is on the radius: a diameter of 1.5 µm is a radius of 0.75 µm.
   expect_single_error(with(kWorldJob, "radius: 0.01", "diameter: 1.5e-6"), 4, 15,
-                      "cables[0].diameter", "must be at least 2e-06 m in size");
+                      "cables[0].diameter", "must be at least 2e-06 m, got 1.5e-6");
 }
 
 // Bounds are in SI: the same file in millimetres has them 1000 times larger.
