@@ -173,5 +173,13 @@ TEST(JobFiles, MeshScaledBeyondTheBoundsIsRejected) {
             "1e+04 m a coordinate may have");
 }
 
+// Every output names the job file (results.json is JSON, which needs UTF-8).
+TEST(JobFiles, JobFileNameMustBePrintable) {
+  const test::TempDir dir;
+  const JobDiagnostic d = single_error(dir.write("job\xFF.yaml", std::string(kWorldJob)));
+  EXPECT_EQ(d.mark.line, 0);
+  EXPECT_EQ(d.message, "the job file's name is not printable UTF-8 text; rename the file");
+}
+
 }  // namespace
 }  // namespace wiresim
