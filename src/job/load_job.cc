@@ -1,17 +1,13 @@
 // Top level of the job loader: file -> resource guard -> YAML tree -> sections in dependency
-// order -> one JobError with everything found, or a complete Job.
+// order -> the planned motion -> one JobError with everything found, or a complete Job.
 #include "job/load_job.h"
 
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "contact/untrusted_file.h"
-#include "job/planned_motion.h"
 #include "job/sections.h"
 #include "job/yaml_guard.h"
 
