@@ -3,6 +3,7 @@ wiresim_test(test_cli
     help_test.cc
     output_safety_test.cc
     compare_command_test.cc
+    bad_input_test.cc
     run_command_test.cc
     verify_command_test.cc
   DEPS
