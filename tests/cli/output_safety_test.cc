@@ -133,9 +133,16 @@ class OutputSafety : public testing::Test {
     std::ofstream(path) << text;
     return path;
   }
-  // A rope so thin and soft that not even the first step converges.
+  // A rope so soft that not even the first step converges.
   fs::path write_failing_job(const std::string& name) {
-    return write_job(name, ", max_cutbacks: 0, snap_iterations: 0", "1e-6", "youngs_modulus: 1");
+    // E = 1 Pa: a clamped rope of 7.9e-5 N axial stiffness under 10 N/m cannot take its weight.
+    const fs::path path = write_job(name, ", max_cutbacks: 0, snap_iterations: 0", "0.005",
+                                    "youngs_modulus: 1");
+    std::string text = read(path);
+    const std::string pin = "{name: a, position: [0, 0, 0]}";
+    text.replace(text.find(pin), pin.size(), "{name: a, position: [0, 0, 0], tangent: [1, 0, 0]}");
+    std::ofstream(path) << text;
+    return path;
   }
   CommandRun run(const fs::path& job, const fs::path& out, const std::string& flags = "-q") {
     return wiresim("run " + flags + " --no-render " + job.string() + " -o " + out.string());
