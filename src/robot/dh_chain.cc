@@ -28,12 +28,42 @@ void require_rigid(const Eigen::Isometry3d& X, const char* name) {
   require(orthonormal, std::string(name) + " is not a rigid transform (rotation not orthonormal)");
 }
 
+std::vector<DhJoint> named(std::vector<DhJoint> joints) {
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].name.empty()) joints[i].name = std::string("J").append(std::to_string(i + 1));
+  }
+  return joints;
+}
+
+std::vector<JointInfo> infos_of(const std::vector<DhJoint>& joints) {
+  require(!joints.empty(), "a chain needs at least one joint");
+  std::vector<JointInfo> infos;
+  infos.reserve(joints.size());
+  for (const DhJoint& j : joints) infos.push_back({j.name, j.type, j.lower, j.upper, j.max_speed});
+  return infos;
+}
+
+std::vector<std::string> link_names_or_default(std::vector<std::string> names, std::size_t joints) {
+  if (names.empty()) {
+    for (std::size_t i = 0; i <= joints; ++i) {
+      names.push_back(std::string("link_").append(std::to_string(i)));
+    }
+  }
+  require(names.size() == joints + 1, "a chain of " + std::to_string(joints) + " joints has " +
+                                          std::to_string(joints + 1) + " link frames, got " +
+                                          std::to_string(names.size()) + " link names");
+  return names;
+}
+
 }  // namespace
 
 DhChain::DhChain(std::vector<DhJoint> joints, const Eigen::Isometry3d& X_W0,
-                 const Eigen::Isometry3d& X_NT)
-    : joints_(std::move(joints)), X_W0_(X_W0), X_NT_(X_NT) {
-  require(!joints_.empty(), "a chain needs at least one joint");
+                 const Eigen::Isometry3d& X_NT, std::vector<std::string> link_names)
+    : Kinematics("DhChain", infos_of(named(joints)),
+                 link_names_or_default(std::move(link_names), joints.size())),
+      joints_(named(std::move(joints))),
+      X_W0_(X_W0),
+      X_NT_(X_NT) {
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const DhJoint& j = joints_[i];
     const std::string label = joint_label(j, i);
@@ -47,9 +77,6 @@ DhChain::DhChain(std::vector<DhJoint> joints, const Eigen::Isometry3d& X_W0,
     } else {
       require(j.d == 0.0, label + ": prismatic joint drives d; put its constant part in offset");
     }
-    require(!std::isnan(j.lower) && !std::isnan(j.upper) && j.lower <= j.upper,
-            label + ": lower limit must not exceed upper limit");
-    require(j.max_speed > 0.0, label + ": speed limit must be positive");
   }
   require_rigid(X_W0_, "base transform X_W0");
   require_rigid(X_NT_, "tool transform X_NT");
@@ -69,20 +96,6 @@ Eigen::Isometry3d DhChain::link_transform(const DhJoint& joint, double q) {
       st * sa, ct * sa, ca;
   X.translation() << joint.a_prev, -sa * d, ca * d;
   return X;
-}
-
-void DhChain::check_size(const Eigen::VectorXd& q) const {
-  if (q.size() != num_joints()) {
-    std::ostringstream out;
-    out << "DhChain: expected " << num_joints() << " joint values, got " << q.size();
-    throw std::invalid_argument(out.str());
-  }
-}
-
-std::vector<Eigen::Isometry3d> DhChain::link_poses(const Eigen::VectorXd& q) const {
-  std::vector<Eigen::Isometry3d> out;
-  link_poses(q, out);
-  return out;
 }
 
 void DhChain::link_poses(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const {
@@ -105,38 +118,6 @@ Eigen::Isometry3d DhChain::flange_pose(const Eigen::VectorXd& q) const {
 
 Eigen::Isometry3d DhChain::tool_pose(const Eigen::VectorXd& q) const {
   return flange_pose(q) * X_NT_;
-}
-
-std::vector<LimitViolation> DhChain::check_position_limits(const Eigen::VectorXd& q) const {
-  check_size(q);
-  std::vector<LimitViolation> violations;
-  for (int i = 0; i < num_joints(); ++i) {
-    const DhJoint& j = joints_[static_cast<std::size_t>(i)];
-    if (q[i] < j.lower) {
-      violations.push_back({LimitViolation::Kind::kBelowLower, i, q[i], j.lower});
-    } else if (q[i] > j.upper) {
-      violations.push_back({LimitViolation::Kind::kAboveUpper, i, q[i], j.upper});
-    }
-  }
-  return violations;
-}
-
-Eigen::VectorXd DhChain::lower_limits() const {
-  Eigen::VectorXd v(num_joints());
-  for (int i = 0; i < num_joints(); ++i) v[i] = joints_[static_cast<std::size_t>(i)].lower;
-  return v;
-}
-
-Eigen::VectorXd DhChain::upper_limits() const {
-  Eigen::VectorXd v(num_joints());
-  for (int i = 0; i < num_joints(); ++i) v[i] = joints_[static_cast<std::size_t>(i)].upper;
-  return v;
-}
-
-Eigen::VectorXd DhChain::speed_limits() const {
-  Eigen::VectorXd v(num_joints());
-  for (int i = 0; i < num_joints(); ++i) v[i] = joints_[static_cast<std::size_t>(i)].max_speed;
-  return v;
 }
 
 }  // namespace wiresim

@@ -1,17 +1,16 @@
 // Serial robot arm described by modified (Craig) Denavit-Hartenberg rows (Craig 2005; thesis 6.1).
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "robot/limit_violation.h"
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "robot/kinematics.h"
 
 namespace wiresim {
-
-enum class JointType { kRevolute, kPrismatic };
 
 // Row i of a modified-DH table: the transform from link frame i-1 to link frame i is
 //   X_{i-1,i} = RotX(alpha_prev) TransX(a_prev) RotZ(theta) TransZ(d).
@@ -19,7 +18,8 @@ enum class JointType { kRevolute, kPrismatic };
 // (prismatic). The driven parameter's own field (theta or d) must be 0 so the table cannot hold
 // two offsets for the same quantity. sign is +1 or -1 and lets the chain use the controller's
 // joint convention (KUKA A1 turns clockwise, against z1).
-// Limits apply to q (the controller value), not to theta or d: rad, m, rad/s, m/s.
+// Limits apply to q (the controller value), not to theta or d: rad, m, rad/s, m/s. An empty
+// name becomes "J<i>" (1-based, as the job file's default).
 struct DhJoint {
   std::string name;
   JointType type = JointType::kRevolute;
@@ -36,17 +36,19 @@ struct DhJoint {
 
 // Frame 0 is the robot base (KUKA $ROBROOT), placed in the world by X_W0. Frame n is the last
 // link (the flange for the tables in docs/robots.md); the tool frame T is fixed to it by
-// X_NT. Immutable after construction and thread-safe.
-class DhChain {
+// X_NT. As Kinematics, link frame i is DH frame i (num_links() = n + 1), named link_names[i],
+// by default "link_0" ... "link_n". Immutable after construction and thread-safe.
+class DhChain final : public Kinematics {
  public:
   // Throws std::invalid_argument for an empty joint list, a non-finite parameter, |sign| != 1,
-  // a non-zero driven parameter, lower > upper, a non-positive speed limit, or transforms that
-  // are not rigid (rotation part not orthonormal with det +1 to 1e-9).
+  // a non-zero driven parameter, lower > upper, a non-positive speed limit, transforms that
+  // are not rigid (rotation part not orthonormal with det +1 to 1e-9), a repeated joint name,
+  // or link_names that are not empty and not n + 1 distinct non-empty names.
   explicit DhChain(std::vector<DhJoint> joints,
                    const Eigen::Isometry3d& X_W0 = Eigen::Isometry3d::Identity(),
-                   const Eigen::Isometry3d& X_NT = Eigen::Isometry3d::Identity());
+                   const Eigen::Isometry3d& X_NT = Eigen::Isometry3d::Identity(),
+                   std::vector<std::string> link_names = {});
 
-  [[nodiscard]] int num_joints() const { return static_cast<int>(joints_.size()); }
   [[nodiscard]] const std::vector<DhJoint>& joints() const { return joints_; }
   [[nodiscard]] const Eigen::Isometry3d& X_W0() const { return X_W0_; }
   [[nodiscard]] const Eigen::Isometry3d& X_NT() const { return X_NT_; }
@@ -54,28 +56,15 @@ class DhChain {
   // X_{i-1,i} of joint row i (1-based in the DH table, joints()[i-1] here) at joint value q.
   [[nodiscard]] static Eigen::Isometry3d link_transform(const DhJoint& joint, double q);
 
-  // World poses X_WL of every link frame L = 0..n for joint values q (rad / m): out[0] = X_W0,
-  // out[n] = X_WN. The overload with `out` resizes it to n + 1 and, once sized, does not
-  // allocate, so it can run every solution step. Throws std::invalid_argument if q.size() != n.
-  [[nodiscard]] std::vector<Eigen::Isometry3d> link_poses(const Eigen::VectorXd& q) const;
-  void link_poses(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const;
+  // Kinematics::link_poses: out[0] = X_W0, out[n] = X_WN.
+  using Kinematics::link_poses;
+  void link_poses(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const override;
 
   // X_WN, the last link frame; X_WT = X_WN X_NT, the tool frame. Same contract as link_poses.
   [[nodiscard]] Eigen::Isometry3d flange_pose(const Eigen::VectorXd& q) const;
   [[nodiscard]] Eigen::Isometry3d tool_pose(const Eigen::VectorXd& q) const;
 
-  // Every joint whose value lies outside [lower, upper], in joint order; empty when q is inside.
-  // Violation times are NaN. Throws std::invalid_argument if q.size() != n.
-  [[nodiscard]] std::vector<LimitViolation> check_position_limits(const Eigen::VectorXd& q) const;
-
-  // Per-joint vectors of the limits, in joint order (for Trajectory checks).
-  [[nodiscard]] Eigen::VectorXd lower_limits() const;
-  [[nodiscard]] Eigen::VectorXd upper_limits() const;
-  [[nodiscard]] Eigen::VectorXd speed_limits() const;
-
  private:
-  void check_size(const Eigen::VectorXd& q) const;
-
   std::vector<DhJoint> joints_;
   Eigen::Isometry3d X_W0_;
   Eigen::Isometry3d X_NT_;

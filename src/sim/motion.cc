@@ -5,13 +5,15 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "robot/dh_chain.h"
 #include "robot/slerp.h"
 
 namespace wiresim {
 
 Motion::Motion(const Job& job) : job_(job) {
   if (job.robot) {
-    chain_.emplace(job.robot->joints, job.robot->X_W0, job.robot->X_NT);
+    kinematics_ =
+        std::make_shared<const DhChain>(job.robot->joints, job.robot->X_W0, job.robot->X_NT);
     trajectory_.emplace(job.trajectory.waypoints, job.trajectory.interpolation);
     start_time_ = trajectory_->start_time();
     end_time_ = trajectory_->end_time();
@@ -49,14 +51,14 @@ StepPlan Motion::plan() const {
 
 void Motion::evaluate(double time_s) {
   time_s_ = time_s;
-  if (!chain_) return;
+  if (!kinematics_) return;
   trajectory_->position(time_s, q_);
-  chain_->link_poses(q_, link_poses_);
+  kinematics_->link_poses(q_, link_poses_);
 }
 
 Eigen::Isometry3d Motion::X_WL(int link) const {
   if (link == kWorldLink) return Eigen::Isometry3d::Identity();
-  if (!chain_ || link < 0 || link >= static_cast<int>(link_poses_.size())) {
+  if (!kinematics_ || link < 0 || link >= static_cast<int>(link_poses_.size())) {
     throw std::out_of_range("no robot link " + std::to_string(link));
   }
   return link_poses_[link];
@@ -94,10 +96,10 @@ AttachmentTarget Motion::target(const AttachmentSpec& a) const {
 
 std::vector<double> Motion::joints_in_job_units() const {
   std::vector<double> out;
-  if (!chain_) return out;
+  if (!kinematics_) return out;
   out.reserve(static_cast<size_t>(q_.size()));
   for (int j = 0; j < q_.size(); ++j) {
-    const bool revolute = chain_->joints()[j].type == JointType::kRevolute;
+    const bool revolute = kinematics_->joint_info(j).type == JointType::kRevolute;
     out.push_back(revolute && job_.angles_in_degrees ? q_[j] * 180.0 / std::numbers::pi : q_[j]);
   }
   return out;

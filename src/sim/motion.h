@@ -3,11 +3,12 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "job/job.h"
-#include "robot/dh_chain.h"
+#include "robot/kinematics.h"
 #include "robot/step_plan.h"
 #include "robot/trajectory.h"
 
@@ -28,13 +29,18 @@ class Motion {
 
   [[nodiscard]] double start_time() const { return start_time_; }
   [[nodiscard]] double end_time() const { return end_time_; }
-  [[nodiscard]] int num_joints() const { return chain_ ? chain_->num_joints() : 0; }
+  [[nodiscard]] int num_joints() const { return kinematics_ ? kinematics_->num_joints() : 0; }
+  // Link frames X_WL() accepts besides kWorldLink: 0 .. num_links() - 1 (none without a robot).
+  [[nodiscard]] int num_links() const { return kinematics_ ? kinematics_->num_links() : 0; }
+  // The robot's kinematics (null for a job without a robot): link and joint names.
+  [[nodiscard]] const Kinematics* kinematics() const { return kinematics_.get(); }
   // The solution step times of the motion phase (user grid refined where the robot is fast).
   [[nodiscard]] StepPlan plan() const;
 
   void evaluate(double time_s);
   [[nodiscard]] const Eigen::VectorXd& q() const { return q_; }
-  // X_WL of link `link` (0 = base, 1..n) or the identity for kWorldLink.
+  // X_WL of link frame `link` (numbered as the Kinematics numbers them; for a DH robot 0 = base,
+  // 1..n) or the identity for kWorldLink.
   [[nodiscard]] Eigen::Isometry3d X_WL(int link) const;
   [[nodiscard]] AttachmentTarget target(const AttachmentSpec& attachment) const;
   // Joint values in the job's unit (degrees when the job uses degrees; prismatic joints in m).
@@ -42,7 +48,7 @@ class Motion {
 
  private:
   const Job& job_;
-  std::optional<DhChain> chain_;
+  std::shared_ptr<const Kinematics> kinematics_;  // immutable: copies of Motion share it
   std::optional<Trajectory> trajectory_;
   double start_time_ = 0.0;
   double end_time_ = 0.0;

@@ -2,6 +2,7 @@ wiresim_test(test_robot
   SOURCES
     csv_waypoints_test.cc
     dh_chain_test.cc
+    kinematics_test.cc
     kr120_test.cc
     step_plan_test.cc
     trajectory_test.cc
