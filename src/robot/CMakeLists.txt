@@ -10,6 +10,7 @@ wiresim_library(wiresim_robot
     limit_violation.cc
     step_plan.cc
     trajectory.cc
+    urdf_chain.cc
     urdf_error.cc
     urdf_reader.cc
     urdf_tree.cc

@@ -7,5 +7,6 @@ wiresim_test(test_robot
     step_plan_test.cc
     trajectory_test.cc
     ur10e_test.cc
+    urdf_chain_test.cc
     urdf_reader_test.cc
   DEPS wiresim_robot)
