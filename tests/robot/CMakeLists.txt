@@ -1,3 +1,6 @@
+# yaml-cpp reads the jobs' robot blocks in urdf_robots_test (job_dh_chain.h), below the job room.
+find_package(yaml-cpp REQUIRED)
+
 wiresim_test(test_robot
   SOURCES
     csv_waypoints_test.cc
@@ -9,4 +12,5 @@ wiresim_test(test_robot
     ur10e_test.cc
     urdf_chain_test.cc
     urdf_reader_test.cc
-  DEPS wiresim_robot)
+    urdf_robots_test.cc
+  DEPS wiresim_robot yaml-cpp)
