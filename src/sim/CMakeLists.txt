@@ -10,6 +10,7 @@ wiresim_library(wiresim_sim
     output_dir.cc
     results_json.cc
     run.cc
+    step_finiteness.cc
     step_metrics.cc
   DEPS
     wiresim_job

@@ -3,6 +3,7 @@
 // default job's results took five times as long as the solve.)
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,7 +14,11 @@
 namespace wiresim {
 
 // Usage mirrors the document: begin_object(), key("a"), value(1.0), ..., end_object(). Commas
-// are placed by the writer. A non-finite number is written as null (JSON has no infinity).
+// are placed by the writer. The output is always valid JSON: a non-finite number is written as
+// null (JSON has no infinity; the writer's callers decide where null is allowed and check their
+// numbers before), and bytes of a string that are not UTF-8 are written as \ufffd, the
+// replacement character, one per maximal ill-formed subsequence (the loader rejects such names;
+// writing a file that cannot be read back would lose a whole solve).
 // Contract: keys only directly inside objects, values only after a key or inside arrays; take()
 // once every object and array is closed.
 class JsonWriter {
@@ -46,5 +51,14 @@ class JsonWriter {
   bool after_key_ = false;
   bool break_pending_ = false;
 };
+
+// The length of the well-formed UTF-8 sequence at the start of `text` (1 to 4 bytes; overlong
+// forms, surrogates and code points above U+10FFFF are not well formed), or 0 when it does not
+// start with one.
+[[nodiscard]] size_t utf8_sequence_length(std::string_view text);
+
+// The length of the maximal ill-formed subsequence at the start of `text`, which does not start
+// with a well-formed sequence: the bytes one replacement character stands for (at least 1).
+[[nodiscard]] size_t utf8_ill_formed_length(std::string_view text);
 
 }  // namespace wiresim

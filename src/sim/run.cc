@@ -3,14 +3,18 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <thread>
+#include <utility>
 
 #include "robot/slerp.h"
 #include "sim/bodies.h"
 #include "sim/cable_run.h"
 #include "sim/motion.h"
+#include "sim/step_finiteness.h"
 
 namespace wiresim {
 namespace {
@@ -43,7 +47,7 @@ class Runner {
     const StepPlan plan = motion_.plan();
     result_.embedded_attachments = embedded_attachments(job_, plan.times);
     planned_ = job_.solver.init_steps + 2 * job_.solver.weight_steps + plan.num_steps() + 1;
-    const bool ok = weigh() && initialise() && move(plan);
+    const bool ok = embedded_attachments_finite() && weigh() && initialise() && move(plan);
     result_.summary.ok = ok;
     result_.summary.solve_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -71,6 +75,24 @@ class Runner {
                                     deepest < cables_[c]->spec().radius_m);
       cables_[c]->set_contact_enabled(contact_from_start_.back());
     }
+  }
+
+  // The clamp clearances go into results.json like the steps, so they too must be finite (a
+  // motion time that overflowed would otherwise be written as null).
+  bool embedded_attachments_finite() {
+    for (const EmbeddedAttachment& e : result_.embedded_attachments) {
+      for (const auto& [name, value] : {std::pair{"clearance", e.clearance_m},
+                                        std::pair{"time", e.time_s}}) {
+        if (std::isfinite(value)) continue;
+        result_.summary.failure = fmt::format(
+            "before step 0: the clamp check of cable '{}', attachment '{}' gave a {} of {}, not "
+            "a finite number; nothing was solved",
+            e.cable, e.attachment, name, value);
+        result_.embedded_attachments.clear();
+        return false;
+      }
+    }
+    return true;
   }
 
   // Phase 1 (weight): the straight cable, held at its attachments, takes its weight. Done first
@@ -143,7 +165,8 @@ class Runner {
   // Phase 3: the robot moves; attachments and bodies follow their links.
   bool move(const StepPlan& plan) {
     for (auto& cable : cables_) cable->reset_history();
-    record(Phase::kMotion, 1.0, plan.times.front(), {});  // the mounted, weighted state at t0
+    // The mounted, weighted state at t0.
+    if (!record(Phase::kMotion, 1.0, plan.times.front(), {})) return false;
     for (int k = 1; k <= plan.num_steps(); ++k) {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
@@ -200,11 +223,12 @@ class Runner {
         return false;
       }
     }
-    record(phase, to, time_s, outcomes);
-    return true;
+    return record(phase, to, time_s, outcomes);
   }
 
-  void record(Phase phase, double progress, double time_s, const std::vector<StepOutcome>& outcomes) {
+  // Keeps the converged step, unless a number in it is not finite: then the step counts as
+  // failed (summary.failure names the step and the quantity) and false is returned.
+  bool record(Phase phase, double progress, double time_s, const std::vector<StepOutcome>& outcomes) {
     StepResult step;
     step.index = static_cast<int>(result_.steps.size());
     step.phase = phase;
@@ -223,6 +247,16 @@ class Runner {
       unstable = unstable || cable.negative_eigenvalues > 0;
       step.cables.push_back(std::move(cable));
     }
+    if (const std::optional<NonFiniteValue> bad = first_non_finite(step)) {
+      result_.summary.failure = fmt::format(
+          "step {} ({} phase, {}): {}{} is {}, not a finite number; the step is not kept",
+          step.index, phase_name(phase),
+          phase == Phase::kMotion ? fmt::format("t = {:.4f} s", time_s)
+                                  : fmt::format("progress {:.3f}", progress),
+          bad->cable >= 0 ? fmt::format("cable '{}' ", cables_[bad->cable]->spec().name) : "",
+          bad->location, bad->value);
+      return false;
+    }
     RunSummary& s = result_.summary;
     ++s.steps;
     s.newton_iterations += step.iterations;
@@ -236,6 +270,7 @@ class Runner {
     }
     result_.steps.push_back(std::move(step));
     if (observer_) observer_(result_.steps.back(), planned_);
+    return true;
   }
 
   const Job& job_;

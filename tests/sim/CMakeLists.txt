@@ -5,6 +5,7 @@ wiresim_test(test_sim
     json_writer_test.cc
     output_dir_test.cc
     run_test.cc
+    step_finiteness_test.cc
   DEPS
     wiresim_sim
     wiresim_job

@@ -45,5 +45,55 @@ TEST(JsonWriter, ShortestRoundTripNumbers) {
   EXPECT_EQ(w.take(), "[0.1,100,1.5e-07]");
 }
 
+// Bytes that are not UTF-8 (a name read from a file in another encoding) must not make the
+// document unreadable: each maximal ill-formed subsequence becomes one U+FFFD, and every
+// well-formed sequence around it passes through unchanged.
+TEST(JsonWriter, BytesThatAreNotUtf8BecomeReplacementCharacters) {
+  const std::string fffd = "\xEF\xBF\xBD";  // U+FFFD as UTF-8, what a parser reads back
+  const struct {
+    std::string in;
+    std::string back;
+  } cases[] = {
+      {"rope\xFF", "rope" + fffd},
+      {"\x80x", fffd + "x"},                            // a lone continuation byte
+      {"a\xC3", "a" + fffd},                            // a sequence cut off by the end
+      {"\xC0\xAF", fffd + fffd},                        // an overlong '/': C0 never starts one
+      {"\xE0\x80\x80", fffd + fffd + fffd},             // overlong three-byte form
+      {"\xED\xA0\x80", fffd + fffd + fffd},             // a UTF-16 surrogate, U+D800
+      {"\xF4\x90\x80\x80", fffd + fffd + fffd + fffd},  // above U+10FFFF
+      {"\xF0\x9F\x98", fffd},                           // one subpart: a valid prefix, then the end
+      {"\xF0\x9F\x98!", fffd + "!"},
+      {"\xE2\x82\xAC \xF0\x9F\x98\x80 \xC3\xBC",
+       "\xE2\x82\xAC \xF0\x9F\x98\x80 \xC3\xBC"},  // valid
+  };
+  for (const auto& c : cases) {
+    JsonWriter w;
+    w.begin_object().key(c.in).value(c.in).end_object();
+    const std::string text = w.take();
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(text)) << text;
+    ASSERT_EQ(j.size(), 1u) << text;
+    EXPECT_EQ(j.begin().key(), c.back) << text;
+    EXPECT_EQ(j.begin().value().get<std::string>(), c.back) << text;
+  }
+}
+
+TEST(JsonWriter, TheReplacementIsWrittenAsAnAsciiEscape) {
+  JsonWriter w;
+  w.begin_array().value("rope\xFF").end_array();
+  EXPECT_EQ(w.take(), "[\"rope\\ufffd\"]");
+}
+
+TEST(Utf8, SequenceLengths) {
+  EXPECT_EQ(utf8_sequence_length("\xC3\xBC"), 2u);
+  EXPECT_EQ(utf8_sequence_length("\xE2\x82\xAC"), 3u);
+  EXPECT_EQ(utf8_sequence_length("\xF4\x8F\xBF\xBF"), 4u);  // U+10FFFF, the last one
+  EXPECT_EQ(utf8_sequence_length("\xF4\x90\x80\x80"), 0u);
+  EXPECT_EQ(utf8_sequence_length("\xE2\x82"), 0u);
+  EXPECT_EQ(utf8_ill_formed_length("\xE2\x82"), 2u);
+  EXPECT_EQ(utf8_ill_formed_length("\xE2\x82x"), 2u);
+  EXPECT_EQ(utf8_ill_formed_length("\xFF\x80"), 1u);
+}
+
 }  // namespace
 }  // namespace wiresim
