@@ -10,6 +10,7 @@
 #include <memory>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "beam/hermite.h"
 #include "contact/stl_reader.h"
@@ -197,9 +198,11 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
   return scene;
 }
 
-SequenceContext sequence_context(const Job& job, const RunResult& result, Motion& motion) {
+// node_s: the cables' meshes (job/cable_mesh.h), checked against the results.
+SequenceContext sequence_context(const Job& job, const RunResult& result, Motion& motion,
+                                 std::vector<std::vector<double>> node_s) {
   SequenceContext context;
-  for (const CableSpec& cable : job.cables) context.node_s.push_back(cable_node_s(cable));
+  context.node_s = std::move(node_s);
   for (const BodySpec& spec : job.bodies) {
     std::shared_ptr<const RenderMesh> mesh;
     if (spec.shape == BodyShape::kMesh) {
@@ -241,6 +244,43 @@ Camera make_camera(const CameraSpec& spec, const SequenceContext& context, doubl
   }
   const std::optional<View> view = parse_view(spec.view);
   return Camera::fit(context.lo, context.hi, view.value_or(View::kIso), aspect, spec.fov_deg);
+}
+
+// The frames index the results by the job's meshes (node_s per cable): every step must have
+// one result per cable with a node and tangent per mesh node, the section samples of that mesh
+// and contact points on its elements. `wiresim render` checks its file and the job against each
+// other before (sim/results_match.h); this keeps any other caller from reading past an array.
+void check_results_fit_meshes(const Job& job, const RunResult& result,
+                              const std::vector<std::vector<double>>& node_s) {
+  for (const StepResult& step : result.steps) {
+    const auto fail = [&](const std::string& what) {
+      throw std::invalid_argument(fmt::format(
+          "render_frames: step {}: {}: the results do not belong to this job", step.index, what));
+    };
+    if (step.cables.size() != job.cables.size()) {
+      fail(fmt::format("{} cable(s), the job has {}", step.cables.size(), job.cables.size()));
+    }
+    for (size_t c = 0; c < step.cables.size(); ++c) {
+      const CableStepResult& cable = step.cables[c];
+      const size_t nodes = node_s[c].size();
+      const std::string name = job.cables[c].name;
+      if (cable.nodes_W.size() != nodes || cable.tangents_W.size() != nodes) {
+        fail(fmt::format("cable '{}' has {} nodes and {} tangents, its mesh {} nodes", name,
+                         cable.nodes_W.size(), cable.tangents_W.size(), nodes));
+      }
+      const size_t samples = static_cast<size_t>(kSectionSamplesPerElement) * (nodes - 1) + 1;
+      if (cable.sections.size() != samples) {
+        fail(fmt::format("cable '{}' has {} section samples, its mesh {}", name,
+                         cable.sections.size(), samples));
+      }
+      for (const ContactResult& k : cable.contact) {
+        if (k.element < 0 || static_cast<size_t>(k.element) + 1 >= nodes) {
+          fail(fmt::format("cable '{}' has contact on element {} of {}", name, k.element,
+                           nodes - 1));
+        }
+      }
+    }
+  }
 }
 
 // The steps the contact sheet shows: first, last and each quantity's worst motion step.
@@ -285,11 +325,14 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
                             const FramesOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FramesSummary summary;
+  std::vector<std::vector<double>> node_s;
+  for (const CableSpec& cable : job.cables) node_s.push_back(cable_node_s(cable));
+  check_results_fit_meshes(job, result, node_s);
   const bool any_motion = std::any_of(result.steps.begin(), result.steps.end(),
                                       [](const StepResult& s) { return s.phase == Phase::kMotion; });
   if (!any_motion) return summary;  // a run that failed before the motion has nothing to show
   Motion motion(job);
-  const SequenceContext context = sequence_context(job, result, motion);
+  const SequenceContext context = sequence_context(job, result, motion, std::move(node_s));
   const RenderSpec& spec = job.render;
   std::vector<CameraSpec> cameras = spec.cameras;
   if (cameras.empty()) cameras.push_back(CameraSpec{});

@@ -27,7 +27,9 @@ struct FramesSummary {
 // one always) and every camera of job.render, and <dir>/contact_sheet.png. The colour range of
 // the field is fixed over the whole sequence, and so is the camera, so frames compare. With ffmpeg
 // on PATH also <dir>/<view>.mp4, playing the motion in real time (render/video.h). Throws
-// std::runtime_error when OpenGL (OSMesa), the font or a file is not available.
+// std::runtime_error when OpenGL (OSMesa), the font or a file is not available, and
+// std::invalid_argument, before drawing anything, when the results do not fit the job's cable
+// meshes (results of another job: check files with sim/results_match.h first).
 FramesSummary render_frames(const Job& job, const RunResult& result,
                             const std::filesystem::path& dir, const FramesOptions& options = {});
 

@@ -4,14 +4,15 @@
 
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "cli/commands.h"
+#include "cli/exit_codes.h"
 #include "job/load_job.h"
 #include "render/frames.h"
 #include "sim/results_json.h"
+#include "sim/results_match.h"
 
 namespace wiresim {
 
@@ -20,16 +21,18 @@ int run_render(const RenderOptions& options) {
   RunResult result;
   Job job;
   try {
-    result = read_results(dir / "results.json");
-    std::ifstream in(dir / "results.json");
-    const nlohmann::json header = nlohmann::json::parse(in);
-    job = load_job(header.at("job").at("path").get<std::string>());
+    // Everything is checked before anything is drawn: the file on its own, then against the job
+    // it names (which may have been edited since the run).
+    ResultsFile results = read_results(dir / "results.json");
+    job = load_job(results.job_path);
+    check_results_match_job(results, job);
+    result = std::move(results.run);
   } catch (const JobError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
+    fmt::print(stderr, "{}\nwiresim: the job of these results cannot be read\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // ResultsError: the file, the place in it and why
     fmt::print(stderr, "wiresim: error: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
   // Frames go to a staging folder first; the old frames are replaced only when all are done.
   const std::filesystem::path staging = dir / ".render.tmp";

@@ -9,6 +9,8 @@ wiresim_library(wiresim_sim
     motion.cc
     output_dir.cc
     results_json.cc
+    results_match.cc
+    results_read.cc
     run.cc
     step_finiteness.cc
     step_metrics.cc

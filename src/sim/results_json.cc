@@ -2,37 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <limits>
-#include <nlohmann/json.hpp>
-#include <stdexcept>
-
 #include "job/cable_mesh.h"
 #include "sim/json_writer.h"
 #include "sim/step_metrics.h"
 
 namespace wiresim {
 namespace {
-
-using nlohmann::json;
-
-Eigen::Vector3d vec(const json& j) {
-  return Eigen::Vector3d(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
-}
-
-// JSON has no infinity: a straight cable's bend radius is written as null.
-double from_null(const json& j) {
-  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
-}
-
-Phase phase_from(const std::string& name) {
-  if (name == "init") return Phase::kInit;
-  if (name == "weight") return Phase::kWeight;
-  if (name == "motion") return Phase::kMotion;
-  throw std::runtime_error("unknown phase '" + name + "'");
-}
 
 void write_cable_step(JsonWriter& w, const CableStepResult& c) {
   w.begin_object();
@@ -70,47 +45,6 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
   w.key("snap_throughs").value(c.snap_throughs);
   w.key("negative_eigenvalues").value(c.negative_eigenvalues);
   w.end_object();
-}
-
-CableStepResult cable_step_from(const json& j) {
-  CableStepResult c;
-  for (const json& p : j.at("nodes")) c.nodes_W.push_back(vec(p));
-  for (const json& t : j.at("tangents")) c.tangents_W.push_back(vec(t));
-  for (const json& r : j.at("reactions")) {
-    c.reactions.push_back({r.at("attachment").get<std::string>(), vec(r.at("force")),
-                           vec(r.at("moment"))});
-  }
-  for (const json& k : j.at("contact")) {
-    ContactResult x;
-    x.element = k.at("element").get<int>();
-    x.gauss_point = k.at("gauss_point").get<int>();
-    x.s_m = k.at("s").get<double>();
-    x.gap_m = k.at("gap").get<double>();
-    x.line_force_N_m = k.at("line_force").get<double>();
-    x.weight_m = k.at("weight").get<double>();
-    x.body = k.at("body").get<std::string>();
-    x.point_W = vec(k.at("point"));
-    x.normal_W = vec(k.at("normal"));
-    c.contact.push_back(x);
-  }
-  for (const json& s : j.at("sections")) {
-    SectionSample x;
-    x.s_m = s.at("s").get<double>();
-    x.axial_strain = s.at("axial_strain").get<double>();
-    x.curvature_1_m = s.at("curvature").get<double>();
-    x.axial_force_N = s.at("axial_force").get<double>();
-    x.bending_moment_Nm = s.at("bending_moment").get<double>();
-    x.bend_radius_m = from_null(s.at("bend_radius"));
-    x.stress_axial_Pa = s.at("stress_axial").get<double>();
-    x.stress_bending_Pa = s.at("stress_bending").get<double>();
-    x.stress_max_Pa = s.at("stress_max").get<double>();
-    c.sections.push_back(x);
-  }
-  c.iterations = j.at("iterations").get<int>();
-  c.cutbacks = j.at("cutbacks").get<int>();
-  c.snap_throughs = j.value("snap_throughs", 0);
-  c.negative_eigenvalues = j.at("negative_eigenvalues").get<int>();
-  return c;
 }
 
 }  // namespace
@@ -170,62 +104,13 @@ std::string results_json(const Job& job, const RunResult& result) {
   return w.take() + "\n";
 }
 
-RunResult read_results(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
-  }
-  if (j.value("schema", "") != kResultsSchema) {
-    throw std::runtime_error(path.string() + ": not a " + std::string(kResultsSchema) + " file");
-  }
-  RunResult result;
-  try {
-    const json& s = j.at("summary");
-    result.summary.ok = s.at("status").get<std::string>() == "ok";
-    result.summary.failure = s.value("failure", "");
-    result.summary.steps = s.at("steps").get<int>();
-    result.summary.motion_steps = s.at("motion_steps").get<int>();
-    result.summary.newton_iterations = s.at("newton_iterations").get<int>();
-    result.summary.motion_newton_iterations = s.at("motion_newton_iterations").get<int>();
-    result.summary.cutbacks = s.at("cutbacks").get<int>();
-    result.summary.unstable_steps = s.value("unstable_steps", 0);
-    result.summary.snap_throughs = s.value("snap_throughs", 0);
-    result.summary.motion_snap_throughs = s.value("motion_snap_throughs", 0);
-    result.summary.solve_seconds = s.at("solve_seconds").get<double>();
-    for (const json& e : j.value("embedded_attachments", json::array())) {
-      result.embedded_attachments.push_back(
-          {e.at("cable").get<std::string>(), e.at("attachment").get<std::string>(),
-           e.at("body").get<std::string>(), e.at("clearance").get<double>(),
-           e.at("time").get<double>()});
-    }
-    for (const json& step : j.at("steps")) {
-      StepResult r;
-      r.index = step.at("index").get<int>();
-      r.time_s = step.at("time").get<double>();
-      r.phase = phase_from(step.at("phase").get<std::string>());
-      r.phase_progress = step.value("progress", 1.0);
-      r.joints = step.at("joints").get<std::vector<double>>();
-      r.iterations = step.at("iterations").get<int>();
-      r.cutbacks = step.at("cutbacks").get<int>();
-      r.snap_throughs = step.value("snap_throughs", 0);
-      for (const json& c : step.at("cables")) r.cables.push_back(cable_step_from(c));
-      result.steps.push_back(std::move(r));
-    }
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
-  }
-  return result;
-}
-
 std::string steps_csv(const Job& job, const RunResult& result) {
   std::string out = "index,time_s,phase,iterations,cutbacks";
   for (const CableSpec& c : job.cables) {
-    out += fmt::format(",{0}.max_stress_Pa,{0}.min_bend_radius_m,{0}.max_axial_strain,"
-                       "{0}.max_contact_line_force_N_m,{0}.max_clamp_force_N", c.name);
+    out += fmt::format(
+        ",{0}.max_stress_Pa,{0}.min_bend_radius_m,{0}.max_axial_strain,"
+        "{0}.max_contact_line_force_N_m,{0}.max_clamp_force_N",
+        c.name);
   }
   out += "\n";
   for (const StepResult& step : result.steps) {
@@ -233,9 +118,9 @@ std::string steps_csv(const Job& job, const RunResult& result) {
                        step.iterations, step.cutbacks);
     for (const CableStepResult& c : step.cables) {
       const CableStepWorst w = worst_of(c);
-      out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", w.max_stress_Pa,
-                         w.min_bend_radius_m, w.max_axial_strain, w.max_contact_line_force_N_m,
-                         w.max_clamp_force_N);
+      out +=
+          fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", w.max_stress_Pa, w.min_bend_radius_m,
+                      w.max_axial_strain, w.max_contact_line_force_N_m, w.max_clamp_force_N);
     }
     out += "\n";
   }

@@ -2,8 +2,11 @@
 // results as files, and back. The renderer and the report read these, never the solver.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "job/job.h"
 #include "sim/run.h"
@@ -16,9 +19,68 @@ inline constexpr const char* kResultsSchema = "wiresim.results/1";
 // (reading them back gives the same doubles).
 [[nodiscard]] std::string results_json(const Job& job, const RunResult& result);
 
-// Reads a results.json back. Throws std::runtime_error naming the file on a missing file, bad
-// JSON or another schema.
-[[nodiscard]] RunResult read_results(const std::filesystem::path& path);
+// A results file that cannot be used: which file, where in it and what is wrong. what() is
+// "FILE:LINE:COLUMN: problem" for a file that is not JSON, else "FILE: LOCATION: problem" with
+// the JSON location of the offending value, e.g. "steps[12].cables[0].nodes[3][1]" (no location
+// for a problem with the whole file, e.g. one that cannot be read).
+class ResultsError : public std::runtime_error {
+ public:
+  ResultsError(std::filesystem::path file, std::string location, std::string problem);
+  ResultsError(std::filesystem::path file, int line, int column, std::string problem);
+  [[nodiscard]] const std::filesystem::path& file() const { return file_; }
+  [[nodiscard]] const std::string& location() const { return location_; }
+  [[nodiscard]] const std::string& problem() const { return problem_; }
+  [[nodiscard]] int line() const { return line_; }  // 1-based; 0 unless the JSON did not parse
+  [[nodiscard]] int column() const { return column_; }
+
+ private:
+  std::filesystem::path file_;
+  std::string location_;
+  std::string problem_;
+  int line_ = 0;
+  int column_ = 0;
+};
+
+// What a results file says about the cables it was computed for (its "cables" records).
+struct ResultsAttachment {
+  std::string name;
+  double s_m = 0.0;
+  int link = kWorldLink;
+  bool clamp = false;  // true: a clamp (position and tangent held), false: a pin
+};
+
+struct ResultsCable {
+  std::string name;
+  double radius_m = 0.0;
+  double length_m = 0.0;
+  int elements = 0;
+  std::vector<double> node_s_m;  // elements + 1, 0 ... length, increasing
+  std::vector<ResultsAttachment> attachments;
+};
+
+struct ResultsFile {
+  std::filesystem::path path;  // the file that was read
+  std::string job_name;
+  std::filesystem::path job_path;  // as the run was given it
+  bool angles_in_degrees = true;
+  std::vector<ResultsCable> cables;
+  RunResult run;
+};
+
+// Larger files are refused before they are read: the parsed document takes several times the
+// file's size in memory.
+inline constexpr std::uintmax_t kMaxResultsFileBytes = std::uintmax_t{4} << 30;  // 4 GiB
+// The job format's bounds, which no run exceeds: more is a damaged file, refused before any
+// size is computed from it.
+inline constexpr int kMaxResultsElements = 100000;
+inline constexpr int kMaxResultsGaussPoints = 12;
+
+// Reads a results.json and checks all of it before returning anything (docs/results-format.md,
+// "Validation"): the schema and version, every required key and its type, every number finite
+// (null only for the bend radius of a straight section), the sizes (nodes, tangents, sections,
+// reactions per cable record and step), indices within range, step order and phases. Throws
+// ResultsError on the first problem found; never returns a partially valid result.
+[[nodiscard]] ResultsFile read_results(const std::filesystem::path& path);
 
 // One row per step: index, time, phase, iterations, cutbacks, then per cable the worst values of
 // the step (max stress, min bend radius, max axial strain, max contact line force, max clamp

@@ -232,7 +232,7 @@ class Runner {
     StepResult step;
     step.index = static_cast<int>(result_.steps.size());
     step.phase = phase;
-    step.phase_progress = progress;
+    step.phase_progress = phase == Phase::kMotion ? 1.0 : progress;  // motion: 1 (documented)
     step.time_s = phase == Phase::kMotion ? time_s : motion_.start_time();
     if (phase == Phase::kMotion) motion_.evaluate(time_s);
     step.joints = motion_.joints_in_job_units();

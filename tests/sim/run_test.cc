@@ -121,7 +121,7 @@ TEST(Run, ResultsRoundTripThroughJson) {
     std::ofstream out(path);
     out << results_json(job, result);
   }
-  const RunResult back = read_results(path);
+  const RunResult back = read_results(path).run;
   std::filesystem::remove(path);
   ASSERT_EQ(back.steps.size(), result.steps.size());
   const CableStepResult& x = result.steps.back().cables[0];

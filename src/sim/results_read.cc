@@ -1,0 +1,641 @@
+// read_results(): a results.json is checked completely before anything uses it. The renderer
+// and the reports index arrays by the counts in it, so a file that was edited, truncated or
+// written by something else must be refused here, naming the place, rather than read past.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "sim/results_json.h"
+
+namespace wiresim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kIntMax = std::numeric_limits<int>::max();
+
+// A place in the document as a chain up to the root, turned into text
+// ("steps[12].cables[0].nodes[3][1]") only when something is wrong there.
+struct Loc {
+  const Loc* parent = nullptr;  // null: the document itself
+  std::string_view key;         // empty: an array element
+  size_t index = 0;
+
+  [[nodiscard]] Loc operator[](std::string_view k) const { return Loc{this, k, 0}; }
+  [[nodiscard]] Loc operator[](size_t i) const { return Loc{this, {}, i}; }
+  [[nodiscard]] std::string str() const {
+    if (parent == nullptr) return "";
+    std::string s = parent->str();
+    if (key.empty()) return s + fmt::format("[{}]", index);
+    return s.empty() ? std::string(key) : s + "." + std::string(key);
+  }
+};
+
+// A JSON value for a message: its type, and the value itself when it is short.
+std::string found(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return j.get<bool>() ? "true" : "false";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float:
+      return j.dump();
+    case json::value_t::string: {
+      std::string text = j.get<std::string>();
+      if (text.size() > 40) {
+        size_t cut = 40;
+        while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xc0) == 0x80) --cut;
+        text = text.substr(0, cut) + "...";
+      }
+      return "\"" + text + "\"";
+    }
+    case json::value_t::array:
+      return fmt::format("an array of {}", j.size());
+    case json::value_t::object:
+      return "an object";
+    default:
+      return "a value of another kind";
+  }
+}
+
+// Which phases may follow which: the run goes weight, init, motion.
+int phase_rank(Phase phase) {
+  switch (phase) {
+    case Phase::kWeight:
+      return 0;
+    case Phase::kInit:
+      return 1;
+    case Phase::kMotion:
+      return 2;
+  }
+  return 0;
+}
+
+// A member of an object together with its location.
+struct Field {
+  const json& value;
+  Loc loc;
+};
+
+class Reader {
+ public:
+  explicit Reader(fs::path file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const Loc& loc, const std::string& problem) const {
+    throw ResultsError(file_, loc.str(), problem);
+  }
+
+  const json& object(const json& j, const Loc& loc) const {
+    if (!j.is_object()) fail(loc, "expected an object, found " + found(j));
+    return j;
+  }
+  const json& array(const json& j, const Loc& loc) const {
+    if (!j.is_array()) fail(loc, "expected an array, found " + found(j));
+    return j;
+  }
+  // An array of exactly `size` entries; `why` says where the count comes from.
+  const json& array(const json& j, const Loc& loc, size_t size, const std::string& why) const {
+    array(j, loc);
+    if (j.size() != size) {
+      fail(loc, fmt::format("expected {} entries ({}), found {}", size, why, j.size()));
+    }
+    return j;
+  }
+  // A required member of an object (the object itself already checked).
+  Field field(const json& object, const Loc& loc, std::string_view key) const {
+    const auto it = object.find(key);
+    if (it == object.end()) fail(loc[key], "is missing (a required key)");
+    return Field{*it, loc[key]};
+  }
+  // An optional member: null when absent.
+  static const json* optional(const json& object, std::string_view key) {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+
+  double number(const json& j, const Loc& loc) const {
+    if (!j.is_number()) fail(loc, "expected a number, found " + found(j));
+    const double x = j.get<double>();
+    if (!std::isfinite(x)) fail(loc, "expected a finite number, found " + found(j));
+    return x;
+  }
+  double number(const Field& f) const { return number(f.value, f.loc); }
+  double number(const Field& f, double lo, double hi, const char* range) const {
+    const double x = number(f);
+    if (!(x >= lo && x <= hi)) fail(f.loc, fmt::format("expected {}, found {}", range, x));
+    return x;
+  }
+  double positive(const Field& f, const char* what) const {
+    const double x = number(f);
+    if (!(x > 0.0)) fail(f.loc, fmt::format("expected {} > 0, found {}", what, x));
+    return x;
+  }
+  double non_negative(const Field& f, const char* what) const {
+    const double x = number(f);
+    if (!(x >= 0.0)) fail(f.loc, fmt::format("expected {} >= 0, found {}", what, x));
+    return x;
+  }
+  // The bend radius: null stands for +infinity (a straight section), else finite and > 0.
+  double radius_or_null(const Field& f) const {
+    if (f.value.is_null()) return std::numeric_limits<double>::infinity();
+    const double x = number(f);
+    if (!(x > 0.0)) fail(f.loc, fmt::format("expected a positive radius or null, found {}", x));
+    return x;
+  }
+
+  int integer(const Field& f, std::int64_t lo, std::int64_t hi) const {
+    const json& j = f.value;
+    if (!j.is_number_integer()) fail(f.loc, "expected an integer, found " + found(j));
+    // Unsigned beyond int64 (nlohmann keeps those apart) is out of every range here.
+    const bool in_range = j.is_number_unsigned()
+                              ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) &&
+                                    static_cast<std::int64_t>(j.get<std::uint64_t>()) >= lo
+                              : j.get<std::int64_t>() >= lo && j.get<std::int64_t>() <= hi;
+    if (!in_range) {
+      fail(f.loc, fmt::format("expected an integer from {} to {}, found {}", lo, hi, j.dump()));
+    }
+    return static_cast<int>(j.get<std::int64_t>());
+  }
+  int count(const Field& f) const { return integer(f, 0, kIntMax); }
+
+  std::string text(const Field& f) const {
+    if (!f.value.is_string()) fail(f.loc, "expected a string, found " + found(f.value));
+    return f.value.get<std::string>();
+  }
+  std::string name(const Field& f) const {
+    std::string s = text(f);
+    if (s.empty()) fail(f.loc, "expected a name, found an empty string");
+    return s;
+  }
+  bool boolean(const Field& f) const {
+    if (!f.value.is_boolean()) fail(f.loc, "expected true or false, found " + found(f.value));
+    return f.value.get<bool>();
+  }
+  Eigen::Vector3d vec3(const json& j, const Loc& loc) const {
+    array(j, loc, 3, "x, y, z");
+    return {number(j[0], loc[size_t{0}]), number(j[1], loc[size_t{1}]),
+            number(j[2], loc[size_t{2}])};
+  }
+  Eigen::Vector3d vec3(const Field& f) const { return vec3(f.value, f.loc); }
+
+  [[nodiscard]] const fs::path& file() const { return file_; }
+
+ private:
+  fs::path file_;
+};
+
+ResultsCable cable_record(const Reader& r, const json& j, const Loc& loc) {
+  r.object(j, loc);
+  ResultsCable c;
+  c.name = r.name(r.field(j, loc, "name"));
+  c.radius_m = r.positive(r.field(j, loc, "radius"), "a radius");
+  c.length_m = r.positive(r.field(j, loc, "length"), "a length");
+  // Bounded before any count is derived from it (4 elements + 1 sections must not overflow).
+  c.elements = r.integer(r.field(j, loc, "elements"), 1, kMaxResultsElements);
+  const double slack = 1e-9 * c.length_m;
+  const Field node_s = r.field(j, loc, "node_s");
+  r.array(node_s.value, node_s.loc, static_cast<size_t>(c.elements) + 1, "elements + 1");
+  for (size_t i = 0; i < node_s.value.size(); ++i) {
+    const double s = r.number(node_s.value[i], node_s.loc[i]);
+    if (!c.node_s_m.empty() && !(s > c.node_s_m.back())) {
+      r.fail(node_s.loc[i], fmt::format("{} m is not after the previous node's {} m (nodes run "
+                                        "along the cable)",
+                                        s, c.node_s_m.back()));
+    }
+    c.node_s_m.push_back(s);
+  }
+  if (std::abs(c.node_s_m.front()) > slack) {
+    r.fail(
+        node_s.loc[size_t{0}],
+        fmt::format("the first node is at {} m, not at the cable's start (0)", c.node_s_m.front()));
+  }
+  if (std::abs(c.node_s_m.back() - c.length_m) > slack) {
+    r.fail(node_s.loc[c.node_s_m.size() - 1],
+           fmt::format("the last node is at {} m, not at the cable's end ({} m)", c.node_s_m.back(),
+                       c.length_m));
+  }
+  const Field attachments = r.field(j, loc, "attachments");
+  r.array(attachments.value, attachments.loc);
+  if (attachments.value.empty()) r.fail(attachments.loc, "expected at least one attachment");
+  for (size_t i = 0; i < attachments.value.size(); ++i) {
+    const json& a = attachments.value[i];
+    const Loc at = attachments.loc[i];
+    r.object(a, at);
+    ResultsAttachment x;
+    x.name = r.name(r.field(a, at, "name"));
+    x.s_m = r.number(r.field(a, at, "s"), -slack, c.length_m + slack,
+                     "an arc length on the cable (0 to its length)");
+    x.link = r.integer(r.field(a, at, "link"), kWorldLink, kIntMax);
+    x.clamp = r.boolean(r.field(a, at, "clamp"));
+    c.attachments.push_back(std::move(x));
+  }
+  return c;
+}
+
+RunSummary summary(const Reader& r, const json& j, const Loc& loc) {
+  r.object(j, loc);
+  RunSummary s;
+  const Field status = r.field(j, loc, "status");
+  const std::string text = r.text(status);
+  if (text != "ok" && text != "failed") {
+    r.fail(status.loc, "expected \"ok\" or \"failed\", found " + found(status.value));
+  }
+  s.ok = text == "ok";
+  if (!s.ok) s.failure = r.text(r.field(j, loc, "failure"));
+  s.steps = r.count(r.field(j, loc, "steps"));
+  s.motion_steps = r.count(r.field(j, loc, "motion_steps"));
+  s.newton_iterations = r.count(r.field(j, loc, "newton_iterations"));
+  s.motion_newton_iterations = r.count(r.field(j, loc, "motion_newton_iterations"));
+  r.non_negative(r.field(j, loc, "iterations_per_motion_step"), "a mean");
+  s.cutbacks = r.count(r.field(j, loc, "cutbacks"));
+  // Added in later versions of the writer: 0 in files from before.
+  if (r.optional(j, "unstable_steps"))
+    s.unstable_steps = r.count(r.field(j, loc, "unstable_steps"));
+  if (r.optional(j, "snap_throughs")) s.snap_throughs = r.count(r.field(j, loc, "snap_throughs"));
+  if (r.optional(j, "motion_snap_throughs")) {
+    s.motion_snap_throughs = r.count(r.field(j, loc, "motion_snap_throughs"));
+  }
+  s.solve_seconds = r.non_negative(r.field(j, loc, "solve_seconds"), "a time");
+  return s;
+}
+
+CableStepResult cable_step(const Reader& r, const json& j, const Loc& loc,
+                           const ResultsCable& cable) {
+  r.object(j, loc);
+  CableStepResult c;
+  const size_t nodes = static_cast<size_t>(cable.elements) + 1;
+  const std::string per_node = fmt::format("one per node of cable '{}': elements + 1", cable.name);
+  const Field p = r.field(j, loc, "nodes");
+  r.array(p.value, p.loc, nodes, per_node);
+  c.nodes_W.reserve(nodes);
+  for (size_t i = 0; i < nodes; ++i) c.nodes_W.push_back(r.vec3(p.value[i], p.loc[i]));
+  const Field t = r.field(j, loc, "tangents");
+  r.array(t.value, t.loc, nodes, per_node);
+  c.tangents_W.reserve(nodes);
+  for (size_t i = 0; i < nodes; ++i) c.tangents_W.push_back(r.vec3(t.value[i], t.loc[i]));
+
+  const Field reactions = r.field(j, loc, "reactions");
+  r.array(reactions.value, reactions.loc, cable.attachments.size(),
+          fmt::format("one per attachment of cable '{}'", cable.name));
+  for (size_t i = 0; i < cable.attachments.size(); ++i) {
+    const json& x = reactions.value[i];
+    const Loc at = reactions.loc[i];
+    r.object(x, at);
+    ReactionResult reaction;
+    const Field name = r.field(x, at, "attachment");
+    reaction.attachment = r.text(name);
+    if (reaction.attachment != cable.attachments[i].name) {
+      r.fail(name.loc, fmt::format("expected \"{}\" (the cable's attachments in order), found {}",
+                                   cable.attachments[i].name, found(name.value)));
+    }
+    reaction.force_N = r.vec3(r.field(x, at, "force"));
+    reaction.moment_Nm = r.vec3(r.field(x, at, "moment"));
+    c.reactions.push_back(std::move(reaction));
+  }
+
+  const Field contact = r.field(j, loc, "contact");
+  r.array(contact.value, contact.loc);
+  const size_t most = static_cast<size_t>(cable.elements) * kMaxResultsGaussPoints;
+  if (contact.value.size() > most) {
+    r.fail(contact.loc, fmt::format("{} contact points, more than {} elements can have ({} each)",
+                                    contact.value.size(), cable.elements, kMaxResultsGaussPoints));
+  }
+  const double slack = 1e-9 * cable.length_m;
+  for (size_t i = 0; i < contact.value.size(); ++i) {
+    const json& x = contact.value[i];
+    const Loc at = contact.loc[i];
+    r.object(x, at);
+    ContactResult k;
+    k.element = r.integer(r.field(x, at, "element"), 0, cable.elements - 1);
+    k.gauss_point = r.integer(r.field(x, at, "gauss_point"), 0, kMaxResultsGaussPoints - 1);
+    const Field s = r.field(x, at, "s");
+    k.s_m = r.number(s);
+    const double s0 = cable.node_s_m[static_cast<size_t>(k.element)];
+    const double s1 = cable.node_s_m[static_cast<size_t>(k.element) + 1];
+    if (k.s_m < s0 - slack || k.s_m > s1 + slack) {
+      r.fail(s.loc,
+             fmt::format("{} m is outside its element {} ({} to {} m)", k.s_m, k.element, s0, s1));
+    }
+    k.gap_m = r.number(r.field(x, at, "gap"));
+    k.line_force_N_m = r.non_negative(r.field(x, at, "line_force"), "a line force");
+    k.weight_m = r.non_negative(r.field(x, at, "weight"), "a weight");
+    k.body = r.name(r.field(x, at, "body"));
+    k.point_W = r.vec3(r.field(x, at, "point"));
+    k.normal_W = r.vec3(r.field(x, at, "normal"));
+    c.contact.push_back(std::move(k));
+  }
+
+  const size_t samples = static_cast<size_t>(kSectionSamplesPerElement) * cable.elements + 1;
+  const Field sections = r.field(j, loc, "sections");
+  r.array(sections.value, sections.loc, samples,
+          fmt::format("{} per element of cable '{}' + 1", kSectionSamplesPerElement, cable.name));
+  c.sections.reserve(samples);
+  for (size_t i = 0; i < samples; ++i) {
+    const json& x = sections.value[i];
+    const Loc at = sections.loc[i];
+    r.object(x, at);
+    SectionSample q;
+    q.s_m = r.number(r.field(x, at, "s"));
+    q.axial_strain = r.number(r.field(x, at, "axial_strain"));
+    q.curvature_1_m = r.non_negative(r.field(x, at, "curvature"), "a curvature");
+    q.axial_force_N = r.number(r.field(x, at, "axial_force"));
+    q.bending_moment_Nm = r.number(r.field(x, at, "bending_moment"));
+    q.bend_radius_m = r.radius_or_null(r.field(x, at, "bend_radius"));
+    q.stress_axial_Pa = r.number(r.field(x, at, "stress_axial"));
+    q.stress_bending_Pa = r.number(r.field(x, at, "stress_bending"));
+    q.stress_max_Pa = r.number(r.field(x, at, "stress_max"));
+    c.sections.push_back(q);
+  }
+  c.iterations = r.count(r.field(j, loc, "iterations"));
+  c.cutbacks = r.count(r.field(j, loc, "cutbacks"));
+  if (r.optional(j, "snap_throughs")) c.snap_throughs = r.count(r.field(j, loc, "snap_throughs"));
+  c.negative_eigenvalues = r.integer(r.field(j, loc, "negative_eigenvalues"), -1, kIntMax);
+  return c;
+}
+
+Phase phase(const Reader& r, const Field& f) {
+  const std::string name = r.text(f);
+  if (name == "weight") return Phase::kWeight;
+  if (name == "init") return Phase::kInit;
+  if (name == "motion") return Phase::kMotion;
+  r.fail(f.loc, "expected \"weight\", \"init\" or \"motion\", found " + found(f.value));
+}
+
+// Checks step k (its index, phase and time against the steps before it) and reads it.
+StepResult step(const Reader& r, const json& j, const Loc& loc, size_t k,
+                const std::vector<ResultsCable>& cables, const StepResult* previous,
+                std::optional<double> previous_motion_time_s) {
+  r.object(j, loc);
+  StepResult s;
+  s.index = r.count(r.field(j, loc, "index"));
+  if (static_cast<size_t>(s.index) != k) {
+    r.fail(loc["index"], fmt::format("expected {} (steps are numbered 0, 1, 2, ... in order), "
+                                     "found {}",
+                                     k, s.index));
+  }
+  const Field phase_field = r.field(j, loc, "phase");
+  s.phase = phase(r, phase_field);
+  if (previous != nullptr && phase_rank(s.phase) < phase_rank(previous->phase)) {
+    r.fail(phase_field.loc, fmt::format("\"{}\" after \"{}\": the phases run weight, init, motion",
+                                        phase_name(s.phase), phase_name(previous->phase)));
+  }
+  const Field time = r.field(j, loc, "time");
+  s.time_s = r.number(time);
+  if (s.phase == Phase::kMotion && previous_motion_time_s &&
+      !(s.time_s > *previous_motion_time_s)) {
+    r.fail(time.loc, fmt::format("{} s is not after the previous motion step's {} s", s.time_s,
+                                 *previous_motion_time_s));
+  }
+  // Motion steps hold 1; files of earlier versions hold the step's time there (not used).
+  s.phase_progress = 1.0;
+  if (r.optional(j, "progress")) {
+    const Field progress = r.field(j, loc, "progress");
+    if (s.phase == Phase::kMotion) {
+      r.number(progress);
+    } else {
+      s.phase_progress = r.number(progress, 0.0, 1.0, "a fraction 0 to 1");
+    }
+  }
+  const Field joints = r.field(j, loc, "joints");
+  if (previous == nullptr) {
+    r.array(joints.value, joints.loc);
+  } else {
+    r.array(joints.value, joints.loc, previous->joints.size(), "as many as the step before");
+  }
+  s.joints.reserve(joints.value.size());
+  for (size_t i = 0; i < joints.value.size(); ++i) {
+    s.joints.push_back(r.number(joints.value[i], joints.loc[i]));
+  }
+  s.iterations = r.count(r.field(j, loc, "iterations"));
+  s.cutbacks = r.count(r.field(j, loc, "cutbacks"));
+  if (r.optional(j, "snap_throughs")) s.snap_throughs = r.count(r.field(j, loc, "snap_throughs"));
+  const Field c = r.field(j, loc, "cables");
+  r.array(c.value, c.loc, cables.size(), "one per cable in \"cables\"");
+  s.cables.reserve(cables.size());
+  for (size_t i = 0; i < cables.size(); ++i) {
+    s.cables.push_back(cable_step(r, c.value[i], c.loc[i], cables[i]));
+  }
+  return s;
+}
+
+std::vector<EmbeddedAttachment> embedded(const Reader& r, const json& j, const Loc& loc,
+                                         const std::vector<ResultsCable>& cables) {
+  r.array(j, loc);
+  std::vector<EmbeddedAttachment> out;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const json& x = j[i];
+    const Loc at = loc[i];
+    r.object(x, at);
+    EmbeddedAttachment e;
+    const Field cable = r.field(x, at, "cable");
+    e.cable = r.text(cable);
+    const ResultsCable* record = nullptr;
+    for (const ResultsCable& c : cables) {
+      if (c.name == e.cable) record = &c;
+    }
+    if (record == nullptr) r.fail(cable.loc, "names no cable in \"cables\": " + found(cable.value));
+    const Field attachment = r.field(x, at, "attachment");
+    e.attachment = r.text(attachment);
+    bool known = false;
+    for (const ResultsAttachment& a : record->attachments) known = known || a.name == e.attachment;
+    if (!known) {
+      r.fail(attachment.loc, fmt::format("names no attachment of cable '{}': {}", e.cable,
+                                         found(attachment.value)));
+    }
+    e.body = r.name(r.field(x, at, "body"));
+    e.clearance_m = r.number(r.field(x, at, "clearance"));
+    e.time_s = r.number(r.field(x, at, "time"));
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// Checks the schema name; a later version of the format is told apart from another file.
+void check_schema(const Reader& r, const Field& f) {
+  const std::string schema = r.text(f);
+  if (schema == kResultsSchema) return;
+  const std::string_view family = "wiresim.results/";
+  if (schema.starts_with(family)) {
+    r.fail(f.loc, fmt::format("version {} of the results format is not supported: this wiresim "
+                              "reads {}",
+                              schema.substr(family.size()), kResultsSchema));
+  }
+  r.fail(f.loc, fmt::format("expected \"{}\", found {}: not a wiresim results file", kResultsSchema,
+                            found(f.value)));
+}
+
+// Where a parse failed: nlohmann's DOM parser reports a byte offset for syntax errors only, its
+// SAX interface reports one for every error (a number out of range too).
+class ErrorOffset : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception&) override {
+    offset = position;
+    return false;
+  }
+  std::size_t offset = 0;
+};
+
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at ...: " prefix.
+std::string parse_message(const std::string& what) {
+  std::string message = what;
+  if (const size_t end = message.find("] "); message.starts_with("[") && end != std::string::npos) {
+    message = message.substr(end + 2);
+  }
+  if (message.starts_with("parse error")) {
+    if (const size_t colon = message.find(": "); colon != std::string::npos) {
+      message = message.substr(colon + 2);
+    }
+  }
+  return message;
+}
+
+[[noreturn]] void fail_parse(const fs::path& path, const std::string& text,
+                             const json::exception& e) {
+  ErrorOffset sax;
+  json::sax_parse(text, &sax);
+  // The offset counts the characters read, the offending one (or the end) included.
+  const size_t last = std::min(sax.offset > 0 ? sax.offset - 1 : 0, text.size());
+  int line = 1;
+  size_t line_start = 0;  // of the offending character's line
+  for (size_t i = 0; i < last; ++i) {
+    if (text[i] != '\n') continue;
+    ++line;
+    line_start = i + 1;
+  }
+  const size_t column = last - line_start + 1;
+  throw ResultsError(path, line, static_cast<int>(column),
+                     "not valid JSON: " + parse_message(e.what()));
+}
+
+}  // namespace
+
+ResultsError::ResultsError(fs::path file, std::string location, std::string problem)
+    : std::runtime_error(file.string() + ": " + (location.empty() ? "" : location + ": ") +
+                         problem),
+      file_(std::move(file)),
+      location_(std::move(location)),
+      problem_(std::move(problem)) {}
+
+ResultsError::ResultsError(fs::path file, int line, int column, std::string problem)
+    : std::runtime_error(fmt::format("{}:{}:{}: {}", file.string(), line, column, problem)),
+      file_(std::move(file)),
+      problem_(std::move(problem)),
+      line_(line),
+      column_(column) {}
+
+ResultsFile read_results(const fs::path& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = fs::file_size(path, error);
+  if (error) throw ResultsError(path, "", "cannot be read: " + error.message());
+  if (bytes > kMaxResultsFileBytes) {
+    throw ResultsError(path, "",
+                       fmt::format("{} bytes, more than the {} a results file may have", bytes,
+                                   kMaxResultsFileBytes));
+  }
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ResultsError(path, "", "cannot be read");
+    text.resize(static_cast<size_t>(bytes));
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (in.gcount() != static_cast<std::streamsize>(text.size())) {
+      throw ResultsError(path, "", "cannot be read (it changed while being read)");
+    }
+  }
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    fail_parse(path, text, e);
+  }
+  text = {};
+
+  const Reader r(path);
+  const Loc root;
+  r.object(doc, root);
+  ResultsFile out;
+  out.path = path;
+  check_schema(r, r.field(doc, root, "schema"));
+  const Field job = r.field(doc, root, "job");
+  r.object(job.value, job.loc);
+  out.job_name = r.text(r.field(job.value, job.loc, "name"));
+  out.job_path = r.text(r.field(job.value, job.loc, "path"));
+  const Field unit = r.field(job.value, job.loc, "angle_unit");
+  const std::string angle_unit = r.text(unit);
+  if (angle_unit != "deg" && angle_unit != "rad") {
+    r.fail(unit.loc, "expected \"deg\" or \"rad\", found " + found(unit.value));
+  }
+  out.angles_in_degrees = angle_unit == "deg";
+  const Field summary_field = r.field(doc, root, "summary");
+  out.run.summary = summary(r, summary_field.value, summary_field.loc);
+
+  const Field cables = r.field(doc, root, "cables");
+  r.array(cables.value, cables.loc);
+  if (cables.value.empty()) r.fail(cables.loc, "expected at least one cable");
+  for (size_t i = 0; i < cables.value.size(); ++i) {
+    ResultsCable c = cable_record(r, cables.value[i], cables.loc[i]);
+    for (const ResultsCable& other : out.cables) {
+      if (other.name == c.name) {
+        r.fail(cables.loc[i]["name"], fmt::format("\"{}\" names two cables", c.name));
+      }
+    }
+    out.cables.push_back(std::move(c));
+  }
+  if (const json* e = r.optional(doc, "embedded_attachments")) {
+    out.run.embedded_attachments = embedded(r, *e, root["embedded_attachments"], out.cables);
+  }
+
+  const Field steps = r.field(doc, root, "steps");
+  r.array(steps.value, steps.loc);
+  out.run.steps.reserve(steps.value.size());
+  int motion_steps = 0;
+  std::optional<double> previous_motion_time_s;
+  for (size_t k = 0; k < steps.value.size(); ++k) {
+    const StepResult* previous = k > 0 ? &out.run.steps.back() : nullptr;
+    StepResult s =
+        step(r, steps.value[k], steps.loc[k], k, out.cables, previous, previous_motion_time_s);
+    if (s.phase == Phase::kMotion) {
+      ++motion_steps;
+      previous_motion_time_s = s.time_s;
+    }
+    out.run.steps.push_back(std::move(s));
+  }
+  // The summary counts what the steps hold (the t0 state is not a motion step of its own).
+  const Loc at_summary = summary_field.loc;
+  if (static_cast<size_t>(out.run.summary.steps) != out.run.steps.size()) {
+    r.fail(at_summary["steps"],
+           fmt::format("{}, but \"steps\" holds {}", out.run.summary.steps, out.run.steps.size()));
+  }
+  if (out.run.summary.motion_steps != std::max(motion_steps - 1, 0)) {
+    r.fail(at_summary["motion_steps"],
+           fmt::format("{}, but \"steps\" holds {} motion steps after the t0 state",
+                       out.run.summary.motion_steps, std::max(motion_steps - 1, 0)));
+  }
+  return out;
+}
+
+}  // namespace wiresim
