@@ -1,5 +1,5 @@
 // `wiresim render DIR`: re-renders the frames of a finished run from DIR/results.json. Exit 0 ok,
-// 2 unreadable results.
+// 2 results unreadable or no longer matching their job (docs/results-format.md, "Validation").
 #include <fmt/format.h>
 
 #include <exception>

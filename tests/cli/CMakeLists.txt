@@ -1,5 +1,6 @@
 wiresim_test(test_cli
   SOURCES
+    render_command_test.cc
     run_command_test.cc
     verify_command_test.cc
   DEPS
