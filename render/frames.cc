@@ -283,8 +283,9 @@ void check_results_fit_meshes(const Job& job, const RunResult& result,
   }
 }
 
-// The steps the contact sheet shows: first, last and each quantity's worst motion step.
-std::vector<std::pair<std::string, int>> key_steps(const RunResult& result) {
+}  // namespace
+
+std::vector<std::pair<std::string, int>> contact_sheet_steps(const RunResult& result) {
   std::vector<std::pair<std::string, int>> keys;
   int first = -1;
   int last = -1;
@@ -310,16 +311,16 @@ std::vector<std::pair<std::string, int>> key_steps(const RunResult& result) {
     }
   }
   if (first < 0) return keys;
-  keys.emplace_back("first step", first);
-  keys.emplace_back("last step", last);
-  keys.emplace_back("max stress", stress);
-  keys.emplace_back("min bend radius", radius);
-  if (contact >= 0) keys.emplace_back("max contact force", contact);
-  keys.emplace_back("max clamp force", clamp);
+  // A quantity no step has (a cable straight throughout has no finite bend radius) gets no tile.
+  for (const auto& [label, step] : {std::pair{"first step", first}, std::pair{"last step", last},
+                                    std::pair{"max stress", stress},
+                                    std::pair{"min bend radius", radius},
+                                    std::pair{"max contact force", contact},
+                                    std::pair{"max clamp force", clamp}}) {
+    if (step >= 0) keys.emplace_back(label, step);
+  }
   return keys;
 }
-
-}  // namespace
 
 FramesSummary render_frames(const Job& job, const RunResult& result, const fs::path& dir,
                             const FramesOptions& options) {
@@ -368,7 +369,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
   }
 
   // Contact sheet: the key steps at half size in a grid of 3 columns, labelled.
-  const std::vector<std::pair<std::string, int>> keys = key_steps(result);
+  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(result);
   if (!keys.empty()) {
     const int tile_w = std::max(spec.width / 2, 16);
     const int tile_h = std::max(spec.height / 2, 16);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "job/job.h"
@@ -17,9 +18,9 @@ struct FramesOptions {
 };
 
 struct FramesSummary {
-  int frames = 0;          // PNG files written, contact sheet excluded
-  double seconds = 0.0;    // wall time, PNG encoding included
-  std::vector<std::string> files;  // relative to the output directory, in step order per view
+  int frames = 0;                     // PNG files written, contact sheet excluded
+  double seconds = 0.0;               // wall time, PNG encoding included
+  std::vector<std::string> files;     // relative to the output directory, in step order per view
   std::vector<std::string> warnings;  // optional outputs that could not be written (videos)
 };
 
@@ -32,5 +33,11 @@ struct FramesSummary {
 // meshes (results of another job: check files with sim/results_match.h first).
 FramesSummary render_frames(const Job& job, const RunResult& result,
                             const std::filesystem::path& dir, const FramesOptions& options = {});
+
+// The steps the contact sheet shows, labelled, as indices into result.steps: the first and last
+// motion step and the motion step where each quantity is worst (stress, bend radius, contact
+// force, clamp force); a quantity no step has (no contact, a cable straight throughout) is left
+// out. Empty without motion steps.
+[[nodiscard]] std::vector<std::pair<std::string, int>> contact_sheet_steps(const RunResult& result);
 
 }  // namespace wiresim::render

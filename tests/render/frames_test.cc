@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -99,6 +102,74 @@ TEST_F(Frames, VideoPlaysTheMotionInRealTime) {
   EXPECT_GE(frames, 51);
   EXPECT_LE(frames, 52);
   EXPECT_FALSE(fs::exists(dir_ / "iso.ffconcat"));  // the list is removed
+}
+
+// A cable straight at every motion step has no finite bend radius: the contact sheet has no tile
+// for it (its step index used to be -1, read as result.steps[-1]).
+TEST_F(Frames, ACableStraightThroughoutHasNoBendRadiusTile) {
+  const Job job = parse_job(R"(name: rod
+cables:
+  - name: rod
+    length: 1.0
+    radius: 0.005
+    axial_stiffness: 1.0e7
+    bending_stiffness: 1.0e-4
+    weight_per_length: 0
+    elements: 4
+    attachments:
+      - {name: a, position: [0, 0, 0]}
+      - name: b
+        path: [{time: 0, position: [1, 0, 0]}, {time: 1, position: [1.001, 0, 0]}]
+    contact: {enabled: false}
+trajectory: {steps: 2}
+render: {width: 48, height: 32, supersample: 1}
+)",
+                            "rod.yaml");
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(result);
+  std::vector<std::string> labels;
+  for (const auto& [label, step] : keys) {
+    labels.push_back(label);
+    EXPECT_GE(step, 0) << label;
+    EXPECT_LT(step, static_cast<int>(result.steps.size())) << label;
+  }
+  EXPECT_EQ(labels,
+            (std::vector<std::string>{"first step", "last step", "max stress", "max clamp force"}));
+  EXPECT_EQ(render_frames(job, result, dir_).frames, 3);
+  EXPECT_TRUE(fs::exists(dir_ / "contact_sheet.png"));
+  // The swinging rope bends and has every tile but contact.
+  const RunResult swing = run_job(parse_job(kSwingJob, "swing.yaml"));
+  labels.clear();
+  for (const auto& [label, step] : contact_sheet_steps(swing)) labels.push_back(label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"first step", "last step", "max stress",
+                                              "min bend radius", "max clamp force"}));
+}
+
+// Results that do not fit the job's meshes (another job's) are refused before anything is drawn.
+TEST_F(Frames, ResultsOfAnotherMeshAreRefused) {
+  const Job job = parse_job(kSwingJob, "swing.yaml");
+  RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  RunResult fewer_nodes = result;
+  fewer_nodes.steps.back().cables[0].nodes_W.pop_back();
+  EXPECT_THROW(render_frames(job, fewer_nodes, dir_), std::invalid_argument);
+  RunResult far_contact = result;
+  far_contact.steps.back().cables[0].contact.push_back(ContactResult{});
+  far_contact.steps.back().cables[0].contact.back().element = 6;
+  EXPECT_THROW(render_frames(job, far_contact, dir_), std::invalid_argument);
+  RunResult two_cables = result;
+  two_cables.steps.back().cables.push_back(two_cables.steps.back().cables[0]);
+  try {
+    render_frames(job, two_cables, dir_);
+    ADD_FAILURE() << "rendered two cables of a one-cable job";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  fmt::format("step {}: 2 cable(s), the job has 1", result.steps.back().index)),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir_));
 }
 
 }  // namespace
