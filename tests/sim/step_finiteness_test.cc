@@ -86,8 +86,10 @@ TEST(StepFiniteness, NamesTheFirstNonFiniteNumberByItsResultsJsonKey) {
 
 // A real cause: a waypoint 1e308 s away. The step plan's times overflow to infinity from the
 // second motion step on (k * duration), where the old run wrote `"time": null` for every step.
+// The time is set after loading: whether the job loader accepts such a time is its own concern,
+// the run must not write what it cannot read back either way.
 TEST(StepFiniteness, AnInfiniteStepTimeFailsTheRunAndKeepsTheFiniteSteps) {
-  const Job job = parse_job(R"(name: arm
+  Job job = parse_job(R"(name: arm
 units: {angle: deg, length: mm}
 robot:
   joints:
@@ -96,7 +98,7 @@ robot:
 trajectory:
   waypoints:
     - {time: 0, joints: [0, 100]}
-    - {time: 1e308, joints: [45, 200]}
+    - {time: 2, joints: [45, 200]}
   steps: 40
 cables:
   - name: hose
@@ -113,6 +115,7 @@ solver: {init_steps: 4, weight_steps: 2}
 render: {enabled: false}
 )",
                             "arm.yaml");
+  job.trajectory.waypoints.back().time = 1e308;
   const RunResult result = run_job(job);
   ASSERT_FALSE(result.summary.ok);
   // 2 weight, 4 + 2 init steps, the t0 state and one motion step at 2.5e306 s are finite.
