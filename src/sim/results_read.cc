@@ -189,8 +189,6 @@ class Reader {
   }
   Eigen::Vector3d vec3(const Field& f) const { return vec3(f.value, f.loc); }
 
-  [[nodiscard]] const fs::path& file() const { return file_; }
-
  private:
   fs::path file_;
 };
