@@ -1,14 +1,14 @@
 // `wiresim render DIR`: re-renders the frames of a finished run from DIR/results.json. DIR is
-// replaced as a whole, atomically, like `wiresim run` replaces it. Exit 0 ok, 2 unreadable
-// results or DIR not a wiresim output (or the working directory or a parent, a symbolic link),
-// 4 the output cannot be written (path and reason named).
+// replaced as a whole, atomically, like `wiresim run` replaces it. Exit 0 ok, 2 results unreadable
+// or no longer matching their job (docs/results-format.md, "Validation"), or DIR not a wiresim
+// output (or the working directory or a parent, a symbolic link), 4 the output cannot be written
+// (path and reason named).
 #include <fmt/format.h>
 
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -16,6 +16,7 @@
 #include "render/frames.h"
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
+#include "sim/results_match.h"
 
 namespace wiresim {
 
@@ -24,17 +25,18 @@ int run_render(const RenderOptions& options) {
   RunResult result;
   Job job;
   try {
-    result = read_results(dir / "results.json");
-    std::ifstream in(dir / "results.json");
-    const nlohmann::json header = nlohmann::json::parse(in);
-    job = load_job(header.at("job").at("path").get<std::string>(),
-                   LoadOptions{options.allow_outside});
+    // Everything is checked before anything is drawn: the file on its own, then against the job
+    // it names (which may have been edited since the run).
+    ResultsFile results = read_results(dir / "results.json");
+    job = load_job(results.job_path, LoadOptions{options.allow_outside});
+    check_results_match_job(results, job);
+    result = std::move(results.run);
   } catch (const JobError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
+    fmt::print(stderr, "{}\nwiresim: the job of these results cannot be read\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // ResultsError: the file, the place in it and why
     fmt::print(stderr, "wiresim: error: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
   // Frames go to a staging copy of DIR (StagedDirectory: the same checks, cleanup and atomic
   // replacement as `wiresim run`); what was not re-rendered is carried over from the old DIR.

@@ -12,7 +12,10 @@ wiresim_library(wiresim_sim
     output_error.cc
     output_marker.cc
     results_json.cc
+    results_match.cc
+    results_read.cc
     run.cc
+    step_finiteness.cc
     step_metrics.cc
   DEPS
     wiresim_job

@@ -4,6 +4,7 @@ wiresim_test(test_cli
     output_safety_test.cc
     compare_command_test.cc
     bad_input_test.cc
+    render_command_test.cc
     run_command_test.cc
     verify_command_test.cc
   DEPS

@@ -5,7 +5,10 @@ wiresim_test(test_sim
     job_json_test.cc
     json_writer_test.cc
     output_dir_test.cc
+    results_match_test.cc
+    results_read_test.cc
     run_test.cc
+    step_finiteness_test.cc
   DEPS
     wiresim_sim
     wiresim_job
