@@ -217,7 +217,7 @@ Report read_report(const std::filesystem::path& path) {
 
 RunResult read_results_checked(const std::filesystem::path& path) {
   try {
-    return read_results(path);
+    return read_results(path).run;
   } catch (const std::exception& e) {
     throw CompareError(e.what());  // names the file
   }

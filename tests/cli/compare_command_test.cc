@@ -256,7 +256,7 @@ TEST_F(CompareCommand, CorruptOrHandEditedFilesAreExitTwo) {
   };
   const Case cases[] = {
       {edit("truncated_results", "results.json", [](std::string& t) { t.resize(t.size() / 2); }),
-       "results.json: not valid JSON"},
+       "results.json:*: not valid JSON"},
       {edit("stress_as_text", "report.json",
             [](std::string& t) {
               nlohmann::json j = nlohmann::json::parse(t);
@@ -292,10 +292,17 @@ TEST_F(CompareCommand, CorruptOrHandEditedFilesAreExitTwo) {
   for (const Case& c : cases) {
     const CommandRun r = compare(a, c.dir);
     EXPECT_EQ(r.exit_code, 2) << c.dir << ": " << r.out;
-    EXPECT_NE(r.out.find((c.dir / c.expected.substr(0, c.expected.find(':'))).string() +
-                         c.expected.substr(c.expected.find(':'))),
-              std::string::npos)
-        << r.out;
+    // "FILE: message", or "FILE:*: message" where the parser adds its line and column.
+    const std::string file = (c.dir / c.expected.substr(0, c.expected.find(':'))).string();
+    std::string message = c.expected.substr(c.expected.find(':'));
+    if (message.starts_with(":*")) {
+      message = message.substr(2);
+      const size_t at = r.out.find(file + ":");
+      ASSERT_NE(at, std::string::npos) << r.out;
+      EXPECT_NE(r.out.find(message, at), std::string::npos) << r.out;
+    } else {
+      EXPECT_NE(r.out.find(file + message), std::string::npos) << r.out;
+    }
     EXPECT_EQ(compare(c.dir, a).exit_code, 2) << c.dir;
   }
   EXPECT_EQ(compare(a, dir_ / "nothing").exit_code, 2);

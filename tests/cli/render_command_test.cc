@@ -204,28 +204,21 @@ TEST_F(RenderCommand, NoResultsFile) {
   EXPECT_NE(r.out.find("results.json: cannot be read"), std::string::npos) << r.out;
 }
 
-// A waypoint 1e308 s away makes the step times overflow to infinity from the second motion step
-// on. The run keeps the finite steps and fails there (exit 3); what it wrote, its own render
-// reads (it used to write "time": null, which render refused).
-TEST_F(RenderCommand, AStepWithANonFiniteResultFailsTheRun) {
+// A waypoint 1e308 s away used to make the step times overflow to infinity and the run write
+// "time": null, which its own render refused. The loader now rejects it at its key, before
+// anything is solved or written (a non-finite step result still fails the run: see
+// tests/sim/step_finiteness_test.cc).
+TEST_F(RenderCommand, AWaypointTimeThatWouldOverflowIsRejectedBeforeTheRun) {
   const fs::path far = dir_ / "far.yaml";
   std::ofstream(far) << replaced(kTwoCableJob, "{time: 2, joints: [45, 200]}",
                                  "{time: 1e308, joints: [45, 200]}");
   const fs::path out = dir_ / "far";
   const CommandRun run = wiresim("run -q --no-render " + far.string() + " -o " + out.string());
-  EXPECT_EQ(run.exit_code, 3) << run.out;
-  EXPECT_NE(run.out.find("step 10 (motion phase, t = inf s): time is inf, not a finite number"),
-            std::string::npos)
+  EXPECT_EQ(run.exit_code, 2) << run.out;
+  EXPECT_NE(run.out.find(far.string() + ":"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("trajectory.waypoints[1].time: must be at most"), std::string::npos)
       << run.out;
-  const std::string text = read_text(out / "results.json");
-  EXPECT_EQ(text.find("\"time\":null"), std::string::npos);
-  const json j = json::parse(text);
-  EXPECT_EQ(j["summary"]["status"], "failed");
-  EXPECT_EQ(j["steps"].size(), 10u);
-  EXPECT_EQ(j["steps"].back()["time"].get<double>(), 1.25e307);
-  const CommandRun render = wiresim("render " + out.string());
-  EXPECT_EQ(render.exit_code, 0) << render.out;
-  EXPECT_NE(render.out.find("rendered 2 frames"), std::string::npos) << render.out;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
