@@ -13,6 +13,7 @@ option(WIRESIM_WERROR "Treat compiler warnings as errors" OFF)
 option(WIRESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WIRESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WIRESIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(WIRESIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
                     -Wcast-align -Woverloaded-virtual -Wconversion -Wno-sign-conversion)
@@ -21,6 +22,16 @@ if(WIRESIM_WERROR)
 endif()
 if(WIRESIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(WIRESIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WIRESIM_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every library gets libFuzzer's coverage instrumentation and both sanitizers; the fuzz
+  # programs alone link libFuzzer's main (-fsanitize=fuzzer, tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +56,8 @@ if(WIRESIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+elseif(WIRESIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(WIRESIM_BUILD_BENCH)

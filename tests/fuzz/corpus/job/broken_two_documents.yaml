@@ -1,0 +1,3 @@
+cables: []
+---
+cables: []
