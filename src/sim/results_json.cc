@@ -179,7 +179,8 @@ RunResult read_results(const std::filesystem::path& path) {
   } catch (const json::exception& e) {
     throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
   }
-  if (j.value("schema", "") != kResultsSchema) {
+  // Comparing, not value(): that throws json's own exception for a non-object or a non-string.
+  if (!j.is_object() || !j.contains("schema") || j.at("schema") != kResultsSchema) {
     throw std::runtime_error(path.string() + ": not a " + std::string(kResultsSchema) + " file");
   }
   RunResult result;
