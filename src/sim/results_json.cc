@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
 
 #include "job/cable_mesh.h"
 #include "sim/json_writer.h"
@@ -25,6 +27,31 @@ Eigen::Vector3d vec(const json& j) {
 // JSON has no infinity: a straight cable's bend radius is written as null.
 double from_null(const json& j) {
   return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
+}
+
+// json's get<int>() casts without a range check: undefined behaviour for a double out of range
+// (1e300), a silent wrap for a large integer (4294967296 -> 0). Integer fields are read here.
+int integer(const json& j) {
+  constexpr int kMin = std::numeric_limits<int>::min();
+  constexpr int kMax = std::numeric_limits<int>::max();
+  if (j.is_number_unsigned()) {
+    if (j.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax)) return j.get<int>();
+  } else if (j.is_number_integer()) {
+    const auto i = j.get<std::int64_t>();
+    if (i >= kMin && i <= kMax) return static_cast<int>(i);
+  } else if (j.is_number_float()) {
+    const double d = j.get<double>();
+    if (d == std::trunc(d) && d >= kMin && d <= kMax) return static_cast<int>(d);
+  }
+  throw std::runtime_error("expected an integer in [" + std::to_string(kMin) + ", " +
+                           std::to_string(kMax) + "], found " +
+                           (j.is_number() ? j.dump() : std::string("a ") + j.type_name()));
+}
+
+// An optional integer field of an object.
+int integer_or(const json& object, const char* key, int fallback) {
+  const auto it = object.find(key);
+  return it == object.end() ? fallback : integer(*it);
 }
 
 Phase phase_from(const std::string& name) {
@@ -82,8 +109,8 @@ CableStepResult cable_step_from(const json& j) {
   }
   for (const json& k : j.at("contact")) {
     ContactResult x;
-    x.element = k.at("element").get<int>();
-    x.gauss_point = k.at("gauss_point").get<int>();
+    x.element = integer(k.at("element"));
+    x.gauss_point = integer(k.at("gauss_point"));
     x.s_m = k.at("s").get<double>();
     x.gap_m = k.at("gap").get<double>();
     x.line_force_N_m = k.at("line_force").get<double>();
@@ -106,10 +133,10 @@ CableStepResult cable_step_from(const json& j) {
     x.stress_max_Pa = s.at("stress_max").get<double>();
     c.sections.push_back(x);
   }
-  c.iterations = j.at("iterations").get<int>();
-  c.cutbacks = j.at("cutbacks").get<int>();
-  c.snap_throughs = j.value("snap_throughs", 0);
-  c.negative_eigenvalues = j.at("negative_eigenvalues").get<int>();
+  c.iterations = integer(j.at("iterations"));
+  c.cutbacks = integer(j.at("cutbacks"));
+  c.snap_throughs = integer_or(j, "snap_throughs", 0);
+  c.negative_eigenvalues = integer(j.at("negative_eigenvalues"));
   return c;
 }
 
@@ -188,14 +215,14 @@ RunResult read_results(const std::filesystem::path& path) {
     const json& s = j.at("summary");
     result.summary.ok = s.at("status").get<std::string>() == "ok";
     result.summary.failure = s.value("failure", "");
-    result.summary.steps = s.at("steps").get<int>();
-    result.summary.motion_steps = s.at("motion_steps").get<int>();
-    result.summary.newton_iterations = s.at("newton_iterations").get<int>();
-    result.summary.motion_newton_iterations = s.at("motion_newton_iterations").get<int>();
-    result.summary.cutbacks = s.at("cutbacks").get<int>();
-    result.summary.unstable_steps = s.value("unstable_steps", 0);
-    result.summary.snap_throughs = s.value("snap_throughs", 0);
-    result.summary.motion_snap_throughs = s.value("motion_snap_throughs", 0);
+    result.summary.steps = integer(s.at("steps"));
+    result.summary.motion_steps = integer(s.at("motion_steps"));
+    result.summary.newton_iterations = integer(s.at("newton_iterations"));
+    result.summary.motion_newton_iterations = integer(s.at("motion_newton_iterations"));
+    result.summary.cutbacks = integer(s.at("cutbacks"));
+    result.summary.unstable_steps = integer_or(s, "unstable_steps", 0);
+    result.summary.snap_throughs = integer_or(s, "snap_throughs", 0);
+    result.summary.motion_snap_throughs = integer_or(s, "motion_snap_throughs", 0);
     result.summary.solve_seconds = s.at("solve_seconds").get<double>();
     for (const json& e : j.value("embedded_attachments", json::array())) {
       result.embedded_attachments.push_back(
@@ -205,14 +232,14 @@ RunResult read_results(const std::filesystem::path& path) {
     }
     for (const json& step : j.at("steps")) {
       StepResult r;
-      r.index = step.at("index").get<int>();
+      r.index = integer(step.at("index"));
       r.time_s = step.at("time").get<double>();
       r.phase = phase_from(step.at("phase").get<std::string>());
       r.phase_progress = step.value("progress", 1.0);
       r.joints = step.at("joints").get<std::vector<double>>();
-      r.iterations = step.at("iterations").get<int>();
-      r.cutbacks = step.at("cutbacks").get<int>();
-      r.snap_throughs = step.value("snap_throughs", 0);
+      r.iterations = integer(step.at("iterations"));
+      r.cutbacks = integer(step.at("cutbacks"));
+      r.snap_throughs = integer_or(step, "snap_throughs", 0);
       for (const json& c : step.at("cables")) r.cables.push_back(cable_step_from(c));
       result.steps.push_back(std::move(r));
     }

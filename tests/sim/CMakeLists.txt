@@ -4,6 +4,7 @@ wiresim_test(test_sim
     configs_run_test.cc
     json_writer_test.cc
     output_dir_test.cc
+    read_results_test.cc
     run_test.cc
   DEPS
     wiresim_sim
