@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
@@ -128,6 +129,10 @@ class AsciiParser {
       Vector3d p;
       for (int i = 0; i < 3; ++i) p[i] = number();
       if (!p.allFinite()) error("non-finite vertex coordinate");
+      // What a binary STL can hold; beyond it, squared distances between corners overflow.
+      if ((p.array().abs() > std::numeric_limits<float>::max()).any()) {
+        error("vertex coordinate beyond the range of STL's 32-bit floats");
+      }
       corners_.push_back(p);
     }
     expect("endloop");

@@ -13,8 +13,8 @@ namespace wiresim {
 // beginning with "solid" is parsed as ASCII. Facet normals in the file are ignored (the vertex
 // order defines the orientation). Corners are welded with weld_vertices(weld_tolerance).
 // Throws std::runtime_error, with the path in the message, for an unreadable file, a truncated
-// or oversized binary, a malformed ASCII token (with its line), a non-finite coordinate or a
-// file with zero facets.
+// or oversized binary, a malformed ASCII token (with its line), a non-finite coordinate, an
+// ASCII coordinate beyond the float range a binary STL holds, or a file with zero facets.
 [[nodiscard]] IndexedMesh read_stl(const std::filesystem::path& path, double weld_tolerance = 0.0);
 
 // Writes mesh as ASCII STL with round-trip exact (17 significant digits) coordinates.

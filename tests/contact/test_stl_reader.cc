@@ -146,6 +146,17 @@ TEST_F(StlTest, NonFiniteCoordinates) {
   expect_error(path, "non-finite");
 }
 
+// A binary STL holds floats; an ASCII coordinate beyond their range made the squared distances
+// of TriangleMesh overflow to infinity (a fuzz finding: non-finite projections).
+TEST_F(StlTest, AsciiCoordinatesBeyondTheFloatRange) {
+  std::string text = "solid big\n" + kFacet + "endsolid big\n";
+  text.replace(text.find("vertex 1 0 0"), 12, "vertex 1e300 0 0");
+  expect_error(write_text("big.stl", text), "line 5: vertex coordinate beyond the range");
+  // The largest float itself is still a coordinate.
+  text.replace(text.find("1e300"), 5, "3.4028234663852886e38");
+  EXPECT_EQ(read_stl(write_text("largest.stl", text)).vertices[1].x(), 3.4028234663852886e38);
+}
+
 TEST_F(StlTest, ZeroFacetsEmptyAndMissingFiles) {
   expect_error(write_text("empty_solid.stl", "solid nothing\nendsolid nothing\n"), "zero facets");
   expect_error(write_text("zero_binary.stl", std::string(84, '\0')), "zero facets");
