@@ -1,0 +1,5 @@
+bodies:
+  - {name: flat, mesh: {file: degenerate.stl}}
+cables:
+  - {length: 1.2, radius: 0.01, youngs_modulus: 1.0e8,
+     attachments: [{position: [0, 0, 1]}, {position: [1, 0, 1]}]}
