@@ -47,8 +47,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const JobError& e) {
     if (e.diagnostics().empty()) fuzz::finding("JobError without a diagnostic");
     for (const JobDiagnostic& d : e.diagnostics()) {
-      if (d.message.empty())
+      if (d.message.empty()) {
         fuzz::finding("JobError with an empty message: " + std::string(e.what()));
+      }
     }
     return 0;
   } catch (const std::exception& e) {
