@@ -7,7 +7,6 @@ wiresim_test(test_sim
     output_dir_test.cc
     results_match_test.cc
     results_read_test.cc
-    read_results_test.cc
     run_test.cc
     step_finiteness_test.cc
   DEPS

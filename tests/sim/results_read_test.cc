@@ -225,6 +225,14 @@ TEST_F(ReadResults, TheSummary) {
                "expected an integer from 0 to 2147483647, found -1");
   expect_error([](json& j) { j["summary"]["solve_seconds"] = "fast"; }, "summary.solve_seconds",
                "expected a number, found \"fast\"");
+  // Integers out of int range are errors, never a wrapped value (4294967296 used to read as 0)
+  // or undefined behaviour in the cast (1e300); found by fuzzing.
+  expect_error([](json& j) { j["summary"]["cutbacks"] = 4294967296; }, "summary.cutbacks",
+               "expected an integer from 0 to 2147483647, found 4294967296");
+  expect_error([](json& j) { j["summary"]["cutbacks"] = 1e300; }, "summary.cutbacks",
+               "expected an integer, found 1e+300");
+  expect_error([](json& j) { j["summary"]["cutbacks"] = 2.5; }, "summary.cutbacks",
+               "expected an integer, found 2.5");
 }
 
 TEST_F(ReadResults, CableRecords) {
