@@ -1,9 +1,9 @@
 // The product's speed against the thesis (6.2.3, example 2: 9.9 Newton iterations per motion
 // step and 83.3 s for the KR 120 job on a 2.2 GHz i7 of 2011): the whole solve of the default
 // job, and one rendered and PNG-encoded 1280x720 frame of it.
-#include <benchmark/benchmark.h>
-
 #include <filesystem>
+
+#include <benchmark/benchmark.h>
 
 #include "job/load_job.h"
 #include "render/camera.h"
@@ -53,9 +53,8 @@ void BM_RenderAndEncodeFrame(benchmark::State& state) {
   scene.cables.push_back(cable);
   scene.overlay.lines = {"benchmark frame", "step 1"};
   scene.ground.half_size_m = 3.0;
-  const render::Camera camera = render::Camera::fit(Eigen::Vector3d(-2.5, -1, 0),
-                                                    Eigen::Vector3d(2.5, 1, 2),
-                                                    render::View::kIso, 1280.0 / 720.0);
+  const render::Camera camera = render::Camera::fit(
+      Eigen::Vector3d(-2.5, -1, 0), Eigen::Vector3d(2.5, 1, 2), render::View::kIso, 1280.0 / 720.0);
   for (auto _ : state) {
     const render::Image image = renderer.render(scene, camera);
     benchmark::DoNotOptimize(render::encode_png(image).data());

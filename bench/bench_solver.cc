@@ -1,9 +1,9 @@
 // Cost of one Newton iteration's two parts -- residual+tangent assembly and the band
 // factorisation+solve -- for cables of 25, 100 and 1000 elements. Both must scale linearly with
 // the element count (band half-width 11 is fixed), which the reported time per element shows.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
+
+#include <benchmark/benchmark.h>
 
 #include "beam/section.h"
 #include "solver/band_matrix.h"
@@ -43,9 +43,9 @@ void BM_AssembleResidualAndTangent(benchmark::State& state) {
     system.assemble(u, residual, &tangent);
     benchmark::DoNotOptimize(residual.data());
   }
-  state.counters["per_element"] =
-      benchmark::Counter(static_cast<double>(elements),
-                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_element"] = benchmark::Counter(
+      static_cast<double>(elements),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_FactorizeAndSolve(benchmark::State& state) {
@@ -66,12 +66,16 @@ void BM_FactorizeAndSolve(benchmark::State& state) {
     solver.solve(rhs);
     benchmark::DoNotOptimize(rhs.data());
   }
-  state.counters["per_element"] =
-      benchmark::Counter(static_cast<double>(elements),
-                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_element"] = benchmark::Counter(
+      static_cast<double>(elements),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_AssembleResidualAndTangent)->Arg(25)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AssembleResidualAndTangent)
+    ->Arg(25)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FactorizeAndSolve)->Arg(25)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

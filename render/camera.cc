@@ -1,11 +1,12 @@
 #include "render/camera.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 namespace wiresim::render {
 namespace {
@@ -21,10 +22,14 @@ struct ViewDirections {
 
 ViewDirections directions(View view) {
   switch (view) {
-    case View::kFront: return {-Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
-    case View::kSide: return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()};
-    case View::kTop: return {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()};
-    case View::kIso: break;
+    case View::kFront:
+      return {-Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+    case View::kSide:
+      return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()};
+    case View::kTop:
+      return {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()};
+    case View::kIso:
+      break;
   }
   return {Eigen::Vector3d(1.0, -1.0, 1.0).normalized(), Eigen::Vector3d::UnitZ()};
 }
@@ -47,17 +52,25 @@ std::optional<View> parse_view(std::string_view name) {
 
 std::string_view view_name(View view) {
   switch (view) {
-    case View::kIso: return "iso";
-    case View::kFront: return "front";
-    case View::kSide: return "side";
-    case View::kTop: return "top";
+    case View::kIso:
+      return "iso";
+    case View::kFront:
+      return "front";
+    case View::kSide:
+      return "side";
+    case View::kTop:
+      return "top";
   }
   return "iso";
 }
 
 Camera::Camera(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W,
                const Eigen::Vector3d& up_W, double fov_y_rad, double near_m, double far_m)
-    : eye_W_(eye_W), target_W_(target_W), up_W_(up_W), fov_y_rad_(fov_y_rad), near_m_(near_m),
+    : eye_W_(eye_W),
+      target_W_(target_W),
+      up_W_(up_W),
+      fov_y_rad_(fov_y_rad),
+      near_m_(near_m),
       far_m_(far_m) {}
 
 Camera Camera::look_at(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W,
@@ -71,7 +84,11 @@ Camera Camera::look_at(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& targ
   if (forward.normalized().cross(up_W.normalized()).norm() < 1e-6 || !(up_W.norm() > 0.0)) {
     throw std::invalid_argument("camera: up must not be parallel to the viewing direction");
   }
-  return {eye_W, target_W, up_W.normalized(), vertical_fov_deg * kPi / 180.0, distance / 100.0,
+  return {eye_W,
+          target_W,
+          up_W.normalized(),
+          vertical_fov_deg * kPi / 180.0,
+          distance / 100.0,
           distance * 100.0};
 }
 

@@ -2,10 +2,11 @@
 // OpenGL and project(), so a test can ask where a world point lands in the picture.
 #pragma once
 
-#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include <Eigen/Core>
 
 namespace wiresim::render {
 
@@ -57,8 +58,8 @@ class Camera {
   [[nodiscard]] double far_m() const { return far_m_; }
 
  private:
-  Camera(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W,
-         const Eigen::Vector3d& up_W, double fov_y_rad, double near_m, double far_m);
+  Camera(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W, const Eigen::Vector3d& up_W,
+         double fov_y_rad, double near_m, double far_m);
 
   Eigen::Vector3d eye_W_;
   Eigen::Vector3d target_W_;

@@ -1,7 +1,5 @@
 #include "render/frames.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,13 +10,15 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "beam/hermite.h"
 #include "contact/stl_reader.h"
+#include "job/cable_mesh.h"
 #include "render/camera.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/video.h"
-#include "job/cable_mesh.h"
 #include "sim/motion.h"
 #include "sim/step_metrics.h"
 
@@ -32,23 +32,30 @@ constexpr int kSamplesPerElement = 12;  // tube rings per element: the Hermite c
 // The colour field of one cable section sample, and its name with units for the colour bar.
 double field_value(ColourField field, const SectionSample& s, double min_bend_radius_m) {
   switch (field) {
-    case ColourField::kStress: return s.stress_max_Pa * 1e-6;
+    case ColourField::kStress:
+      return s.stress_max_Pa * 1e-6;
     case ColourField::kBendUtilisation:
       return std::isfinite(s.bend_radius_m) && s.bend_radius_m > 0.0
                  ? min_bend_radius_m / s.bend_radius_m
                  : 0.0;
-    case ColourField::kAxialStrain: return s.axial_strain * 100.0;
-    case ColourField::kContactForce: return 0.0;  // filled from the contact samples
+    case ColourField::kAxialStrain:
+      return s.axial_strain * 100.0;
+    case ColourField::kContactForce:
+      return 0.0;  // filled from the contact samples
   }
   return 0.0;
 }
 
 std::string field_label(ColourField field) {
   switch (field) {
-    case ColourField::kStress: return "combined stress [MPa]";
-    case ColourField::kBendUtilisation: return "bend utilisation rho_min/rho [-]";
-    case ColourField::kAxialStrain: return "axial strain [%]";
-    case ColourField::kContactForce: return "contact line force [N/m]";
+    case ColourField::kStress:
+      return "combined stress [MPa]";
+    case ColourField::kBendUtilisation:
+      return "bend utilisation rho_min/rho [-]";
+    case ColourField::kAxialStrain:
+      return "axial strain [%]";
+    case ColourField::kContactForce:
+      return "contact line force [N/m]";
   }
   return "";
 }
@@ -136,12 +143,26 @@ RenderBody body(const BodySpec& spec, const Eigen::Isometry3d& X_WB,
   b.length_m = spec.length_m;
   b.half_extents_m = spec.half_extents_m;
   switch (spec.shape) {
-    case BodyShape::kPlane: b.kind = BodyKind::kPlane; b.plane_half_size_m = 1.5; break;
-    case BodyShape::kSphere: b.kind = BodyKind::kSphere; break;
-    case BodyShape::kCylinder: b.kind = BodyKind::kCylinder; break;
-    case BodyShape::kCapsule: b.kind = BodyKind::kCapsule; break;
-    case BodyShape::kBox: b.kind = BodyKind::kBox; break;
-    case BodyShape::kMesh: b.kind = BodyKind::kMesh; b.mesh = mesh; break;
+    case BodyShape::kPlane:
+      b.kind = BodyKind::kPlane;
+      b.plane_half_size_m = 1.5;
+      break;
+    case BodyShape::kSphere:
+      b.kind = BodyKind::kSphere;
+      break;
+    case BodyShape::kCylinder:
+      b.kind = BodyKind::kCylinder;
+      break;
+    case BodyShape::kCapsule:
+      b.kind = BodyKind::kCapsule;
+      break;
+    case BodyShape::kBox:
+      b.kind = BodyKind::kBox;
+      break;
+    case BodyShape::kMesh:
+      b.kind = BodyKind::kMesh;
+      b.mesh = mesh;
+      break;
   }
   // Grey obstacles, KUKA-ish orange robot links.
   b.colour = spec.link == kWorldLink ? Colour{0.72f, 0.74f, 0.78f} : Colour{0.93f, 0.47f, 0.09f};
@@ -184,14 +205,15 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
   scene.ground.spacing_m = 0.25;
   Overlay& o = scene.overlay;
   o.lines.push_back(job.name);
-  o.lines.push_back(fmt::format("step {}  {}  t = {:.3f} s", step.index, phase_name(step.phase),
-                                step.time_s));
+  o.lines.push_back(
+      fmt::format("step {}  {}  t = {:.3f} s", step.index, phase_name(step.phase), step.time_s));
   if (!step.joints.empty()) {
     std::string joints = "q =";
     for (double q : step.joints) joints += fmt::format(" {:.1f}", q);
     o.lines.push_back(joints + (job.angles_in_degrees ? " deg" : " rad"));
   }
-  o.lines.push_back(fmt::format("worst in frame: {:.3g} ({})", worst, field_label(job.render.field)));
+  o.lines.push_back(
+      fmt::format("worst in frame: {:.3g} ({})", worst, field_label(job.render.field)));
   o.colour_bar_label = field_label(job.render.field);
   o.field_min = 0.0;
   o.field_max = context.field_max;
@@ -208,8 +230,10 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
     if (spec.shape == BodyShape::kMesh) {
       const IndexedMesh m = read_stl(spec.mesh_path);
       auto render_mesh = std::make_shared<RenderMesh>();
-      for (const Eigen::Vector3d& v : m.vertices) render_mesh->vertices_B.push_back(spec.mesh_scale * v);
-      for (const Eigen::Vector3i& t : m.triangles) render_mesh->triangles.push_back({t[0], t[1], t[2]});
+      for (const Eigen::Vector3d& v : m.vertices)
+        render_mesh->vertices_B.push_back(spec.mesh_scale * v);
+      for (const Eigen::Vector3i& t : m.triangles)
+        render_mesh->triangles.push_back({t[0], t[1], t[2]});
       mesh = render_mesh;
     }
     context.meshes.push_back(mesh);
@@ -229,7 +253,8 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
     for (const BodySpec& spec : job.bodies) {
       if (spec.shape == BodyShape::kPlane) continue;
       const Eigen::Vector3d p = (motion.X_WL(spec.link) * spec.X_LB).translation();
-      const double r = std::max({spec.radius_m, 0.5 * spec.length_m, spec.half_extents_m.maxCoeff()});
+      const double r =
+          std::max({spec.radius_m, 0.5 * spec.length_m, spec.half_extents_m.maxCoeff()});
       context.lo = context.lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
       context.hi = context.hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
     }
@@ -304,19 +329,30 @@ std::vector<std::pair<std::string, int>> contact_sheet_steps(const RunResult& re
     last = static_cast<int>(i);
     for (const CableStepResult& c : step.cables) {
       const CableStepWorst w = worst_of(c);
-      if (w.max_stress_Pa > best.max_stress_Pa) { best.max_stress_Pa = w.max_stress_Pa; stress = static_cast<int>(i); }
-      if (w.min_bend_radius_m < best.min_bend_radius_m) { best.min_bend_radius_m = w.min_bend_radius_m; radius = static_cast<int>(i); }
-      if (w.max_contact_line_force_N_m > best.max_contact_line_force_N_m) { best.max_contact_line_force_N_m = w.max_contact_line_force_N_m; contact = static_cast<int>(i); }
-      if (w.max_clamp_force_N > best.max_clamp_force_N) { best.max_clamp_force_N = w.max_clamp_force_N; clamp = static_cast<int>(i); }
+      if (w.max_stress_Pa > best.max_stress_Pa) {
+        best.max_stress_Pa = w.max_stress_Pa;
+        stress = static_cast<int>(i);
+      }
+      if (w.min_bend_radius_m < best.min_bend_radius_m) {
+        best.min_bend_radius_m = w.min_bend_radius_m;
+        radius = static_cast<int>(i);
+      }
+      if (w.max_contact_line_force_N_m > best.max_contact_line_force_N_m) {
+        best.max_contact_line_force_N_m = w.max_contact_line_force_N_m;
+        contact = static_cast<int>(i);
+      }
+      if (w.max_clamp_force_N > best.max_clamp_force_N) {
+        best.max_clamp_force_N = w.max_clamp_force_N;
+        clamp = static_cast<int>(i);
+      }
     }
   }
   if (first < 0) return keys;
   // A quantity no step has (a cable straight throughout has no finite bend radius) gets no tile.
-  for (const auto& [label, step] : {std::pair{"first step", first}, std::pair{"last step", last},
-                                    std::pair{"max stress", stress},
-                                    std::pair{"min bend radius", radius},
-                                    std::pair{"max contact force", contact},
-                                    std::pair{"max clamp force", clamp}}) {
+  for (const auto& [label, step] :
+       {std::pair{"first step", first}, std::pair{"last step", last},
+        std::pair{"max stress", stress}, std::pair{"min bend radius", radius},
+        std::pair{"max contact force", contact}, std::pair{"max clamp force", clamp}}) {
     if (step >= 0) keys.emplace_back(label, step);
   }
   return keys;
@@ -329,8 +365,9 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
   std::vector<std::vector<double>> node_s;
   for (const CableSpec& cable : job.cables) node_s.push_back(cable_node_s(cable));
   check_results_fit_meshes(job, result, node_s);
-  const bool any_motion = std::any_of(result.steps.begin(), result.steps.end(),
-                                      [](const StepResult& s) { return s.phase == Phase::kMotion; });
+  const bool any_motion =
+      std::any_of(result.steps.begin(), result.steps.end(),
+                  [](const StepResult& s) { return s.phase == Phase::kMotion; });
   if (!any_motion) return summary;  // a run that failed before the motion has nothing to show
   Motion motion(job);
   const SequenceContext context = sequence_context(job, result, motion, std::move(node_s));
@@ -353,8 +390,8 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
       const Camera camera = make_camera(camera_spec, context, aspect);
       const std::string view = camera_spec.eye_W ? "user" : camera_spec.view;
       for (size_t k = 0; k < motion_steps.size(); ++k) {
-        const bool wanted = k % static_cast<size_t>(std::max(spec.every, 1)) == 0 ||
-                            k + 1 == motion_steps.size();
+        const bool wanted =
+            k % static_cast<size_t>(std::max(spec.every, 1)) == 0 || k + 1 == motion_steps.size();
         if (!wanted) continue;
         const StepResult& step = result.steps[motion_steps[k]];
         const std::string name = fmt::format("frames/{}_{:05d}.png", view, step.index);
@@ -395,8 +432,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
     }
     write_png(sheet, (dir / "contact_sheet.png").string());
   }
-  summary.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // A real-time video per view when ffmpeg is installed (never required).
   if (video_encoder_available()) {
     for (const auto& [view, frames] : video_frames) {

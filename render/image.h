@@ -21,7 +21,8 @@ struct Image {
   // Pixel (x, y) with x to the right and y down from the top-left; no bounds check beyond assert.
   [[nodiscard]] Rgb8 at(int x, int y) const {
     const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                           static_cast<std::size_t>(x)) * 3;
+                           static_cast<std::size_t>(x)) *
+                          3;
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
   }
 };

@@ -3,8 +3,9 @@
 // lighting never flickers as the camera is held still over a sequence.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
+
+#include <Eigen/Core>
 
 #include "render/scene.h"
 

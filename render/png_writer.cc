@@ -1,11 +1,11 @@
 #include "render/png_writer.h"
 
-#include <png.h>
-#include <zlib.h>
-
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+
+#include <png.h>
+#include <zlib.h>
 
 namespace wiresim::render {
 namespace {
@@ -29,12 +29,12 @@ void ignore_png_warning(png_structp, png_const_charp) {}
 
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options) {
   if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != static_cast<std::size_t>(image.width) *
-                              static_cast<std::size_t>(image.height) * 3) {
+      image.rgb.size() !=
+          static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3) {
     throw std::runtime_error("render: encode_png needs a non-empty, consistent RGB image");
   }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, throw_png_error,
-                                            ignore_png_warning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, throw_png_error, ignore_png_warning);
   if (png == nullptr) throw std::runtime_error("render: png_create_write_struct failed");
   png_infop info = png_create_info_struct(png);
   struct Guard {
@@ -61,8 +61,8 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;
   for (int y = 0; y < image.height; ++y) {
     // libpng's API takes a non-const row pointer but only reads it.
-    png_write_row(png, const_cast<png_bytep>(image.rgb.data() + static_cast<std::size_t>(y) *
-                                                                    row_bytes));
+    png_write_row(
+        png, const_cast<png_bytep>(image.rgb.data() + static_cast<std::size_t>(y) * row_bytes));
   }
   png_write_end(png, nullptr);
   return out;
@@ -70,8 +70,7 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
 
 void write_png(const Image& image, const std::string& path, const PngOptions& options) {
   const std::vector<std::uint8_t> bytes = encode_png(image, options);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"),
-                                                        std::fclose);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), std::fclose);
   if (!file) throw std::runtime_error("render: cannot open '" + path + "' for writing");
   if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size() ||
       std::fclose(file.release()) != 0) {

@@ -1,12 +1,13 @@
 #include "render/renderer.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 #include <tuple>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "render/framebuffer.h"
 #include "render/gl.h"
@@ -18,13 +19,17 @@ namespace {
 
 // Identity of a body's tessellation. A mesh is keyed by the address of its shared RenderMesh;
 // the cache holds a reference, so the address cannot be reused while the entry exists.
-using BodyKey = std::tuple<int, double, double, double, double, double, double,
-                           const RenderMesh*>;
+using BodyKey = std::tuple<int, double, double, double, double, double, double, const RenderMesh*>;
 
 BodyKey key_of(const RenderBody& b) {
   const bool is_mesh = b.kind == BodyKind::kMesh;
-  return {static_cast<int>(b.kind), b.radius_m, b.length_m, b.half_extents_m.x(),
-          b.half_extents_m.y(), b.half_extents_m.z(), b.plane_half_size_m,
+  return {static_cast<int>(b.kind),
+          b.radius_m,
+          b.length_m,
+          b.half_extents_m.x(),
+          b.half_extents_m.y(),
+          b.half_extents_m.z(),
+          b.plane_half_size_m,
           is_mesh ? b.mesh.get() : nullptr};
 }
 
@@ -51,7 +56,9 @@ void draw(const TriMesh& m) {
   if (coloured) glDisableClientState(GL_COLOR_ARRAY);
 }
 
-void set_colour(const Colour& c) { glColor4f(c.r, c.g, c.b, 1.0f); }
+void set_colour(const Colour& c) {
+  glColor4f(c.r, c.g, c.b, 1.0f);
+}
 
 void multiply(const Eigen::Isometry3d& X) {
   const Eigen::Matrix4d M = X.matrix();
@@ -77,7 +84,10 @@ std::uint8_t average(unsigned sum, unsigned count) {
 
 struct Renderer::Impl {
   Impl(int w, int h, RenderOptions o)
-      : width(w), height(h), options(std::move(o)), overlay(options.font_path),
+      : width(w),
+        height(h),
+        options(std::move(o)),
+        overlay(options.font_path),
         target(w * options.supersample, h * options.supersample),
         unit_sphere(tessellate_sphere(1.0, 16, 8)),
         unit_cylinder(tessellate_cylinder(1.0, 1.0, 16)) {}
@@ -141,8 +151,8 @@ void Renderer::Impl::draw_ground(const Ground& ground) {
     std::vector<GLfloat> lines;
     lines.reserve(static_cast<std::size_t>(2 * half_lines + 1) * 12);
     auto push = [&lines](double x, double y, double zz) {
-      lines.insert(lines.end(), {static_cast<GLfloat>(x), static_cast<GLfloat>(y),
-                                 static_cast<GLfloat>(zz)});
+      lines.insert(lines.end(),
+                   {static_cast<GLfloat>(x), static_cast<GLfloat>(y), static_cast<GLfloat>(zz)});
     };
     for (int k = -half_lines; k <= half_lines; ++k) {
       const double o = k * ground.spacing_m;
@@ -248,8 +258,8 @@ void Renderer::Impl::resolve_into_frame() {
   const std::size_t dst_stride = w * 4;
   frame.resize(dst_stride * static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
-    const std::uint8_t* src = readback.data() + static_cast<std::size_t>(height - 1 - y) * s *
-                                                    src_stride;
+    const std::uint8_t* src =
+        readback.data() + static_cast<std::size_t>(height - 1 - y) * s * src_stride;
     std::uint8_t* dst = frame.data() + static_cast<std::size_t>(y) * dst_stride;
     if (s == 1) {
       for (std::size_t x = 0; x < w; ++x) {
@@ -263,8 +273,8 @@ void Renderer::Impl::resolve_into_frame() {
       const std::uint8_t* r1 = src + src_stride;
       for (std::size_t x = 0; x < w; ++x) {
         for (std::size_t k = 0; k < 3; ++k) {
-          const unsigned sum = r0[8 * x + k] + r0[8 * x + 4 + k] + r1[8 * x + k] +
-                               r1[8 * x + 4 + k];
+          const unsigned sum =
+              r0[8 * x + k] + r0[8 * x + 4 + k] + r1[8 * x + k] + r1[8 * x + 4 + k];
           dst[4 * x + 2 - k] = static_cast<std::uint8_t>((sum + 2) >> 2);
         }
         dst[4 * x + 3] = 255;
@@ -335,9 +345,17 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   return image;
 }
 
-int Renderer::width() const { return impl_->width; }
-int Renderer::height() const { return impl_->height; }
-const RenderOptions& Renderer::options() const { return impl_->options; }
-std::string Renderer::gl_renderer() const { return impl_->context.renderer_name(); }
+int Renderer::width() const {
+  return impl_->width;
+}
+int Renderer::height() const {
+  return impl_->height;
+}
+const RenderOptions& Renderer::options() const {
+  return impl_->options;
+}
+std::string Renderer::gl_renderer() const {
+  return impl_->context.renderer_name();
+}
 
 }  // namespace wiresim::render

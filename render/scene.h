@@ -5,12 +5,13 @@
 // colours are display RGB in [0, 1].
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace wiresim::render {
 
@@ -86,7 +87,7 @@ struct RenderFrame {
 struct Overlay {
   std::vector<std::string> lines;  // top-left, one text line each
   bool show_colour_bar = true;
-  std::string colour_bar_label;    // quantity and units, e.g. "bending stress [MPa]"
+  std::string colour_bar_label;  // quantity and units, e.g. "bending stress [MPa]"
   double field_min = 0.0;
   double field_max = 1.0;
 };

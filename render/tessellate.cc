@@ -1,9 +1,10 @@
 #include "render/tessellate.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "render/colormap.h"
 
@@ -26,8 +27,8 @@ void stitch_rings(TriMesh& m, std::uint32_t first, int rings, int slices) {
   const auto stride = static_cast<std::uint32_t>(slices + 1);
   for (int i = 0; i + 1 < rings; ++i) {
     for (int j = 0; j < slices; ++j) {
-      const std::uint32_t a = first + static_cast<std::uint32_t>(i) * stride +
-                              static_cast<std::uint32_t>(j);
+      const std::uint32_t a =
+          first + static_cast<std::uint32_t>(i) * stride + static_cast<std::uint32_t>(j);
       const std::uint32_t b = a + stride;
       add_triangle(m, a, b, a + 1);
       add_triangle(m, a + 1, b, b + 1);
@@ -71,8 +72,8 @@ void check_counts(int slices, int stacks) {
 }
 
 Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& t) {
-  const Eigen::Vector3d axis = std::abs(t.x()) < 0.9 ? Eigen::Vector3d::UnitX()
-                                                      : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d axis =
+      std::abs(t.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return t.cross(axis).normalized();
 }
 
@@ -187,13 +188,18 @@ TriMesh tessellate_mesh(const RenderMesh& mesh) {
 TriMesh tessellate_body(const RenderBody& body, int slices) {
   const int stacks = std::max(2, slices / 2);
   switch (body.kind) {
-    case BodyKind::kSphere: return tessellate_sphere(body.radius_m, slices, stacks);
-    case BodyKind::kCylinder: return tessellate_cylinder(body.radius_m, body.length_m, slices);
+    case BodyKind::kSphere:
+      return tessellate_sphere(body.radius_m, slices, stacks);
+    case BodyKind::kCylinder:
+      return tessellate_cylinder(body.radius_m, body.length_m, slices);
     case BodyKind::kCapsule:
       return tessellate_capsule(body.radius_m, body.length_m, slices, stacks);
-    case BodyKind::kBox: return tessellate_box(body.half_extents_m);
-    case BodyKind::kPlane: return tessellate_plane(body.plane_half_size_m);
-    case BodyKind::kMesh: return body.mesh ? tessellate_mesh(*body.mesh) : TriMesh{};
+    case BodyKind::kBox:
+      return tessellate_box(body.half_extents_m);
+    case BodyKind::kPlane:
+      return tessellate_plane(body.plane_half_size_m);
+    case BodyKind::kMesh:
+      return body.mesh ? tessellate_mesh(*body.mesh) : TriMesh{};
   }
   return {};
 }
@@ -219,8 +225,8 @@ TriMesh tessellate_tube(const RenderCable& cable, double field_lo, double field_
   }
   std::vector<std::array<std::uint8_t, 4>> ring_colour(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Colour c = cable.field.empty() ? cable.solid_colour
-                                         : field_colour(cable.field[i], field_lo, field_hi);
+    const Colour c =
+        cable.field.empty() ? cable.solid_colour : field_colour(cable.field[i], field_lo, field_hi);
     ring_colour[i] = {to_byte(c.r), to_byte(c.g), to_byte(c.b), 255};
   }
   auto add_coloured = [&](const Eigen::Vector3d& pos, const Eigen::Vector3d& normal,
@@ -258,8 +264,7 @@ TriMesh tessellate_tube(const RenderCable& cable, double field_lo, double field_
     const std::uint32_t centre = add_coloured(p[ring], axial, ring);
     for (std::uint32_t j = 0; j < s; ++j) {
       const std::size_t v = ring * s + j;
-      const Eigen::Vector3d pos(m.positions[3 * v], m.positions[3 * v + 1],
-                                m.positions[3 * v + 2]);
+      const Eigen::Vector3d pos(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]);
       add_coloured(pos, axial, ring);
     }
     for (std::uint32_t j = 0; j < s; ++j) {

@@ -3,20 +3,21 @@
 // renderer, only the pose changes per frame); the cable tube is built in the world frame.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "render/scene.h"
 
 namespace wiresim::render {
 
 struct TriMesh {
-  std::vector<float> positions;         // x, y, z per vertex
-  std::vector<float> normals;           // unit outward normal per vertex
-  std::vector<std::uint8_t> colours;    // r, g, b, a per vertex, or empty: one colour for all
-  std::vector<std::uint32_t> indices;   // triangles, counter-clockwise seen from outside
+  std::vector<float> positions;        // x, y, z per vertex
+  std::vector<float> normals;          // unit outward normal per vertex
+  std::vector<std::uint8_t> colours;   // r, g, b, a per vertex, or empty: one colour for all
+  std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
 
   [[nodiscard]] std::size_t vertex_count() const { return positions.size() / 3; }
   [[nodiscard]] std::size_t triangle_count() const { return indices.size() / 3; }

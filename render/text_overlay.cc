@@ -29,7 +29,9 @@ FT_Library freetype_library() {
 
 const cairo_user_data_key_t kFaceKey{};
 
-void done_face(void* face) { FT_Done_Face(static_cast<FT_Face>(face)); }
+void done_face(void* face) {
+  FT_Done_Face(static_cast<FT_Face>(face));
+}
 
 std::string format_tick(double v) {
   char buf[32];
@@ -147,8 +149,8 @@ std::vector<PixelRect> TextOverlay::draw(const BgraView& frame, const Overlay& o
     const double label_w = text_width(cr, overlay.colour_bar_label);
     const double left = std::min(bar_x0, right - pad - label_w) - pad;
     const double top = bar_y0 - line - pad - 0.5 * line;
-    const PixelRect r = to_rect(left, top, right, bar_y1 + 0.5 * line + pad, frame.width,
-                                frame.height);
+    const PixelRect r =
+        to_rect(left, top, right, bar_y1 + 0.5 * line + pad, frame.width, frame.height);
     panel(cr, r);
 
     // Top of the bar is the maximum, as on any plot axis.
@@ -170,8 +172,7 @@ std::vector<PixelRect> TextOverlay::draw(const BgraView& frame, const Overlay& o
     const double span = overlay.field_max - overlay.field_min;
     for (std::size_t k = 0; k < ticks.size(); ++k) {
       // A degenerate range still shows its value at both ends of the bar.
-      const double u = span > 0.0 ? (ticks[k] - overlay.field_min) / span
-                                  : (k == 0 ? 0.0 : 1.0);
+      const double u = span > 0.0 ? (ticks[k] - overlay.field_min) / span : (k == 0 ? 0.0 : 1.0);
       const double y = std::round(bar_y1 - u * bar_h) + 0.5;
       cairo_move_to(cr, bar_x1, y);
       cairo_line_to(cr, bar_x1 + tick_len, y);

@@ -1,11 +1,11 @@
 #include "reports/documents.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
+
+#include <fmt/format.h>
 
 #include "reports/plot.h"
 
@@ -14,7 +14,9 @@ namespace {
 
 using nlohmann::json;
 
-json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json finite_or_null(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
 
 std::string fmt_value(double x, const std::string& unit) {
   if (!std::isfinite(x)) return "none";
@@ -25,11 +27,20 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -136,18 +147,19 @@ std::string describe(const LimitCheck& c) {
     std::string text = fmt::format("not evaluated cable '{}' {} (limit {}): {}", c.cable, c.limit,
                                    fmt_value(c.limit_value, c.unit), c.reason);
     if (c.step >= 0) {
-      text += fmt::format("; over the converged steps the worst is {} at step {}, t = {:.3f} s, "
-                          "s = {:.3f} m",
-                          fmt_value(c.worst_value, c.unit), c.step, c.time_s, c.s_m);
+      text += fmt::format(
+          "; over the converged steps the worst is {} at step {}, t = {:.3f} s, "
+          "s = {:.3f} m",
+          fmt_value(c.worst_value, c.unit), c.step, c.time_s, c.s_m);
       if (!c.where.empty()) text += fmt::format(" ({})", c.where);
     }
     return text;
   }
   const bool passed = c.passed();
-  std::string text = fmt::format(
-      "{} cable '{}' {}: worst {} {} limit {}", status_label(c.status), c.cable, c.limit,
-      fmt_value(c.worst_value, c.unit), c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
-      fmt_value(c.limit_value, c.unit));
+  std::string text = fmt::format("{} cable '{}' {}: worst {} {} limit {}", status_label(c.status),
+                                 c.cable, c.limit, fmt_value(c.worst_value, c.unit),
+                                 c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
+                                 fmt_value(c.limit_value, c.unit));
   if (c.step >= 0) {
     text += fmt::format(" at step {}, t = {:.3f} s, s = {:.3f} m", c.step, c.time_s, c.s_m);
   }
@@ -158,11 +170,19 @@ std::string describe(const LimitCheck& c) {
 json report_json(const Report& report) {
   json checks = json::array();
   for (const LimitCheck& c : report.checks) {
-    checks.push_back({{"cable", c.cable}, {"limit", c.limit}, {"unit", c.unit},
-                      {"limit_value", c.limit_value}, {"worst_value", finite_or_null(c.worst_value)},
-                      {"margin", finite_or_null(c.margin)}, {"passed", c.passed()},
-                      {"status", status_key(c.status)}, {"reason", c.reason}, {"step", c.step},
-                      {"time", c.time_s}, {"s", c.s_m}, {"where", c.where}});
+    checks.push_back({{"cable", c.cable},
+                      {"limit", c.limit},
+                      {"unit", c.unit},
+                      {"limit_value", c.limit_value},
+                      {"worst_value", finite_or_null(c.worst_value)},
+                      {"margin", finite_or_null(c.margin)},
+                      {"passed", c.passed()},
+                      {"status", status_key(c.status)},
+                      {"reason", c.reason},
+                      {"step", c.step},
+                      {"time", c.time_s},
+                      {"s", c.s_m},
+                      {"where", c.where}});
   }
   json cables = json::array();
   for (const CableMetrics& m : report.metrics) {
@@ -170,7 +190,8 @@ json report_json(const Report& report) {
     for (const CableStepMetrics& s : m.steps) {
       json per_body = json::object();
       for (const auto& [body, force] : s.contact_force_per_body_N) per_body[body] = force;
-      envelope.push_back({{"step", s.step}, {"time", s.time_s},
+      envelope.push_back({{"step", s.step},
+                          {"time", s.time_s},
                           {"max_stress", s.max_stress_Pa.value},
                           {"max_axial_stress", s.max_axial_stress_Pa.value},
                           {"max_bending_stress", s.max_bending_stress_Pa.value},
@@ -181,7 +202,8 @@ json report_json(const Report& report) {
                           {"max_clamp_force", s.max_clamp_force_N.value},
                           {"max_clamp_moment", s.max_clamp_moment_Nm.value},
                           {"max_tautness", s.max_tautness.value},
-                          {"iterations", s.iterations}, {"cutbacks", s.cutbacks},
+                          {"iterations", s.iterations},
+                          {"cutbacks", s.cutbacks},
                           {"unstable", s.unstable}});
     }
     // Where each quantity is worst over the motion: what `wiresim compare` compares.
@@ -190,8 +212,11 @@ json report_json(const Report& report) {
       const CableStepMetrics* step = worst_step(m, q.member, q.minimum);
       if (step == nullptr) continue;
       const WorstPoint& w = (*step).*q.member;
-      worst[q.key] = {{"value", finite_or_null(w.value)}, {"step", step->step},
-                      {"time", step->time_s}, {"s", w.s_m}, {"where", w.where}};
+      worst[q.key] = {{"value", finite_or_null(w.value)},
+                      {"step", step->step},
+                      {"time", step->time_s},
+                      {"s", w.s_m},
+                      {"where", w.where}};
     }
     cables.push_back({{"name", m.cable}, {"steps", envelope}, {"worst", worst}});
   }
@@ -206,44 +231,49 @@ json report_json(const Report& report) {
           {"status", s.ok ? "ok" : "failed"},
           {"failure", s.failure},
           {"passed", all_passed(report.checks) && s.ok},
-          {"counts", {{"passed", counts.passed}, {"failed", counts.failed},
-                      {"not_evaluated", counts.not_evaluated}}},
+          {"counts",
+           {{"passed", counts.passed},
+            {"failed", counts.failed},
+            {"not_evaluated", counts.not_evaluated}}},
           {"checks", checks},
           {"warnings", warnings},
           {"cables", cables},
-          {"summary", {{"steps", s.steps}, {"motion_steps", s.motion_steps},
-                       {"newton_iterations", s.newton_iterations},
-                       {"motion_newton_iterations", s.motion_newton_iterations},
-                       {"cutbacks", s.cutbacks}, {"unstable_steps", s.unstable_steps},
-                       {"snap_throughs", s.snap_throughs},
-                       {"motion_snap_throughs", s.motion_snap_throughs},
-                       {"solve_seconds", s.solve_seconds}}}};
+          {"summary",
+           {{"steps", s.steps},
+            {"motion_steps", s.motion_steps},
+            {"newton_iterations", s.newton_iterations},
+            {"motion_newton_iterations", s.motion_newton_iterations},
+            {"cutbacks", s.cutbacks},
+            {"unstable_steps", s.unstable_steps},
+            {"snap_throughs", s.snap_throughs},
+            {"motion_snap_throughs", s.motion_snap_throughs},
+            {"solve_seconds", s.solve_seconds}}}};
 }
 
 std::string report_markdown(const Report& report) {
   const RunSummary& s = report.result.summary;
   std::string md = fmt::format("# wiresim report: {}\n\n", report.job.name);
-  md += fmt::format("**{}** — run {}, {}.\n\n",
-                    all_passed(report.checks) && s.ok ? "PASS" : "FAIL",
+  md += fmt::format("**{}** — run {}, {}.\n\n", all_passed(report.checks) && s.ok ? "PASS" : "FAIL",
                     s.ok ? "finished" : "FAILED: " + s.failure,
                     describe(count_checks(report.checks)));
-  md += "| result | cable | limit | worst | limit value | margin | step | time [s] | s [m] | where "
-        "| note |\n";
+  md +=
+      "| result | cable | limit | worst | limit value | margin | step | time [s] | s [m] | where "
+      "| note |\n";
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const LimitCheck& c : report.checks) {
     const Cells cells = table_cells(c);
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                      c.status == CheckStatus::kFailed ? "**FAIL**" : status_label(c.status),
-                      c.cable, c.limit, fmt_value(c.worst_value, c.unit),
-                      fmt_value(c.limit_value, c.unit), cells.margin, cells.step, cells.time,
-                      cells.s, c.where, cells.note);
+    md +=
+        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                    c.status == CheckStatus::kFailed ? "**FAIL**" : status_label(c.status), c.cable,
+                    c.limit, fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
+                    cells.margin, cells.step, cells.time, cells.s, c.where, cells.note);
   }
-  md += fmt::format("\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step, "
-                    "{} cutbacks, {} unstable steps, {} snap-throughs{}, {:.3f} s solve time.\n",
-                    s.steps, s.motion_steps,
-                    s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
-                    s.cutbacks, s.unstable_steps, s.snap_throughs,
-                    motion_snap_through_times(report.result), s.solve_seconds);
+  md += fmt::format(
+      "\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step, "
+      "{} cutbacks, {} unstable steps, {} snap-throughs{}, {:.3f} s solve time.\n",
+      s.steps, s.motion_steps,
+      s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0, s.cutbacks,
+      s.unstable_steps, s.snap_throughs, motion_snap_through_times(report.result), s.solve_seconds);
   if (!report.result.embedded_attachments.empty()) {
     md += "\n## Warnings\n\n";
     for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
@@ -302,7 +332,8 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
   const std::string counts = describe(count_checks(report.checks));
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>wiresim: {0}</title>"
-      "<style>body{{font-family:sans-serif;margin:24px;color:#222}}table{{border-collapse:collapse}}"
+      "<style>body{{font-family:sans-serif;margin:24px;color:#222}}table{{border-collapse:collapse}"
+      "}"
       "td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}th{{background:#f2f2f2}}"
       ".pass{{color:#1a7f37;font-weight:bold}}.fail{{color:#c62828;font-weight:bold}}"
       ".warn{{color:#9a5b00}}.na{{color:#9a5b00;font-weight:bold}}"
@@ -318,21 +349,22 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     html += fmt::format("<p class='warn'>Warning: {}</p>\n", xml_escape(describe(e)));
   }
-  html += "<h2>Limits</h2>\n<table><tr><th>result</th><th>cable</th><th>limit</th><th>worst</th>"
-          "<th>limit value</th><th>margin</th><th>step</th><th>time [s]</th><th>s [m]</th>"
-          "<th>where</th><th>note</th></tr>\n";
+  html +=
+      "<h2>Limits</h2>\n<table><tr><th>result</th><th>cable</th><th>limit</th><th>worst</th>"
+      "<th>limit value</th><th>margin</th><th>step</th><th>time [s]</th><th>s [m]</th>"
+      "<th>where</th><th>note</th></tr>\n";
   for (const LimitCheck& c : report.checks) {
     const Cells cells = table_cells(c);
     const char* css = c.status == CheckStatus::kPassed   ? "pass"
                       : c.status == CheckStatus::kFailed ? "fail"
                                                          : "na";
-    html += fmt::format("<tr><td class='{}'>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-                        "<td style='text-align:left'>{}</td></tr>\n",
-                        css, status_label(c.status), xml_escape(c.cable), c.limit,
-                        fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
-                        cells.margin, cells.step, cells.time, cells.s, xml_escape(c.where),
-                        xml_escape(cells.note));
+    html += fmt::format(
+        "<tr><td class='{}'>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td style='text-align:left'>{}</td></tr>\n",
+        css, status_label(c.status), xml_escape(c.cable), c.limit, fmt_value(c.worst_value, c.unit),
+        fmt_value(c.limit_value, c.unit), cells.margin, cells.step, cells.time, cells.s,
+        xml_escape(c.where), xml_escape(cells.note));
   }
   html += "</table>\n";
   const RunComparison* comparison =
@@ -418,14 +450,16 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
       old_step = fmt::format("; the baseline's dashed at its step {}, t = {:.3f} s",
                              old->worst_stress_step, old->worst_stress_time_s);
     }
-    html += fmt::format("<h2>Cable '{}' along its length at step {} (t = {:.3f} s, its largest "
-                        "stress{})</h2>\n", xml_escape(m.cable), worst->step, worst->time_s,
-                        old_step);
+    html += fmt::format(
+        "<h2>Cable '{}' along its length at step {} (t = {:.3f} s, its largest "
+        "stress{})</h2>\n",
+        xml_escape(m.cable), worst->step, worst->time_s, old_step);
     const LimitsSpec& l = report.job.cables[i].limits;
     const std::optional<double> radius = min_bend_radius_limit_m(report.job.cables[i]);
-    html += svg_plot("combined stress", "MPa", stress,
-                     l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt,
-                     "arc length s [m]", old_stress);
+    html +=
+        svg_plot("combined stress", "MPa", stress,
+                 l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt,
+                 "arc length s [m]", old_stress);
     html += svg_plot("curvature 1/rho", "1/m", curvature,
                      radius ? std::optional<double>(1.0 / *radius) : std::nullopt,
                      "arc length s [m]", old_curvature);
@@ -435,46 +469,50 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
     }
   }
   // The job's parameters, so the document stands on its own.
-  html += "<h2>Job</h2>\n<table><tr><th>cable</th><th>length [m]</th><th>radius [m]</th>"
-          "<th>elements</th><th>EA [N]</th><th>EI [N m2]</th><th>weight [N/m]</th>"
-          "<th>penalty [N/m2]</th><th>attachments</th></tr>\n";
+  html +=
+      "<h2>Job</h2>\n<table><tr><th>cable</th><th>length [m]</th><th>radius [m]</th>"
+      "<th>elements</th><th>EA [N]</th><th>EI [N m2]</th><th>weight [N/m]</th>"
+      "<th>penalty [N/m2]</th><th>attachments</th></tr>\n";
   for (const CableSpec& c : report.job.cables) {
     const Section section = cable_section(c);
     const double ea = section.axial_stiffness_N;
     const double ei = section.bending_stiffness_Nm2;
     std::string attachments;
     for (const AttachmentSpec& a : c.attachments) {
-      attachments += fmt::format("{}{} (s = {:.3f} m, {}{})", attachments.empty() ? "" : ", ",
-                                 xml_escape(a.name), a.s_m, a.tangent_L ? "clamp" : "pin",
-                                 a.link == kWorldLink ? ", world" : fmt::format(", link {}", a.link));
+      attachments +=
+          fmt::format("{}{} (s = {:.3f} m, {}{})", attachments.empty() ? "" : ", ",
+                      xml_escape(a.name), a.s_m, a.tangent_L ? "clamp" : "pin",
+                      a.link == kWorldLink ? ", world" : fmt::format(", link {}", a.link));
     }
-    html += fmt::format("<tr><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{}</td><td>{:.4g}</td>"
-                        "<td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td style='text-align:left'>"
-                        "{}</td></tr>\n",
-                        xml_escape(c.name), c.length_m, c.radius_m, c.elements, ea, ei,
-                        c.weight_per_length_N_m, c.contact.penalty_N_m2, attachments);
+    html += fmt::format(
+        "<tr><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{}</td><td>{:.4g}</td>"
+        "<td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td style='text-align:left'>"
+        "{}</td></tr>\n",
+        xml_escape(c.name), c.length_m, c.radius_m, c.elements, ea, ei, c.weight_per_length_N_m,
+        c.contact.penalty_N_m2, attachments);
   }
-  html += fmt::format("</table>\n<p>{} contact bodies; {}; {} motion steps planned ({}).</p>\n",
-                      report.job.bodies.size(),
-                      report.job.robot ? fmt::format("{}-joint robot", report.job.robot->joints.size())
-                                       : std::string("no robot"),
-                      report.result.summary.motion_steps,
-                      report.job.trajectory.step_count > 0
-                          ? fmt::format("grid of {} steps", report.job.trajectory.step_count)
-                          : fmt::format("step size {:.4g} s", report.job.trajectory.step_size_s));
+  html +=
+      fmt::format("</table>\n<p>{} contact bodies; {}; {} motion steps planned ({}).</p>\n",
+                  report.job.bodies.size(),
+                  report.job.robot ? fmt::format("{}-joint robot", report.job.robot->joints.size())
+                                   : std::string("no robot"),
+                  report.result.summary.motion_steps,
+                  report.job.trajectory.step_count > 0
+                      ? fmt::format("grid of {} steps", report.job.trajectory.step_count)
+                      : fmt::format("step size {:.4g} s", report.job.trajectory.step_size_s));
   if (!key_frame_png.empty()) {
     html += "<h2>Key frames</h2>\n<img alt='contact sheet' src='data:image/png;base64," +
             base64(key_frame_png) + "'>\n";
   }
   const RunSummary& s = report.result.summary;
-  html += fmt::format("<h2>Run</h2>\n<p>{} steps ({} motion), {:.2f} Newton iterations per motion "
-                      "step, {} cutbacks, {} unstable steps, {} snap-throughs{}, solve time {:.3f} s. "
-                      "Job file: {}</p>\n",
-                      s.steps, s.motion_steps,
-                      s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
-                      s.cutbacks, s.unstable_steps, s.snap_throughs,
-                      motion_snap_through_times(report.result), s.solve_seconds,
-                      xml_escape(report.job.path.string()));
+  html += fmt::format(
+      "<h2>Run</h2>\n<p>{} steps ({} motion), {:.2f} Newton iterations per motion "
+      "step, {} cutbacks, {} unstable steps, {} snap-throughs{}, solve time {:.3f} s. "
+      "Job file: {}</p>\n",
+      s.steps, s.motion_steps,
+      s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0, s.cutbacks,
+      s.unstable_steps, s.snap_throughs, motion_snap_through_times(report.result), s.solve_seconds,
+      xml_escape(report.job.path.string()));
   return html + "</body></html>\n";
 }
 

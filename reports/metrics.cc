@@ -60,8 +60,9 @@ CableStepMetrics step_metrics(const CableSpec& spec, const StepResult& step,
   }
   m.contact_force_per_body_N.assign(per_body.begin(), per_body.end());
   const std::vector<double> node_s = cable_node_s(spec);
-  for (WorstPoint* section_worst : {&m.max_stress_Pa, &m.max_axial_stress_Pa,
-                                    &m.max_bending_stress_Pa, &m.max_strain, &m.min_bend_radius_m}) {
+  for (WorstPoint* section_worst :
+       {&m.max_stress_Pa, &m.max_axial_stress_Pa, &m.max_bending_stress_Pa, &m.max_strain,
+        &m.min_bend_radius_m}) {
     section_worst->where = place_on_cable(spec, section_worst->s_m, node_s);
   }
   const std::vector<int> nodes = attachment_nodes(spec, node_s);
@@ -98,8 +99,7 @@ std::vector<CableMetrics> compute_metrics(const Job& job, const RunResult& resul
   return out;
 }
 
-const CableStepMetrics* worst_step(const CableMetrics& cable, StepQuantity quantity,
-                                   bool minimum) {
+const CableStepMetrics* worst_step(const CableMetrics& cable, StepQuantity quantity, bool minimum) {
   const CableStepMetrics* worst = nullptr;
   for (const CableStepMetrics& step : cable.steps) {
     const double value = (step.*quantity).value;

@@ -1,11 +1,11 @@
 #include "reports/plot.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <fmt/format.h>
-
-#include <algorithm>
-#include <cmath>
 
 namespace wiresim::reports {
 namespace {
@@ -25,7 +25,8 @@ double tick_step(double span, int ticks) {
   return 10.0 * power;
 }
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double anchor /*0 left..1 right*/) {
+void text(cairo_t* cr, double x, double y, const std::string& s,
+          double anchor /*0 left..1 right*/) {
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);
   cairo_move_to(cr, x - anchor * e.x_advance, y);

@@ -11,10 +11,10 @@ namespace wiresim::reports {
 
 struct PlotSpec {
   std::string title;
-  std::string x_label;   // with unit, e.g. "time [s]"
-  std::string y_label;   // with unit
+  std::string x_label;  // with unit, e.g. "time [s]"
+  std::string y_label;  // with unit
   std::string series_name;
-  std::vector<std::pair<double, double>> points;  // non-finite y values are skipped; solid
+  std::vector<std::pair<double, double>> points;           // non-finite y values are skipped; solid
   std::vector<std::pair<double, double>> baseline_points;  // dashed, beneath; empty = none
   std::string baseline_name = "baseline";
   std::optional<double> limit;

@@ -59,7 +59,8 @@ DensityDerivatives density(double ea, double ei, const Vec3& a, const Vec3& b, b
   const Mat3 sa = skew(a);
   const Mat3 sb = skew(b);
   const Mat3 sc = skew(c);
-  const Mat3 f_aa = -2.0 * inv_A2 * sb * sb - 8.0 * inv_A3 * (b_x_c * a.transpose() + a * b_x_c.transpose()) +
+  const Mat3 f_aa = -2.0 * inv_A2 * sb * sb -
+                    8.0 * inv_A3 * (b_x_c * a.transpose() + a * b_x_c.transpose()) +
                     24.0 * C * inv_A3 * inv_A * (a * a.transpose()) - 4.0 * C * inv_A3 * I;
   const Mat3 f_ab = 2.0 * inv_A2 * (sb * sa - sc) - 8.0 * inv_A3 * a * c_x_a.transpose();
   const Mat3 f_bb = -2.0 * inv_A2 * sa * sa;
@@ -117,7 +118,8 @@ double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12*
   }
   if (tangent != nullptr) {
     for (int c = 0; c < 3; ++c) {
-      const Mat3 geometric = force[c] / norm_a[c] * (Mat3::Identity() - a_hat[c] * a_hat[c].transpose());
+      const Mat3 geometric =
+          force[c] / norm_a[c] * (Mat3::Identity() - a_hat[c] * a_hat[c].transpose());
       for (int d = 0; d < 3; ++d) {
         const Mat3 material = ea * collocation_mass_(c, d) * a_hat[c] * a_hat[d].transpose();
         for (int k = 0; k < 4; ++k) {
@@ -172,8 +174,8 @@ void BeamElement::internal_force(const Vec12& q, Vec12& residual, Mat12* tangent
       for (int m = 0; m < 4; ++m) {
         const double pk = basis.d_ds[k], qk = basis.d2_ds2[k];
         const double pm = basis.d_ds[m], qm = basis.d2_ds2[m];
-        tangent->block<3, 3>(3 * k, 3 * m) +=
-            w * (pk * pm * d.w_aa + pk * qm * d.w_ab + qk * pm * d.w_ab.transpose() + qk * qm * d.w_bb);
+        tangent->block<3, 3>(3 * k, 3 * m) += w * (pk * pm * d.w_aa + pk * qm * d.w_ab +
+                                                   qk * pm * d.w_ab.transpose() + qk * qm * d.w_bb);
       }
     }
   }

@@ -1,9 +1,10 @@
 // The torsion-free geometrically exact Kirchhoff beam element (Meier, Popp, Wall 2015).
 #pragma once
 
+#include <array>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <array>
 
 #include "beam/gauss_legendre.h"
 #include "beam/hermite.h"
@@ -18,13 +19,13 @@ using Mat12 = Eigen::Matrix<double, 12, 12>;
 
 // Kinematics and stress resultants of the centreline at one point of an element.
 struct BeamPoint {
-  Vec3 position_W;        // r
-  Vec3 tangent_W;         // r' (not unit: |r'| = 1 + axial strain)
-  double axial_strain;    // |r'| - 1
-  Vec3 curvature_W;       // kappa = r' x r'' / |r'|^2, 1/m
-  double axial_force_N;   // EA * strain
+  Vec3 position_W;           // r
+  Vec3 tangent_W;            // r' (not unit: |r'| = 1 + axial strain)
+  double axial_strain;       // |r'| - 1
+  Vec3 curvature_W;          // kappa = r' x r'' / |r'|^2, 1/m
+  double axial_force_N;      // EA * strain
   double bending_moment_Nm;  // EI * |kappa|
-  double bend_radius_m;   // 1/|kappa|; +infinity when straight
+  double bend_radius_m;      // 1/|kappa|; +infinity when straight
   double axial_stress_Pa;    // N / A
   double bending_stress_Pa;  // M * R / I
   double max_stress_Pa;      // |N/A| + M R / I
@@ -75,7 +76,7 @@ class BeamElement {
   GaussRule rule_;
   AxialStrain axial_strain_;
   std::array<HermiteBasis, GaussRule::kMaxPoints> basis_{};
-  std::array<HermiteBasis, 3> collocation_basis_{};  // at xi = -1, 0, 1
+  std::array<HermiteBasis, 3> collocation_basis_{};             // at xi = -1, 0, 1
   Eigen::Matrix3d collocation_mass_ = Eigen::Matrix3d::Zero();  // int L_c L_d ds
 };
 

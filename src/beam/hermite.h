@@ -22,10 +22,9 @@ inline HermiteBasis hermite_basis(double xi, double length_m) {
   const double half = 0.5 * length_m;
   const double ds = 1.0 / half;  // dxi/ds
   HermiteBasis b;
-  b.value = {0.25 * (2.0 - 3.0 * xi + xi * xi * xi),
-             half * 0.25 * (1.0 - xi - xi * xi + xi * xi * xi),
-             0.25 * (2.0 + 3.0 * xi - xi * xi * xi),
-             half * -0.25 * (1.0 + xi - xi * xi - xi * xi * xi)};
+  b.value = {
+      0.25 * (2.0 - 3.0 * xi + xi * xi * xi), half * 0.25 * (1.0 - xi - xi * xi + xi * xi * xi),
+      0.25 * (2.0 + 3.0 * xi - xi * xi * xi), half * -0.25 * (1.0 + xi - xi * xi - xi * xi * xi)};
   b.d_ds = {ds * 0.25 * (-3.0 + 3.0 * xi * xi), 0.25 * (-1.0 - 2.0 * xi + 3.0 * xi * xi),
             ds * 0.25 * (3.0 - 3.0 * xi * xi), -0.25 * (1.0 - 2.0 * xi - 3.0 * xi * xi)};
   b.d2_ds2 = {ds * ds * 1.5 * xi, ds * 0.25 * (-2.0 + 6.0 * xi), ds * ds * -1.5 * xi,

@@ -3,12 +3,12 @@
 // or no longer matching their job (docs/results-format.md, "Validation"), or DIR not a wiresim
 // output (or the working directory or a parent, a symbolic link), 4 the output cannot be written
 // (path and reason named).
-#include <fmt/format.h>
-
 #include <exception>
 #include <filesystem>
 #include <string>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"

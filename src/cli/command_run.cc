@@ -4,15 +4,15 @@
 // parent, a file or a symbolic link), 3 solver failure (the converged steps are written, status
 // "failed"; a run without any converged step keeps a previous output instead), 4 the output
 // cannot be written (path and reason named; found before the solve where possible).
-#include <fmt/format.h>
-
 #include <cmath>
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -105,9 +105,9 @@ int run_run(const RunOptions& options) {
   for (const JobDiagnostic& warning : job.warnings) {
     fmt::print(stderr, "{}\n", format_warning(warning));
   }
-  const std::filesystem::path dir =
-      options.output_dir.empty() ? default_output(options.job_path)
-                                 : std::filesystem::path(options.output_dir);
+  const std::filesystem::path dir = options.output_dir.empty()
+                                        ? default_output(options.job_path)
+                                        : std::filesystem::path(options.output_dir);
   // Before the solve: a folder that must not be replaced (UnsafeOutput, exit 2) or cannot be
   // written (OutputError, exit 4) costs the user no solving time.
   StagingOptions staging;
@@ -154,9 +154,9 @@ int run_run(const RunOptions& options) {
     // does not cost the user the solve.
     try {
       const render::FramesSummary frames = render::render_frames(job, result, staged.path());
-      render_line = fmt::format("  frames             {} in {:.2f} s ({:.1f} frames/s)\n",
-                                frames.frames, frames.seconds,
-                                frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
+      render_line =
+          fmt::format("  frames             {} in {:.2f} s ({:.1f} frames/s)\n", frames.frames,
+                      frames.seconds, frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
       for (const std::string& file : frames.files) {
         if (file.ends_with(".mp4")) render_line += fmt::format("  video              {}\n", file);
       }

@@ -15,7 +15,8 @@ int run_verify(const VerifyOptions& options) {
   bool known = options.case_name == "all";
   for (const VerifyCase& c : cases) known = known || options.case_name == c.name;
   if (!known) {
-    std::fprintf(stderr, "wiresim verify: unknown case '%s'; known cases:", options.case_name.c_str());
+    std::fprintf(stderr,
+                 "wiresim verify: unknown case '%s'; known cases:", options.case_name.c_str());
     for (const VerifyCase& c : cases) std::fprintf(stderr, " %s", c.name);
     std::fprintf(stderr, " all\n");
     return 2;

@@ -1,10 +1,11 @@
 // The wiresim command line.
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+
+#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -19,13 +20,15 @@ int main(int argc, char** argv) {
   wiresim::VerifyOptions verify;
   CLI::App* verify_cmd = app.add_subcommand(
       "verify", "Run the verification suite (the thesis' benchmarks with acceptance bounds)");
-  verify_cmd->add_option("case", verify.case_name, "Case name or 'all' (see --list)")->default_val("all");
+  verify_cmd->add_option("case", verify.case_name, "Case name or 'all' (see --list)")
+      ->default_val("all");
   verify_cmd->add_flag("--json", verify.json, "Print one JSON object per case instead of tables");
   verify_cmd->add_flag("--list", verify.list, "List the cases and exit");
   verify_cmd->footer(wiresim::verify_help_footer());
 
   wiresim::RunOptions run;
-  CLI::App* run_cmd = app.add_subcommand("run", "Simulate a job: results, frames and report in DIR");
+  CLI::App* run_cmd =
+      app.add_subcommand("run", "Simulate a job: results, frames and report in DIR");
   run_cmd->add_option("job", run.job_path, "YAML job file")->required();
   run_cmd->add_option("-o,--output", run.output_dir,
                       "Output directory (default out/<job file stem>/); replaced as a whole, only "
@@ -42,14 +45,16 @@ int main(int argc, char** argv) {
   wiresim::RenderOptions render;
   CLI::App* render_cmd =
       app.add_subcommand("render", "Re-render the frames of a finished run from DIR/results.json");
-  render_cmd->add_option("dir", render.results_dir, "Output directory of `wiresim run`")->required();
+  render_cmd->add_option("dir", render.results_dir, "Output directory of `wiresim run`")
+      ->required();
   render_cmd->add_flag("--allow-outside", render.allow_outside, kAllowOutside);
   render_cmd->footer(wiresim::render_help_footer());
 
   wiresim::CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand(
       "compare", "What moved between two runs of a job (exit 1 when something got worse)");
-  compare_cmd->add_option("old", compare.old_dir, "Output directory of the reference run")->required();
+  compare_cmd->add_option("old", compare.old_dir, "Output directory of the reference run")
+      ->required();
   compare_cmd->add_option("new", compare.new_dir, "Output directory of the new run")->required();
   compare_cmd
       ->add_option("--tolerance", compare.tolerance,
@@ -62,7 +67,8 @@ int main(int argc, char** argv) {
             const double x = std::strtod(text.c_str(), &end);
             if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x) || x < 0.0) {
               return "the tolerance must be a finite number >= 0 (a relative change such as "
-                     "1e-6), got '" + text + "'";
+                     "1e-6), got '" +
+                     text + "'";
             }
             return "";
           },

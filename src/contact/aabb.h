@@ -1,8 +1,9 @@
 // Axis-aligned bounding box, the currency of every broad-phase test.
 #pragma once
 
-#include <Eigen/Core>
 #include <limits>
+
+#include <Eigen/Core>
 
 namespace wiresim {
 

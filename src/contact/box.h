@@ -1,8 +1,9 @@
 // A solid rectangular box: a fixture, a control cabinet, a link's simplified envelope.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "contact/contact_body.h"
 

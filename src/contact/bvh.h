@@ -1,12 +1,13 @@
 // Bounding-volume hierarchy for the nearest-primitive search of a triangle mesh.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "contact/aabb.h"
 

@@ -1,8 +1,9 @@
 // A segment swept by a ball: the usual envelope of a robot link, smooth (C1) everywhere.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "contact/contact_body.h"
 

@@ -1,9 +1,10 @@
 // A rigid solid that a cable can touch: the master side of Gauss-point-to-surface contact.
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <string>
 
 #include "contact/aabb.h"
 

@@ -1,9 +1,10 @@
 #include "contact/cylinder.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "contact/body_frame.h"
 
@@ -108,6 +109,8 @@ Aabb Cylinder::bounds_W() const {
   return {box.lo - reach, box.hi + reach};
 }
 
-double Cylinder::feature_size() const { return std::min(radius_, 0.5 * length_); }
+double Cylinder::feature_size() const {
+  return std::min(radius_, 0.5 * length_);
+}
 
 }  // namespace wiresim

@@ -1,8 +1,9 @@
 // A finite solid cylinder with flat end caps: a pipe, a post, a motor housing.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "contact/contact_body.h"
 

@@ -2,8 +2,9 @@
 // generators produce and what TriangleMesh consumes.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace wiresim {
 

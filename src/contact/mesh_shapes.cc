@@ -1,9 +1,10 @@
 #include "contact/mesh_shapes.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "contact/body_frame.h"
 

@@ -67,7 +67,8 @@ PenaltyContact::PenaltyContact(std::vector<double> node_s_m, const ContactSettin
     if (!(element_length(e) > 0.0)) {
       throw std::invalid_argument("contact: node arc lengths must increase");
     }
-    for (int g = 0; g < rule_.count; ++g) basis_[e][g] = hermite_basis(rule_.points[g], element_length(e));
+    for (int g = 0; g < rule_.count; ++g)
+      basis_[e][g] = hermite_basis(rule_.points[g], element_length(e));
   }
 }
 
@@ -135,9 +136,8 @@ void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* 
         // is capped (|gap| / rho <= 1/2): only the convergence rate far from the solution
         // changes, never the solution. The trace bounds the largest curvature of convex features.
         const double curvature = proj.dnormal_dp_W.trace();
-        const double factor = curvature > 0.0
-                                  ? std::max(law.slope, -kMaxCurvatureSoftening / curvature)
-                                  : law.slope;
+        const double factor =
+            curvature > 0.0 ? std::max(law.slope, -kMaxCurvatureSoftening / curvature) : law.slope;
         stiffness += factor * proj.dnormal_dp_W;
       }
       stiffness *= w;
@@ -159,8 +159,8 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, body_bounds_[bi])) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap =
-            bodies_[bi]->project(position(q, basis_[e][g])).signed_distance - settings_.cable_radius_m;
+        const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
+                           settings_.cable_radius_m;
         if (gap < 0.0) {
           total += settings_.penalty_N_m2 * penalty_scale_ * rule_.weights[g] * jacobian *
                    penalty_law(gap, settings_.smoothing_m).energy;

@@ -1,8 +1,9 @@
 // Penalty contact of a cable's Gauss points with rigid bodies (GPTAS, thesis ch. 5).
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "beam/beam_element.h"
 #include "beam/gauss_legendre.h"

@@ -43,6 +43,8 @@ Aabb Plane::bounds_W() const {
   return box;
 }
 
-double Plane::feature_size() const { return std::numeric_limits<double>::infinity(); }
+double Plane::feature_size() const {
+  return std::numeric_limits<double>::infinity();
+}
 
 }  // namespace wiresim

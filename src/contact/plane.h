@@ -1,8 +1,9 @@
 // A half-space: the ground, a table, a wall. The solid lies behind the plane.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "contact/contact_body.h"
 

@@ -1,8 +1,9 @@
 // A solid ball: the simplest curved obstacle, and the closed-form check of the contact curvature.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "contact/contact_body.h"
 

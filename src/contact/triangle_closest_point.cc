@@ -1,8 +1,9 @@
 #include "contact/triangle_closest_point.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+
+#include <Eigen/Geometry>
 
 namespace wiresim {
 namespace {

@@ -2,8 +2,9 @@
 // feature decides which pseudo-normal gives the sign and which curvature the distance has.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
+
+#include <Eigen/Core>
 
 namespace wiresim {
 

@@ -1,12 +1,13 @@
 #include "contact/triangle_mesh.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+
+#include <Eigen/Geometry>
 
 #include "contact/body_frame.h"
 
@@ -116,7 +117,8 @@ TriangleMesh::TriangleMesh(const IndexedMesh& mesh_B) : vertices_(mesh_B.vertice
   // Half the thinnest extent, like a box: an increment below it cannot carry a point through.
   feature_size_ = 0.5 * extent.minCoeff();
   if (!(feature_size_ > 0.0)) {
-    feature_size_ = 0.5 * (extent.array() > 0.0).select(extent.array(), extent.maxCoeff()).minCoeff();
+    feature_size_ =
+        0.5 * (extent.array() > 0.0).select(extent.array(), extent.maxCoeff()).minCoeff();
   }
 }
 
@@ -181,6 +183,8 @@ SurfaceProjection TriangleMesh::project(const Vector3d& p_W) const {
   return project_detailed(p_W).surface;
 }
 
-Aabb TriangleMesh::bounds_W() const { return internal::box_to_world(pose(), bvh_.bounds()); }
+Aabb TriangleMesh::bounds_W() const {
+  return internal::box_to_world(pose(), bvh_.bounds());
+}
 
 }  // namespace wiresim

@@ -1,10 +1,11 @@
 // A solid bounded by a closed triangle mesh (an STL of a gripper, a fixture, a link's CAD hull).
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "contact/bvh.h"
 #include "contact/contact_body.h"

@@ -73,7 +73,8 @@ std::size_t printable_length(std::string_view text, std::size_t i) {
 
 std::string read_regular_file(const std::filesystem::path& path, std::size_t max_bytes) {
   const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
-  if (fd.get() < 0) throw std::runtime_error(std::string("cannot open it: ") + std::strerror(errno));
+  if (fd.get() < 0)
+    throw std::runtime_error(std::string("cannot open it: ") + std::strerror(errno));
   struct stat info {};
   if (::fstat(fd.get(), &info) != 0) {
     throw std::runtime_error(std::string("cannot examine it: ") + std::strerror(errno));

@@ -22,13 +22,15 @@ std::vector<double> span_ends(const CableSpec& cable) {
 std::vector<int> attachment_nodes(const CableSpec& cable, const std::vector<double>& node_s) {
   std::vector<int> nodes;
   for (const AttachmentSpec& a : cable.attachments) {
-    nodes.push_back(static_cast<int>(std::lower_bound(node_s.begin(), node_s.end(), a.s_m) -
-                                     node_s.begin()));
+    nodes.push_back(
+        static_cast<int>(std::lower_bound(node_s.begin(), node_s.end(), a.s_m) - node_s.begin()));
   }
   return nodes;
 }
 
-int cable_spans(const CableSpec& cable) { return static_cast<int>(span_ends(cable).size()) - 1; }
+int cable_spans(const CableSpec& cable) {
+  return static_cast<int>(span_ends(cable).size()) - 1;
+}
 
 std::vector<double> cable_node_s(const CableSpec& cable) {
   const std::vector<double> breaks = span_ends(cable);

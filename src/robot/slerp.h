@@ -1,11 +1,12 @@
 // Great-circle interpolation of directions: how a clamp's tangent turns between two keys.
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace wiresim {
 

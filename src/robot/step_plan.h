@@ -2,8 +2,9 @@
 // fast (thesis 6.2.3), so no step moves a joint by more than a set increment.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "robot/trajectory.h"
 
@@ -30,7 +31,7 @@ struct StepPlanOptions {
 // times[grid_index[k]] is exactly the grid time t_k (bit-identical to the formula above), for
 // k = 0..num_grid_steps; report and output code looks a user step up through grid_index.
 struct StepPlan {
-  std::vector<double> times;   // s.
+  std::vector<double> times;    // s.
   std::vector<int> grid_index;  // Size num_grid_steps + 1; grid_index[0] = 0.
   [[nodiscard]] int num_steps() const { return static_cast<int>(times.size()) - 1; }
   [[nodiscard]] int num_grid_steps() const { return static_cast<int>(grid_index.size()) - 1; }

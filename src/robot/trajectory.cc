@@ -219,8 +219,7 @@ Eigen::VectorXd Trajectory::peak_speed(double t_a, double t_b) const {
   return peak;
 }
 
-std::vector<LimitViolation> Trajectory::check_speed_limits(
-    const Eigen::VectorXd& max_speed) const {
+std::vector<LimitViolation> Trajectory::check_speed_limits(const Eigen::VectorXd& max_speed) const {
   require_size(max_speed, num_joints_, "speed-limit vector");
   std::vector<LimitViolation> violations;
   for (int s = 0; s < num_segments(); ++s) {

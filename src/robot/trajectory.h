@@ -1,9 +1,10 @@
 // Joint-space motion q(t) through timed waypoints, piecewise cubic (thesis 6.2.3).
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "robot/limit_violation.h"
 

@@ -30,8 +30,7 @@ NewtonSettings newton_settings(const SolverSpec& solver) {
 
 CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     : spec_(spec), bodies_(bodies), gravity_W_(job.gravity_W.normalized()) {
-  model_ = std::make_unique<CableModel>(cable_section(spec), cable_node_s(spec),
-                                        spec.gauss_points);
+  model_ = std::make_unique<CableModel>(cable_section(spec), cable_node_s(spec), spec.gauss_points);
   system_ = std::make_unique<CableSystem>(*model_);
   constraints_ = Constraints(model_->nodes());
   // The mesh has a node at every attachment (job/cable_mesh.h).
@@ -52,12 +51,12 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
   if (!touched.empty()) {
     ContactSettings settings;
     settings.penalty_N_m2 = spec.contact.penalty_N_m2;
-    settings.gauss_points = spec.contact.gauss_points > 0 ? spec.contact.gauss_points
-                                                          : spec.gauss_points;
+    settings.gauss_points =
+        spec.contact.gauss_points > 0 ? spec.contact.gauss_points : spec.gauss_points;
     settings.cable_radius_m = spec.radius_m;
     settings.curvature_term = spec.contact.curvature_term;
-    settings.smoothing_m = spec.contact.smoothing_m < 0.0 ? 0.25 * spec.radius_m
-                                                           : spec.contact.smoothing_m;
+    settings.smoothing_m =
+        spec.contact.smoothing_m < 0.0 ? 0.25 * spec.radius_m : spec.contact.smoothing_m;
     contact_ = std::make_unique<PenaltyContact>(model_->node_arc_lengths(), settings);
     contact_->set_bodies(touched);
     // A clamp sitting on a link's surface must not fight it: no contact next to attachments

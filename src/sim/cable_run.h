@@ -2,11 +2,12 @@
 // controller, and the mapping from the job's attachments to constrained nodes.
 #pragma once
 
-#include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "contact/penalty_contact.h"
 #include "job/job.h"
@@ -26,7 +27,7 @@ namespace wiresim {
 struct PhaseSetup {
   std::function<void(double tau)> move_world;  // may be empty
   std::function<void(double tau, std::vector<AttachmentTarget>& targets)> targets;
-  std::function<double(double tau)> load_factor;  // empty = 1
+  std::function<double(double tau)> load_factor;    // empty = 1
   std::function<double(double tau)> penalty_scale;  // empty = 1
 };
 
@@ -43,7 +44,8 @@ class CableRun {
   [[nodiscard]] const std::vector<int>& attachment_nodes() const { return nodes_; }
 
   // The straight, unstressed cable the run starts from (thesis 6.2.2, wiring init): through
-  // the first attachment's target, horizontal, towards the last attachment. Also returns, per attachment, where it sits on that straight cable.
+  // the first attachment's target, horizontal, towards the last attachment. Also returns, per
+  // attachment, where it sits on that straight cable.
   void start_straight(const std::vector<AttachmentTarget>& mounted,
                       std::vector<AttachmentTarget>& on_straight);
 
@@ -69,7 +71,7 @@ class CableRun {
  private:
   const CableSpec& spec_;
   const Bodies& bodies_;
-  Eigen::Vector3d gravity_W_;  // unit
+  Eigen::Vector3d gravity_W_;      // unit
   std::vector<int> body_indices_;  // per contact body of this cable, its index in bodies_
   std::unique_ptr<CableModel> model_;
   std::unique_ptr<CableSystem> system_;

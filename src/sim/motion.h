@@ -1,11 +1,12 @@
 // The robot and everything that moves with it, as functions of the motion time t.
 #pragma once
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "job/job.h"
 #include "robot/kinematics.h"

@@ -1,7 +1,5 @@
 #include "sim/run.h"
 
-#include <fmt/format.h>
-
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -9,6 +7,8 @@
 #include <optional>
 #include <thread>
 #include <utility>
+
+#include <fmt/format.h>
 
 #include "robot/slerp.h"
 #include "sim/bodies.h"
@@ -81,8 +81,8 @@ class Runner {
   // motion time that overflowed would otherwise be written as null).
   bool embedded_attachments_finite() {
     for (const EmbeddedAttachment& e : result_.embedded_attachments) {
-      for (const auto& [name, value] : {std::pair{"clearance", e.clearance_m},
-                                        std::pair{"time", e.time_s}}) {
+      for (const auto& [name, value] :
+           {std::pair{"clearance", e.clearance_m}, std::pair{"time", e.time_s}}) {
         if (std::isfinite(value)) continue;
         result_.summary.failure = fmt::format(
             "before step 0: the clamp check of cable '{}', attachment '{}' gave a {} of {}, not "
@@ -228,7 +228,8 @@ class Runner {
 
   // Keeps the converged step, unless a number in it is not finite: then the step counts as
   // failed (summary.failure names the step and the quantity) and false is returned.
-  bool record(Phase phase, double progress, double time_s, const std::vector<StepOutcome>& outcomes) {
+  bool record(Phase phase, double progress, double time_s,
+              const std::vector<StepOutcome>& outcomes) {
     StepResult step;
     step.index = static_cast<int>(result_.steps.size());
     step.phase = phase;
@@ -289,9 +290,12 @@ class Runner {
 
 const char* phase_name(Phase phase) {
   switch (phase) {
-    case Phase::kInit: return "init";
-    case Phase::kWeight: return "weight";
-    case Phase::kMotion: return "motion";
+    case Phase::kInit:
+      return "init";
+    case Phase::kWeight:
+      return "weight";
+    case Phase::kMotion:
+      return "motion";
   }
   return "?";
 }

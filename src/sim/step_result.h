@@ -2,9 +2,10 @@
 // Plain data in SI units and the world frame W; no solver types.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace wiresim {
 
@@ -50,7 +51,7 @@ struct CableStepResult {
   std::vector<SectionSample> sections;      // see kSectionSamplesPerElement
   int iterations = 0;
   int cutbacks = 0;
-  int snap_throughs = 0;  // sub-steps past a limit point (see StepControlSettings)
+  int snap_throughs = 0;         // sub-steps past a limit point (see StepControlSettings)
   int negative_eigenvalues = 0;  // of the free tangent; > 0: unstable equilibrium, -1 unknown
 };
 
@@ -59,11 +60,11 @@ struct CableStepResult {
 inline constexpr int kSectionSamplesPerElement = 4;
 
 struct StepResult {
-  int index = 0;  // 0-based, over all phases
-  double time_s = 0.0;       // motion time; 0 during init and weight
+  int index = 0;        // 0-based, over all phases
+  double time_s = 0.0;  // motion time; 0 during init and weight
   Phase phase = Phase::kInit;
   double phase_progress = 0.0;  // init: attachment path parameter, weight: load factor, motion: 1
-  std::vector<double> joints;  // in the job's unit (deg or rad; m for prismatic)
+  std::vector<double> joints;   // in the job's unit (deg or rad; m for prismatic)
   std::vector<CableStepResult> cables;
   int iterations = 0;  // over all cables
   int cutbacks = 0;

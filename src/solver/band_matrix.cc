@@ -10,7 +10,9 @@ SymmetricBandMatrix::SymmetricBandMatrix(int size, int half_bandwidth)
   if (size < 1 || half_bandwidth < 0) throw std::invalid_argument("band matrix: bad dimensions");
 }
 
-void SymmetricBandMatrix::set_zero() { std::fill(band_.begin(), band_.end(), 0.0); }
+void SymmetricBandMatrix::set_zero() {
+  std::fill(band_.begin(), band_.end(), 0.0);
+}
 
 double SymmetricBandMatrix::operator()(int i, int j) const {
   if (i < j) std::swap(i, j);

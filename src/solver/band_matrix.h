@@ -1,8 +1,9 @@
 // Symmetric band matrix: the global tangent of a cable.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace wiresim {
 
@@ -31,7 +32,7 @@ class SymmetricBandMatrix {
     }
   }
   void add(int i, int j, double value) { lower(i, j) += value; }  // requires i >= j
-  void set(int i, int j, double value) { lower(i, j) = value; }  // requires 0 <= i - j <= kd
+  void set(int i, int j, double value) { lower(i, j) = value; }   // requires 0 <= i - j <= kd
   // Replaces row and column i by the identity's (a prescribed DOF).
   void set_identity_row(int i);
   // y = A x.

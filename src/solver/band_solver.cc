@@ -51,7 +51,8 @@ bool BandSolver::factorize_ldlt(const SymmetricBandMatrix& matrix) {
     double* col = &ldlt_[static_cast<size_t>(j) * w];
     const double d = col[0];
     const double original = matrix(j, j);
-    if (!(std::abs(d) > kRelativePivotFloor * std::abs(original)) || !std::isfinite(d)) return false;
+    if (!(std::abs(d) > kRelativePivotFloor * std::abs(original)) || !std::isfinite(d))
+      return false;
     if (d < 0.0) ++negative_pivots_;
     const int last = std::min(kd_, n_ - 1 - j);
     for (int i = 1; i <= last; ++i) {

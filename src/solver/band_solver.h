@@ -1,8 +1,9 @@
 // Factorisation and solution of symmetric band systems.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "solver/band_matrix.h"
 

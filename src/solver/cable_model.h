@@ -1,8 +1,9 @@
 // The discretised cable: mesh, DOF numbering and elements.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "beam/beam_element.h"
 #include "beam/dof_layout.h"

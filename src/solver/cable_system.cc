@@ -1,7 +1,8 @@
 #include "solver/cable_system.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "contact/penalty_contact.h"
 
@@ -100,7 +101,8 @@ double CableSystem::energy(const Eigen::VectorXd& u) const {
   for (const PointMoment& m : moments_) {
     const double magnitude = m.moment_Nm.norm();
     if (magnitude == 0.0) continue;
-    total -= magnitude * axis_angle(u.segment<3>(kDofsPerNode * m.node + 3), m.moment_Nm / magnitude).phi;
+    total -= magnitude *
+             axis_angle(u.segment<3>(kDofsPerNode * m.node + 3), m.moment_Nm / magnitude).phi;
   }
   return total;
 }

@@ -1,8 +1,9 @@
 #include "solver/constraints.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 namespace wiresim {
 

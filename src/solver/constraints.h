@@ -1,9 +1,10 @@
 // Prescribed DOFs: clamps, pins and single DOFs, at any node, in any direction.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "beam/beam_element.h"
 

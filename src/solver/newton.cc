@@ -1,10 +1,11 @@
 #include "solver/newton.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "beam/dof_layout.h"
 #include "contact/penalty_contact.h"
@@ -47,10 +48,14 @@ Mat6 node_transform(const NodeConstraint& c) {
 
 const char* describe(NewtonOutcome outcome) {
   switch (outcome) {
-    case NewtonOutcome::kConverged: return "converged";
-    case NewtonOutcome::kMaxIterations: return "no convergence within the iteration limit";
-    case NewtonOutcome::kNonFinite: return "the residual became non-finite (NaN or infinity)";
-    case NewtonOutcome::kSingular: return "the tangent matrix is singular";
+    case NewtonOutcome::kConverged:
+      return "converged";
+    case NewtonOutcome::kMaxIterations:
+      return "no convergence within the iteration limit";
+    case NewtonOutcome::kNonFinite:
+      return "the residual became non-finite (NaN or infinity)";
+    case NewtonOutcome::kSingular:
+      return "the tangent matrix is singular";
   }
   return "unknown";
 }
@@ -145,9 +150,9 @@ double NewtonSolver::limit_increment() {
   for (int e = 0; e < model.elements(); ++e) {
     const int i0 = kDofsPerNode * e;
     // r(xi = 0) = (x1 + x2) / 2 + l (t1 - t2) / 8
-    const Vec3 mid = 0.5 * (step_.segment<3>(i0) + step_.segment<3>(i0 + 6)) +
-                     (model.element_length(e) / 8.0) *
-                         (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
+    const Vec3 mid =
+        0.5 * (step_.segment<3>(i0) + step_.segment<3>(i0 + 6)) +
+        (model.element_length(e) / 8.0) * (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
     largest = std::max(largest, mid.norm());
   }
   if (largest <= limit) return 1.0;
@@ -171,7 +176,8 @@ bool NewtonSolver::shift_to_positive_definite(const Constraints& constraints) {
     for (int a = 0; a < constraints.nodes(); ++a) {
       const NodeConstraint& c = constraints.node(a);
       for (int k = 0; k < 6; ++k) {
-        if (!c.prescribed[k]) tangent_.add(kDofsPerNode * a + k, kDofsPerNode * a + k, mu - applied);
+        if (!c.prescribed[k])
+          tangent_.add(kDofsPerNode * a + k, kDofsPerNode * a + k, mu - applied);
       }
     }
     applied = mu;
@@ -212,7 +218,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   NewtonReport report;
   const CableModel& model = system_.model();
   const int nodes = model.nodes();
-  if (constraints.nodes() != nodes) throw std::invalid_argument("newton: constraints of another cable");
+  if (constraints.nodes() != nodes)
+    throw std::invalid_argument("newton: constraints of another cable");
   const double bending_scale =
       model.section().bending_stiffness_Nm2 / (model.length() * model.length());
   const double dead_scale = weighted_norm(system_.dead_load(), constraints, true);
@@ -305,8 +312,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     // The residual cannot be smaller than the axial force of a few ulps of the coordinates: its
     // floor grows with |x|_max / h (the shortest h). Asking for less would stall a large model
     // at round-off.
-    const double roundoff_floor = kRoundoffUlps * std::numeric_limits<double>::epsilon() * axial_stiffness *
-                                  std::sqrt(double(nodes)) * coordinate_scale(u) / model.shortest_element_length();
+    const double roundoff_floor = kRoundoffUlps * std::numeric_limits<double>::epsilon() *
+                                  axial_stiffness * std::sqrt(double(nodes)) * coordinate_scale(u) /
+                                  model.shortest_element_length();
     const double free_residual = weighted_norm(local_residual_, constraints, true);
     const double relative_residual = free_residual / report.force_scale_N;
     report.relative_residual = relative_residual;
@@ -320,9 +328,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       report.history[iteration] = relative_residual;
       report.increments[iteration] = increment;
     }
-    const bool small_residual = relative_residual <= settings_.residual_tolerance || free_residual <= roundoff_floor;
-    if (small_residual &&
-        increment <= settings_.increment_tolerance) {
+    const bool small_residual =
+        relative_residual <= settings_.residual_tolerance || free_residual <= roundoff_floor;
+    if (small_residual && increment <= settings_.increment_tolerance) {
       report.outcome = NewtonOutcome::kConverged;
       break;
     }
@@ -349,7 +357,8 @@ void NewtonSolver::reactions(const Eigen::VectorXd& u, const Constraints& constr
     const int i0 = kDofsPerNode * a;
     NodeReaction reaction;
     reaction.node = a;
-    if (c.prescribed[0] || c.prescribed[1] || c.prescribed[2]) reaction.force_N = residual_.segment<3>(i0);
+    if (c.prescribed[0] || c.prescribed[1] || c.prescribed[2])
+      reaction.force_N = residual_.segment<3>(i0);
     if (c.prescribed[3] || c.prescribed[4] || c.prescribed[5]) {
       // The tangent rows carry g = (M x t) / |t|^2, so t x g is the bending part of M.
       reaction.moment_Nm = Vec3(u.segment<3>(i0 + 3)).cross(Vec3(residual_.segment<3>(i0 + 3)));

@@ -1,9 +1,10 @@
 // Newton-Raphson for one step of a cable: load or displacement control.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <limits>
+
+#include <Eigen/Core>
 
 #include "solver/band_matrix.h"
 #include "solver/band_solver.h"
@@ -48,10 +49,10 @@ const char* describe(NewtonOutcome outcome);
 
 struct NewtonReport {
   NewtonOutcome outcome = NewtonOutcome::kMaxIterations;
-  int iterations = 0;              // linear solves, predictor included
-  int limited_iterations = 0;      // iterations whose increment was scaled down
-  int line_searches = 0;           // iterations whose update the line search shortened
-  int negative_eigenvalues = 0;    // at the converged state; -1 unknown, 0 stable
+  int iterations = 0;            // linear solves, predictor included
+  int limited_iterations = 0;    // iterations whose increment was scaled down
+  int line_searches = 0;         // iterations whose update the line search shortened
+  int negative_eigenvalues = 0;  // at the converged state; -1 unknown, 0 stable
   double force_scale_N = 0.0;
   // Relative free residual after each of the first kHistory updates: history[0] after the
   // predictor.
@@ -109,12 +110,12 @@ class NewtonSolver {
   NewtonSettings settings_;
   SymmetricBandMatrix tangent_;
   BandSolver solver_;
-  Eigen::VectorXd residual_;       // global
+  Eigen::VectorXd residual_;  // global
   Eigen::VectorXd local_residual_;
   Eigen::VectorXd prescribed_step_;
   Eigen::VectorXd product_;
-  Eigen::VectorXd step_;           // the linear solve's right-hand side, then its solution
-  Eigen::VectorXd trial_;          // line search trial state
+  Eigen::VectorXd step_;   // the linear solve's right-hand side, then its solution
+  Eigen::VectorXd trial_;  // line search trial state
 };
 
 }  // namespace wiresim

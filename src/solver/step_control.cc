@@ -25,7 +25,8 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
     if (next >= to - 1e-12 * std::abs(full)) next = to;
     setup(next, constraints);
     backup_ = u;
-    if (settings_.extrapolate && has_history_) u += ((next - tau) / previous_size_) * previous_change_;
+    if (settings_.extrapolate && has_history_)
+      u += ((next - tau) / previous_size_) * previous_change_;
     const int snaps_before = outcome.snap_throughs;
     NewtonReport report = newton_.solve(u, constraints);
     outcome.iterations += report.iterations;

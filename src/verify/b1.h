@@ -8,7 +8,7 @@ namespace wiresim {
 struct B1Row {
   int slenderness = 0;  // L/R, R the side of the square section
   int elements = 0;
-  double l2_error = 0.0;               // the default element (minimally constrained strains)
+  double l2_error = 0.0;                  // the default element (minimally constrained strains)
   double l2_error_standard_strain = 0.0;  // the thesis element, which locks when slender
   int newton_iterations = 0;
   bool converged = false;

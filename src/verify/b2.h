@@ -1,8 +1,9 @@
 // B2 3D line load and the large-deflection cantilever, exposed for the tests.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace wiresim {
 

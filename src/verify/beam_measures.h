@@ -1,8 +1,9 @@
 // Measures of a computed cable shape used by the verification cases.
 #pragma once
 
-#include <Eigen/Core>
 #include <functional>
+
+#include <Eigen/Core>
 
 #include "solver/cable_model.h"
 

@@ -1,10 +1,10 @@
 // B1, pure bending (thesis 4.4.1): a clamped beam under an end moment M = EI pi / (2L) bends into
 // a quarter circle of radius 2L/pi. Measures the relative L2 error for four slenderness ratios and
 // 1..64 elements: order 4 for L/R = 10, membrane locking on coarse meshes of slender beams.
-#include <fmt/format.h>
-
 #include <cmath>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "solver/cable_system.h"
 #include "solver/newton.h"
@@ -42,8 +42,8 @@ B1Run solve_b1(int slenderness, int elements, AxialStrain axial_strain) {
 
   B1Run row{0.0, 0, true};
   for (int k = 1; k <= kLoadSteps; ++k) {
-    const StepOutcome step = stepper.advance(u, double(k - 1) / kLoadSteps, double(k) / kLoadSteps,
-                                             setup, constraints);
+    const StepOutcome step =
+        stepper.advance(u, double(k - 1) / kLoadSteps, double(k) / kLoadSteps, setup, constraints);
     row.newton_iterations += step.iterations;
     if (!step.converged) {
       row.converged = false;
@@ -64,8 +64,9 @@ B1Run solve_b1(int slenderness, int elements, AxialStrain axial_strain) {
 B1Row run_b1(int slenderness, int elements) {
   const B1Run run = solve_b1(slenderness, elements, AxialStrain::kMinimallyConstrained);
   const B1Run standard = solve_b1(slenderness, elements, AxialStrain::kStandard);
-  return {slenderness, elements, run.l2_error, standard.l2_error, run.newton_iterations,
-          run.converged && standard.converged};
+  return {slenderness,           elements,
+          run.l2_error,          standard.l2_error,
+          run.newton_iterations, run.converged && standard.converged};
 }
 
 double b1_observed_order(double coarse_error, double fine_error, int refinement_factor) {
@@ -111,8 +112,9 @@ CaseResult verify_b1() {
   const double order = b1_observed_order(error_2, error_16, 8);
   const bool order_ok = order >= b1_bounds().minimum_order;
   result.passed = result.passed && order_ok;
-  table += fmt::format("observed order for L/R = 10 between 2 and 16 elements: {:.2f} (required >= {:.1f}){}\n",
-                       order, b1_bounds().minimum_order, order_ok ? "" : "  FAIL");
+  table += fmt::format(
+      "observed order for L/R = 10 between 2 and 16 elements: {:.2f} (required >= {:.1f}){}\n",
+      order, b1_bounds().minimum_order, order_ok ? "" : "  FAIL");
   result.json = {{"case", "b1"},
                  {"rows", rows},
                  {"order_slenderness_10", order},

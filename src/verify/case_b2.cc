@@ -1,10 +1,10 @@
 // B2, 3D line load (thesis 4.4.2): Newton iterations per load step, quadratic convergence and the
 // midpoint displacement under mesh refinement.
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include <fmt/format.h>
 
 #include "solver/cable_system.h"
 #include "solver/newton.h"
@@ -98,8 +98,10 @@ CaseResult verify_b2() {
   for (size_t i = 1; i < all.size(); ++i) {
     const Eigen::Vector3d displacement = all[i].midpoint_m - Eigen::Vector3d(500.0, 0.0, 0.0);
     const double change = (all[i].midpoint_m - all[i - 1].midpoint_m).norm() / displacement.norm();
-    changes.push_back({{"from", all[i - 1].elements}, {"to", all[i].elements}, {"relative_change", change}});
-    table += fmt::format("  {:>3} -> {:>3} elements: {:.3e}\n", all[i - 1].elements, all[i].elements, change);
+    changes.push_back(
+        {{"from", all[i - 1].elements}, {"to", all[i].elements}, {"relative_change", change}});
+    table += fmt::format("  {:>3} -> {:>3} elements: {:.3e}\n", all[i - 1].elements,
+                         all[i].elements, change);
     if (i + 1 == all.size() && change > kMaxMidpointChange) result.passed = false;
   }
   // Quadratic convergence, printed for one step of the 16-element mesh.
@@ -114,7 +116,11 @@ CaseResult verify_b2() {
   result.json = {{"case", "b2"},
                  {"rows", rows},
                  {"midpoint_changes", changes},
-                 {"residual_history", {{"elements", 16}, {"step", sixteen.history_step}, {"relative_residuals", sixteen.residual_history}, {"update_sizes", sixteen.increment_history}}},
+                 {"residual_history",
+                  {{"elements", 16},
+                   {"step", sixteen.history_step},
+                   {"relative_residuals", sixteen.residual_history},
+                   {"update_sizes", sixteen.increment_history}}},
                  {"max_iterations_per_step", kMaxAverageIterations},
                  {"passed", result.passed}};
   result.text = table;

@@ -12,8 +12,9 @@
 namespace wiresim {
 namespace {
 
-constexpr double kTipTolerance = 1e-4;            // times L (issue #2)
-constexpr double kReferenceSelfTolerance = 1e-9;  // change of the reference under refinement, times L
+constexpr double kTipTolerance = 1e-4;  // times L (issue #2)
+constexpr double kReferenceSelfTolerance =
+    1e-9;  // change of the reference under refinement, times L
 
 }  // namespace
 
@@ -37,7 +38,8 @@ CantileverRow run_cantilever(double load, int elements) {
   row.elements = elements;
   row.converged = true;
   for (int k = 1; k <= steps; ++k) {
-    const StepOutcome step = stepper.advance(u, double(k - 1) / steps, double(k) / steps, setup, constraints);
+    const StepOutcome step =
+        stepper.advance(u, double(k - 1) / steps, double(k) / steps, setup, constraints);
     row.newton_iterations += step.iterations;
     if (!step.converged) {
       row.converged = false;
@@ -57,9 +59,11 @@ CaseResult verify_cantilever() {
   result.name = "cantilever";
   result.passed = true;
   nlohmann::json rows = nlohmann::json::array();
-  std::string table = "Cantilever under a tip force: L = 1, EI = 1, EA = 1e6, 16 elements, vs extensible elastica\n";
-  table += fmt::format("{:>8} {:>9} {:>11} {:>11} {:>11} {:>11} {:>10} {:>10}\n", "PL^2/EI", "elements",
-                       "tip x", "tip y", "ref x", "ref y", "|diff|/L", "ref self");
+  std::string table =
+      "Cantilever under a tip force: L = 1, EI = 1, EA = 1e6, 16 elements, vs extensible "
+      "elastica\n";
+  table += fmt::format("{:>8} {:>9} {:>11} {:>11} {:>11} {:>11} {:>10} {:>10}\n", "PL^2/EI",
+                       "elements", "tip x", "tip y", "ref x", "ref y", "|diff|/L", "ref self");
   for (double load : {1.0, 2.0, 5.0, 10.0}) {
     const CantileverRow row = run_cantilever(load);
     const double difference = (row.tip_m - row.reference_tip_m).norm();
@@ -71,15 +75,19 @@ CaseResult verify_cantilever() {
                     {"newton_iterations", row.newton_iterations},
                     {"converged", row.converged},
                     {"tip", {row.tip_m.x(), row.tip_m.y(), row.tip_m.z()}},
-                    {"reference_tip", {row.reference_tip_m.x(), row.reference_tip_m.y(), row.reference_tip_m.z()}},
+                    {"reference_tip",
+                     {row.reference_tip_m.x(), row.reference_tip_m.y(), row.reference_tip_m.z()}},
                     {"difference", difference},
                     {"reference_refinement_change", row.reference_refinement_change_m}});
-    table += fmt::format("{:>8.1f} {:>9} {:>11.7f} {:>11.7f} {:>11.7f} {:>11.7f} {:>10.2e} {:>10.1e}{}\n", load,
-                         row.elements, row.tip_m.x(), row.tip_m.y(), row.reference_tip_m.x(),
-                         row.reference_tip_m.y(), difference, row.reference_refinement_change_m,
-                         ok ? "" : "  FAIL");
+    table += fmt::format(
+        "{:>8.1f} {:>9} {:>11.7f} {:>11.7f} {:>11.7f} {:>11.7f} {:>10.2e} {:>10.1e}{}\n", load,
+        row.elements, row.tip_m.x(), row.tip_m.y(), row.reference_tip_m.x(),
+        row.reference_tip_m.y(), difference, row.reference_refinement_change_m, ok ? "" : "  FAIL");
   }
-  result.json = {{"case", "cantilever"}, {"rows", rows}, {"tolerance", kTipTolerance}, {"passed", result.passed}};
+  result.json = {{"case", "cantilever"},
+                 {"rows", rows},
+                 {"tolerance", kTipTolerance},
+                 {"passed", result.passed}};
   result.text = table;
   return result;
 }

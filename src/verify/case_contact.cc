@@ -1,7 +1,7 @@
 // `wiresim verify b3 | b4 | mesh`: the contact benchmarks with their acceptance bounds.
-#include <fmt/format.h>
-
 #include <cmath>
+
+#include <fmt/format.h>
 
 #include "verify/contact_cases.h"
 #include "verify/verify_case.h"
@@ -9,12 +9,12 @@
 namespace wiresim {
 namespace {
 
-constexpr double kB3MaxGapError = 1e-9;     // issue #3: >= 2 contact Gauss points
-constexpr double kB4MinOrder = 3.3;         // between 4 and 32 elements
-constexpr double kB4MaxFinalError = 1e-6;   // 32 elements
+constexpr double kB3MaxGapError = 1e-9;          // issue #3: >= 2 contact Gauss points
+constexpr double kB4MinOrder = 3.3;              // between 4 and 32 elements
+constexpr double kB4MaxFinalError = 1e-6;        // 32 elements
 constexpr double kB4MaxIterationsPerStep = 4.0;  // 16 elements, 100 steps
 constexpr double kSphereMaxBalanceError = 1e-8;
-constexpr double kMeshMinOrder = 1.5;      // difference vs facet count, 16 -> 256
+constexpr double kMeshMinOrder = 1.5;  // difference vs facet count, 16 -> 256
 
 double order(double coarse, double fine, double ratio) {
   return std::log(coarse / fine) / std::log(ratio);
@@ -26,8 +26,8 @@ CaseResult verify_b3() {
   CaseResult result{"b3", true, {}, {}};
   nlohmann::json rows = nlohmann::json::array();
   std::string text = "B3 contact patch test: beam on a plane, gap must be -p/eps (thesis 5.4.1)\n";
-  text += fmt::format("{:>13} {:>9} {:>15} {:>18}\n", "gauss points", "elements",
-                      "contact points", "max rel gap error");
+  text += fmt::format("{:>13} {:>9} {:>15} {:>18}\n", "gauss points", "elements", "contact points",
+                      "max rel gap error");
   for (int points = 1; points <= 6; ++points) {
     const B3Row row = run_b3(points);
     const bool ok = row.converged && (points < 2 || row.max_rel_gap_error <= kB3MaxGapError);
@@ -40,9 +40,12 @@ CaseResult verify_b3() {
     text += fmt::format("{:>13} {:>9} {:>15} {:>18.3e}{}\n", points, row.elements,
                         row.contact_points, row.max_rel_gap_error, ok ? "" : "  FAIL");
   }
-  text += fmt::format("bound: {:.0e} for 2 or more points (one point does not integrate the "
-                      "consistent load)\n", kB3MaxGapError);
-  result.json = {{"case", "b3"}, {"rows", rows}, {"bound", kB3MaxGapError}, {"passed", result.passed}};
+  text += fmt::format(
+      "bound: {:.0e} for 2 or more points (one point does not integrate the "
+      "consistent load)\n",
+      kB3MaxGapError);
+  result.json = {
+      {"case", "b3"}, {"rows", rows}, {"bound", kB3MaxGapError}, {"passed", result.passed}};
   result.text = text;
   return result;
 }
@@ -58,13 +61,14 @@ CaseResult verify_b4() {
   for (int elements = 1; elements <= 32; elements *= 2) {
     const B4Row row = run_b4(elements);
     const B4Row thesis = run_b4(elements, 100, /*curvature_term=*/false);
-    nlohmann::json json_row = {{"elements", elements},
-                               {"l2_error", row.l2_error},
-                               {"steps", row.steps},
-                               {"newton_iterations", row.newton_iterations},
-                               {"newton_iterations_without_curvature_term", thesis.newton_iterations},
-                               {"cutbacks", row.cutbacks},
-                               {"converged", row.converged}};
+    nlohmann::json json_row = {
+        {"elements", elements},
+        {"l2_error", row.l2_error},
+        {"steps", row.steps},
+        {"newton_iterations", row.newton_iterations},
+        {"newton_iterations_without_curvature_term", thesis.newton_iterations},
+        {"cutbacks", row.cutbacks},
+        {"converged", row.converged}};
     const double per_step = double(row.newton_iterations) / row.steps;
     bool ok = row.converged;
     if (elements == 16) ok = ok && per_step <= kB4MaxIterationsPerStep;
@@ -112,29 +116,33 @@ CaseResult verify_mesh() {
                     {"newton_iterations_mesh", row.newton_iterations_mesh},
                     {"converged", row.converged}});
     text += fmt::format("{:>7} {:>12.3e} {:>7} {:>16.6f} {:>16.6f}{}\n", facets, row.difference,
-                        previous > 0.0 ? fmt::format("{:.2f}", ratio) : "", row.contact_force_mesh_N,
-                        row.contact_force_analytic_N, ok ? "" : "  FAIL");
+                        previous > 0.0 ? fmt::format("{:.2f}", ratio) : "",
+                        row.contact_force_mesh_N, row.contact_force_analytic_N, ok ? "" : "  FAIL");
     previous = row.difference;
   }
   const double mesh_order = order(first, previous, 16.0);
   result.passed = result.passed && mesh_order >= kMeshMinOrder;
-  text += fmt::format("observed order 16 -> 256 facets: {:.2f} (bound {:.1f}; geometric error "
-                      "order 2)\n", mesh_order, kMeshMinOrder);
+  text += fmt::format(
+      "observed order 16 -> 256 facets: {:.2f} (bound {:.1f}; geometric error "
+      "order 2)\n",
+      mesh_order, kMeshMinOrder);
   const SphereRow sphere = run_sphere_press();
   const bool sphere_ok = sphere.converged && sphere.balance_error <= kSphereMaxBalanceError;
   result.passed = result.passed && sphere_ok;
-  text += fmt::format("sphere: contact {:.6f} N + reactions {:.6f} N balance the load {:.1f} N to "
-                      "{:.2e} (bound {:.0e}){}\n", sphere.contact_force_N, sphere.reaction_sum_N,
-                      sphere.load_N, sphere.balance_error, kSphereMaxBalanceError,
-                      sphere_ok ? "" : "  FAIL");
+  text += fmt::format(
+      "sphere: contact {:.6f} N + reactions {:.6f} N balance the load {:.1f} N to "
+      "{:.2e} (bound {:.0e}){}\n",
+      sphere.contact_force_N, sphere.reaction_sum_N, sphere.load_N, sphere.balance_error,
+      kSphereMaxBalanceError, sphere_ok ? "" : "  FAIL");
   result.json = {{"case", "mesh"},
                  {"rows", rows},
                  {"order", mesh_order},
-                 {"sphere", {{"contact_force", sphere.contact_force_N},
-                             {"reaction_sum", sphere.reaction_sum_N},
-                             {"load", sphere.load_N},
-                             {"balance_error", sphere.balance_error},
-                             {"converged", sphere.converged}}},
+                 {"sphere",
+                  {{"contact_force", sphere.contact_force_N},
+                   {"reaction_sum", sphere.reaction_sum_N},
+                   {"load", sphere.load_N},
+                   {"balance_error", sphere.balance_error},
+                   {"converged", sphere.converged}}},
                  {"passed", result.passed}};
   result.text = text;
   return result;

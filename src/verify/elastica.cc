@@ -52,7 +52,8 @@ ElasticaSolution solve_cantilever_elastica(double length_m, double bending_stiff
   // The free-end curvature is increasing in the root curvature; the root curvature lies in
   // [-P L lambda_max / EI, 0] because |theta'(0)| = P x_tip / EI.
   auto end_curvature = [&](double k0) { return integrate(k0, length_m, m, steps).kappa; };
-  double lo = -tip_force_N * length_m * (1.0 + tip_force_N / axial_stiffness_N) / bending_stiffness_Nm2;
+  double lo =
+      -tip_force_N * length_m * (1.0 + tip_force_N / axial_stiffness_N) / bending_stiffness_Nm2;
   double hi = 0.0;
   double f_lo = end_curvature(lo);
   double f_hi = end_curvature(hi);

@@ -49,7 +49,8 @@ B4Row run_b4(int elements, int steps, bool curvature_term) {
   const StepSetup setup = [&](double tau, Constraints& c) {
     const double phi = 2.0 * kPi * tau;
     const Vec3 tangent = slerp(Vec3::UnitX(), helix_tangent, tau);
-    const Vec3 end_W(kLength + (2.0 * kPi * h - kLength) * tau, r * std::cos(phi), r * std::sin(phi));
+    const Vec3 end_W(kLength + (2.0 * kPi * h - kLength) * tau, r * std::cos(phi),
+                     r * std::sin(phi));
     c.clamp(0, start_W, tangent);
     c.clamp(elements, end_W, tangent);
   };

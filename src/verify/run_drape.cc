@@ -18,11 +18,11 @@
 namespace wiresim {
 namespace {
 
-constexpr double kLength = 1.0;          // m, from x = -0.5 to 0.5
-constexpr double kCableRadius = 0.01;    // m
-constexpr double kBodyRadius = 0.1;      // m, centred on the origin
-constexpr double kLoad = 20.0;           // N/m along -y
-constexpr double kPenalty = 1.0e6;       // N/m^2
+constexpr double kLength = 1.0;        // m, from x = -0.5 to 0.5
+constexpr double kCableRadius = 0.01;  // m
+constexpr double kBodyRadius = 0.1;    // m, centred on the origin
+constexpr double kLoad = 20.0;         // N/m along -y
+constexpr double kPenalty = 1.0e6;     // N/m^2
 constexpr int kElements = 32;
 constexpr int kLoadSteps = 10;
 

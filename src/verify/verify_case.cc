@@ -6,10 +6,13 @@ const std::vector<VerifyCase>& verify_cases() {
   static const std::vector<VerifyCase> cases = {
       {"b1", "pure bending to a quarter circle, L2 error vs mesh and slenderness", &verify_b1},
       {"b2", "3D line load, Newton iterations and mesh convergence", &verify_b2},
-      {"cantilever", "large-deflection cantilever under a tip force vs the elastica", &verify_cantilever},
+      {"cantilever", "large-deflection cantilever under a tip force vs the elastica",
+       &verify_cantilever},
       {"b3", "contact patch test: beam on a plane, exact gap", &verify_b3},
-      {"b4", "beam twisted around a cylinder into a helix, L2 error and Newton iterations", &verify_b4},
-      {"mesh", "cable draped over a tessellated vs an analytic cylinder; sphere balance", &verify_mesh},
+      {"b4", "beam twisted around a cylinder into a helix, L2 error and Newton iterations",
+       &verify_b4},
+      {"mesh", "cable draped over a tessellated vs an analytic cylinder; sphere balance",
+       &verify_mesh},
   };
   return cases;
 }

@@ -2,9 +2,10 @@
 // docs/verification.md).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace wiresim {
 

@@ -1,9 +1,9 @@
 #include "beam/beam_element.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {
@@ -25,7 +25,8 @@ TEST(BeamElement, ResidualAndTangentAreDerivativesOfTheEnergy) {
   const Section section = Section::from_stiffness(50.0, 2.0, 0.01);
   std::mt19937 rng(7);
   for (int trial = 0; trial < 6; ++trial) {
-    const AxialStrain variant = trial % 2 == 0 ? AxialStrain::kStandard : AxialStrain::kMinimallyConstrained;
+    const AxialStrain variant =
+        trial % 2 == 0 ? AxialStrain::kStandard : AxialStrain::kMinimallyConstrained;
     const BeamElement element(section, 1.3, gauss_legendre(6), variant);
     const Vec12 q = random_state(rng, 1.3);
     Vec12 r;
@@ -51,7 +52,8 @@ TEST(BeamElement, ResidualAndTangentAreDerivativesOfTheEnergy) {
 }
 
 // A rigid motion of a straight unstressed element stores no energy; a uniform stretch stores
-// EA/2 eps^2 l; a circular arc of radius rho (inextensible, tangents exact) stores about EI/2 l /rho^2.
+// EA/2 eps^2 l; a circular arc of radius rho (inextensible, tangents exact) stores about EI/2 l
+// /rho^2.
 TEST(BeamElement, EnergyOfStretchAndRigidRotation) {
   const Section section = Section::from_stiffness(100.0, 3.0, 0.01);
   const double l = 2.0;

@@ -1,14 +1,16 @@
 #include "beam/gauss_legendre.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {
 
 // Exact integral of x^k over [-1, 1].
-double monomial_integral(int k) { return (k % 2 == 1) ? 0.0 : 2.0 / (k + 1); }
+double monomial_integral(int k) {
+  return (k % 2 == 1) ? 0.0 : 2.0 / (k + 1);
+}
 
 TEST(GaussLegendre, IntegratesPolynomialsOfDegree2nMinus1Exactly) {
   for (int n = 1; n <= GaussRule::kMaxPoints; ++n) {

@@ -1,8 +1,8 @@
 #include "beam/section.h"
 
-#include <gtest/gtest.h>
-
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {

@@ -136,8 +136,8 @@ class OutputSafety : public testing::Test {
   // A rope so soft that not even the first step converges.
   fs::path write_failing_job(const std::string& name) {
     // E = 1 Pa: a clamped rope of 7.9e-5 N axial stiffness under 10 N/m cannot take its weight.
-    const fs::path path = write_job(name, ", max_cutbacks: 0, snap_iterations: 0", "0.005",
-                                    "youngs_modulus: 1");
+    const fs::path path =
+        write_job(name, ", max_cutbacks: 0, snap_iterations: 0", "0.005", "youngs_modulus: 1");
     std::string text = read(path);
     const std::string pin = "{name: a, position: [0, 0, 0]}";
     text.replace(text.find(pin), pin.size(), "{name: a, position: [0, 0, 0], tangent: [1, 0, 0]}");

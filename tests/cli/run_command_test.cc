@@ -1,13 +1,13 @@
 // `wiresim run` and `wiresim validate` as a user calls them: exit codes and what lands on disk.
-#include <gtest/gtest.h>
+#include "support/run_command.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
-#include "support/run_command.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 namespace {
@@ -159,8 +159,7 @@ render: {enabled: false}
   const CommandRun r = wiresim("run -q " + job.string() + " -o " + out.string());
   EXPECT_EQ(r.exit_code, 3) << r.out;
   for (const char* limit : {"min_bend_radius", "max_stress", "max_clamp_force"}) {
-    EXPECT_NE(r.out.find(std::string("not evaluated cable 'rope' ") + limit +
-                         " (limit "),
+    EXPECT_NE(r.out.find(std::string("not evaluated cable 'rope' ") + limit + " (limit "),
               std::string::npos)
         << r.out;
   }

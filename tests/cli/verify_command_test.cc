@@ -1,10 +1,10 @@
 // The `wiresim verify` command as users and other programs see it: exit codes and JSON.
-#include <gtest/gtest.h>
-
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
 
@@ -31,7 +31,8 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
     const std::string name = j["case"];
     const auto& row = j["rows"][0];
     if (name == "b1") {
-      EXPECT_TRUE(row.contains("slenderness") && row.contains("elements") && row.contains("l2_error"));
+      EXPECT_TRUE(row.contains("slenderness") && row.contains("elements") &&
+                  row.contains("l2_error"));
       EXPECT_TRUE(j.contains("order_slenderness_10"));
     } else if (name == "b2") {
       EXPECT_TRUE(row.contains("steps") && row.contains("newton_iterations"));

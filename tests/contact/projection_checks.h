@@ -1,12 +1,12 @@
 // Shared checks of the SurfaceProjection invariants for the contact body tests.
 #pragma once
 
-#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <algorithm>
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include "contact/contact_body.h"
 

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "contact/bvh.h"
 #include "contact/mesh_shapes.h"

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "contact/capsule.h"
 #include "projection_checks.h"
@@ -12,7 +12,9 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 // Axis along z from 0 to 2, radius 0.5.
-Capsule link() { return Capsule(Vector3d::Zero(), Vector3d(0.0, 0.0, 2.0), 0.5); }
+Capsule link() {
+  return Capsule(Vector3d::Zero(), Vector3d(0.0, 0.0, 2.0), 0.5);
+}
 
 TEST(Capsule, LateralRegionIsACylinder) {
   const SurfaceProjection s = link().project(Vector3d(0.0, 2.0, 1.5));

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "contact/body_frame.h"
 #include "contact/cylinder.h"
@@ -15,7 +15,9 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 // Axis along z from 0 to 2, radius 0.5.
-Cylinder post() { return Cylinder(Vector3d::Zero(), Vector3d(0.0, 0.0, 2.0), 0.5); }
+Cylinder post() {
+  return Cylinder(Vector3d::Zero(), Vector3d(0.0, 0.0, 2.0), 0.5);
+}
 
 TEST(Cylinder, LateralSurface) {
   const SurfaceProjection s = post().project(Vector3d(0.0, 2.0, 1.5));

@@ -1,16 +1,15 @@
-#include "contact/penalty_contact.h"
-
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <memory>
 #include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "beam/dof_layout.h"
 #include "contact/box.h"
 #include "contact/capsule.h"
 #include "contact/cylinder.h"
 #include "contact/mesh_shapes.h"
+#include "contact/penalty_contact.h"
 #include "contact/plane.h"
 #include "contact/sphere.h"
 #include "contact/triangle_mesh.h"
@@ -149,8 +148,8 @@ TEST(PenaltyContact, SmoothOnsetForceLaw) {
     std::vector<ContactSample> samples;
     contact.collect_samples(u, samples);
     ASSERT_FALSE(samples.empty());
-    const double expected = depth < 0.004 ? 1e5 * depth * depth / (2 * 0.004)
-                                          : 1e5 * (depth - 0.002);
+    const double expected =
+        depth < 0.004 ? 1e5 * depth * depth / (2 * 0.004) : 1e5 * (depth - 0.002);
     EXPECT_NEAR(samples.front().line_force_N_m, expected, 1e-9 * expected) << depth;
   }
 }

@@ -1,9 +1,9 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "contact/box.h"
 #include "contact/mesh_shapes.h"

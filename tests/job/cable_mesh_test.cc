@@ -1,9 +1,9 @@
 #include "job/cable_mesh.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {
@@ -22,7 +22,8 @@ CableSpec cable_with(double length_m, int elements, const std::vector<double>& s
 
 double longest_element(const std::vector<double>& nodes) {
   double longest = 0.0;
-  for (size_t i = 0; i + 1 < nodes.size(); ++i) longest = std::max(longest, nodes[i + 1] - nodes[i]);
+  for (size_t i = 0; i + 1 < nodes.size(); ++i)
+    longest = std::max(longest, nodes[i + 1] - nodes[i]);
   return longest;
 }
 

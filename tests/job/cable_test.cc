@@ -1,8 +1,8 @@
 // A cable's own checks: section values, attachments (order of s, tangents, reach), loads,
 // contact body references and limits.
-#include <gtest/gtest.h>
-
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 #include "job_test_support.h"
 
@@ -106,9 +106,10 @@ TEST(JobCable, StiffnessesGivenDirectlyAndMassPerLength) {
 }
 
 TEST(JobCable, OneStiffnessOverridesItsPartOfTheModulus) {
-  const Job job = parse_job(world_job_with("    youngs_modulus: 1.0e9\n",
-                                           "    youngs_modulus: 1.0e9\n    bending_stiffness: 2.0\n"),
-                            "good.yaml");
+  const Job job =
+      parse_job(world_job_with("    youngs_modulus: 1.0e9\n",
+                               "    youngs_modulus: 1.0e9\n    bending_stiffness: 2.0\n"),
+                "good.yaml");
   const CableSpec& c = job.cables[0];
   const Section section = cable_section(c);
   const double area = std::numbers::pi * c.radius_m * c.radius_m;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <regex>
 
 namespace wiresim::layering {
 namespace {
@@ -13,6 +12,20 @@ int room_index(const std::string& name) {
     if (all[i].name == name) return static_cast<int>(i);
   }
   return -1;
+}
+
+// The quoted or bracketed name of an `#include` line, or "" for any other line. Hand-parsed:
+// GCC 12's <regex> trips -Wmaybe-uninitialized under AddressSanitizer.
+std::string included_name(const std::string& line) {
+  size_t at = line.find_first_not_of(" \t");
+  if (at == std::string::npos || line[at] != '#') return "";
+  at = line.find_first_not_of(" \t", at + 1);
+  if (at == std::string::npos || line.compare(at, 7, "include") != 0) return "";
+  at = line.find_first_not_of(" \t", at + 7);
+  if (at == std::string::npos || (line[at] != '<' && line[at] != '"')) return "";
+  const size_t end = line.find(line[at] == '<' ? '>' : '"', at + 1);
+  if (end == std::string::npos || end == at + 1) return "";
+  return line.substr(at + 1, end - at - 1);
 }
 
 std::vector<std::filesystem::path> sources_below(const std::filesystem::path& folder) {
@@ -41,7 +54,6 @@ const std::vector<Room>& rooms() {
 }
 
 ScanResult scan_includes(const std::filesystem::path& source_root) {
-  static const std::regex kInclude(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
   ScanResult result;
   const std::vector<Room>& all = rooms();
   result.files_per_room.assign(all.size(), 0);
@@ -53,9 +65,8 @@ ScanResult scan_includes(const std::filesystem::path& source_root) {
       int line_number = 0;
       while (std::getline(in, text)) {
         ++line_number;
-        std::smatch match;
-        if (!std::regex_search(text, match, kInclude)) continue;
-        const std::string include = match[1];
+        const std::string include = included_name(text);
+        if (include.empty()) continue;
         const int included = room_index(include.substr(0, include.find('/')));
         if (included < 0 || include.find('/') == std::string::npos) continue;
         ++result.room_includes;

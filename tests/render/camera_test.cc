@@ -1,10 +1,10 @@
 #include "render/camera.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 namespace wiresim::render {
 namespace {

@@ -1,13 +1,15 @@
 #include "render/colormap.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace wiresim::render {
 namespace {
 
-int byte(float c) { return static_cast<int>(std::lround(c * 255.0f)); }
+int byte(float c) {
+  return static_cast<int>(std::lround(c * 255.0f));
+}
 
 // Endpoints and midpoint are matplotlib's published viridis hex codes #440154, #21918c, #fde725.
 TEST(Viridis, MatchesPublishedEndpointsAndMidpoint) {

@@ -1,10 +1,10 @@
 #include "render/png_writer.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+
+#include <gtest/gtest.h>
 
 namespace wiresim::render {
 namespace {

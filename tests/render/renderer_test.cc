@@ -1,9 +1,9 @@
 #include "render/renderer.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "render/colormap.h"
 #include "render/png_writer.h"
@@ -27,7 +27,9 @@ Scene empty_scene() {
   return s;
 }
 
-int byte(float c) { return static_cast<int>(std::lround(c * 255.0f)); }
+int byte(float c) {
+  return static_cast<int>(std::lround(c * 255.0f));
+}
 
 void expect_colour(const Rgb8& got, const Colour& want, int tolerance, const std::string& what) {
   EXPECT_NEAR(got.r, byte(want.r), tolerance) << what;
@@ -164,8 +166,8 @@ TEST_F(RendererTest, ContactsClampsAndFramesAreVisible) {
   const Camera cam = front_camera();
   const Image img = renderer_.render(s, cam);
   // The marker sits off the optical axis on a coarse unit sphere: a looser tolerance.
-  expect_colour(pixel_at(img, cam, {0.3, 0.0, 0.2}), facing(renderer_.options().contact_colour),
-                12, "contact marker");
+  expect_colour(pixel_at(img, cam, {0.3, 0.0, 0.2}), facing(renderer_.options().contact_colour), 12,
+                "contact marker");
   const Rgb8 clamp = pixel_at(img, cam, {-0.3, 0.0, 0.2});
   EXPECT_LT(clamp.r, 110);
   EXPECT_LT(std::abs(clamp.r - clamp.b), 40);

@@ -1,8 +1,8 @@
 #include "render/text_overlay.h"
 
-#include <gtest/gtest.h>
-
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 namespace wiresim::render {
 namespace {

@@ -1,20 +1,20 @@
 // Limits: the report's worst values against an independent recomputation from results.json,
 // and the exit codes and documents of a job with a tight and with a loose bend-radius limit.
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "job/load_job.h"
 #include "reports/documents.h"
-#include "sim/run.h"
 #include "sim/results_json.h"
+#include "sim/run.h"
 #include "support/run_command.h"
 
 namespace wiresim {
@@ -43,7 +43,8 @@ cables:
 trajectory: {steps: 10}
 solver: {init_steps: 10, weight_steps: 10}
 render: {enabled: false}
-limits: {min_bend_radius: )" + min_bend_radius + R"(, max_clamp_force: 1000}
+limits: {min_bend_radius: )" +
+         min_bend_radius + R"(, max_clamp_force: 1000}
 )";
 }
 
@@ -88,8 +89,8 @@ TEST_F(Limits, WorstValuesAgreeWithAnIndependentRecomputation) {
     }
     for (const auto& r : step["cables"][0]["reactions"]) {
       const auto& f = r["force"];
-      max_clamp = std::max(max_clamp, std::hypot(f[0].get<double>(), f[1].get<double>(),
-                                                 f[2].get<double>()));
+      max_clamp = std::max(max_clamp,
+                           std::hypot(f[0].get<double>(), f[1].get<double>(), f[2].get<double>()));
     }
   }
   std::ifstream rin(out / "report.json");
@@ -182,9 +183,9 @@ TEST(LimitVerdicts, AStoppedRunKeepsItsFailuresAndJudgesNoPass) {
   EXPECT_EQ(reports::describe(reports::count_checks(stopped.checks)),
             "0 of 2 limit checks passed, 1 failed, 1 not evaluated");
   const std::string line = reports::describe(clamp);
-  EXPECT_EQ(line.rfind("not evaluated cable 'rope' max_clamp_force (limit 1000 N): the run stopped",
-                       0),
-            0u)
+  EXPECT_EQ(
+      line.rfind("not evaluated cable 'rope' max_clamp_force (limit 1000 N): the run stopped", 0),
+      0u)
       << line;
   EXPECT_NE(line.find("over the converged steps the worst is"), std::string::npos) << line;
   const nlohmann::json json = reports::report_json(stopped);
@@ -199,8 +200,7 @@ TEST(LimitVerdicts, AStoppedRunKeepsItsFailuresAndJudgesNoPass) {
   EXPECT_NE(junit.find("name=\"max_clamp_force\"><error message=\"not evaluated"),
             std::string::npos)
       << junit;
-  EXPECT_NE(reports::report_markdown(stopped).find(
-                "| not evaluated | rope | max_clamp_force |"),
+  EXPECT_NE(reports::report_markdown(stopped).find("| not evaluated | rope | max_clamp_force |"),
             std::string::npos);
 }
 

@@ -1,15 +1,15 @@
 // report.html in a real browser: headless Chromium opens it without console errors and the
 // screenshot shows a page (many colours), not a blank one.
-#include <gtest/gtest.h>
-#include <png.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <png.h>
+#include <unistd.h>
 
 #include "support/run_command.h"
 
@@ -64,13 +64,16 @@ limits: {min_bend_radius: 0.02, max_clamp_force: 1000}
 )";
   int code = 0;
   run(std::string(WIRESIM_EXE) + " run -q " + (dir / "job.yaml").string() + " -o " +
-          (dir / "out").string(), &code);
+          (dir / "out").string(),
+      &code);
   ASSERT_EQ(code, 0);
   const fs::path shot = dir / "shot.png";
-  const std::string log = run(
-      "chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars --enable-logging=stderr "
-      "--v=0 --window-size=1000,1600 --screenshot=" + shot.string() + " file://" +
-          (dir / "out" / "report.html").string(), &code);
+  const std::string log =
+      run("chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars "
+          "--enable-logging=stderr "
+          "--v=0 --window-size=1000,1600 --screenshot=" +
+              shot.string() + " file://" + (dir / "out" / "report.html").string(),
+          &code);
   ASSERT_EQ(code, 0) << log;
   EXPECT_EQ(log.find("Uncaught"), std::string::npos) << log;
   EXPECT_EQ(log.find(":CONSOLE"), std::string::npos) << log;  // any console message at all

@@ -1,10 +1,10 @@
 // DhChain mechanics on small hand-derived chains: joint mapping, prismatic joints, base and tool.
 #include "robot/dh_chain.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "robot_tables.h"
 
@@ -69,9 +69,9 @@ TEST(DhChain, LinkTransformIsTheSpecMatrix) {
   const Eigen::Matrix4d T = DhChain::link_transform(j, 0.4).matrix();
   const double ct = std::cos(0.4), st = std::sin(0.4), ca = std::cos(0.7), sa = std::sin(0.7);
   Eigen::Matrix4d expected;
-  expected << ct, -st, 0, 0.3,             //
-      st * ca, ct * ca, -sa, -sa * 0.25,   //
-      st * sa, ct * sa, ca, ca * 0.25,     //
+  expected << ct, -st, 0, 0.3,            //
+      st * ca, ct * ca, -sa, -sa * 0.25,  //
+      st * sa, ct * sa, ca, ca * 0.25,    //
       0, 0, 0, 1;
   EXPECT_NEAR((T - expected).cwiseAbs().maxCoeff(), 0.0, 1e-15);
 }

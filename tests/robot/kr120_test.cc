@@ -1,7 +1,7 @@
 // KUKA KR 120 R2700 modified-DH chain against data-document poses and an independent URDF chain.
-#include <gtest/gtest.h>
-
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "robot_tables.h"
 
@@ -34,11 +34,11 @@ struct UrdfPoses {
 UrdfPoses urdf_kr210r2700extra(const Eigen::VectorXd& q) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
                         z = Eigen::Vector3d::UnitZ();
-  const Eigen::Isometry3d X_W4 = trans(0, 0, 0.675) * rot(-z, q[0]) *  // joint_a1
-                                 trans(0.350, 0, 0) * rot(y, q[1]) *   // joint_a2
-                                 trans(1.150, 0, 0) * rot(y, q[2]) *   // joint_a3
-                                 trans(0, 0, -0.041) * rot(-x, q[3]);  // joint_a4
-  const Eigen::Isometry3d X_W5 = X_W4 * trans(1.200, 0, 0) * rot(y, q[4]);  // joint_a5
+  const Eigen::Isometry3d X_W4 = trans(0, 0, 0.675) * rot(-z, q[0]) *        // joint_a1
+                                 trans(0.350, 0, 0) * rot(y, q[1]) *         // joint_a2
+                                 trans(1.150, 0, 0) * rot(y, q[2]) *         // joint_a3
+                                 trans(0, 0, -0.041) * rot(-x, q[3]);        // joint_a4
+  const Eigen::Isometry3d X_W5 = X_W4 * trans(1.200, 0, 0) * rot(y, q[4]);   // joint_a5
   const Eigen::Isometry3d X_W6 = X_W5 * trans(0.215, 0, 0) * rot(-x, q[5]);  // joint_a6
   return {X_W5, X_W6};
 }
@@ -61,7 +61,8 @@ TEST(Kr120, ZeroPoseFlangeFromDataDocumentAndFlangeFrameConvention) {
   EXPECT_NEAR((X_W6.translation() - Eigen::Vector3d(2.915, 0, 0.634)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((X_W6.linear().col(2) - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((X_W6.linear().col(0) - Eigen::Vector3d(0, 0, 1)).norm(), 0.0, 1e-12);
-  // Frame 2's z axis is the A2 axis pointing to the robot's right, -y_URDF (robots.md 1.3, frame 2).
+  // Frame 2's z axis is the A2 axis pointing to the robot's right, -y_URDF (robots.md 1.3, frame
+  // 2).
   const std::vector<Eigen::Isometry3d> X_WL = robot.link_poses(Eigen::VectorXd::Zero(6));
   EXPECT_NEAR((X_WL[2].linear().col(2) - Eigen::Vector3d(0, -1, 0)).norm(), 0.0, 1e-12);
 }

@@ -9,8 +9,12 @@
 
 namespace wiresim::test {
 
-constexpr double deg(double degrees) { return degrees * std::numbers::pi / 180.0; }
-constexpr double mm(double millimetres) { return millimetres * 1e-3; }
+constexpr double deg(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
+constexpr double mm(double millimetres) {
+  return millimetres * 1e-3;
+}
 
 inline DhJoint revolute(const char* name, double a_prev_mm, double alpha_prev_deg, double d_mm,
                         double sign, double offset_deg, double lower_deg, double upper_deg,

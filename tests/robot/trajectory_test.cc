@@ -1,9 +1,9 @@
 // Trajectory interpolation against closed-form cubics and the default KR 120 job.
 #include "robot/trajectory.h"
 
-#include <gtest/gtest.h>
-
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "robot_tables.h"
 
@@ -75,8 +75,7 @@ TEST(Trajectory, SingleWaypointHolds) {
 TEST(Trajectory, ValidationReportsEveryProblem) {
   EXPECT_FALSE(validate_waypoints({}).empty());
   const std::vector<Waypoint> bad = {
-      {0.0, vec({0.0, 0.0})}, {1.0, vec({1.0, 0.0})}, {1.0, vec({2.0, 0.0})},
-      {0.5, vec({1.0})}};
+      {0.0, vec({0.0, 0.0})}, {1.0, vec({1.0, 0.0})}, {1.0, vec({2.0, 0.0})}, {0.5, vec({1.0})}};
   const std::vector<std::string> errors = validate_waypoints(bad);
   ASSERT_EQ(errors.size(), 3u);
   EXPECT_NE(errors[0].find("waypoint 2"), std::string::npos);
@@ -89,8 +88,12 @@ TEST(Trajectory, ValidationReportsEveryProblem) {
 
 // q(t) = 3 t^2 - 2 t^3 has q'(0) = q'(1) = 0, so the clamped spline through any samples of it on
 // [0, 1] must reproduce it exactly (the clamped cubic spline is exact for cubics).
-double smoothstep(double t) { return 3 * t * t - 2 * t * t * t; }
-double smoothstep_rate(double t) { return 6 * t - 6 * t * t; }
+double smoothstep(double t) {
+  return 3 * t * t - 2 * t * t * t;
+}
+double smoothstep_rate(double t) {
+  return 6 * t - 6 * t * t;
+}
 
 TEST(TrajectorySpline, ReproducesACubicWithZeroEndSlopes) {
   std::vector<Waypoint> w;

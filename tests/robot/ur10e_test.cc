@@ -1,7 +1,7 @@
 // UR10e: modified-DH table against UR's official standard-DH table and the data document.
-#include <gtest/gtest.h>
-
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "robot_tables.h"
 

@@ -1,8 +1,8 @@
 #include "sim/attachment_clearance.h"
 
-#include <gtest/gtest.h>
-
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "job/load_job.h"
 

@@ -1,9 +1,9 @@
 // The example robot jobs run, and no converged step lets the cable sink into a link deeper than
 // its own radius (issue #4).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "job/load_job.h"
 #include "sim/run.h"
@@ -67,8 +67,8 @@ TEST(ConfigsRun, B4JobEndsOnTheAnalyticHelix) {
   double worst = 0.0;
   for (size_t i = 0; i < nodes.size(); ++i) {
     const double phi = 2.0 * M_PI * double(i) / double(nodes.size() - 1);
-    worst = std::max(worst, (nodes[i] - Eigen::Vector3d(h * phi, r * std::cos(phi),
-                                                        r * std::sin(phi))).norm());
+    worst = std::max(
+        worst, (nodes[i] - Eigen::Vector3d(h * phi, r * std::cos(phi), r * std::sin(phi))).norm());
   }
   EXPECT_LT(worst, 2e-6);  // 16 elements; 4.7e-7 m measured
 }

@@ -1,12 +1,12 @@
 // The run pipeline on jobs whose answers are known independently.
 #include "sim/run.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "job/load_job.h"
 #include "sim/results_json.h"
@@ -74,7 +74,8 @@ TEST(Run, HangingRopeIsACatenary) {
 
 TEST(Run, TooCoarseStepsStillFinishThroughCutbacks) {
   // One step for a large swing of the end: Newton cannot make it at once, the cutback can.
-  const std::string path = R"(path: [{time: 0, position: [1, 0, 0]}, {time: 1, position: [0.2, 0.3, 0.6]}])";
+  const std::string path =
+      R"(path: [{time: 0, position: [1, 0, 0]}, {time: 1, position: [0.2, 0.3, 0.6]}])";
   const Job job = parse_job(rope_job(path, "trajectory: {steps: 1}\n"), "rope.yaml");
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
@@ -84,9 +85,9 @@ TEST(Run, TooCoarseStepsStillFinishThroughCutbacks) {
 }
 
 TEST(Run, AFailingStepKeepsEveryConvergedStep) {
-  const std::string path = R"(path: [{time: 0, position: [1, 0, 0]}, {time: 1, position: [0.2, 0.3, 0.6]}])";
-  const Job job = parse_job(
-      rope_job(path, "trajectory: {steps: 1}\n") + "", "rope.yaml");
+  const std::string path =
+      R"(path: [{time: 0, position: [1, 0, 0]}, {time: 1, position: [0.2, 0.3, 0.6]}])";
+  const Job job = parse_job(rope_job(path, "trajectory: {steps: 1}\n") + "", "rope.yaml");
   Job strict = job;
   // Without cutbacks the mounting (the rope's ends come 0.2 m closer in 10 steps while it
   // hangs) cannot converge; the weight steps on the straight rope can.

@@ -114,7 +114,7 @@ cables:
 solver: {init_steps: 4, weight_steps: 2}
 render: {enabled: false}
 )",
-                            "arm.yaml");
+                      "arm.yaml");
   job.trajectory.waypoints.back().time = 1e308;
   const RunResult result = run_job(job);
   ASSERT_FALSE(result.summary.ok);

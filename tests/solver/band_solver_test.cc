@@ -1,15 +1,16 @@
 #include "solver/band_solver.h"
 
-#include <gtest/gtest.h>
+#include <random>
 
 #include <Eigen/Dense>
-#include <random>
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {
 
 // A random symmetric band matrix; `shift` moves its spectrum (large: positive definite).
-SymmetricBandMatrix random_band(int n, int kd, double shift, std::mt19937& rng, Eigen::MatrixXd& dense) {
+SymmetricBandMatrix random_band(int n, int kd, double shift, std::mt19937& rng,
+                                Eigen::MatrixXd& dense) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   SymmetricBandMatrix band(n, kd);
   dense = Eigen::MatrixXd::Zero(n, n);
@@ -35,7 +36,8 @@ TEST(BandSolver, MatchesDenseSolveAndCountsNegativeEigenvalues) {
     solver.solve(b);
     EXPECT_LT((b - expected).norm() / expected.norm(), 1e-10) << "shift " << shift;
     if (solver.negative_eigenvalues() >= 0) {
-      const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
+      const Eigen::VectorXd eig =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
       EXPECT_EQ(solver.negative_eigenvalues(), (eig.array() < 0.0).count()) << "shift " << shift;
     }
   }

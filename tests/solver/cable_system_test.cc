@@ -1,9 +1,9 @@
 #include "solver/cable_system.h"
 
-#include <gtest/gtest.h>
+#include <random>
 
 #include <Eigen/Dense>
-#include <random>
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {

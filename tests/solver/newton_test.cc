@@ -1,12 +1,12 @@
 #include "solver/newton.h"
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <new>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 #include "solver/step_control.h"
 
@@ -20,12 +20,17 @@ std::atomic<long> g_allocations{0};
 }  // namespace
 
 void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (g_counting.load(std::memory_order_relaxed))
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace wiresim {
 namespace {
@@ -52,7 +57,9 @@ struct Cantilever {
     StepController stepper(newton, model.dofs());
     const StepSetup setup = [&](double f, Constraints&) { system.set_loads(loads, f); };
     for (int k = 1; k <= steps; ++k) {
-      if (!stepper.advance(u, double(k - 1) / steps, double(k) / steps, setup, constraints).converged) return false;
+      if (!stepper.advance(u, double(k - 1) / steps, double(k) / steps, setup, constraints)
+               .converged)
+        return false;
     }
     return true;
   }
@@ -64,7 +71,8 @@ struct Cantilever {
 TEST(Newton, ClampInAnyDirectionIsObjective) {
   Cantilever reference(Mat3::Identity(), 3.0);
   ASSERT_TRUE(reference.solve(6));
-  const Mat3 rotation = Eigen::AngleAxisd(1.1, Vec3(0.3, -0.7, 0.5).normalized()).toRotationMatrix();
+  const Mat3 rotation =
+      Eigen::AngleAxisd(1.1, Vec3(0.3, -0.7, 0.5).normalized()).toRotationMatrix();
   Cantilever rotated(rotation, 3.0);
   ASSERT_TRUE(rotated.solve(6));
   const Vec3 origin(0.3, -0.2, 0.1);
@@ -107,9 +115,11 @@ TEST(Newton, TurningClampsReachTheCircularArc) {
       c.clamp(node, arc(kappa, s), Vec3(std::cos(kappa * s), std::sin(kappa * s), 0.0));
     }
   };
-  for (int k = 1; k <= 10; ++k) ASSERT_TRUE(stepper.advance(u, (k - 1) / 10.0, k / 10.0, setup, constraints).converged);
+  for (int k = 1; k <= 10; ++k)
+    ASSERT_TRUE(stepper.advance(u, (k - 1) / 10.0, k / 10.0, setup, constraints).converged);
   for (int node = 0; node < model.nodes(); ++node) {
-    EXPECT_LT((u.segment<3>(kDofsPerNode * node) - arc(final_curvature, model.node_s(node))).norm(), 1e-6)
+    EXPECT_LT((u.segment<3>(kDofsPerNode * node) - arc(final_curvature, model.node_s(node))).norm(),
+              1e-6)
         << "node " << node;
   }
   // Hermite interpolation of a circle: curvature error O(h^2) at 0.15 rad per element.

@@ -1,8 +1,8 @@
 #include "solver/step_control.h"
 
-#include <gtest/gtest.h>
-
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {
@@ -88,8 +88,7 @@ class SnapThrough : public ::testing::Test {
     return u;
   }
 
-  StepOutcome press(NewtonSolver& newton, const StepControlSettings& control,
-                    Eigen::VectorXd& u) {
+  StepOutcome press(NewtonSolver& newton, const StepControlSettings& control, Eigen::VectorXd& u) {
     Loads down;
     down.point_forces.push_back({kCrown, Vec3(0.0, 0.0, -kForce_N)});
     StepController stepper(newton, model.dofs(), control);

@@ -2,10 +2,10 @@
 // exit code: how the CLI, report and compare tests drive the real `wiresim` executable.
 #pragma once
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <string>
+
+#include <sys/wait.h>
 
 namespace wiresim::test_support {
 

@@ -1,6 +1,7 @@
+#include "verify/b1.h"
+
 #include <gtest/gtest.h>
 
-#include "verify/b1.h"
 #include "verify/verify_case.h"
 
 namespace wiresim {

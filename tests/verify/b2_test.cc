@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
+#include "verify/b2.h"
 
 #include <cmath>
 
-#include "verify/b2.h"
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {

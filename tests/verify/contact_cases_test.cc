@@ -1,10 +1,10 @@
 // The contact benchmarks (B3, B4: thesis 5.4; docs/verification.md) and the mesh comparison,
 // with issue #3's bounds.
-#include <gtest/gtest.h>
+#include "verify/contact_cases.h"
 
 #include <cmath>
 
-#include "verify/contact_cases.h"
+#include <gtest/gtest.h>
 
 namespace wiresim {
 namespace {
