@@ -310,41 +310,38 @@ void check_results_fit_meshes(const Job& job, const RunResult& result,
 
 }  // namespace
 
-std::vector<std::pair<std::string, int>> contact_sheet_steps(const RunResult& result) {
+std::vector<std::pair<std::string, int>> contact_sheet_steps(const Job& job,
+                                                             const RunResult& result) {
   std::vector<std::pair<std::string, int>> keys;
+  std::vector<std::vector<double>> node_s;
+  for (const CableSpec& cable : job.cables) node_s.push_back(cable_node_s(cable));
   int first = -1;
   int last = -1;
   int stress = -1;
   int radius = -1;
   int contact = -1;
   int clamp = -1;
-  CableStepWorst best;
-  best.max_stress_Pa = -1.0;
-  best.max_contact_line_force_N_m = 0.0;
-  best.max_clamp_force_N = -1.0;
+  double max_stress_Pa = -1.0;
+  double min_bend_radius_m = std::numeric_limits<double>::infinity();
+  double max_contact_force_N_m = 0.0;
+  double max_clamp_force_N = -1.0;
   for (size_t i = 0; i < result.steps.size(); ++i) {
     const StepResult& step = result.steps[i];
     if (step.phase != Phase::kMotion) continue;
     if (first < 0) first = static_cast<int>(i);
     last = static_cast<int>(i);
-    for (const CableStepResult& c : step.cables) {
-      const CableStepWorst w = worst_of(c);
-      if (w.max_stress_Pa > best.max_stress_Pa) {
-        best.max_stress_Pa = w.max_stress_Pa;
-        stress = static_cast<int>(i);
-      }
-      if (w.min_bend_radius_m < best.min_bend_radius_m) {
-        best.min_bend_radius_m = w.min_bend_radius_m;
-        radius = static_cast<int>(i);
-      }
-      if (w.max_contact_line_force_N_m > best.max_contact_line_force_N_m) {
-        best.max_contact_line_force_N_m = w.max_contact_line_force_N_m;
-        contact = static_cast<int>(i);
-      }
-      if (w.max_clamp_force_N > best.max_clamp_force_N) {
-        best.max_clamp_force_N = w.max_clamp_force_N;
-        clamp = static_cast<int>(i);
-      }
+    for (size_t c = 0; c < step.cables.size() && c < job.cables.size(); ++c) {
+      const CableStepMetrics m = cable_step_metrics(job.cables[c], step, step.cables[c], node_s[c]);
+      const auto take = [i](double value, double& best, int& at, bool smaller) {
+        if (smaller ? value < best : value > best) {
+          best = value;
+          at = static_cast<int>(i);
+        }
+      };
+      take(m.max_stress_Pa.value, max_stress_Pa, stress, false);
+      take(m.min_bend_radius_m.value, min_bend_radius_m, radius, true);
+      take(m.max_contact_force_N_m.value, max_contact_force_N_m, contact, false);
+      take(m.max_clamp_force_N.value, max_clamp_force_N, clamp, false);
     }
   }
   if (first < 0) return keys;
@@ -406,7 +403,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
   }
 
   // Contact sheet: the key steps at half size in a grid of 3 columns, labelled.
-  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(result);
+  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(job, result);
   if (!keys.empty()) {
     const int tile_w = std::max(spec.width / 2, 16);
     const int tile_h = std::max(spec.height / 2, 16);

@@ -38,6 +38,8 @@ FramesSummary render_frames(const Job& job, const RunResult& result,
 // motion step and the motion step where each quantity is worst (stress, bend radius, contact
 // force, clamp force); a quantity no step has (no contact, a cable straight throughout) is left
 // out. Empty without motion steps.
-[[nodiscard]] std::vector<std::pair<std::string, int>> contact_sheet_steps(const RunResult& result);
+// The values are the simulation's per-step metrics (sim/step_metrics.h), as in the report.
+[[nodiscard]] std::vector<std::pair<std::string, int>> contact_sheet_steps(const Job& job,
+                                                                           const RunResult& result);
 
 }  // namespace wiresim::render

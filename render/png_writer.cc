@@ -1,11 +1,14 @@
 #include "render/png_writer.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 
 #include <png.h>
 #include <zlib.h>
+
+#include "sim/output_error.h"
 
 namespace wiresim::render {
 namespace {
@@ -71,11 +74,12 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
 void write_png(const Image& image, const std::string& path, const PngOptions& options) {
   const std::vector<std::uint8_t> bytes = encode_png(image, options);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), std::fclose);
-  if (!file) throw std::runtime_error("render: cannot open '" + path + "' for writing");
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size() ||
-      std::fclose(file.release()) != 0) {
-    throw std::runtime_error("render: writing '" + path + "' failed");
+  // An I/O failure is the file system's (exit 4 with the path and the reason), not the render's.
+  if (!file) throw OutputError(path, "create", errno);
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
+    throw OutputError(path, "write", errno);
   }
+  if (std::fclose(file.release()) != 0) throw OutputError(path, "write", errno);
 }
 
 PngEncoderPool::PngEncoderPool(int threads, std::size_t capacity, PngOptions options)

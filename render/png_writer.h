@@ -28,8 +28,9 @@ struct PngOptions {
 [[nodiscard]] std::vector<std::uint8_t> encode_png(const Image& image,
                                                    const PngOptions& options = {});
 
-// encode_png written to path (created or truncated). Throws std::runtime_error naming the path
-// when it cannot be written. Atomic replacement, if wanted, is the caller's business.
+// encode_png written to path (created or truncated). Throws OutputError (sim/output_error.h)
+// naming the path and the reason when it cannot be written. Atomic replacement, if wanted, is the
+// caller's business.
 void write_png(const Image& image, const std::string& path, const PngOptions& options = {});
 
 // Encodes and writes PNGs on `threads` workers. submit() blocks while `capacity` images are

@@ -116,11 +116,7 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
 }
 
 std::optional<double> min_bend_radius_limit_m(const CableSpec& cable) {
-  if (cable.limits.min_bend_radius_m) return cable.limits.min_bend_radius_m;
-  if (cable.limits.min_bend_radius_diameters) {
-    return *cable.limits.min_bend_radius_diameters * 2.0 * cable.radius_m;
-  }
-  return std::nullopt;
+  return cable.limits.min_bend_radius_m;  // "10d" is resolved by the loader
 }
 
 bool all_passed(const std::vector<LimitCheck>& checks) {

@@ -8,36 +8,14 @@
 
 #include "job/job.h"
 #include "sim/run.h"
+#include "sim/step_metrics.h"
 
 namespace wiresim::reports {
 
-// One quantity at one step: its worst value along the cable and where.
-struct WorstPoint {
-  double value = 0.0;
-  double s_m = 0.0;  // arc length along the cable
-  // Contact: the body. Clamp: the attachment. Along the cable: the attachment within half an
-  // element, else the span between two ("upper_arm - forearm", "start"/"end" past the last).
-  std::string where;
-};
-
-// The quantities of one cable at one motion step.
-struct CableStepMetrics {
-  int step = 0;  // StepResult::index
-  double time_s = 0.0;
-  WorstPoint max_stress_Pa;
-  WorstPoint max_axial_stress_Pa;
-  WorstPoint max_bending_stress_Pa;
-  WorstPoint max_strain;         // |axial strain|
-  WorstPoint min_bend_radius_m;  // value = +infinity when straight everywhere
-  WorstPoint max_contact_force_N_m;
-  WorstPoint max_clamp_force_N;
-  WorstPoint max_clamp_moment_Nm;
-  WorstPoint max_tautness;  // chord / cable length of the tautest attachment span
-  std::vector<std::pair<std::string, double>> contact_force_per_body_N;  // total, by body
-  int iterations = 0;
-  int cutbacks = 0;
-  bool unstable = false;
-};
+// The per-step quantities are the simulation's own (sim/step_metrics.h): steps.csv, the summary,
+// the report and the frames all judge by the same numbers.
+using wiresim::CableStepMetrics;
+using wiresim::WorstPoint;
 
 struct CableMetrics {
   std::string cable;

@@ -24,6 +24,7 @@
 #include "sim/job_json.h"
 #include "sim/motion.h"
 #include "sim/output_dir.h"
+#include "sim/output_error.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
 
@@ -163,6 +164,8 @@ int run_run(const RunOptions& options) {
       for (const std::string& warning : frames.warnings) {
         render_line += fmt::format("  warning            {}\n", warning);
       }
+    } catch (const OutputError&) {
+      throw;  // the disk, not the picture: exit 4 like every other write
     } catch (const std::exception& e) {
       render_line = fmt::format("  frames             none: {}\n", e.what());
     }
@@ -172,7 +175,10 @@ int run_run(const RunOptions& options) {
   if (std::ifstream sheet(staged.path() / "contact_sheet.png", std::ios::binary); sheet) {
     key_frames.assign(std::istreambuf_iterator<char>(sheet), {});
   }
-  staged.write_file("report.json", reports::report_json(report).dump(1) + "\n");
+  // Names are checked UTF-8 by the loader; replace, never throw, should one slip through.
+  staged.write_file("report.json", reports::report_json(report).dump(
+                                       1, ' ', false, nlohmann::json::error_handler_t::replace) +
+                                       "\n");
   staged.write_file("report.md", reports::report_markdown(report));
   staged.write_file("junit.xml", reports::junit_xml(report));
   std::optional<reports::Baseline> baseline;

@@ -27,7 +27,9 @@ int run_verify(const VerifyOptions& options) {
     const CaseResult result = c.run();
     all_passed = all_passed && result.passed;
     if (options.json) {
-      std::printf("%s\n", result.json.dump().c_str());
+      std::printf(
+          "%s\n",
+          result.json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     } else {
       std::printf("%s%s: %s\n\n", result.text.c_str(), c.name, result.passed ? "PASS" : "FAIL");
     }

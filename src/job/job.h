@@ -101,14 +101,14 @@ struct ContactSpec {
   double penalty_N_m2 = 1.0e6;      // epsilon_c: line force per unit penetration, N/m / m
   std::vector<std::string> bodies;  // names; empty = every body in the job
   bool curvature_term = true;       // the dn/dr term of the tangent (thesis: off)
-  // Width of the smooth onset of the penalty force, m (ContactSettings::smoothing_m); < 0 =
-  // automatic, a quarter of the cable radius; 0 = the thesis' law (force eps <g>).
-  double smoothing_m = -1.0;
+  // Width of the smooth onset of the penalty force, m (ContactSettings::smoothing_m); 0 = the
+  // thesis' law (force eps <g>). The loader resolves "auto" to a quarter of the cable radius.
+  double smoothing_m = 0.0;
   int gauss_points = 0;  // 0 = the beam's rule
   // Gauss points within this arc length of a clamp or pin are ignored: a clamp sitting on a link
-  // surface must not fight it (docs/robots.md 1.4). Default (< 0): the two elements that
-  // meet at the attachment's node.
-  double ignore_near_attachments_m = -1.0;
+  // surface must not fight it (docs/robots.md 1.4). Unset ("auto"): the two elements that
+  // meet at the attachment's node, whatever their length.
+  std::optional<double> ignore_near_attachments_m;
 };
 
 // Pass/fail limits (reports/). Every field optional; unset = not checked.
@@ -170,9 +170,9 @@ struct SolverSpec {
   int snap_iterations = 1000;
   double residual_tolerance = 1.0e-8;   // relative to the force scale (see solver/newton.h)
   double increment_tolerance = 1.0e-6;  // relative to the cable length
-  // Largest element-midpoint displacement per Newton iteration, m. < 0 = automatic (the
-  // smallest body's feature size); 0 = off.
-  double max_increment_m = -1.0;
+  // Largest element-midpoint displacement per Newton iteration, m; +infinity = "off". Unset
+  // ("auto"): the smallest feature size of the bodies in contact, per solve (solver/newton.h).
+  std::optional<double> max_increment_m;
 };
 
 enum class ColourField { kStress, kBendUtilisation, kAxialStrain, kContactForce };

@@ -13,8 +13,8 @@
 namespace wiresim::job_detail {
 namespace {
 
-ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& cc) {
-  ContactSpec c;
+// `c` holds the defaults, "auto" values resolved.
+ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& cc, ContactSpec c) {
   const MapReader map(ctx.diag, value,
                       {"enabled", "penalty", "bodies", "curvature_term", "gauss_points",
                        "ignore_near_attachments", "smoothing"});
@@ -198,7 +198,9 @@ std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size
                        "ends (the mesh has a node at every attachment): use at least {}",
                        cable.elements, cable_spans(cable), cable_spans(cable)));
   }
-  if (const auto v = map.get("contact")) cable.contact = parse_contact(ctx, *v, cc);
+  // "auto" values are resolved here, once; job.json shows them as the run uses them.
+  cable.contact.smoothing_m = 0.25 * cable.radius_m;
+  if (const auto v = map.get("contact")) cable.contact = parse_contact(ctx, *v, cc, cable.contact);
   if (const auto v = map.get("loads")) parse_loads(ctx, *v, length, cable);
   cable.limits = cc.job_limits;
   if (const auto v = map.get("limits")) cable.limits = parse_limits(ctx, *v, cc.job_limits);

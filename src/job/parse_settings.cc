@@ -35,9 +35,9 @@ SolverSpec parse_solver(Context& ctx, const Value& value) {
   }
   if (const auto v = map.get("max_increment")) {
     if (v->is_word("auto")) {
-      s.max_increment_m = -1.0;
+      s.max_increment_m.reset();
     } else if (v->is_word("off")) {
-      s.max_increment_m = 0.0;
+      s.max_increment_m = std::numeric_limits<double>::infinity();
     } else if (v->is_number()) {
       if (const auto d = positive_number(ctx.diag, v, ctx.units.size())) s.max_increment_m = *d;
     } else {

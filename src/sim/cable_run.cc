@@ -16,13 +16,7 @@ NewtonSettings newton_settings(const SolverSpec& solver) {
   settings.max_iterations = solver.max_iterations;
   settings.residual_tolerance = solver.residual_tolerance;
   settings.increment_tolerance = solver.increment_tolerance;
-  if (solver.max_increment_m < 0.0) {
-    settings.max_increment_m = NewtonSettings::kAutomatic;
-  } else if (solver.max_increment_m == 0.0) {
-    settings.max_increment_m = std::numeric_limits<double>::infinity();
-  } else {
-    settings.max_increment_m = solver.max_increment_m;
-  }
+  settings.max_increment_m = solver.max_increment_m.value_or(NewtonSettings::kAutomatic);
   return settings;
 }
 
@@ -55,21 +49,20 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
         spec.contact.gauss_points > 0 ? spec.contact.gauss_points : spec.gauss_points;
     settings.cable_radius_m = spec.radius_m;
     settings.curvature_term = spec.contact.curvature_term;
-    settings.smoothing_m =
-        spec.contact.smoothing_m < 0.0 ? 0.25 * spec.radius_m : spec.contact.smoothing_m;
+    settings.smoothing_m = spec.contact.smoothing_m;
     contact_ = std::make_unique<PenaltyContact>(model_->node_arc_lengths(), settings);
     contact_->set_bodies(touched);
     // A clamp sitting on a link's surface must not fight it: no contact next to attachments
     // (by default on the elements that meet at the attachment's node).
-    const double ignore = spec.contact.ignore_near_attachments_m;
+    const std::optional<double> ignore = spec.contact.ignore_near_attachments_m;
     const double slack = 1e-9 * model_->shortest_element_length();
     for (int e = 0; e < model_->elements(); ++e) {
       for (size_t a = 0; a < nodes_.size(); ++a) {
         const bool next_to = e == nodes_[a] - 1 || e == nodes_[a];
         const double s_a = spec.attachments[a].s_m;
-        const bool within = ignore >= 0.0 && model_->node_s(e) < s_a + ignore - slack &&
-                            model_->node_s(e + 1) > s_a - ignore + slack;
-        if (ignore < 0.0 ? next_to : within) contact_->set_element_active(e, false);
+        const bool within = ignore && model_->node_s(e) < s_a + *ignore - slack &&
+                            model_->node_s(e + 1) > s_a - *ignore + slack;
+        if (ignore ? within : next_to) contact_->set_element_active(e, false);
       }
     }
     system_->set_contact(contact_.get());

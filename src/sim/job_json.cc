@@ -241,15 +241,15 @@ Json cable_json(const CableSpec& c, const FileUnits& u) {
   out["attachments"] = attachments;
   const ContactSpec& k = c.contact;
   // The automatic values the simulation uses (sim/cable_run.cc), where one number says it.
-  Json contact{{"enabled", k.enabled},
-               {"penalty", k.penalty_N_m2},
-               {"bodies", k.bodies.empty() ? Json("all") : Json(k.bodies)},
-               {"curvature_term", k.curvature_term},
-               {"gauss_points", k.gauss_points > 0 ? k.gauss_points : c.gauss_points},
-               {"ignore_near_attachments", k.ignore_near_attachments_m < 0.0
-                                               ? Json("auto")
-                                               : Json(length(k.ignore_near_attachments_m, u))},
-               {"smoothing", length(k.smoothing_m < 0.0 ? 0.25 * c.radius_m : k.smoothing_m, u)}};
+  Json contact{
+      {"enabled", k.enabled},
+      {"penalty", k.penalty_N_m2},
+      {"bodies", k.bodies.empty() ? Json("all") : Json(k.bodies)},
+      {"curvature_term", k.curvature_term},
+      {"gauss_points", k.gauss_points > 0 ? k.gauss_points : c.gauss_points},
+      {"ignore_near_attachments",
+       !k.ignore_near_attachments_m ? Json("auto") : Json(length(*k.ignore_near_attachments_m, u))},
+      {"smoothing", length(k.smoothing_m, u)}};
   out["contact"] = contact;
   Json line = Json::array();
   for (const LineLoadSpec& l : c.line_loads) line.push_back(vec(l.force_per_length_N_m));
@@ -263,16 +263,17 @@ Json cable_json(const CableSpec& c, const FileUnits& u) {
 }
 
 Json solver_json(const SolverSpec& s, const FileUnits& u) {
-  return Json{{"init_steps", s.init_steps},
-              {"weight_steps", s.weight_steps},
-              {"max_iterations", s.max_iterations},
-              {"max_cutbacks", s.max_cutbacks},
-              {"snap_iterations", s.snap_iterations},
-              {"residual_tolerance", s.residual_tolerance},
-              {"increment_tolerance", s.increment_tolerance},
-              {"max_increment", s.max_increment_m < 0.0    ? Json("auto")
-                                : s.max_increment_m == 0.0 ? Json("off")
-                                                           : Json(length(s.max_increment_m, u))}};
+  return Json{
+      {"init_steps", s.init_steps},
+      {"weight_steps", s.weight_steps},
+      {"max_iterations", s.max_iterations},
+      {"max_cutbacks", s.max_cutbacks},
+      {"snap_iterations", s.snap_iterations},
+      {"residual_tolerance", s.residual_tolerance},
+      {"increment_tolerance", s.increment_tolerance},
+      {"max_increment", !s.max_increment_m               ? Json("auto")
+                        : std::isinf(*s.max_increment_m) ? Json("off")
+                                                         : Json(length(*s.max_increment_m, u))}};
 }
 
 const char* field_name(ColourField f) {

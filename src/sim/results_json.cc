@@ -113,14 +113,16 @@ std::string steps_csv(const Job& job, const RunResult& result) {
         c.name);
   }
   out += "\n";
+  std::vector<std::vector<double>> node_s;
+  for (const CableSpec& c : job.cables) node_s.push_back(cable_node_s(c));
   for (const StepResult& step : result.steps) {
     out += fmt::format("{},{:.9g},{},{},{}", step.index, step.time_s, phase_name(step.phase),
                        step.iterations, step.cutbacks);
-    for (const CableStepResult& c : step.cables) {
-      const CableStepWorst w = worst_of(c);
-      out +=
-          fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", w.max_stress_Pa, w.min_bend_radius_m,
-                      w.max_axial_strain, w.max_contact_line_force_N_m, w.max_clamp_force_N);
+    for (size_t c = 0; c < step.cables.size() && c < job.cables.size(); ++c) {
+      const CableStepMetrics m = cable_step_metrics(job.cables[c], step, step.cables[c], node_s[c]);
+      out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", m.max_stress_Pa.value,
+                         m.min_bend_radius_m.value, m.max_strain.value,
+                         m.max_contact_force_N_m.value, m.max_clamp_force_N.value);
     }
     out += "\n";
   }

@@ -1,23 +1,49 @@
-// The worst values of one cable at one step: what steps.csv and the run summary show.
+// The worst values of one cable at one step, and where along the cable they are: the one
+// computation behind steps.csv, the run summary, the report and the frames' key steps.
 #pragma once
 
-#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "job/job.h"
 #include "sim/step_result.h"
 
 namespace wiresim {
 
-struct CableStepWorst {
-  double max_stress_Pa = 0.0;
-  double min_bend_radius_m = std::numeric_limits<double>::infinity();
-  double max_axial_strain = 0.0;  // |strain|
-  double max_contact_line_force_N_m = 0.0;
-  std::string max_contact_body;  // empty without contact
-  double max_clamp_force_N = 0.0;
-  double max_penetration_m = 0.0;  // max -gap over contact points, >= 0
+// One quantity at one step: its worst value along the cable and where.
+struct WorstPoint {
+  double value = 0.0;
+  double s_m = 0.0;  // arc length along the cable
+  // Contact: the body. Clamp: the attachment. Along the cable: the attachment within half an
+  // element, else the span between two ("upper_arm - forearm", "start"/"end" past the last).
+  std::string where;
 };
 
-[[nodiscard]] CableStepWorst worst_of(const CableStepResult& cable);
+// The quantities of one cable at one step. A NaN anywhere along the cable wins and stays: a
+// value that cannot be judged must not hide behind its neighbours.
+struct CableStepMetrics {
+  int step = 0;  // StepResult::index
+  double time_s = 0.0;
+  WorstPoint max_stress_Pa;
+  WorstPoint max_axial_stress_Pa;
+  WorstPoint max_bending_stress_Pa;
+  WorstPoint max_strain;         // |axial strain|
+  WorstPoint min_bend_radius_m;  // value = +infinity when straight everywhere
+  WorstPoint max_contact_force_N_m;
+  WorstPoint max_clamp_force_N;
+  WorstPoint max_clamp_moment_Nm;
+  WorstPoint max_tautness;         // chord / cable length of the tautest attachment span
+  double max_penetration_m = 0.0;  // max -gap over the contact points, >= 0
+  std::vector<std::pair<std::string, double>> contact_force_per_body_N;  // total, by body
+  int iterations = 0;
+  int cutbacks = 0;
+  bool unstable = false;
+};
+
+// The metrics of `cable` (the result of `spec` at `step`). `node_s` is cable_node_s(spec).
+[[nodiscard]] CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& step,
+                                                  const CableStepResult& cable,
+                                                  const std::vector<double>& node_s);
 
 }  // namespace wiresim

@@ -223,7 +223,7 @@ TEST(JobConfigs, BenchmarksWithoutRobot) {
   EXPECT_EQ(b3.cables[0].line_loads[0].force_per_length_N_m, Eigen::Vector3d(0, -1, 0));
   EXPECT_LT((b3.bodies.at(0).X_LB.linear().col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-15);
   EXPECT_EQ(b3.cables[0].contact.gauss_points, 2);
-  EXPECT_EQ(b3.cables[0].contact.ignore_near_attachments_m, 0.0);
+  EXPECT_EQ(b3.cables[0].contact.ignore_near_attachments_m, std::optional<double>(0.0));
 
   const Job b4 = load_config("benchmarks/b4_helix.yaml");
   EXPECT_EQ(b4.trajectory.step_count, 100);

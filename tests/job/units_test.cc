@@ -57,8 +57,8 @@ render: {camera: {eye: [1000, 0, 0], target: [0, 0, 0], fov: 0.5}}
   EXPECT_DOUBLE_EQ(c.weight_per_length_N_m, 3.0);  // N/m, not scaled
   EXPECT_DOUBLE_EQ(c.attachments[1].s_m, 2.0);
   EXPECT_DOUBLE_EQ(c.attachments[1].p_L.z(), 0.1);
-  EXPECT_DOUBLE_EQ(c.contact.ignore_near_attachments_m, 0.05);
-  EXPECT_DOUBLE_EQ(job.solver.max_increment_m, 0.005);
+  EXPECT_DOUBLE_EQ(c.contact.ignore_near_attachments_m.value_or(-1.0), 0.05);
+  EXPECT_DOUBLE_EQ(job.solver.max_increment_m.value_or(-1.0), 0.005);
   ASSERT_EQ(job.render.cameras.size(), 1u);
   EXPECT_DOUBLE_EQ(job.render.cameras[0].eye_W->x(), 1.0);
   EXPECT_DOUBLE_EQ(job.render.cameras[0].fov_deg, 0.5 * 180 / kPi);  // stored in degrees
@@ -71,8 +71,10 @@ TEST(JobUnits, DefaultsAreDegreesAndMetres) {
   EXPECT_EQ(job.cables[0].length_m, 2.0);
   EXPECT_EQ(job.cables[0].elements, 16);
   EXPECT_EQ(job.cables[0].gauss_points, 6);
-  EXPECT_EQ(job.cables[0].contact.ignore_near_attachments_m, -1.0);  // one element
-  EXPECT_EQ(job.solver.max_increment_m, -1.0);                       // auto
+  EXPECT_FALSE(job.cables[0].contact.ignore_near_attachments_m);  // the adjacent elements
+  EXPECT_FALSE(job.solver.max_increment_m);                       // auto
+  // "auto" smoothing is resolved by the loader: a quarter of the cable radius.
+  EXPECT_DOUBLE_EQ(job.cables[0].contact.smoothing_m, 0.25 * job.cables[0].radius_m);
   ASSERT_EQ(job.render.cameras.size(), 1u);
   EXPECT_EQ(job.render.cameras[0].view, "iso");
   EXPECT_EQ(job.trajectory.step_count, 0);  // nothing moves

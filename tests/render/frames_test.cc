@@ -127,7 +127,7 @@ render: {width: 48, height: 32, supersample: 1}
                             "rod.yaml");
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
-  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(result);
+  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(job, result);
   std::vector<std::string> labels;
   for (const auto& [label, step] : keys) {
     labels.push_back(label);
@@ -141,7 +141,8 @@ render: {width: 48, height: 32, supersample: 1}
   // The swinging rope bends and has every tile but contact.
   const RunResult swing = run_job(parse_job(kSwingJob, "swing.yaml"));
   labels.clear();
-  for (const auto& [label, step] : contact_sheet_steps(swing)) labels.push_back(label);
+  for (const auto& [label, step] : contact_sheet_steps(parse_job(kSwingJob, "swing.yaml"), swing))
+    labels.push_back(label);
   EXPECT_EQ(labels, (std::vector<std::string>{"first step", "last step", "max stress",
                                               "min bend radius", "max clamp force"}));
 }

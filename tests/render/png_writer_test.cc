@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/output_error.h"
+
 namespace wiresim::render {
 namespace {
 
@@ -71,8 +73,24 @@ TEST(PngEncoderPool, WritesSameBytesAsDirectEncoding) {
 TEST(PngEncoderPool, ReportsWriteErrorsOnWait) {
   PngEncoderPool pool(1, 1);
   pool.submit(gradient(8, 8, 0), "/nonexistent-dir/for/sure/frame.png");
-  EXPECT_THROW(pool.wait(), std::runtime_error);
+  EXPECT_THROW(pool.wait(), OutputError);
   pool.wait();  // the error is reported once
+}
+
+// A file that cannot be written is an I/O error naming the path and the reason (exit 4), not a
+// rendering failure; a regular file where the folder should be gives ENOTDIR even for root.
+TEST(Png, WriteFailureIsAnOutputErrorNamingThePath) {
+  const std::filesystem::path dir = scratch_dir("write_failure");
+  std::ofstream(dir / "not_a_folder") << "x";
+  const std::filesystem::path target = dir / "not_a_folder" / "frame.png";
+  try {
+    write_png(gradient(4, 4, 0), target.string());
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(e.path(), target);
+    EXPECT_NE(std::string(e.what()).find("Not a directory"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "job/cable_mesh.h"
 #include "job/load_job.h"
 #include "sim/run.h"
 #include "sim/step_metrics.h"
@@ -22,7 +23,9 @@ void expect_no_deep_penetration(const Job& job, const RunResult& result) {
   for (const StepResult& step : result.steps) {
     if (step.phase != Phase::kMotion) continue;
     for (size_t c = 0; c < step.cables.size(); ++c) {
-      EXPECT_LT(worst_of(step.cables[c]).max_penetration_m, job.cables[c].radius_m)
+      EXPECT_LT(cable_step_metrics(job.cables[c], step, step.cables[c], cable_node_s(job.cables[c]))
+                    .max_penetration_m,
+                job.cables[c].radius_m)
           << "step " << step.index;
     }
   }

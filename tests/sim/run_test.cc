@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "job/cable_mesh.h"
 #include "job/load_job.h"
 #include "sim/results_json.h"
 #include "sim/step_metrics.h"
@@ -134,7 +135,9 @@ TEST(Run, ResultsRoundTripThroughJson) {
     EXPECT_EQ(x.sections[i].stress_max_Pa, y.sections[i].stress_max_Pa);
     EXPECT_EQ(x.sections[i].bend_radius_m, y.sections[i].bend_radius_m);
   }
-  EXPECT_EQ(worst_of(x).max_stress_Pa, worst_of(y).max_stress_Pa);
+  const std::vector<double> node_s = cable_node_s(job.cables[0]);
+  EXPECT_EQ(cable_step_metrics(job.cables[0], result.steps.back(), x, node_s).max_stress_Pa.value,
+            cable_step_metrics(job.cables[0], back.steps.back(), y, node_s).max_stress_Pa.value);
   // The first weight step starts straight: infinite bend radii go out as null and come back.
   const SectionSample& straight = back.steps.front().cables[0].sections.front();
   EXPECT_EQ(straight.bend_radius_m, result.steps.front().cables[0].sections.front().bend_radius_m);
