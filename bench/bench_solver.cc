@@ -1,10 +1,12 @@
 // Cost of one Newton iteration's two parts -- residual+tangent assembly and the band
 // factorisation+solve -- for cables of 25, 100 and 1000 elements. Both must scale linearly with
-// the element count (band half-width 11 is fixed), which the reported time per element shows.
+// the element count (the band half-width is fixed by the DOF layout), which the reported time per
+// element shows.
 #include <cmath>
 
 #include <benchmark/benchmark.h>
 
+#include "beam/dof_layout.h"
 #include "beam/section.h"
 #include "solver/band_matrix.h"
 #include "solver/band_solver.h"
@@ -21,8 +23,8 @@ Eigen::VectorXd bent_state(const CableModel& model) {
   const double radius_m = 2.0 * model.length() / M_PI;
   for (int i = 0; i < model.nodes(); ++i) {
     const double angle = model.node_s(i) / radius_m * 1.001;
-    u.segment<3>(kDofsPerNode * i) = radius_m * Vec3(std::sin(angle), 1.0 - std::cos(angle), 0.0);
-    u.segment<3>(kDofsPerNode * i + 3) = Vec3(std::cos(angle), std::sin(angle), 0.0);
+    u.segment<3>(position_dof(i)) = radius_m * Vec3(std::sin(angle), 1.0 - std::cos(angle), 0.0);
+    u.segment<3>(tangent_dof(i)) = Vec3(std::cos(angle), std::sin(angle), 0.0);
   }
   return u;
 }
@@ -57,7 +59,7 @@ void BM_FactorizeAndSolve(benchmark::State& state) {
   SymmetricBandMatrix tangent(model.dofs(), kHalfBandwidth);
   system.assemble(u, residual, &tangent);
   // Clamp node 0 so the matrix is regular, as the Newton solver does with prescribed DOFs.
-  for (int dof = 0; dof < kDofsPerNode; ++dof) tangent.set_identity_row(dof);
+  for (int k = 0; k < kDofsPerNode; ++k) tangent.set_identity_row(node_dof(0, k));
   BandSolver solver(model.dofs(), kHalfBandwidth);
   Eigen::VectorXd rhs(model.dofs());
   for (auto _ : state) {

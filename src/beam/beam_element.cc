@@ -14,12 +14,12 @@ Mat3 skew(const Vec3& v) {
 }
 
 // r' and r'' at a point: derivatives of the Hermite interpolation.
-void centreline_derivatives(const Vec12& q, const HermiteBasis& b, Vec3& a, Vec3& c) {
+void centreline_derivatives(const ElementVector& q, const HermiteBasis& b, Vec3& a, Vec3& c) {
   a.setZero();
   c.setZero();
-  for (int k = 0; k < 4; ++k) {
-    a += b.d_ds[k] * q.segment<3>(3 * k);
-    c += b.d2_ds2[k] * q.segment<3>(3 * k);
+  for (int k = 0; k < kHermiteShapes; ++k) {
+    a += b.d_ds[k] * q.segment<3>(element_hermite_dof(k));
+    c += b.d2_ds2[k] * q.segment<3>(element_hermite_dof(k));
   }
 }
 
@@ -77,9 +77,10 @@ Vec3 lagrange_quadratic(double xi) {
 
 }  // namespace
 
-Vec3 interpolate_position(const Vec12& q, const HermiteBasis& basis) {
+Vec3 interpolate_position(const ElementVector& q, const HermiteBasis& basis) {
   Vec3 r = Vec3::Zero();
-  for (int k = 0; k < 4; ++k) r += basis.value[k] * q.segment<3>(3 * k);
+  for (int k = 0; k < kHermiteShapes; ++k)
+    r += basis.value[k] * q.segment<3>(element_hermite_dof(k));
   return r;
 }
 
@@ -96,7 +97,8 @@ BeamElement::BeamElement(const Section& section, double length_m, const GaussRul
   }
 }
 
-double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12* tangent) const {
+double BeamElement::add_collocated_axial(const ElementVector& q, ElementVector* residual,
+                                         ElementMatrix* tangent) const {
   const double ea = section_.axial_stiffness_N;
   std::array<Vec3, 3> a_hat;
   Vec3 strain, norm_a;
@@ -111,8 +113,9 @@ double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12*
   const Vec3 force = ea * (collocation_mass_ * strain);
   if (residual != nullptr) {
     for (int c = 0; c < 3; ++c) {
-      for (int k = 0; k < 4; ++k) {
-        residual->segment<3>(3 * k) += force[c] * collocation_basis_[c].d_ds[k] * a_hat[c];
+      for (int k = 0; k < kHermiteShapes; ++k) {
+        residual->segment<3>(element_hermite_dof(k)) +=
+            force[c] * collocation_basis_[c].d_ds[k] * a_hat[c];
       }
     }
   }
@@ -122,12 +125,13 @@ double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12*
           force[c] / norm_a[c] * (Mat3::Identity() - a_hat[c] * a_hat[c].transpose());
       for (int d = 0; d < 3; ++d) {
         const Mat3 material = ea * collocation_mass_(c, d) * a_hat[c] * a_hat[d].transpose();
-        for (int k = 0; k < 4; ++k) {
-          for (int m = 0; m < 4; ++m) {
+        for (int k = 0; k < kHermiteShapes; ++k) {
+          for (int m = 0; m < kHermiteShapes; ++m) {
             const double nk = collocation_basis_[c].d_ds[k];
             const double nm = collocation_basis_[d].d_ds[m];
-            tangent->block<3, 3>(3 * k, 3 * m) += nk * nm * material;
-            if (c == d) tangent->block<3, 3>(3 * k, 3 * m) += nk * nm * geometric;
+            auto block = tangent->block<3, 3>(element_hermite_dof(k), element_hermite_dof(m));
+            block += nk * nm * material;
+            if (c == d) block += nk * nm * geometric;
           }
         }
       }
@@ -136,7 +140,7 @@ double BeamElement::add_collocated_axial(const Vec12& q, Vec12* residual, Mat12*
   return 0.5 * ea * strain.dot(collocation_mass_ * strain);
 }
 
-double BeamElement::energy(const Vec12& q) const {
+double BeamElement::energy(const ElementVector& q) const {
   const bool collocated = axial_strain_ == AxialStrain::kMinimallyConstrained;
   const double ea = collocated ? 0.0 : section_.axial_stiffness_N;
   const double ei = section_.bending_stiffness_Nm2;
@@ -151,7 +155,8 @@ double BeamElement::energy(const Vec12& q) const {
   return total;
 }
 
-void BeamElement::internal_force(const Vec12& q, Vec12& residual, Mat12* tangent) const {
+void BeamElement::internal_force(const ElementVector& q, ElementVector& residual,
+                                 ElementMatrix* tangent) const {
   const bool collocated = axial_strain_ == AxialStrain::kMinimallyConstrained;
   const double ea = collocated ? 0.0 : section_.axial_stiffness_N;
   const double ei = section_.bending_stiffness_Nm2;
@@ -166,23 +171,25 @@ void BeamElement::internal_force(const Vec12& q, Vec12& residual, Mat12* tangent
     const double w = rule_.weights[g] * jacobian;
     // r' and r'' are linear in q with scalar shape factors per nodal 3-vector, so the element
     // matrices are assembled from 3x3 blocks.
-    for (int k = 0; k < 4; ++k) {
-      residual.segment<3>(3 * k) += w * (basis.d_ds[k] * d.w_a + basis.d2_ds2[k] * d.w_b);
+    for (int k = 0; k < kHermiteShapes; ++k) {
+      residual.segment<3>(element_hermite_dof(k)) +=
+          w * (basis.d_ds[k] * d.w_a + basis.d2_ds2[k] * d.w_b);
     }
     if (tangent == nullptr) continue;
-    for (int k = 0; k < 4; ++k) {
-      for (int m = 0; m < 4; ++m) {
+    for (int k = 0; k < kHermiteShapes; ++k) {
+      for (int m = 0; m < kHermiteShapes; ++m) {
         const double pk = basis.d_ds[k], qk = basis.d2_ds2[k];
         const double pm = basis.d_ds[m], qm = basis.d2_ds2[m];
-        tangent->block<3, 3>(3 * k, 3 * m) += w * (pk * pm * d.w_aa + pk * qm * d.w_ab +
-                                                   qk * pm * d.w_ab.transpose() + qk * qm * d.w_bb);
+        auto block = tangent->block<3, 3>(element_hermite_dof(k), element_hermite_dof(m));
+        block += w * (pk * pm * d.w_aa + pk * qm * d.w_ab + qk * pm * d.w_ab.transpose() +
+                      qk * qm * d.w_bb);
       }
     }
   }
   if (collocated) add_collocated_axial(q, &residual, tangent);
 }
 
-BeamPoint BeamElement::evaluate(const Vec12& q, double xi) const {
+BeamPoint BeamElement::evaluate(const ElementVector& q, double xi) const {
   const HermiteBasis basis = hermite_basis(xi, length_m_);
   Vec3 a, b;
   centreline_derivatives(q, basis, a, b);

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "beam/dof_layout.h"
 #include "beam/gauss_legendre.h"
 #include "beam/hermite.h"
 #include "beam/section.h"
@@ -14,8 +15,6 @@ namespace wiresim {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
-using Vec12 = Eigen::Matrix<double, 12, 1>;
-using Mat12 = Eigen::Matrix<double, 12, 12>;
 
 // Kinematics and stress resultants of the centreline at one point of an element.
 struct BeamPoint {
@@ -44,9 +43,9 @@ enum class AxialStrain {
 
 // One two-node element of reference (straight, unstressed) length length_m.
 // Internal energy Pi = int_0^l ( EA/2 eps^2 + EI/2 |r' x r''|^2 / |r'|^4 ) ds with eps as chosen by
-// AxialStrain; the residual is its gradient with respect to q = [x1, t1, x2, t2] and the tangent
-// its Hessian (symmetric). The element precomputes its shape functions at the Gauss points, so
-// evaluation never allocates.
+// AxialStrain; the residual is its gradient with respect to the element vector q
+// (beam/dof_layout.h; Hermite coefficients x1, t1, x2, t2) and the tangent its Hessian (symmetric).
+// The element precomputes its shape functions at the Gauss points, so evaluation never allocates.
 class BeamElement {
  public:
   BeamElement(const Section& section, double length_m, const GaussRule& rule,
@@ -57,19 +56,21 @@ class BeamElement {
   [[nodiscard]] const HermiteBasis& basis_at_gauss_point(int g) const { return basis_[g]; }
 
   // Internal energy, J.
-  [[nodiscard]] double energy(const Vec12& q) const;
+  [[nodiscard]] double energy(const ElementVector& q) const;
 
   // Internal force vector (gradient of energy()) into residual; the tangent (Hessian) into
   // tangent when it is not null. Both are overwritten, not accumulated.
-  void internal_force(const Vec12& q, Vec12& residual, Mat12* tangent) const;
+  void internal_force(const ElementVector& q, ElementVector& residual,
+                      ElementMatrix* tangent) const;
 
   // Centreline kinematics and resultants at xi in [-1, 1]; the axial strain is the one the
   // energy uses (interpolated for kMinimallyConstrained).
-  [[nodiscard]] BeamPoint evaluate(const Vec12& q, double xi) const;
+  [[nodiscard]] BeamPoint evaluate(const ElementVector& q, double xi) const;
 
  private:
   // Axial energy of the minimally constrained strains, added to residual/tangent.
-  double add_collocated_axial(const Vec12& q, Vec12* residual, Mat12* tangent) const;
+  double add_collocated_axial(const ElementVector& q, ElementVector* residual,
+                              ElementMatrix* tangent) const;
 
   Section section_;
   double length_m_;
@@ -81,6 +82,6 @@ class BeamElement {
 };
 
 // Centreline position at xi of the element with nodal vector q.
-Vec3 interpolate_position(const Vec12& q, const HermiteBasis& basis);
+Vec3 interpolate_position(const ElementVector& q, const HermiteBasis& basis);
 
 }  // namespace wiresim

@@ -11,10 +11,12 @@ namespace wiresim {
 //   shape = [N1, (l/2) M1, N2, (l/2) M2],
 // xi in [-1, 1], l the reference element length, s = l (1 + xi) / 2 along the element.
 // d_ds and d2_ds2 are derivatives with respect to the reference arc length s.
+inline constexpr int kHermiteShapes = 4;  // x1, t1, x2, t2
+
 struct HermiteBasis {
-  std::array<double, 4> value{};
-  std::array<double, 4> d_ds{};
-  std::array<double, 4> d2_ds2{};
+  std::array<double, kHermiteShapes> value{};
+  std::array<double, kHermiteShapes> d_ds{};
+  std::array<double, kHermiteShapes> d2_ds2{};
 };
 
 // The basis at xi for an element of reference length length_m > 0.

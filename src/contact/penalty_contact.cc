@@ -27,9 +27,9 @@ PenaltyLaw penalty_law(double g, double delta) {
   return {-g * g * g / (6.0 * delta), -g * g / (2.0 * delta), -g / delta};
 }
 
-Vec3 position(const Vec12& q, const HermiteBasis& b) {
+Vec3 position(const ElementVector& q, const HermiteBasis& b) {
   Vec3 r = Vec3::Zero();
-  for (int k = 0; k < 4; ++k) r += b.value[k] * q.segment<3>(3 * k);
+  for (int k = 0; k < kHermiteShapes; ++k) r += b.value[k] * q.segment<3>(element_hermite_dof(k));
   return r;
 }
 
@@ -84,15 +84,20 @@ void PenaltyContact::update_bounds() {
   for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
 }
 
-bool PenaltyContact::element_overlaps(int e, const Vec12& q, const Aabb& body_bounds) const {
+bool PenaltyContact::element_overlaps(int e, const ElementVector& q,
+                                      const Aabb& body_bounds) const {
   // A cubic Hermite segment lies in the convex hull of its Bezier control points
   // x1, x1 + l t1 / 3, x2 - l t2 / 3, x2.
   const double third = element_length(e) / 3.0;
   Aabb box;
-  box.extend(Vec3(q.segment<3>(0)));
-  box.extend(Vec3(q.segment<3>(0) + third * q.segment<3>(3)));
-  box.extend(Vec3(q.segment<3>(6) - third * q.segment<3>(9)));
-  box.extend(Vec3(q.segment<3>(6)));
+  const auto x1 = q.segment<3>(element_hermite_dof(0));
+  const auto t1 = q.segment<3>(element_hermite_dof(1));
+  const auto x2 = q.segment<3>(element_hermite_dof(2));
+  const auto t2 = q.segment<3>(element_hermite_dof(3));
+  box.extend(Vec3(x1));
+  box.extend(Vec3(x1 + third * t1));
+  box.extend(Vec3(x2 - third * t2));
+  box.extend(Vec3(x2));
   return box.inflated(settings_.cable_radius_m).overlaps(body_bounds);
 }
 
@@ -101,7 +106,7 @@ void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
   for (int e = 0; e < elements_; ++e) {
     int count = 0;
     if (active_[e] != 0) {
-      const Vec12 q = u.segment<12>(kDofsPerNode * e);
+      const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
       for (size_t b = 0; b < nb; ++b) {
         if (element_overlaps(e, q, body_bounds_[b]))
           candidates_[e * nb + count++] = static_cast<int>(b);
@@ -111,7 +116,8 @@ void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
   }
 }
 
-void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* tangent) const {
+void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& residual,
+                                 ElementMatrix* tangent) const {
   const size_t nb = bodies_.size();
   const double jacobian = 0.5 * element_length(e);
   const double eps = settings_.penalty_N_m2 * penalty_scale_;
@@ -126,7 +132,8 @@ void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* 
       const double w = rule_.weights[g] * jacobian * eps;
       const Vec3& n = proj.normal_W;
       const PenaltyLaw law = penalty_law(gap, settings_.smoothing_m);
-      for (int k = 0; k < 4; ++k) residual.segment<3>(3 * k) += (w * law.slope * b.value[k]) * n;
+      for (int k = 0; k < kHermiteShapes; ++k)
+        residual.segment<3>(element_hermite_dof(k)) += (w * law.slope * b.value[k]) * n;
       if (tangent == nullptr) continue;
       Mat3 stiffness = law.stiffness * n * n.transpose();
       if (settings_.curvature_term) {
@@ -141,9 +148,10 @@ void PenaltyContact::add_element(int e, const Vec12& q, Vec12& residual, Mat12* 
         stiffness += factor * proj.dnormal_dp_W;
       }
       stiffness *= w;
-      for (int k = 0; k < 4; ++k) {
-        for (int m = 0; m < 4; ++m) {
-          tangent->block<3, 3>(3 * k, 3 * m) += (b.value[k] * b.value[m]) * stiffness;
+      for (int k = 0; k < kHermiteShapes; ++k) {
+        for (int m = 0; m < kHermiteShapes; ++m) {
+          tangent->block<3, 3>(element_hermite_dof(k), element_hermite_dof(m)) +=
+              (b.value[k] * b.value[m]) * stiffness;
         }
       }
     }
@@ -155,7 +163,7 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
   for (int e = 0; e < elements_; ++e) {
     if (active_[e] == 0) continue;
     const double jacobian = 0.5 * element_length(e);
-    const Vec12 q = u.segment<12>(kDofsPerNode * e);
+    const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, body_bounds_[bi])) continue;
       for (int g = 0; g < rule_.count; ++g) {
@@ -175,7 +183,7 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
                                      std::vector<ContactSample>& out) const {
   for (int e = 0; e < elements_; ++e) {
     if (active_[e] == 0) continue;
-    const Vec12 q = u.segment<12>(kDofsPerNode * e);
+    const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, body_bounds_[bi])) continue;
       for (int g = 0; g < rule_.count; ++g) {

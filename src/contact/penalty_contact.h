@@ -73,7 +73,8 @@ class PenaltyContact {
   void begin_assembly(const Eigen::VectorXd& u);
   // Adds element e's contact force to residual and, when not null, its stiffness to tangent.
   // Uses the broad phase of the last begin_assembly().
-  void add_element(int e, const Vec12& q, Vec12& residual, Mat12* tangent) const;
+  void add_element(int e, const ElementVector& q, ElementVector& residual,
+                   ElementMatrix* tangent) const;
 
   // Penalty energy at u, J (does its own broad phase).
   [[nodiscard]] double energy(const Eigen::VectorXd& u) const;
@@ -84,7 +85,7 @@ class PenaltyContact {
   [[nodiscard]] double smallest_feature_size() const;
 
  private:
-  bool element_overlaps(int e, const Vec12& q, const Aabb& body_bounds) const;
+  bool element_overlaps(int e, const ElementVector& q, const Aabb& body_bounds) const;
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
 
   ContactSettings settings_;

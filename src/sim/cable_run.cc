@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "beam/dof_layout.h"
 #include "job/cable_mesh.h"
 
 namespace wiresim {
@@ -145,8 +146,8 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
   out.nodes_W.reserve(n);
   out.tangents_W.reserve(n);
   for (int i = 0; i < n; ++i) {
-    out.nodes_W.emplace_back(u_.segment<3>(kDofsPerNode * i));
-    out.tangents_W.emplace_back(u_.segment<3>(kDofsPerNode * i + 3));
+    out.nodes_W.emplace_back(u_.segment<3>(position_dof(i)));
+    out.tangents_W.emplace_back(u_.segment<3>(tangent_dof(i)));
   }
   std::vector<NodeReaction> reactions;
   newton_->reactions(u_, constraints_, reactions);

@@ -8,9 +8,8 @@
 namespace wiresim {
 
 // Stores the lower band of a symmetric n x n matrix with half-bandwidth kd: A(i, j) for
-// 0 <= i - j <= kd. Node-major DOF order with 6 DOFs per node makes a two-node element touch 12
-// consecutive DOFs, so a cable's tangent has kd = 11 whatever its length. Storage is sized once;
-// nothing here allocates after construction.
+// 0 <= i - j <= kd. A cable's tangent has kd = kHalfBandwidth of beam/dof_layout.h whatever its
+// length. Storage is sized once; nothing here allocates after construction.
 class SymmetricBandMatrix {
  public:
   SymmetricBandMatrix() = default;

@@ -52,8 +52,8 @@ Eigen::VectorXd CableModel::straight_state(const Vec3& start_W, const Vec3& dire
   const Vec3 e = direction_W.normalized();
   Eigen::VectorXd u(dofs());
   for (int i = 0; i < nodes(); ++i) {
-    u.segment<3>(kDofsPerNode * i) = start_W + node_s(i) * e;
-    u.segment<3>(kDofsPerNode * i + 3) = e;
+    u.segment<3>(position_dof(i)) = start_W + node_s(i) * e;
+    u.segment<3>(tangent_dof(i)) = e;
   }
   return u;
 }

@@ -28,7 +28,7 @@ class CableModel {
   [[nodiscard]] double length() const { return length_m_; }
   [[nodiscard]] int elements() const { return static_cast<int>(elements_.size()); }
   [[nodiscard]] int nodes() const { return elements() + 1; }
-  [[nodiscard]] int dofs() const { return kDofsPerNode * nodes(); }
+  [[nodiscard]] int dofs() const { return cable_dofs(nodes()); }
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
   [[nodiscard]] double shortest_element_length() const { return shortest_; }
   [[nodiscard]] double mean_element_length() const { return length_m_ / elements(); }
@@ -43,9 +43,10 @@ class CableModel {
   // The node nearest to arc length s (the lower one of a tie).
   [[nodiscard]] int nearest_node(double s_m) const;
 
-  // The element nodal vector q = [x1, t1, x2, t2] of element e in the global state u.
-  [[nodiscard]] static Vec12 element_dofs(const Eigen::VectorXd& u, int e) {
-    return u.segment<12>(kDofsPerNode * e);
+  // The element nodal vector q (Hermite coefficients x1, t1, x2, t2) of element e in the global
+  // state u.
+  [[nodiscard]] static ElementVector element_dofs(const Eigen::VectorXd& u, int e) {
+    return u.segment<kElementDofs>(element_first_dof(e));
   }
 
   // The straight, unstressed configuration from start_W along unit direction_W.

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "beam/dof_layout.h"
 #include "contact/penalty_contact.h"
 
 namespace wiresim {
@@ -54,15 +55,15 @@ void CableSystem::set_loads(const Loads& loads, double factor) {
       for (int g = 0; g < rule.count; ++g) {
         const HermiteBasis& b = element.basis_at_gauss_point(g);
         const Vec3 f = load.force_per_length_N_m(model_.element_s(e, rule.points[g]));
-        for (int k = 0; k < 4; ++k) {
-          dead_load_.segment<3>(kDofsPerNode * e + 3 * k) +=
+        for (int k = 0; k < kHermiteShapes; ++k) {
+          dead_load_.segment<3>(element_first_dof(e) + element_hermite_dof(k)) +=
               factor * rule.weights[g] * jacobian * b.value[k] * f;
         }
       }
     }
   }
   for (const PointForce& force : loads.point_forces) {
-    dead_load_.segment<3>(kDofsPerNode * force.node) += factor * force.force_N;
+    dead_load_.segment<3>(position_dof(force.node)) += factor * force.force_N;
   }
   moments_ = loads.point_moments;
   for (PointMoment& m : moments_) m.moment_Nm *= factor;
@@ -73,19 +74,19 @@ void CableSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& residual,
   residual = -dead_load_;
   if (tangent != nullptr) tangent->set_zero();
   if (contact_ != nullptr) contact_->begin_assembly(u);
-  Vec12 r_e;
-  Mat12 k_e;
+  ElementVector r_e;
+  ElementMatrix k_e;
   for (int e = 0; e < model_.elements(); ++e) {
-    const Vec12 q = CableModel::element_dofs(u, e);
+    const ElementVector q = CableModel::element_dofs(u, e);
     model_.element(e).internal_force(q, r_e, tangent != nullptr ? &k_e : nullptr);
     if (contact_ != nullptr) contact_->add_element(e, q, r_e, tangent != nullptr ? &k_e : nullptr);
-    residual.segment<12>(kDofsPerNode * e) += r_e;
-    if (tangent != nullptr) tangent->add_block(kDofsPerNode * e, k_e);
+    residual.segment<kElementDofs>(element_first_dof(e)) += r_e;
+    if (tangent != nullptr) tangent->add_block(element_first_dof(e), k_e);
   }
   for (const PointMoment& m : moments_) {
     const double magnitude = m.moment_Nm.norm();
     if (magnitude == 0.0) continue;
-    const int t0 = kDofsPerNode * m.node + 3;
+    const int t0 = tangent_dof(m.node);
     const AxisAngle a = axis_angle(u.segment<3>(t0), m.moment_Nm / magnitude);
     residual.segment<3>(t0) -= magnitude * a.gradient;
     if (tangent != nullptr) tangent->add_block(t0, (-magnitude * a.hessian).eval());
@@ -101,8 +102,7 @@ double CableSystem::energy(const Eigen::VectorXd& u) const {
   for (const PointMoment& m : moments_) {
     const double magnitude = m.moment_Nm.norm();
     if (magnitude == 0.0) continue;
-    total -= magnitude *
-             axis_angle(u.segment<3>(kDofsPerNode * m.node + 3), m.moment_Nm / magnitude).phi;
+    total -= magnitude * axis_angle(u.segment<3>(tangent_dof(m.node)), m.moment_Nm / magnitude).phi;
   }
   return total;
 }

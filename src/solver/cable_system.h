@@ -13,7 +13,8 @@ class PenaltyContact;
 
 // Residual r(u) = F_internal(u) + F_contact(u) + F_moment(u) - F_dead, the gradient of the total
 // potential energy() of the cable at the current loads and body poses; tangent K(u) = dr/du,
-// symmetric, half-bandwidth 11. All in global coordinates; constraints are the solver's business.
+// symmetric, half-bandwidth kHalfBandwidth. All in global coordinates; constraints are the solver's
+// business.
 class CableSystem {
  public:
   explicit CableSystem(const CableModel& model);

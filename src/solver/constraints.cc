@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -27,25 +28,29 @@ void Constraints::clamp(int node, const Vec3& p_W, const Vec3& direction_W) {
   NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
   c = NodeConstraint{};
   c.tangent_basis = basis_from_direction(direction_W);
-  for (int k = 0; k < 3; ++k) {
-    c.prescribed[k] = true;
-    c.value[k] = p_W[k];
+  for (int axis = 0; axis < 3; ++axis) {
+    c.prescribed[local_position_dof(axis)] = true;
+    c.value[local_position_dof(axis)] = p_W[axis];
   }
-  c.prescribed[4] = c.prescribed[5] = true;  // components along b1, b2 vanish
+  // Components along b1, b2 vanish.
+  c.prescribed[local_tangent_dof(1)] = c.prescribed[local_tangent_dof(2)] = true;
   c.clamp_direction = true;
 }
 
 void Constraints::pin(int node, const Vec3& p_W) {
   NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
   c = NodeConstraint{};
-  for (int k = 0; k < 3; ++k) {
-    c.prescribed[k] = true;
-    c.value[k] = p_W[k];
+  for (int axis = 0; axis < 3; ++axis) {
+    c.prescribed[local_position_dof(axis)] = true;
+    c.value[local_position_dof(axis)] = p_W[axis];
   }
 }
 
 void Constraints::fix_dof(int node, int dof, double value) {
-  if (dof < 0 || dof > 5) throw std::invalid_argument("fix_dof: DOF index must be 0..5");
+  if (dof < 0 || dof >= kDofsPerNode) {
+    throw std::invalid_argument("fix_dof: DOF index must be 0.." +
+                                std::to_string(kDofsPerNode - 1));
+  }
   NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
   c.prescribed[dof] = true;
   c.value[dof] = value;

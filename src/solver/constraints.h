@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "beam/beam_element.h"
+#include "beam/dof_layout.h"
 
 namespace wiresim {
 
@@ -15,13 +16,14 @@ namespace wiresim {
 // "tangent components along b1 and b2 are zero, the one along e is free" with basis {e, b1, b2}.
 // The bases are local to the node, so the band of the global matrix is kept.
 //
-// Local DOF k of the node: k = 0..2 position components in position_basis, 3..5 tangent
-// components in tangent_basis. prescribed[k] marks a DOF whose value is value[k].
+// Local DOF k of the node (0 <= k < kDofsPerNode, laid out as in beam/dof_layout.h): position
+// components in position_basis, tangent components in tangent_basis. prescribed[k] marks a DOF
+// whose value is value[k].
 struct NodeConstraint {
   Mat3 position_basis = Mat3::Identity();
   Mat3 tangent_basis = Mat3::Identity();
-  std::array<bool, 6> prescribed{};
-  std::array<double, 6> value{};
+  std::array<bool, kDofsPerNode> prescribed{};
+  std::array<double, kDofsPerNode> value{};
   // A clamp: Newton starts the step by turning the nodal tangent to the (new) direction,
   // tangent_basis.col(0), keeping its magnitude.
   bool clamp_direction = false;
@@ -47,8 +49,9 @@ class Constraints {
   void clamp(int node, const Vec3& p_W, const Vec3& direction_W);
   // Position prescribed, tangent free.
   void pin(int node, const Vec3& p_W);
-  // One global DOF (0..5 = x, y, z, tx, ty, tz) prescribed, in the node's current bases: call it
-  // only for nodes whose bases are the identity (no clamp at that node).
+  // Node-local DOF `dof` (0 <= dof < kDofsPerNode, e.g. local_tangent_dof(2) for t_z) prescribed,
+  // in the node's current bases: call it only for nodes whose bases are the identity (no clamp at
+  // that node).
   void fix_dof(int node, int dof, double value);
   // Removes every constraint of the node.
   void release(int node) { nodes_[node] = NodeConstraint{}; }

@@ -17,30 +17,35 @@ constexpr int kMaxBacktracks = 8;
 constexpr int kMaxShifts = 12;
 constexpr double kArmijo = 1e-4;
 constexpr double kLineSearchAbove = 1e-4;  // relative residual
-}  // namespace
-namespace {
-
-using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 // Coordinates carry a relative error of one ulp each; the residual floor allows this many.
 constexpr double kRoundoffUlps = 64.0;
 
 double coordinate_scale(const Eigen::VectorXd& u) {
   double largest = 0.0;
-  for (Eigen::Index i = 0; i < u.size(); i += kDofsPerNode) {
-    largest = std::max(largest, u.segment<3>(i).cwiseAbs().maxCoeff());
+  const int nodes = static_cast<int>(u.size()) / kDofsPerNode;
+  for (int a = 0; a < nodes; ++a) {
+    largest = std::max(largest, u.segment<3>(position_dof(a)).cwiseAbs().maxCoeff());
   }
   return largest;
+}
+
+// Whether any of the three node-local DOFs from `offset` (a position or tangent block) is
+// prescribed.
+bool any_prescribed(const NodeConstraint& c, int offset) {
+  return c.prescribed[offset] || c.prescribed[offset + 1] || c.prescribed[offset + 2];
 }
 
 bool has_rotated_basis(const NodeConstraint& c) {
   return !c.position_basis.isIdentity(0.0) || !c.tangent_basis.isIdentity(0.0);
 }
 
-Mat6 node_transform(const NodeConstraint& c) {
-  Mat6 t = Mat6::Zero();
-  t.topLeftCorner<3, 3>() = c.position_basis;
-  t.bottomRightCorner<3, 3>() = c.tangent_basis;
+// Node-local DOFs from the node's constraint bases to global; a DOF outside the position and
+// tangent blocks keeps its direction.
+NodeMatrix node_transform(const NodeConstraint& c) {
+  NodeMatrix t = NodeMatrix::Identity();
+  t.block<3, 3>(kPositionOffset, kPositionOffset) = c.position_basis;
+  t.block<3, 3>(kTangentOffset, kTangentOffset) = c.tangent_basis;
   return t;
 }
 
@@ -77,42 +82,43 @@ NewtonSolver::NewtonSolver(CableSystem& system, const NewtonSettings& settings)
 }
 
 void NewtonSolver::to_local(const Constraints& constraints) {
+  constexpr int n = kDofsPerNode;
   local_residual_ = residual_;
   const int nodes = constraints.nodes();
   for (int a = 0; a < nodes; ++a) {
     const NodeConstraint& c = constraints.node(a);
     if (!has_rotated_basis(c)) continue;
-    const Mat6 t = node_transform(c);
-    const int i0 = kDofsPerNode * a;
-    local_residual_.segment<6>(i0) = t.transpose() * residual_.segment<6>(i0);
-    Mat6 diagonal;
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 6; ++j) diagonal(i, j) = tangent_(i0 + i, i0 + j);
+    const NodeMatrix t = node_transform(c);
+    const int i0 = node_first_dof(a);
+    local_residual_.segment<n>(i0) = t.transpose() * residual_.segment<n>(i0);
+    NodeMatrix diagonal;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) diagonal(i, j) = tangent_(i0 + i, i0 + j);
     }
-    const Mat6 rotated = t.transpose() * diagonal * t;
-    for (int j = 0; j < 6; ++j) {
-      for (int i = j; i < 6; ++i) tangent_.set(i0 + i, i0 + j, rotated(i, j));
+    const NodeMatrix rotated = t.transpose() * diagonal * t;
+    for (int j = 0; j < n; ++j) {
+      for (int i = j; i < n; ++i) tangent_.set(i0 + i, i0 + j, rotated(i, j));
     }
     if (a > 0) {  // rows of node a, columns of node a - 1: left-multiply by T_a^T
-      const int j0 = i0 - kDofsPerNode;
-      Mat6 block;
-      for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) block(i, j) = tangent_(i0 + i, j0 + j);
+      const int j0 = node_first_dof(a - 1);
+      NodeMatrix block;
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) block(i, j) = tangent_(i0 + i, j0 + j);
       }
       block = (t.transpose() * block).eval();
-      for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) tangent_.set(i0 + i, j0 + j, block(i, j));
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) tangent_.set(i0 + i, j0 + j, block(i, j));
       }
     }
     if (a + 1 < nodes) {  // rows of node a + 1, columns of node a: right-multiply by T_a
-      const int k0 = i0 + kDofsPerNode;
-      Mat6 block;
-      for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) block(i, j) = tangent_(k0 + i, i0 + j);
+      const int k0 = node_first_dof(a + 1);
+      NodeMatrix block;
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) block(i, j) = tangent_(k0 + i, i0 + j);
       }
       block = (block * t).eval();
-      for (int i = 0; i < 6; ++i) {
-        for (int j = 0; j < 6; ++j) tangent_.set(k0 + i, i0 + j, block(i, j));
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) tangent_.set(k0 + i, i0 + j, block(i, j));
       }
     }
   }
@@ -126,9 +132,9 @@ double NewtonSolver::weighted_norm(const Eigen::VectorXd& v, const Constraints& 
   double sum = 0.0;
   for (int a = 0; a < constraints.nodes(); ++a) {
     const NodeConstraint& c = constraints.node(a);
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < kDofsPerNode; ++k) {
       if (c.prescribed[k] == free) continue;
-      const double x = v[kDofsPerNode * a + k] * (k < 3 ? 1.0 : inv_h);
+      const double x = v[node_dof(a, k)] * (is_position_dof(k) ? 1.0 : inv_h);
       sum += x * x;
     }
   }
@@ -145,14 +151,14 @@ double NewtonSolver::limit_increment() {
   const CableModel& model = system_.model();
   double largest = 0.0;
   for (int i = 0; i < model.nodes(); ++i) {
-    largest = std::max(largest, step_.segment<3>(kDofsPerNode * i).norm());
+    largest = std::max(largest, step_.segment<3>(position_dof(i)).norm());
   }
   for (int e = 0; e < model.elements(); ++e) {
-    const int i0 = kDofsPerNode * e;
     // r(xi = 0) = (x1 + x2) / 2 + l (t1 - t2) / 8
     const Vec3 mid =
-        0.5 * (step_.segment<3>(i0) + step_.segment<3>(i0 + 6)) +
-        (model.element_length(e) / 8.0) * (step_.segment<3>(i0 + 3) - step_.segment<3>(i0 + 9));
+        0.5 * (step_.segment<3>(position_dof(e)) + step_.segment<3>(position_dof(e + 1))) +
+        (model.element_length(e) / 8.0) *
+            (step_.segment<3>(tangent_dof(e)) - step_.segment<3>(tangent_dof(e + 1)));
     largest = std::max(largest, mid.norm());
   }
   if (largest <= limit) return 1.0;
@@ -175,9 +181,8 @@ bool NewtonSolver::shift_to_positive_definite(const Constraints& constraints) {
   for (int attempt = 0; attempt < kMaxShifts; ++attempt, mu *= 10.0) {
     for (int a = 0; a < constraints.nodes(); ++a) {
       const NodeConstraint& c = constraints.node(a);
-      for (int k = 0; k < 6; ++k) {
-        if (!c.prescribed[k])
-          tangent_.add(kDofsPerNode * a + k, kDofsPerNode * a + k, mu - applied);
+      for (int k = 0; k < kDofsPerNode; ++k) {
+        if (!c.prescribed[k]) tangent_.add(node_dof(a, k), node_dof(a, k), mu - applied);
       }
     }
     applied = mu;
@@ -231,7 +236,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   for (int a = 0; a < nodes; ++a) {
     const NodeConstraint& c = constraints.node(a);
     if (!c.clamp_direction) continue;
-    const int t0 = kDofsPerNode * a + 3;
+    const int t0 = tangent_dof(a);
     u.segment<3>(t0) = u.segment<3>(t0).norm() * c.tangent_basis.col(0);
   }
   system_.assemble(u, residual_, &tangent_);
@@ -245,16 +250,18 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     for (int a = 0; a < nodes; ++a) {
       const NodeConstraint& c = constraints.node(a);
       if (!c.any()) continue;
-      const int i0 = kDofsPerNode * a;
-      const Vec3 x_local = c.position_basis.transpose() * u.segment<3>(i0);
-      const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(i0 + 3);
-      for (int k = 0; k < 6; ++k) {
+      const Vec3 x_local = c.position_basis.transpose() * u.segment<3>(position_dof(a));
+      const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(tangent_dof(a));
+      for (int k = 0; k < kDofsPerNode; ++k) {
         if (!c.prescribed[k]) continue;
+        const bool position = is_position_dof(k);
         // Reached up to round-off of the basis change: nothing is left to prescribe.
-        const double left = c.value[k] - (k < 3 ? x_local[k] : t_local[k - 3]);
-        const double reached = 1e-13 * (k < 3 ? model.length() + std::abs(c.value[k]) : 1.0);
-        prescribed_step_[i0 + k] = std::abs(left) > reached ? left : 0.0;
-        any_prescribed_step = any_prescribed_step || prescribed_step_[i0 + k] != 0.0;
+        const double left =
+            c.value[k] - (position ? x_local[k - kPositionOffset] : t_local[k - kTangentOffset]);
+        const double reached = 1e-13 * (position ? model.length() + std::abs(c.value[k]) : 1.0);
+        const int i = node_dof(a, k);
+        prescribed_step_[i] = std::abs(left) > reached ? left : 0.0;
+        any_prescribed_step = any_prescribed_step || prescribed_step_[i] != 0.0;
       }
     }
     if (any_prescribed_step) {
@@ -265,10 +272,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     }
     for (int a = 0; a < nodes; ++a) {
       const NodeConstraint& c = constraints.node(a);
-      for (int k = 0; k < 6; ++k) {
+      for (int k = 0; k < kDofsPerNode; ++k) {
         if (!c.prescribed[k]) continue;
-        step_[kDofsPerNode * a + k] = prescribed_step_[kDofsPerNode * a + k];
-        tangent_.set_identity_row(kDofsPerNode * a + k);
+        step_[node_dof(a, k)] = prescribed_step_[node_dof(a, k)];
+        tangent_.set_identity_row(node_dof(a, k));
       }
     }
     bool factorized = solver_.factorize(tangent_);
@@ -284,9 +291,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     for (int a = 0; a < nodes; ++a) {
       const NodeConstraint& c = constraints.node(a);
       if (!has_rotated_basis(c)) continue;
-      const int i0 = kDofsPerNode * a;
-      step_.segment<3>(i0) = c.position_basis * step_.segment<3>(i0);
-      step_.segment<3>(i0 + 3) = c.tangent_basis * step_.segment<3>(i0 + 3);
+      const int x0 = position_dof(a);
+      const int t0 = tangent_dof(a);
+      step_.segment<3>(x0) = c.position_basis * step_.segment<3>(x0);
+      step_.segment<3>(t0) = c.tangent_basis * step_.segment<3>(t0);
     }
     if (limit_increment() < 1.0) ++report.limited_iterations;
     // Only with contact (the smooth beam energy alone converges quadratically without help, and
@@ -320,9 +328,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     report.relative_residual = relative_residual;
     double increment = 0.0;
     for (int a = 0; a < nodes; ++a) {
-      const int i0 = kDofsPerNode * a;
-      increment = std::max(increment, step_.segment<3>(i0).cwiseAbs().maxCoeff() / model.length());
-      increment = std::max(increment, step_.segment<3>(i0 + 3).cwiseAbs().maxCoeff());
+      increment = std::max(
+          increment, step_.segment<3>(position_dof(a)).cwiseAbs().maxCoeff() / model.length());
+      increment = std::max(increment, step_.segment<3>(tangent_dof(a)).cwiseAbs().maxCoeff());
     }
     if (iteration < NewtonReport::kHistory) {
       report.history[iteration] = relative_residual;
@@ -339,8 +347,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   if (settings_.check_stability) {
     for (int a = 0; a < nodes; ++a) {
       const NodeConstraint& c = constraints.node(a);
-      for (int k = 0; k < 6; ++k) {
-        if (c.prescribed[k]) tangent_.set_identity_row(kDofsPerNode * a + k);
+      for (int k = 0; k < kDofsPerNode; ++k) {
+        if (c.prescribed[k]) tangent_.set_identity_row(node_dof(a, k));
       }
     }
     report.negative_eigenvalues = solver_.factorize(tangent_) ? solver_.negative_eigenvalues() : -1;
@@ -354,14 +362,14 @@ void NewtonSolver::reactions(const Eigen::VectorXd& u, const Constraints& constr
   for (int a = 0; a < constraints.nodes(); ++a) {
     const NodeConstraint& c = constraints.node(a);
     if (!c.any()) continue;
-    const int i0 = kDofsPerNode * a;
+    const int x0 = position_dof(a);
+    const int t0 = tangent_dof(a);
     NodeReaction reaction;
     reaction.node = a;
-    if (c.prescribed[0] || c.prescribed[1] || c.prescribed[2])
-      reaction.force_N = residual_.segment<3>(i0);
-    if (c.prescribed[3] || c.prescribed[4] || c.prescribed[5]) {
+    if (any_prescribed(c, kPositionOffset)) reaction.force_N = residual_.segment<3>(x0);
+    if (any_prescribed(c, kTangentOffset)) {
       // The tangent rows carry g = (M x t) / |t|^2, so t x g is the bending part of M.
-      reaction.moment_Nm = Vec3(u.segment<3>(i0 + 3)).cross(Vec3(residual_.segment<3>(i0 + 3)));
+      reaction.moment_Nm = Vec3(u.segment<3>(t0)).cross(Vec3(residual_.segment<3>(t0)));
     }
     out.push_back(reaction);
   }

@@ -21,7 +21,7 @@ double relative_l2_error(const CableModel& model, const Eigen::VectorXd& u,
   double sum = 0.0;
   for (int e = 0; e < model.elements(); ++e) {
     const double h = model.element_length(e);
-    const Vec12 q = CableModel::element_dofs(u, e);
+    const ElementVector q = CableModel::element_dofs(u, e);
     for (int g = 0; g < rule.count; ++g) {
       const double s = model.element_s(e, rule.points[g]);
       const Vec3 diff = interpolate_position(q, hermite_basis(rule.points[g], h)) - reference(s);

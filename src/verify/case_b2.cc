@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "beam/dof_layout.h"
 #include "solver/cable_system.h"
 #include "solver/newton.h"
 #include "solver/step_control.h"
@@ -39,7 +40,7 @@ B2Row run_b2(int elements, int steps, int history_step) {
   Constraints constraints(model.nodes());
   constraints.clamp(0, Vec3::Zero(), Vec3::UnitX());
   constraints.clamp(elements, Vec3(kLength, 0.0, 0.0), Vec3::UnitX());
-  constraints.node(elements).prescribed[0] = false;  // u_x free at s = L
+  constraints.node(elements).prescribed[local_position_dof(0)] = false;  // u_x free at s = L
   Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
   const StepSetup setup = [&](double factor, Constraints&) { system.set_loads(loads, factor); };
 

@@ -2,6 +2,7 @@
 // independently by shooting (verify/elastica.h).
 #include <fmt/format.h>
 
+#include "beam/dof_layout.h"
 #include "solver/cable_system.h"
 #include "solver/newton.h"
 #include "solver/step_control.h"
@@ -46,7 +47,7 @@ CantileverRow run_cantilever(double load, int elements) {
       break;
     }
   }
-  row.tip_m = u.segment<3>(kDofsPerNode * elements);
+  row.tip_m = u.segment<3>(position_dof(elements));
   const ElasticaSolution reference = solve_cantilever_elastica(kLength, kEI, kEA, force, 4000);
   const ElasticaSolution refined = solve_cantilever_elastica(kLength, kEI, kEA, force, 8000);
   row.reference_tip_m = Vec3(reference.tip_m.x(), reference.tip_m.y(), 0.0);

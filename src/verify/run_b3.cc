@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "beam/dof_layout.h"
 #include "contact/penalty_contact.h"
 #include "contact/plane.h"
 #include "solver/cable_system.h"
@@ -34,9 +35,9 @@ B3Row run_b3(int gauss_points, int elements) {
   // Rigid motions the frictionless plane leaves free: x and z translation (node 0) and the turn
   // about y (z of the last node). None of them is loaded, so the exact solution keeps them zero.
   Constraints constraints(model.nodes());
-  constraints.fix_dof(0, 0, 0.0);
-  constraints.fix_dof(0, 2, 0.0);
-  constraints.fix_dof(elements, 2, 0.0);
+  constraints.fix_dof(0, local_position_dof(0), 0.0);
+  constraints.fix_dof(0, local_position_dof(2), 0.0);
+  constraints.fix_dof(elements, local_position_dof(2), 0.0);
   // Start half way into the exact penetration so every point is in contact and K is regular.
   const double exact_gap = -kPressure / kPenalty;
   Eigen::VectorXd u = model.straight_state(Vec3(0.0, 0.5 * exact_gap, 0.0), Vec3::UnitX());

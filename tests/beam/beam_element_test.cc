@@ -5,17 +5,30 @@
 
 #include <gtest/gtest.h>
 
+#include "beam/dof_layout.h"
+
 namespace wiresim {
 namespace {
 
 // A curved, stretched element: positions and tangents perturbed randomly from a straight one.
-Vec12 random_state(std::mt19937& rng, double length) {
+ElementVector random_state(std::mt19937& rng, double length) {
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  Vec12 q;
-  q.segment<3>(0) = Vec3(u(rng), u(rng), u(rng));
-  q.segment<3>(3) = Vec3(1.0 + u(rng), u(rng), u(rng));
-  q.segment<3>(6) = Vec3(length + u(rng), u(rng), u(rng));
-  q.segment<3>(9) = Vec3(1.0 + u(rng), u(rng), u(rng));
+  ElementVector q;
+  q.setZero();
+  q.segment<3>(element_hermite_dof(0)) = Vec3(u(rng), u(rng), u(rng));
+  q.segment<3>(element_hermite_dof(1)) = Vec3(1.0 + u(rng), u(rng), u(rng));
+  q.segment<3>(element_hermite_dof(2)) = Vec3(length + u(rng), u(rng), u(rng));
+  q.segment<3>(element_hermite_dof(3)) = Vec3(1.0 + u(rng), u(rng), u(rng));
+  return q;
+}
+
+// The element vector of nodal positions x1, x2 and tangents t1, t2.
+ElementVector element_vector(const Vec3& x1, const Vec3& t1, const Vec3& x2, const Vec3& t2) {
+  ElementVector q = ElementVector::Zero();
+  q.segment<3>(element_hermite_dof(0)) = x1;
+  q.segment<3>(element_hermite_dof(1)) = t1;
+  q.segment<3>(element_hermite_dof(2)) = x2;
+  q.segment<3>(element_hermite_dof(3)) = t2;
   return q;
 }
 
@@ -28,19 +41,19 @@ TEST(BeamElement, ResidualAndTangentAreDerivativesOfTheEnergy) {
     const AxialStrain variant =
         trial % 2 == 0 ? AxialStrain::kStandard : AxialStrain::kMinimallyConstrained;
     const BeamElement element(section, 1.3, gauss_legendre(6), variant);
-    const Vec12 q = random_state(rng, 1.3);
-    Vec12 r;
-    Mat12 k;
+    const ElementVector q = random_state(rng, 1.3);
+    ElementVector r;
+    ElementMatrix k;
     element.internal_force(q, r, &k);
     const double h = 1e-6;
-    Vec12 r_fd;
-    Mat12 k_fd;
+    ElementVector r_fd;
+    ElementMatrix k_fd;
     for (int i = 0; i < 12; ++i) {
-      Vec12 qp = q, qm = q;
+      ElementVector qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;
       r_fd[i] = (element.energy(qp) - element.energy(qm)) / (2 * h);
-      Vec12 rp, rm;
+      ElementVector rp, rm;
       element.internal_force(qp, rp, nullptr);
       element.internal_force(qm, rm, nullptr);
       k_fd.col(i) = (rp - rm) / (2 * h);
@@ -60,16 +73,15 @@ TEST(BeamElement, EnergyOfStretchAndRigidRotation) {
   const BeamElement element(section, l, gauss_legendre(6), AxialStrain::kStandard);
   const BeamElement collocated(section, l, gauss_legendre(6), AxialStrain::kMinimallyConstrained);
   const Vec3 e = Vec3(1.0, 2.0, -0.5).normalized();
-  Vec12 q;
-  q << Vec3(0.1, 0.2, 0.3), e, Vec3(0.1, 0.2, 0.3) + l * e, e;
+  const ElementVector q = element_vector(Vec3(0.1, 0.2, 0.3), e, Vec3(0.1, 0.2, 0.3) + l * e, e);
   EXPECT_NEAR(element.energy(q), 0.0, 1e-14);
-  Vec12 r;
+  ElementVector r;
   element.internal_force(q, r, nullptr);
   EXPECT_LT(r.norm(), 1e-13);
 
   const double eps = 0.01;
-  Vec12 stretched;
-  stretched << Vec3::Zero(), (1 + eps) * e, (1 + eps) * l * e, (1 + eps) * e;
+  const ElementVector stretched =
+      element_vector(Vec3::Zero(), (1 + eps) * e, (1 + eps) * l * e, (1 + eps) * e);
   EXPECT_NEAR(element.energy(stretched), 0.5 * 100.0 * eps * eps * l, 1e-12);
   // The interpolated strain of a uniform stretch is the same constant.
   EXPECT_NEAR(collocated.energy(stretched), 0.5 * 100.0 * eps * eps * l, 1e-12);
@@ -88,8 +100,8 @@ TEST(BeamElement, PostProcessingOfAParabola) {
   const Section section = Section::circular(2e9, 0.005);
   const double l = 0.4, c = 0.7;
   const BeamElement element(section, l, gauss_legendre(6), AxialStrain::kStandard);
-  Vec12 q;
-  q << Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(l, c * l * l, 0), Vec3(1, 2 * c * l, 0);
+  const ElementVector q =
+      element_vector(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(l, c * l * l, 0), Vec3(1, 2 * c * l, 0));
   for (double xi : {-0.7, 0.0, 0.4}) {
     const double s = 0.5 * l * (1 + xi);
     const BeamPoint p = element.evaluate(q, xi);

@@ -22,15 +22,15 @@ constexpr double kLength = 1.0;
 constexpr double kCableRadius = 0.01;
 
 // A 4-element cable along x from (-0.5, 0, height), slightly perturbed so no symmetry hides an
-// error. Node-major layout [x, t] per node, as in beam/dof_layout.h.
+// error. Laid out as in beam/dof_layout.h.
 Eigen::VectorXd cable_state(double height, unsigned seed) {
-  Eigen::VectorXd u(kDofsPerNode * (kElements + 1));
+  Eigen::VectorXd u(cable_dofs(kElements + 1));
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> noise(-2e-3, 2e-3);
   for (int i = 0; i <= kElements; ++i) {
     const double x = -0.5 * kLength + kLength * i / kElements;
-    u.segment<3>(kDofsPerNode * i) = Vec3(x + noise(rng), noise(rng), height + noise(rng));
-    u.segment<3>(kDofsPerNode * i + 3) = Vec3(1.0 + noise(rng), 5 * noise(rng), 5 * noise(rng));
+    u.segment<3>(position_dof(i)) = Vec3(x + noise(rng), noise(rng), height + noise(rng));
+    u.segment<3>(tangent_dof(i)) = Vec3(1.0 + noise(rng), 5 * noise(rng), 5 * noise(rng));
   }
   return u;
 }
@@ -44,11 +44,12 @@ Assembled assemble(PenaltyContact& contact, const Eigen::VectorXd& u) {
   Assembled out{Eigen::VectorXd::Zero(u.size()), Eigen::MatrixXd::Zero(u.size(), u.size())};
   contact.begin_assembly(u);
   for (int e = 0; e < kElements; ++e) {
-    Vec12 r_e = Vec12::Zero();
-    Mat12 k_e = Mat12::Zero();
-    contact.add_element(e, u.segment<12>(kDofsPerNode * e), r_e, &k_e);
-    out.residual.segment<12>(kDofsPerNode * e) += r_e;
-    out.tangent.block<12, 12>(kDofsPerNode * e, kDofsPerNode * e) += k_e;
+    ElementVector r_e = ElementVector::Zero();
+    ElementMatrix k_e = ElementMatrix::Zero();
+    const int i0 = element_first_dof(e);
+    contact.add_element(e, u.segment<kElementDofs>(i0), r_e, &k_e);
+    out.residual.segment<kElementDofs>(i0) += r_e;
+    out.tangent.block<kElementDofs, kElementDofs>(i0, i0) += k_e;
   }
   return out;
 }
@@ -140,10 +141,10 @@ TEST(PenaltyContact, SmoothOnsetForceLaw) {
   PenaltyContact contact(kElements, kLength / kElements, settings);
   contact.set_bodies({&floor});
   for (double depth : {0.001, 0.004, 0.009}) {
-    Eigen::VectorXd u(kDofsPerNode * (kElements + 1));
+    Eigen::VectorXd u(cable_dofs(kElements + 1));
     for (int i = 0; i <= kElements; ++i) {
-      u.segment<3>(kDofsPerNode * i) = Vec3(-0.5 + 0.25 * i, 0.0, kCableRadius - depth);
-      u.segment<3>(kDofsPerNode * i + 3) = Vec3::UnitX();
+      u.segment<3>(position_dof(i)) = Vec3(-0.5 + 0.25 * i, 0.0, kCableRadius - depth);
+      u.segment<3>(tangent_dof(i)) = Vec3::UnitX();
     }
     std::vector<ContactSample> samples;
     contact.collect_samples(u, samples);
@@ -195,7 +196,7 @@ TEST(PenaltyContact, BroadPhaseSkipsFarBodiesAndSamplesCarryTheForce) {
   }
   const Assembled a = assemble(contact, u);
   Vec3 residual_force = Vec3::Zero();
-  for (int i = 0; i <= kElements; ++i) residual_force += a.residual.segment<3>(kDofsPerNode * i);
+  for (int i = 0; i <= kElements; ++i) residual_force += a.residual.segment<3>(position_dof(i));
   EXPECT_LT((force + residual_force).norm(), 1e-12 * force.norm());
   EXPECT_GT(force.z(), 0.0);  // the sphere pushes the cable up, out of it
 }

@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "beam/dof_layout.h"
+
 namespace wiresim {
 namespace {
 
@@ -47,7 +49,7 @@ void expect_consistent_with_the_energy(const CableModel& model) {
   }
   EXPECT_LT((r - r_fd).norm() / r.norm(), 1e-6);
   EXPECT_LT((k_dense - k_fd).norm() / k_dense.norm(), 1e-6);
-  // Nothing outside the band: the DOF layout keeps half-bandwidth 11.
+  // Nothing outside the band of the DOF layout.
   for (int i = 0; i < model.dofs(); ++i) {
     for (int j = 0; j < model.dofs(); ++j) {
       if (std::abs(i - j) > kHalfBandwidth) {
@@ -75,7 +77,7 @@ TEST(CableSystem, DeadLoadIsTheConsistentNodalForce) {
   loads.line_loads.push_back({[](double) { return Vec3(0.0, 0.0, -57.0); }});
   system.set_loads(loads, 0.5);
   double total_z = 0.0;
-  for (int i = 0; i < model.nodes(); ++i) total_z += system.dead_load()[kDofsPerNode * i + 2];
+  for (int i = 0; i < model.nodes(); ++i) total_z += system.dead_load()[position_dof(i, 2)];
   EXPECT_NEAR(total_z, -0.5 * 57.0 * 4.0, 1e-10);
 }
 

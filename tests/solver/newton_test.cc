@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "beam/dof_layout.h"
 #include "solver/step_control.h"
 
 // Counts heap allocations while enabled, to check that the Newton loop allocates nothing.
@@ -63,7 +64,7 @@ struct Cantilever {
     }
     return true;
   }
-  Vec3 tip() const { return u.segment<3>(kDofsPerNode * model.elements()); }
+  Vec3 tip() const { return u.segment<3>(position_dof(model.elements())); }
 };
 
 // A clamp in an arbitrary direction gives the rotated solution of the clamp along +x (objectivity
@@ -118,7 +119,7 @@ TEST(Newton, TurningClampsReachTheCircularArc) {
   for (int k = 1; k <= 10; ++k)
     ASSERT_TRUE(stepper.advance(u, (k - 1) / 10.0, k / 10.0, setup, constraints).converged);
   for (int node = 0; node < model.nodes(); ++node) {
-    EXPECT_LT((u.segment<3>(kDofsPerNode * node) - arc(final_curvature, model.node_s(node))).norm(),
+    EXPECT_LT((u.segment<3>(position_dof(node)) - arc(final_curvature, model.node_s(node))).norm(),
               1e-6)
         << "node " << node;
   }
@@ -138,13 +139,14 @@ TEST(Newton, PinnedBeamMatchesLinearTheoryForSmallLoads) {
   NewtonSolver newton(system, NewtonSettings{});
   Constraints constraints(model.nodes());
   constraints.pin(0, Vec3::Zero());
-  constraints.fix_dof(8, 1, 0.0);
-  constraints.fix_dof(8, 2, 0.0);
-  constraints.fix_dof(4, 5, 0.0);  // out-of-plane rotation: nothing else holds it
+  constraints.fix_dof(8, local_position_dof(1), 0.0);
+  constraints.fix_dof(8, local_position_dof(2), 0.0);
+  constraints.fix_dof(4, local_tangent_dof(2),
+                      0.0);  // out-of-plane rotation: nothing else holds it
   Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
   ASSERT_TRUE(newton.solve(u, constraints).converged());
   const double expected = -5.0 * w * std::pow(length, 4) / (384.0 * ei);
-  EXPECT_NEAR(u[kDofsPerNode * 4 + 1] / expected, 1.0, 1e-4);
+  EXPECT_NEAR(u[position_dof(4, 1)] / expected, 1.0, 1e-4);
 }
 
 // Euler column: straight and compressed, stable below P_cr = pi^2 EI / L^2, unstable above.
@@ -160,9 +162,10 @@ TEST(Newton, ReportsUnstableEquilibriumAboveTheBucklingLoad) {
     NewtonSolver newton(system, NewtonSettings{});
     Constraints constraints(model.nodes());
     constraints.pin(0, Vec3::Zero());
-    constraints.fix_dof(10, 1, 0.0);
-    constraints.fix_dof(10, 2, 0.0);
-    constraints.fix_dof(0, 5, 0.0);  // no rigid spin about the column axis in the z tangent
+    constraints.fix_dof(10, local_position_dof(1), 0.0);
+    constraints.fix_dof(10, local_position_dof(2), 0.0);
+    constraints.fix_dof(0, local_tangent_dof(2),
+                        0.0);  // no rigid spin about the column axis in the z tangent
     Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
     const NewtonReport report = newton.solve(u, constraints);
     ASSERT_TRUE(report.converged());

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "beam/dof_layout.h"
+
 namespace wiresim {
 namespace {
 
@@ -29,7 +31,7 @@ TEST(StepControl, CutsBackAndReachesTheEnd) {
   EXPECT_GT(outcome.substeps, 1);
   // Three quarters of a circle of radius rho = L / (1.5 pi): the tip is at (-rho, rho).
   const double rho = length / (1.5 * std::numbers::pi);
-  const Vec3 tip = u.segment<3>(kDofsPerNode * 32);
+  const Vec3 tip = u.segment<3>(position_dof(32));
   // (Hermite discretisation error at 0.15 rad per element is a few 1e-6.)
   EXPECT_NEAR(tip.x(), -rho, 1e-5);
   EXPECT_NEAR(tip.y(), rho, 1e-5);
@@ -113,7 +115,7 @@ class SnapThrough : public ::testing::Test {
 TEST_F(SnapThrough, WithoutTheBudgetTheStepFailsAtTheLimitPoint) {
   NewtonSolver newton(system, settings);
   Eigen::VectorXd u = arch(newton);
-  ASSERT_GT(u[kDofsPerNode * kCrown + 2], 0.1);  // the arch stands about 0.2 m high
+  ASSERT_GT(u[position_dof(kCrown, 2)], 0.1);  // the arch stands about 0.2 m high
   StepControlSettings control;
   control.snap_iterations = 0;
   const StepOutcome outcome = press(newton, control, u);
@@ -122,7 +124,7 @@ TEST_F(SnapThrough, WithoutTheBudgetTheStepFailsAtTheLimitPoint) {
   // The arch carries some of the force (about 60 N) before its limit point.
   EXPECT_GT(outcome.reached, 0.1);
   EXPECT_LT(outcome.reached, 1.0);
-  EXPECT_GT(u[kDofsPerNode * kCrown + 2], 0.0);  // still the (last converged) arch
+  EXPECT_GT(u[position_dof(kCrown, 2)], 0.0);  // still the (last converged) arch
 }
 
 TEST_F(SnapThrough, TheBudgetCarriesTheStripToTheInvertedArch) {
@@ -133,7 +135,7 @@ TEST_F(SnapThrough, TheBudgetCarriesTheStripToTheInvertedArch) {
   const StepOutcome outcome = press(newton, control, u);
   ASSERT_TRUE(outcome.converged);
   EXPECT_EQ(snaps, 1);
-  EXPECT_LT(u[kDofsPerNode * kCrown + 2], -0.1);  // inverted
+  EXPECT_LT(u[position_dof(kCrown, 2)], -0.1);  // inverted
   // Equilibrium: the two clamps carry the whole crown force.
   std::vector<NodeReaction> reactions;
   newton.reactions(u, constraints, reactions);
@@ -141,8 +143,8 @@ TEST_F(SnapThrough, TheBudgetCarriesTheStripToTheInvertedArch) {
   EXPECT_NEAR(reactions[0].force_N.z() + reactions[1].force_N.z(), kForce_N, 1e-6 * kForce_N);
   // Symmetric about the crown.
   for (int i = 0; i <= kElements; ++i) {
-    const Vec3 p = u.segment<3>(kDofsPerNode * i);
-    const Vec3 mirror = u.segment<3>(kDofsPerNode * (kElements - i));
+    const Vec3 p = u.segment<3>(position_dof(i));
+    const Vec3 mirror = u.segment<3>(position_dof(kElements - i));
     EXPECT_NEAR(p.z(), mirror.z(), 1e-6) << "node " << i;
   }
 }
