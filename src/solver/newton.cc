@@ -211,6 +211,143 @@ double NewtonSolver::line_search(const Eigen::VectorXd& u) {
   return alpha;
 }
 
+NewtonSolver::Scales NewtonSolver::scales(const Constraints& constraints) const {
+  const CableModel& model = system_.model();
+  Scales s;
+  s.bending_N = model.section().bending_stiffness_Nm2 / (model.length() * model.length());
+  s.dead_load_N = weighted_norm(system_.dead_load(), constraints, true);
+  s.axial_stiffness_N = model.section().axial_stiffness_N;
+  return s;
+}
+
+void NewtonSolver::turn_clamped_tangents(Eigen::VectorXd& u, const Constraints& constraints) {
+  // Done on the state rather than through K_fp so the stretch stays free in the first iteration
+  // and a large turn cannot shrink the tangent toward zero.
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    if (!c.clamp_direction) continue;
+    const int t0 = tangent_dof(a);
+    u.segment<3>(t0) = u.segment<3>(t0).norm() * c.tangent_basis.col(0);
+  }
+}
+
+bool NewtonSolver::prescribe_increments(const Eigen::VectorXd& u, const Constraints& constraints) {
+  const CableModel& model = system_.model();
+  prescribed_step_.setZero();
+  bool any_prescribed_step = false;
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    if (!c.any()) continue;
+    const Vec3 x_local = c.position_basis.transpose() * u.segment<3>(position_dof(a));
+    const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(tangent_dof(a));
+    for (int k = 0; k < kDofsPerNode; ++k) {
+      if (!c.prescribed[k]) continue;
+      const bool position = is_position_dof(k);
+      // Reached up to round-off of the basis change: nothing is left to prescribe.
+      const double left =
+          c.value[k] - (position ? x_local[k - kPositionOffset] : t_local[k - kTangentOffset]);
+      const double reached = 1e-13 * (position ? model.length() + std::abs(c.value[k]) : 1.0);
+      const int i = node_dof(a, k);
+      prescribed_step_[i] = std::abs(left) > reached ? left : 0.0;
+      any_prescribed_step = any_prescribed_step || prescribed_step_[i] != 0.0;
+    }
+  }
+  return any_prescribed_step;
+}
+
+void NewtonSolver::set_right_hand_side(const Constraints& constraints, bool any_prescribed_step) {
+  if (any_prescribed_step) {
+    tangent_.multiply(prescribed_step_, product_);
+    step_ = -local_residual_ - product_;
+  } else {
+    step_ = -local_residual_;
+  }
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    for (int k = 0; k < kDofsPerNode; ++k) {
+      if (c.prescribed[k]) step_[node_dof(a, k)] = prescribed_step_[node_dof(a, k)];
+    }
+  }
+}
+
+void NewtonSolver::fix_prescribed_rows(const Constraints& constraints) {
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    for (int k = 0; k < kDofsPerNode; ++k) {
+      if (c.prescribed[k]) tangent_.set_identity_row(node_dof(a, k));
+    }
+  }
+}
+
+bool NewtonSolver::factorize(const Constraints& constraints, bool may_shift) {
+  const bool factorized = solver_.factorize(tangent_);
+  if (settings_.stabilise && may_shift && (!factorized || solver_.negative_eigenvalues() != 0)) {
+    return shift_to_positive_definite(constraints);
+  }
+  return factorized;
+}
+
+void NewtonSolver::step_to_global(const Constraints& constraints) {
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    if (!has_rotated_basis(c)) continue;
+    const int x0 = position_dof(a);
+    const int t0 = tangent_dof(a);
+    step_.segment<3>(x0) = c.position_basis * step_.segment<3>(x0);
+    step_.segment<3>(t0) = c.tangent_basis * step_.segment<3>(t0);
+  }
+}
+
+bool NewtonSolver::wants_line_search(int iteration, const NewtonReport& report,
+                                     bool any_prescribed_step) const {
+  // Only with contact (the smooth beam energy alone converges quadratically without help, and
+  // for very slender beams the energy differences are too close to round-off to steer by) and
+  // only far from the solution, where entering and leaving contact makes Newton cycle.
+  const bool far = iteration > 0 && report.relative_residual > kLineSearchAbove;
+  const bool needs_search = system_.contact() != nullptr || settings_.stabilise;
+  return settings_.line_search && needs_search && far && !any_prescribed_step;
+}
+
+double NewtonSolver::increment_size() const {
+  const CableModel& model = system_.model();
+  double increment = 0.0;
+  for (int a = 0; a < model.nodes(); ++a) {
+    increment = std::max(increment,
+                         step_.segment<3>(position_dof(a)).cwiseAbs().maxCoeff() / model.length());
+    increment = std::max(increment, step_.segment<3>(tangent_dof(a)).cwiseAbs().maxCoeff());
+  }
+  return increment;
+}
+
+bool NewtonSolver::converged(const Eigen::VectorXd& u, const Constraints& constraints,
+                             const Scales& scales, int iteration, NewtonReport& report) const {
+  const CableModel& model = system_.model();
+  const double reaction_scale = weighted_norm(local_residual_, constraints, false);
+  report.force_scale_N = std::max({scales.dead_load_N, reaction_scale, scales.bending_N});
+  // The residual cannot be smaller than the axial force of a few ulps of the coordinates: its
+  // floor grows with |x|_max / h (the shortest h). Asking for less would stall a large model
+  // at round-off.
+  const double roundoff_floor = kRoundoffUlps * std::numeric_limits<double>::epsilon() *
+                                scales.axial_stiffness_N * std::sqrt(double(model.nodes())) *
+                                coordinate_scale(u) / model.shortest_element_length();
+  const double free_residual = weighted_norm(local_residual_, constraints, true);
+  const double relative_residual = free_residual / report.force_scale_N;
+  report.relative_residual = relative_residual;
+  const double increment = increment_size();
+  if (iteration < NewtonReport::kHistory) {
+    report.history[iteration] = relative_residual;
+    report.increments[iteration] = increment;
+  }
+  const bool small_residual =
+      relative_residual <= settings_.residual_tolerance || free_residual <= roundoff_floor;
+  return small_residual && increment <= settings_.increment_tolerance;
+}
+
+int NewtonSolver::count_negative_eigenvalues(const Constraints& constraints) {
+  fix_prescribed_rows(constraints);
+  return solver_.factorize(tangent_) ? solver_.negative_eigenvalues() : -1;
+}
+
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints) {
   return solve(u, constraints, settings_.max_iterations);
 }
@@ -220,90 +357,25 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   if (iteration_limit < 1 || iteration_limit > NewtonSettings::kMaxIterations) {
     throw std::invalid_argument("newton: iteration limit must be in 1..10000");
   }
-  NewtonReport report;
-  const CableModel& model = system_.model();
-  const int nodes = model.nodes();
-  if (constraints.nodes() != nodes)
+  if (constraints.nodes() != system_.model().nodes())
     throw std::invalid_argument("newton: constraints of another cable");
-  const double bending_scale =
-      model.section().bending_stiffness_Nm2 / (model.length() * model.length());
-  const double dead_scale = weighted_norm(system_.dead_load(), constraints, true);
-  const double axial_stiffness = model.section().axial_stiffness_N;
-
-  // A clamp whose direction moved: turn its tangent to the new direction, keeping the magnitude
-  // (the free nodal stretch). Done on the state rather than through K_fp so the stretch stays
-  // free in the first iteration and a large turn cannot shrink the tangent toward zero.
-  for (int a = 0; a < nodes; ++a) {
-    const NodeConstraint& c = constraints.node(a);
-    if (!c.clamp_direction) continue;
-    const int t0 = tangent_dof(a);
-    u.segment<3>(t0) = u.segment<3>(t0).norm() * c.tangent_basis.col(0);
-  }
+  NewtonReport report;
+  const Scales step_scales = scales(constraints);
+  turn_clamped_tangents(u, constraints);
   system_.assemble(u, residual_, &tangent_);
   to_local(constraints);
   for (int iteration = 0; iteration < iteration_limit; ++iteration) {
-    // Prescribed increments in the nodes' bases: what is left between the targets and the state.
-    // The first iteration (the predictor) applies them all; later ones are zero unless increment
-    // limiting cut an earlier update short, in which case they finish the prescribed motion.
-    prescribed_step_.setZero();
-    bool any_prescribed_step = false;
-    for (int a = 0; a < nodes; ++a) {
-      const NodeConstraint& c = constraints.node(a);
-      if (!c.any()) continue;
-      const Vec3 x_local = c.position_basis.transpose() * u.segment<3>(position_dof(a));
-      const Vec3 t_local = c.tangent_basis.transpose() * u.segment<3>(tangent_dof(a));
-      for (int k = 0; k < kDofsPerNode; ++k) {
-        if (!c.prescribed[k]) continue;
-        const bool position = is_position_dof(k);
-        // Reached up to round-off of the basis change: nothing is left to prescribe.
-        const double left =
-            c.value[k] - (position ? x_local[k - kPositionOffset] : t_local[k - kTangentOffset]);
-        const double reached = 1e-13 * (position ? model.length() + std::abs(c.value[k]) : 1.0);
-        const int i = node_dof(a, k);
-        prescribed_step_[i] = std::abs(left) > reached ? left : 0.0;
-        any_prescribed_step = any_prescribed_step || prescribed_step_[i] != 0.0;
-      }
-    }
-    if (any_prescribed_step) {
-      tangent_.multiply(prescribed_step_, product_);
-      step_ = -local_residual_ - product_;
-    } else {
-      step_ = -local_residual_;
-    }
-    for (int a = 0; a < nodes; ++a) {
-      const NodeConstraint& c = constraints.node(a);
-      for (int k = 0; k < kDofsPerNode; ++k) {
-        if (!c.prescribed[k]) continue;
-        step_[node_dof(a, k)] = prescribed_step_[node_dof(a, k)];
-        tangent_.set_identity_row(node_dof(a, k));
-      }
-    }
-    bool factorized = solver_.factorize(tangent_);
-    if (settings_.stabilise && !any_prescribed_step &&
-        (!factorized || solver_.negative_eigenvalues() != 0)) {
-      factorized = shift_to_positive_definite(constraints);
-    }
-    if (!factorized) {
+    const bool any_prescribed_step = prescribe_increments(u, constraints);
+    set_right_hand_side(constraints, any_prescribed_step);
+    fix_prescribed_rows(constraints);
+    if (!factorize(constraints, !any_prescribed_step)) {
       report.outcome = NewtonOutcome::kSingular;
       return report;
     }
     solver_.solve(step_);
-    for (int a = 0; a < nodes; ++a) {
-      const NodeConstraint& c = constraints.node(a);
-      if (!has_rotated_basis(c)) continue;
-      const int x0 = position_dof(a);
-      const int t0 = tangent_dof(a);
-      step_.segment<3>(x0) = c.position_basis * step_.segment<3>(x0);
-      step_.segment<3>(t0) = c.tangent_basis * step_.segment<3>(t0);
-    }
+    step_to_global(constraints);
     if (limit_increment() < 1.0) ++report.limited_iterations;
-    // Only with contact (the smooth beam energy alone converges quadratically without help, and
-    // for very slender beams the energy differences are too close to round-off to steer by) and
-    // only far from the solution, where entering and leaving contact makes Newton cycle.
-    const bool far = iteration > 0 && report.relative_residual > kLineSearchAbove;
-    const bool needs_search = system_.contact() != nullptr || settings_.stabilise;
-    if (settings_.line_search && needs_search && far && !any_prescribed_step &&
-        line_search(u) < 1.0) {
+    if (wants_line_search(iteration, report, any_prescribed_step) && line_search(u) < 1.0) {
       ++report.line_searches;
     }
     u += step_;
@@ -315,43 +387,13 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       return report;
     }
     to_local(constraints);
-    const double reaction_scale = weighted_norm(local_residual_, constraints, false);
-    report.force_scale_N = std::max({dead_scale, reaction_scale, bending_scale});
-    // The residual cannot be smaller than the axial force of a few ulps of the coordinates: its
-    // floor grows with |x|_max / h (the shortest h). Asking for less would stall a large model
-    // at round-off.
-    const double roundoff_floor = kRoundoffUlps * std::numeric_limits<double>::epsilon() *
-                                  axial_stiffness * std::sqrt(double(nodes)) * coordinate_scale(u) /
-                                  model.shortest_element_length();
-    const double free_residual = weighted_norm(local_residual_, constraints, true);
-    const double relative_residual = free_residual / report.force_scale_N;
-    report.relative_residual = relative_residual;
-    double increment = 0.0;
-    for (int a = 0; a < nodes; ++a) {
-      increment = std::max(
-          increment, step_.segment<3>(position_dof(a)).cwiseAbs().maxCoeff() / model.length());
-      increment = std::max(increment, step_.segment<3>(tangent_dof(a)).cwiseAbs().maxCoeff());
-    }
-    if (iteration < NewtonReport::kHistory) {
-      report.history[iteration] = relative_residual;
-      report.increments[iteration] = increment;
-    }
-    const bool small_residual =
-        relative_residual <= settings_.residual_tolerance || free_residual <= roundoff_floor;
-    if (small_residual && increment <= settings_.increment_tolerance) {
+    if (converged(u, constraints, step_scales, iteration, report)) {
       report.outcome = NewtonOutcome::kConverged;
       break;
     }
   }
-  if (report.outcome != NewtonOutcome::kConverged) return report;
-  if (settings_.check_stability) {
-    for (int a = 0; a < nodes; ++a) {
-      const NodeConstraint& c = constraints.node(a);
-      for (int k = 0; k < kDofsPerNode; ++k) {
-        if (c.prescribed[k]) tangent_.set_identity_row(node_dof(a, k));
-      }
-    }
-    report.negative_eigenvalues = solver_.factorize(tangent_) ? solver_.negative_eigenvalues() : -1;
+  if (report.outcome == NewtonOutcome::kConverged && settings_.check_stability) {
+    report.negative_eigenvalues = count_negative_eigenvalues(constraints);
   }
   return report;
 }

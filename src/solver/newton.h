@@ -100,11 +100,52 @@ class NewtonSolver {
                  std::vector<NodeReaction>& out) const;
 
  private:
+  // Force scales of a step, fixed while it iterates (see NewtonSettings::residual_tolerance).
+  struct Scales {
+    double dead_load_N = 0.0;        // weighted_norm() of the free dead-load rows
+    double bending_N = 0.0;          // EI / L^2
+    double axial_stiffness_N = 0.0;  // EA, for the round-off floor of the residual
+  };
+
+  // The steps of one solve(), in order. All work in the preallocated members; none allocates.
+  [[nodiscard]] Scales scales(const Constraints& constraints) const;
+  // A clamp whose direction moved: turns the nodal tangent of u to the new direction, keeping its
+  // magnitude (the free nodal stretch).
+  static void turn_clamped_tangents(Eigen::VectorXd& u, const Constraints& constraints);
+  // Rotates residual_ and tangent_ into the nodes' constraint bases (local_residual_, tangent_
+  // in place).
   void to_local(const Constraints& constraints);
-  double weighted_norm(const Eigen::VectorXd& v, const Constraints& constraints, bool free) const;
-  double limit_increment();
-  double line_search(const Eigen::VectorXd& u);
+  // prescribed_step_ = what is left between the targets and u, in the nodes' bases; true when
+  // any of it is non-zero. The first iteration (the predictor) applies it all; later ones see
+  // zero unless increment limiting cut an earlier update short, and then finish the motion.
+  bool prescribe_increments(const Eigen::VectorXd& u, const Constraints& constraints);
+  // step_ = -r_f - K_fp du_p on the free rows, du_p on the prescribed ones.
+  void set_right_hand_side(const Constraints& constraints, bool any_prescribed_step);
+  // Replaces the prescribed rows and columns of tangent_ by the identity's.
+  void fix_prescribed_rows(const Constraints& constraints);
+  // Factors tangent_; with settings().stabilise and may_shift, shifts it to positive definite
+  // when it is singular or indefinite. False when no factorisation could be had.
+  bool factorize(const Constraints& constraints, bool may_shift);
   bool shift_to_positive_definite(const Constraints& constraints);
+  // Rotates the solved step_ from the nodes' bases back to global coordinates.
+  void step_to_global(const Constraints& constraints);
+  // Scales step_ down to the increment limit; returns the factor (1 when not limited).
+  double limit_increment();
+  // Whether this iteration's update goes through line_search().
+  [[nodiscard]] bool wants_line_search(int iteration, const NewtonReport& report,
+                                       bool any_prescribed_step) const;
+  // Armijo backtracking along step_ from u; shortens step_, returns the factor applied.
+  double line_search(const Eigen::VectorXd& u);
+  // Records the residual and update of `iteration` in report; true when both are within
+  // tolerance.
+  bool converged(const Eigen::VectorXd& u, const Constraints& constraints, const Scales& scales,
+                 int iteration, NewtonReport& report) const;
+  // Size of step_: max norm, positions relative to the cable length, tangents absolute.
+  [[nodiscard]] double increment_size() const;
+  // Negative eigenvalues of the free tangent_ (-1 when singular).
+  int count_negative_eigenvalues(const Constraints& constraints);
+  [[nodiscard]] double weighted_norm(const Eigen::VectorXd& v, const Constraints& constraints,
+                                     bool free) const;
 
   CableSystem& system_;
   NewtonSettings settings_;
