@@ -2,7 +2,10 @@ wiresim_library(wiresim_beam
   SOURCES
     beam_element.cc
     gauss_legendre.cc
+    material_triad.cc
     section.cc
+    smallest_rotation.cc
+    torsion_element.cc
   DEPS
     Eigen3::Eigen
 )

@@ -3,7 +3,9 @@ wiresim_test(test_beam
     beam_element_test.cc
     gauss_legendre_test.cc
     hermite_test.cc
+    material_triad_test.cc
     section_test.cc
+    torsion_element_test.cc
   DEPS
     wiresim_beam
 )

@@ -1,0 +1,237 @@
+#include "beam/torsion_element.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <type_traits>
+
+#include "beam/autodiff_hessian.h"
+#include "beam/hermite.h"
+
+namespace wiresim {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec9 = Eigen::Matrix<double, 9, 1>;
+using Mat9 = Eigen::Matrix<double, 9, 9>;
+// d(t_1, r', r'')/dq at one point: the inputs of omega_SR are linear in q.
+using PointInputsJacobian = Eigen::Matrix<double, 9, kTorsionElementDofs>;
+
+template <class V>
+using ScalarOf = typename std::decay_t<V>::Scalar;
+
+Vec3 nodal_tangent(const TorsionElementVector& q, int node) {
+  return q.segment<3>(torsion_hermite_dof(2 * node + 1));
+}
+
+void require_domain(bool inside, const char* what) {
+  if (!inside) throw std::domain_error(std::string("torsion element: ") + what);
+}
+
+// beta of material_triad.h as a function of x = (t_1, t_2).
+double untwisted_angle(const Vec6& x, const ElementReferenceTriads& references, Vec6& gradient,
+                       Mat6* hessian) {
+  const auto beta = [&references](const auto& v) {
+    using S = ScalarOf<decltype(v)>;
+    return untwisted_relative_angle<S>(v.template head<3>(), v.template tail<3>(), references[0],
+                                       references[1]);
+  };
+  return value_gradient_hessian<6>(beta, x, gradient, hessian);
+}
+
+// alpha_12 in (-pi, pi] and, when gradient_t is not null, d alpha_12 / d(t_1, t_2) (and the
+// Hessian). The twists enter linearly with coefficients -1, +1.
+double relative_twist_angle_of(const TorsionElementVector& q,
+                               const ElementReferenceTriads& references, Vec6* gradient_t,
+                               Mat6* hessian_t) {
+  Vec6 x;
+  x << nodal_tangent(q, 0), nodal_tangent(q, 1);
+  const Vec3 unit_1 = x.head<3>().normalized();
+  const Vec3 unit_2 = x.tail<3>().normalized();
+  require_domain(smallest_rotation_defined(references[0].tangent_W, unit_1),
+                 "node 1's tangent is antiparallel to its reference tangent");
+  require_domain(smallest_rotation_defined(references[1].tangent_W, unit_2),
+                 "node 2's tangent is antiparallel to its reference tangent");
+  require_domain(smallest_rotation_defined(unit_1, unit_2), "the nodal tangents are antiparallel");
+  double beta = 0.0;
+  if (gradient_t == nullptr) {
+    beta = untwisted_relative_angle<double>(x.head<3>(), x.tail<3>(), references[0], references[1]);
+  } else {
+    beta = untwisted_angle(x, references, *gradient_t, hessian_t);
+  }
+  const double twist = q[torsion_twist_dof(1)] - q[torsion_twist_dof(0)] + beta;
+  return std::remainder(twist, 2.0 * std::numbers::pi);
+}
+
+// (t_1, r', r'') at a point, and its Jacobian with respect to q.
+Vec9 point_inputs(const TorsionElementVector& q, const HermiteBasis& basis) {
+  Vec9 u = Vec9::Zero();
+  u.head<3>() = nodal_tangent(q, 0);
+  for (int k = 0; k < kHermiteShapes; ++k) {
+    u.segment<3>(3) += basis.d_ds[k] * q.segment<3>(torsion_hermite_dof(k));
+    u.segment<3>(6) += basis.d2_ds2[k] * q.segment<3>(torsion_hermite_dof(k));
+  }
+  return u;
+}
+
+PointInputsJacobian point_inputs_jacobian(const HermiteBasis& basis) {
+  PointInputsJacobian b = PointInputsJacobian::Zero();
+  const Mat3 identity = Mat3::Identity();
+  b.block<3, 3>(0, torsion_hermite_dof(1)) = identity;
+  for (int k = 0; k < kHermiteShapes; ++k) {
+    b.block<3, 3>(3, torsion_hermite_dof(k)) = basis.d_ds[k] * identity;
+    b.block<3, 3>(6, torsion_hermite_dof(k)) = basis.d2_ds2[k] * identity;
+  }
+  return b;
+}
+
+// omega_SR at a point from its inputs u = (t_1, r', r''), after the domain check.
+void require_point_domain(const Vec9& u) {
+  require_domain(smallest_rotation_defined(u.head<3>().normalized(), u.segment<3>(3).normalized()),
+                 "the centreline tangent turns antiparallel to node 1's within the element");
+}
+
+double twist_rate(const Vec9& u) {
+  require_point_domain(u);
+  return smallest_rotation_twist_rate<double>(u.head<3>(), u.segment<3>(3), u.segment<3>(6));
+}
+
+double twist_rate(const Vec9& u, Vec9& gradient, Mat9* hessian) {
+  require_point_domain(u);
+  const auto omega = [](const auto& v) {
+    using S = ScalarOf<decltype(v)>;
+    return smallest_rotation_twist_rate<S>(v.template segment<3>(0), v.template segment<3>(3),
+                                           v.template segment<3>(6));
+  };
+  return value_gradient_hessian<9>(omega, u, gradient, hessian);
+}
+
+}  // namespace
+
+double default_torsional_stiffness(const Section& section, double poisson_ratio) {
+  return section.bending_stiffness_Nm2 / (1.0 + poisson_ratio);
+}
+
+ElementVector beam_element_vector(const TorsionElementVector& q) {
+  ElementVector beam_q;
+  for (int i = 0; i < kElementDofs; ++i) beam_q[i] = q[torsion_dof_of_beam_dof(i)];
+  return beam_q;
+}
+
+TorsionElement::TorsionElement(const Section& section, double torsional_stiffness_Nm2,
+                               double length_m, const GaussRule& rule, AxialStrain axial_strain)
+    : beam_(section, length_m, rule, axial_strain),
+      torsional_stiffness_Nm2_(torsional_stiffness_Nm2) {
+  if (!(torsional_stiffness_Nm2 > 0.0)) {
+    throw std::invalid_argument("torsion element: torsional stiffness GJ must be positive");
+  }
+}
+
+double TorsionElement::torsion_energy(const TorsionElementVector& q,
+                                      const ElementReferenceTriads& references) const {
+  const double alpha_12 = relative_twist_angle_of(q, references, nullptr, nullptr);
+  const double l = length();
+  double total = 0.0;
+  for (int g = 0; g < beam_.rule().count; ++g) {
+    const double kappa_3 =
+        alpha_12 / l + twist_rate(point_inputs(q, beam_.basis_at_gauss_point(g)));
+    total += beam_.rule().weights[g] * 0.5 * l * 0.5 * torsional_stiffness_Nm2_ * kappa_3 * kappa_3;
+  }
+  return total;
+}
+
+double TorsionElement::energy(const TorsionElementVector& q,
+                              const ElementReferenceTriads& references) const {
+  return beam_.energy(beam_element_vector(q)) + torsion_energy(q, references);
+}
+
+void TorsionElement::internal_force(const TorsionElementVector& q,
+                                    const ElementReferenceTriads& references,
+                                    TorsionElementVector& residual,
+                                    TorsionElementMatrix* tangent) const {
+  // Bending and axial: the torsion-free element, scattered into this layout.
+  ElementVector beam_residual;
+  ElementMatrix beam_tangent;
+  beam_.internal_force(beam_element_vector(q), beam_residual,
+                       tangent != nullptr ? &beam_tangent : nullptr);
+  residual.setZero();
+  for (int i = 0; i < kElementDofs; ++i) residual[torsion_dof_of_beam_dof(i)] = beam_residual[i];
+  if (tangent != nullptr) {
+    tangent->setZero();
+    for (int i = 0; i < kElementDofs; ++i) {
+      for (int j = 0; j < kElementDofs; ++j) {
+        (*tangent)(torsion_dof_of_beam_dof(i), torsion_dof_of_beam_dof(j)) = beam_tangent(i, j);
+      }
+    }
+  }
+
+  // alpha_12 and its derivatives with respect to q.
+  Vec6 beta_gradient;
+  Mat6 beta_hessian;
+  const double alpha_12 = relative_twist_angle_of(q, references, &beta_gradient,
+                                                  tangent != nullptr ? &beta_hessian : nullptr);
+  TorsionElementVector alpha_gradient = TorsionElementVector::Zero();
+  alpha_gradient.segment<3>(torsion_hermite_dof(1)) = beta_gradient.head<3>();
+  alpha_gradient.segment<3>(torsion_hermite_dof(3)) = beta_gradient.tail<3>();
+  alpha_gradient[torsion_twist_dof(0)] = -1.0;
+  alpha_gradient[torsion_twist_dof(1)] = 1.0;
+
+  // Pi_T = sum_g w_g GJ/2 kappa_3^2 with kappa_3 = alpha_12 / l + omega(B_g q):
+  //   dPi_T = sum w GJ kappa_3 dkappa_3,  dkappa_3 = B^T domega + dalpha_12 / l,
+  //   d2Pi_T = sum w GJ (dkappa_3 dkappa_3^T + kappa_3 B^T d2omega B) + (sum w GJ kappa_3 / l)
+  //            d2alpha_12.
+  const double l = length();
+  double alpha_hessian_factor = 0.0;
+  for (int g = 0; g < beam_.rule().count; ++g) {
+    const HermiteBasis& basis = beam_.basis_at_gauss_point(g);
+    const PointInputsJacobian b = point_inputs_jacobian(basis);
+    Vec9 omega_gradient;
+    Mat9 omega_hessian;
+    const double omega = twist_rate(point_inputs(q, basis), omega_gradient,
+                                    tangent != nullptr ? &omega_hessian : nullptr);
+    const double kappa_3 = alpha_12 / l + omega;
+    const double w = beam_.rule().weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
+    const TorsionElementVector kappa_gradient = b.transpose() * omega_gradient + alpha_gradient / l;
+    residual += w * kappa_3 * kappa_gradient;
+    if (tangent == nullptr) continue;
+    tangent->noalias() += w * kappa_gradient * kappa_gradient.transpose();
+    tangent->noalias() += (w * kappa_3) * (b.transpose() * omega_hessian * b);
+    alpha_hessian_factor += w * kappa_3 / l;
+  }
+  if (tangent != nullptr) {
+    const int t1 = torsion_hermite_dof(1);
+    const int t2 = torsion_hermite_dof(3);
+    tangent->block<3, 3>(t1, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 0);
+    tangent->block<3, 3>(t1, t2) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 3);
+    tangent->block<3, 3>(t2, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(3, 0);
+    tangent->block<3, 3>(t2, t2) += alpha_hessian_factor * beta_hessian.block<3, 3>(3, 3);
+  }
+}
+
+double TorsionElement::relative_twist(const TorsionElementVector& q,
+                                      const ElementReferenceTriads& references) const {
+  return relative_twist_angle_of(q, references, nullptr, nullptr);
+}
+
+std::array<Eigen::Matrix3d, kNodesPerElement> TorsionElement::nodal_triads(
+    const TorsionElementVector& q, const ElementReferenceTriads& references) const {
+  std::array<Eigen::Matrix3d, kNodesPerElement> triads;
+  for (int node = 0; node < kNodesPerElement; ++node) {
+    triads[node] =
+        nodal_triad(nodal_tangent(q, node), q[torsion_twist_dof(node)], references[node]);
+  }
+  return triads;
+}
+
+TorsionPoint TorsionElement::evaluate(const TorsionElementVector& q,
+                                      const ElementReferenceTriads& references, double xi) const {
+  const double omega = twist_rate(point_inputs(q, hermite_basis(xi, length())));
+  TorsionPoint p{};
+  p.smallest_rotation_twist_rate_radpm = omega;
+  p.twist_curvature_radpm = relative_twist(q, references) / length() + omega;
+  p.torque_Nm = torsional_stiffness_Nm2_ * p.twist_curvature_radpm;
+  return p;
+}
+
+}  // namespace wiresim
