@@ -6,6 +6,7 @@ wiresim_library(wiresim_beam
     section.cc
     smallest_rotation.cc
     torsion_element.cc
+    twist_rate.cc
   DEPS
     Eigen3::Eigen
 )

@@ -1,5 +1,6 @@
 #include "beam/torsion_element.h"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 
 #include "beam/autodiff_hessian.h"
 #include "beam/hermite.h"
+#include "beam/twist_rate.h"
 
 namespace wiresim {
 namespace {
@@ -15,8 +17,6 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
-// d(t_1, r', r'')/dq at one point: the inputs of omega_SR are linear in q.
-using PointInputsJacobian = Eigen::Matrix<double, 9, kTorsionElementDofs>;
 
 template <class V>
 using ScalarOf = typename std::decay_t<V>::Scalar;
@@ -75,15 +75,46 @@ Vec9 point_inputs(const TorsionElementVector& q, const HermiteBasis& basis) {
   return u;
 }
 
-PointInputsJacobian point_inputs_jacobian(const HermiteBasis& basis) {
-  PointInputsJacobian b = PointInputsJacobian::Zero();
-  const Mat3 identity = Mat3::Identity();
-  b.block<3, 3>(0, torsion_hermite_dof(1)) = identity;
+// The inputs (t_1, r', r'') are three 3-blocks X = 0, 1, 2, each a sum over the Hermite
+// coefficients k of input_weight(X, k) * q_k: d(input X)/dq_k = input_weight(X, k) I. Products
+// with this Jacobian B are done blockwise (B is 9x14 and mostly zeros; dense, Eigen's GEMM path
+// cost more than the rest of the element).
+double input_weight(const HermiteBasis& basis, int block, int k) {
+  if (block == 0) return k == 1 ? 1.0 : 0.0;
+  return block == 1 ? basis.d_ds[k] : basis.d2_ds2[k];
+}
+
+// B^T v.
+TorsionElementVector pull_back(const HermiteBasis& basis, const Vec9& v) {
+  TorsionElementVector out = TorsionElementVector::Zero();
   for (int k = 0; k < kHermiteShapes; ++k) {
-    b.block<3, 3>(3, torsion_hermite_dof(k)) = basis.d_ds[k] * identity;
-    b.block<3, 3>(6, torsion_hermite_dof(k)) = basis.d2_ds2[k] * identity;
+    for (int x = 0; x < 3; ++x) {
+      out.segment<3>(torsion_hermite_dof(k)) += input_weight(basis, x, k) * v.segment<3>(3 * x);
+    }
   }
-  return b;
+  return out;
+}
+
+// tangent += scale B^T H B.
+void add_pulled_back(const HermiteBasis& basis, const Mat9& h, double scale,
+                     TorsionElementMatrix& tangent) {
+  std::array<std::array<Mat3, kHermiteShapes>, 3> h_b;  // (H B) in 3x3 blocks (X, m)
+  for (int x = 0; x < 3; ++x) {
+    for (int m = 0; m < kHermiteShapes; ++m) {
+      h_b[x][m] = input_weight(basis, 0, m) * h.block<3, 3>(3 * x, 0) +
+                  input_weight(basis, 1, m) * h.block<3, 3>(3 * x, 3) +
+                  input_weight(basis, 2, m) * h.block<3, 3>(3 * x, 6);
+    }
+  }
+  for (int k = 0; k < kHermiteShapes; ++k) {
+    const double w0 = scale * input_weight(basis, 0, k);
+    const double w1 = scale * input_weight(basis, 1, k);
+    const double w2 = scale * input_weight(basis, 2, k);
+    for (int m = 0; m < kHermiteShapes; ++m) {
+      tangent.block<3, 3>(torsion_hermite_dof(k), torsion_hermite_dof(m)) +=
+          w0 * h_b[0][m] + w1 * h_b[1][m] + w2 * h_b[2][m];
+    }
+  }
 }
 
 // omega_SR at a point from its inputs u = (t_1, r', r''), after the domain check.
@@ -99,12 +130,7 @@ double twist_rate(const Vec9& u) {
 
 double twist_rate(const Vec9& u, Vec9& gradient, Mat9* hessian) {
   require_point_domain(u);
-  const auto omega = [](const auto& v) {
-    using S = ScalarOf<decltype(v)>;
-    return smallest_rotation_twist_rate<S>(v.template segment<3>(0), v.template segment<3>(3),
-                                           v.template segment<3>(6));
-  };
-  return value_gradient_hessian<9>(omega, u, gradient, hessian);
+  return smallest_rotation_twist_rate_derivatives(u, gradient, hessian);
 }
 
 }  // namespace
@@ -185,18 +211,18 @@ void TorsionElement::internal_force(const TorsionElementVector& q,
   double alpha_hessian_factor = 0.0;
   for (int g = 0; g < beam_.rule().count; ++g) {
     const HermiteBasis& basis = beam_.basis_at_gauss_point(g);
-    const PointInputsJacobian b = point_inputs_jacobian(basis);
     Vec9 omega_gradient;
     Mat9 omega_hessian;
     const double omega = twist_rate(point_inputs(q, basis), omega_gradient,
                                     tangent != nullptr ? &omega_hessian : nullptr);
     const double kappa_3 = alpha_12 / l + omega;
     const double w = beam_.rule().weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
-    const TorsionElementVector kappa_gradient = b.transpose() * omega_gradient + alpha_gradient / l;
+    const TorsionElementVector kappa_gradient =
+        pull_back(basis, omega_gradient) + alpha_gradient / l;
     residual += w * kappa_3 * kappa_gradient;
     if (tangent == nullptr) continue;
     tangent->noalias() += w * kappa_gradient * kappa_gradient.transpose();
-    tangent->noalias() += (w * kappa_3) * (b.transpose() * omega_hessian * b);
+    add_pulled_back(basis, omega_hessian, w * kappa_3, *tangent);
     alpha_hessian_factor += w * kappa_3 / l;
   }
   if (tangent != nullptr) {

@@ -6,6 +6,7 @@ wiresim_test(test_beam
     material_triad_test.cc
     section_test.cc
     torsion_element_test.cc
+    twist_rate_test.cc
   DEPS
     wiresim_beam
 )

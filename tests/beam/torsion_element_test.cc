@@ -260,7 +260,7 @@ TEST(TorsionElement, HelixTwistIsTheFrenetTorsion) {
     const double mean_error = std::abs(mean - tau) / tau;
     std::printf("[ measured ] helix span %.2f: kappa_3 worst rel error %.2e, mean %.2e\n", span,
                 worst, mean_error);
-    EXPECT_LT(worst, 0.2 * span * span);
+    EXPECT_LT(worst, 0.15 * span * span);  // measured 0.12 span^2
     EXPECT_LT(mean_error, 0.05 * span * span * span * span);
     if (previous_error > 0.0) {
       EXPECT_GT(previous_error / worst, 3.5);  // second order
