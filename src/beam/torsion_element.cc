@@ -4,11 +4,10 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <type_traits>
 
-#include "beam/autodiff_hessian.h"
 #include "beam/hermite.h"
 #include "beam/twist_rate.h"
+#include "beam/untwisted_angle.h"
 
 namespace wiresim {
 namespace {
@@ -18,26 +17,12 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 
-template <class V>
-using ScalarOf = typename std::decay_t<V>::Scalar;
-
 Vec3 nodal_tangent(const TorsionElementVector& q, int node) {
   return q.segment<3>(torsion_hermite_dof(2 * node + 1));
 }
 
 void require_domain(bool inside, const char* what) {
   if (!inside) throw std::domain_error(std::string("torsion element: ") + what);
-}
-
-// beta of material_triad.h as a function of x = (t_1, t_2).
-double untwisted_angle(const Vec6& x, const ElementReferenceTriads& references, Vec6& gradient,
-                       Mat6* hessian) {
-  const auto beta = [&references](const auto& v) {
-    using S = ScalarOf<decltype(v)>;
-    return untwisted_relative_angle<S>(v.template head<3>(), v.template tail<3>(), references[0],
-                                       references[1]);
-  };
-  return value_gradient_hessian<6>(beta, x, gradient, hessian);
 }
 
 // alpha_12 in (-pi, pi] and, when gradient_t is not null, d alpha_12 / d(t_1, t_2) (and the
@@ -54,12 +39,11 @@ double relative_twist_angle_of(const TorsionElementVector& q,
   require_domain(smallest_rotation_defined(references[1].tangent_W, unit_2),
                  "node 2's tangent is antiparallel to its reference tangent");
   require_domain(smallest_rotation_defined(unit_1, unit_2), "the nodal tangents are antiparallel");
-  double beta = 0.0;
-  if (gradient_t == nullptr) {
-    beta = untwisted_relative_angle<double>(x.head<3>(), x.tail<3>(), references[0], references[1]);
-  } else {
-    beta = untwisted_angle(x, references, *gradient_t, hessian_t);
-  }
+  const double beta =
+      gradient_t == nullptr
+          ? untwisted_relative_angle<double>(x.head<3>(), x.tail<3>(), references[0], references[1])
+          : untwisted_relative_angle_derivatives(x, references[0], references[1], *gradient_t,
+                                                 hessian_t);
   const double twist = q[torsion_twist_dof(1)] - q[torsion_twist_dof(0)] + beta;
   return std::remainder(twist, 2.0 * std::numbers::pi);
 }

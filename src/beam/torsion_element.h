@@ -26,9 +26,10 @@
 //
 // Derivatives: kappa_3 at a Gauss point is alpha_12 / l + omega(t_1, r', r''), with r', r''
 // linear in q (Hermite shapes) and alpha_12 = alpha_2 - alpha_1 + beta(t_1, t_2) (mod 2 pi). The
-// gradients and Hessians of omega (9 inputs) and beta (6 inputs) come from fixed-size AutoDiff
-// (autodiff_hessian.h); the element residual and exact, symmetric tangent follow by the chain
-// rule. No evaluation allocates.
+// gradients and Hessians of omega (9 inputs, twist_rate.h) and beta (6 inputs, untwisted_angle.h)
+// are closed-form (tested against nested AutoDiff, autodiff_hessian.h, which was 5x slower); the
+// element residual and exact, symmetric tangent follow by the chain rule. No evaluation
+// allocates.
 #pragma once
 
 #include <array>

@@ -7,6 +7,7 @@ wiresim_test(test_beam
     section_test.cc
     torsion_element_test.cc
     twist_rate_test.cc
+    untwisted_angle_test.cc
   DEPS
     wiresim_beam
 )
