@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "beam/hermite.h"
 #include "beam/twist_rate.h"
@@ -48,7 +49,7 @@ double relative_twist_angle_of(const TorsionElementVector& q,
   return std::remainder(twist, 2.0 * std::numbers::pi);
 }
 
-// (t_1, r', r'') at a point, and its Jacobian with respect to q.
+// The inputs (t_1, r', r'') of omega_SR at a point.
 Vec9 point_inputs(const TorsionElementVector& q, const HermiteBasis& basis) {
   Vec9 u = Vec9::Zero();
   u.head<3>() = nodal_tangent(q, 0);
@@ -101,12 +102,13 @@ void add_pulled_back(const HermiteBasis& basis, const Mat9& h, double scale,
   }
 }
 
-// omega_SR at a point from its inputs u = (t_1, r', r''), after the domain check.
+// Lambda_SR(t_hat_1 -> t_hat(s)) must be defined at the point with inputs u = (t_1, r', r'').
 void require_point_domain(const Vec9& u) {
   require_domain(smallest_rotation_defined(u.head<3>().normalized(), u.segment<3>(3).normalized()),
                  "the centreline tangent turns antiparallel to node 1's within the element");
 }
 
+// omega_SR at a point from its inputs, after the domain check (with derivatives: twist_rate.h).
 double twist_rate(const Vec9& u) {
   require_point_domain(u);
   return smallest_rotation_twist_rate<double>(u.head<3>(), u.segment<3>(3), u.segment<3>(6));
