@@ -194,7 +194,7 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
     }
   }
   if (job.render.show_frames && job.robot) {
-    for (int link = 0; link <= static_cast<int>(job.robot->joints.size()); ++link) {
+    for (int link = 0; link < motion.num_links(); ++link) {
       scene.frames.push_back({motion.X_WL(link), 0.15});
     }
   }

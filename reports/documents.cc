@@ -491,15 +491,15 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
         xml_escape(c.name), c.length_m, c.radius_m, c.elements, ea, ei, c.weight_per_length_N_m,
         c.contact.penalty_N_m2, attachments);
   }
-  html +=
-      fmt::format("</table>\n<p>{} contact bodies; {}; {} motion steps planned ({}).</p>\n",
-                  report.job.bodies.size(),
-                  report.job.robot ? fmt::format("{}-joint robot", report.job.robot->joints.size())
-                                   : std::string("no robot"),
-                  report.result.summary.motion_steps,
-                  report.job.trajectory.step_count > 0
-                      ? fmt::format("grid of {} steps", report.job.trajectory.step_count)
-                      : fmt::format("step size {:.4g} s", report.job.trajectory.step_size_s));
+  html += fmt::format(
+      "</table>\n<p>{} contact bodies; {}; {} motion steps planned ({}).</p>\n",
+      report.job.bodies.size(),
+      report.job.robot ? fmt::format("{}-joint robot", report.job.robot->kinematics->num_joints())
+                       : std::string("no robot"),
+      report.result.summary.motion_steps,
+      report.job.trajectory.step_count > 0
+          ? fmt::format("grid of {} steps", report.job.trajectory.step_count)
+          : fmt::format("step size {:.4g} s", report.job.trajectory.step_size_s));
   if (!key_frame_png.empty()) {
     html += "<h2>Key frames</h2>\n<img alt='contact sheet' src='data:image/png;base64," +
             base64(key_frame_png) + "'>\n";

@@ -15,7 +15,8 @@ int run_validate(const ValidateOptions& options) {
     for (const CableSpec& c : job.cables) clamps += static_cast<int>(c.attachments.size());
     fmt::print("{}: ok ({} cable(s), {} attachment(s), {} body(ies), {})\n", options.job_path,
                job.cables.size(), clamps, job.bodies.size(),
-               job.robot ? fmt::format("{}-joint robot", job.robot->joints.size()) : "no robot");
+               job.robot ? fmt::format("{}-joint robot", job.robot->kinematics->num_joints())
+                         : "no robot");
     for (const JobDiagnostic& warning : job.warnings) fmt::print("{}\n", format_warning(warning));
     // Geometry the schema cannot judge: clamps inside bodies over the motion (a warning).
     for (const EmbeddedAttachment& e : embedded_attachments(job, Motion(job).plan().times)) {

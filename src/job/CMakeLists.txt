@@ -14,6 +14,7 @@ wiresim_library(wiresim_job
     parse_robot.cc
     parse_settings.cc
     parse_trajectory.cc
+    parse_urdf_robot.cc
     planned_motion.cc
     plausibility.cc
     suggest.cc

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 
 #include "beam/section.h"
 #include "robot/dh_chain.h"
+#include "robot/kinematics.h"
 #include "robot/trajectory.h"
 
 namespace wiresim {
@@ -42,8 +44,9 @@ inline constexpr int kWorldLink = -1;
 
 enum class BodyShape { kPlane, kSphere, kCylinder, kCapsule, kBox, kMesh };
 
-// A rigid contact body in the frame of link `link` (0 = robot base frame, 1..n = DH link frames,
-// kWorldLink = world). Geometry in the body frame B, placed in the link frame by X_LB:
+// A rigid contact body in the frame of link `link` (an index of RobotSpec::kinematics' link
+// frames: for a DH robot 0 = base frame, 1..n = DH link frames; kWorldLink = world). Geometry in
+// the body frame B, placed in the link frame by X_LB:
 //  - plane: the plane z_B = 0, solid below (normal +z_B);
 //  - sphere: centre at the origin, radius_m;
 //  - cylinder (flat caps) and capsule (hemispherical caps): axis z_B from z = -length_m/2 to
@@ -144,10 +147,32 @@ struct CableSpec {
 // circle of the cable's radius.
 Section cable_section(const CableSpec& cable);
 
+// A joint of a URDF robot that is not driven, held at a constant value (robot.hold).
+struct HeldJoint {
+  std::string name;
+  JointType type = JointType::kRevolute;  // of the value's unit
+  double value = 0.0;                     // rad / m
+};
+
+// A robot described by a URDF file (robot.urdf): what the loader read and resolved.
+struct UrdfRobotSpec {
+  std::filesystem::path file;       // canonical (absolute, symlinks resolved)
+  std::string base_link;            // as given, else the tree's root link
+  std::string tip_link;             // as given, else inferred (robot/urdf_chain.h)
+  std::vector<std::string> joints;  // the driven joints, in the order of the waypoint values
+  std::vector<HeldJoint> hold;      // as given, in file order
+};
+
+// The robot: one description (modified-DH rows or a URDF) and the forward kinematics built
+// from it. Everything after the loader (simulation, renderer, reports) uses only `kinematics`.
 struct RobotSpec {
-  std::vector<DhJoint> joints;  // SI: rad, m, rad/s
-  Eigen::Isometry3d X_W0 = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d X_NT = Eigen::Isometry3d::Identity();
+  std::vector<DhJoint> dh_joints;     // DH robots (SI: rad, m, rad/s); empty for a URDF robot
+  std::optional<UrdfRobotSpec> urdf;  // URDF robots
+  Eigen::Isometry3d X_W0 = Eigen::Isometry3d::Identity();  // DH frame 0 / URDF base link in W
+  Eigen::Isometry3d X_NT = Eigen::Isometry3d::Identity();  // DH robots: tool in last link frame
+  // Never null in a loaded Job; immutable, so copies of the Job share it. Link frames: DH frame
+  // i as link i (named base, link_1 .. link_n); URDF link frames as UrdfChain numbers them.
+  std::shared_ptr<const Kinematics> kinematics;
 };
 
 struct TrajectorySpec {

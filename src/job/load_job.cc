@@ -61,11 +61,10 @@ std::optional<std::filesystem::path> Context::input_file(const Value& value,
 
 namespace {
 
-// Link frame poses X_WL (L = 0..n) at the first waypoint: where the cable is mounted.
+// Link frame poses X_WL (every link frame) at the first waypoint: where the cable is mounted.
 std::vector<Eigen::Isometry3d> start_poses(const RobotSpec& robot, const TrajectorySpec& traj) {
   if (traj.waypoints.empty()) return {};
-  const DhChain chain(robot.joints, robot.X_W0, robot.X_NT);
-  return chain.link_poses(traj.waypoints.front().q);
+  return robot.kinematics->link_poses(traj.waypoints.front().q);
 }
 
 Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesystem::path& path,
@@ -107,7 +106,8 @@ Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesy
   LinkRange links;
   links.has_robot = robot_value.has_value();
   links.known = !links.has_robot || job.robot.has_value();
-  links.num_joints = job.robot ? static_cast<int>(job.robot->joints.size()) : 0;
+  links.kinematics = job.robot ? job.robot->kinematics.get() : nullptr;
+  links.dh = !job.robot || !job.robot->urdf;
 
   ParsedTrajectory trajectory = parse_trajectory(
       ctx, map.get("trajectory"), job.robot ? &*job.robot : nullptr, links.has_robot);

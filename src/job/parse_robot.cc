@@ -1,5 +1,7 @@
-// The `robot:` block: base and tool transforms and the modified-DH joint table (job-format.md).
+// The `robot:` block: a modified-DH table (base and tool transforms, joint rows) or a URDF file
+// (job/parse_urdf_robot.cc), the robot's kinematics either way (job-format.md).
 #include <limits>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -80,13 +82,23 @@ std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t
   return j;
 }
 
-}  // namespace
+// The link frame names of a DH robot: base, link_1 .. link_n (those of the same bodies in
+// the usual URDFs, e.g. configs/robots/kuka_kr210r2700extra).
+std::vector<std::string> dh_link_names(std::size_t joints) {
+  std::vector<std::string> names{"base"};
+  for (std::size_t i = 1; i <= joints; ++i) names.push_back(fmt::format("link_{}", i));
+  return names;
+}
 
-std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value) {
-  const MapReader map(ctx.diag, value, {"base", "tool", "joints"});
-  if (!map.is_map()) return std::nullopt;
+std::optional<RobotSpec> parse_dh_robot(Context& ctx, const MapReader& map, const Value& value) {
   const std::size_t before = ctx.diag.count();
   RobotSpec robot;
+  for (std::string_view key : {"base_link", "tip_link", "hold"}) {
+    if (const auto v = map.get(key)) {
+      report(ctx.diag, *v,
+             fmt::format("'{}' belongs to a URDF robot ('urdf: FILE'); a DH robot has none", key));
+    }
+  }
   if (const auto v = map.get("base")) {
     if (const auto X = parse_pose(ctx.diag, *v, ctx.units)) robot.X_W0 = *X;
   }
@@ -113,18 +125,29 @@ std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value) {
         report(ctx.diag, member_or_self(rows[i], "name"),
                fmt::format("joint name '{}' is used twice", excerpt(j->name)));
       }
-      robot.joints.push_back(std::move(*j));
+      robot.dh_joints.push_back(std::move(*j));
     }
   }
   if (ctx.diag.count() != before) return std::nullopt;
   try {
     // The chain's own checks (rigid transforms, finite parameters) as a last line of defence.
-    const DhChain chain(robot.joints, robot.X_W0, robot.X_NT);
+    robot.kinematics = std::make_shared<const DhChain>(robot.dh_joints, robot.X_W0, robot.X_NT,
+                                                       dh_link_names(robot.dh_joints.size()));
   } catch (const std::invalid_argument& e) {
     report(ctx.diag, value, e.what());
     return std::nullopt;
   }
   return robot;
+}
+
+}  // namespace
+
+std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value) {
+  const MapReader map(ctx.diag, value,
+                      {"urdf", "base_link", "tip_link", "joints", "hold", "base", "tool"});
+  if (!map.is_map()) return std::nullopt;
+  if (const auto urdf = map.get("urdf")) return parse_urdf_robot(ctx, map, *urdf);
+  return parse_dh_robot(ctx, map, value);
 }
 
 }  // namespace wiresim::job_detail

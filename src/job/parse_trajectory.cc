@@ -8,6 +8,7 @@
 #include "contact/untrusted_file.h"
 #include "job/planned_motion.h"
 #include "job/sections.h"
+#include "robot/closest_name.h"
 #include "robot/csv_waypoints.h"
 
 namespace wiresim::job_detail {
@@ -18,7 +19,20 @@ namespace {
 constexpr int kMaxCsvProblems = 10;
 
 bool revolute(const RobotSpec& robot, std::size_t j) {
-  return robot.joints[j].type == JointType::kRevolute;
+  return robot.kinematics->joint_info(static_cast<int>(j)).type == JointType::kRevolute;
+}
+
+int joint_count(const RobotSpec& robot) {
+  return robot.kinematics->num_joints();
+}
+
+// "A1, A2, A3": the driven joints in the order of the waypoint values.
+std::string joint_list(const RobotSpec& robot) {
+  std::string out;
+  for (const JointInfo& j : robot.kinematics->joint_infos()) {
+    out += (out.empty() ? "" : ", ") + excerpt(j.name);
+  }
+  return out;
 }
 
 // Times increase strictly and by at least bounds::kMinTimeStep_s: a waypoint a subnormal or
@@ -62,12 +76,12 @@ std::vector<Waypoint> parse_inline_waypoints(Context& ctx, const Value& value,
     if (!time || !joints_value) continue;
     std::optional<Eigen::VectorXd> q;
     if (robot != nullptr) {
-      const int n = static_cast<int>(robot->joints.size());
+      const int n = joint_count(*robot);
       if (joints_value->node.IsSequence() &&
           joints_value->node.size() != static_cast<std::size_t>(n)) {
         report(ctx.diag, *joints_value,
-               fmt::format("has {} joint values, but the robot has {} joints",
-                           joints_value->node.size(), n));
+               fmt::format("has {} joint values, but the robot has {} joints ({})",
+                           joints_value->node.size(), n, joint_list(*robot)));
         continue;
       }
       const std::vector<Value> values = items(ctx.diag, *joints_value);
@@ -95,6 +109,61 @@ std::vector<Waypoint> parse_inline_waypoints(Context& ctx, const Value& value,
   return out;
 }
 
+// A header that names the robot's joints orders the columns: they are matched by name and the
+// values (and their positions, for messages) put into joint order. A header naming none of the
+// joints (e.g. q1, q2, ...) leaves the columns in joint order; one naming some of them, or a
+// joint twice, is reported at the `csv` key with the header's line and column.
+bool match_csv_header(Context& ctx, const Value& value, const std::string& file,
+                      const RobotSpec& robot, WaypointTable& table) {
+  if (table.joint_names.empty()) return true;
+  const Kinematics& k = *robot.kinematics;
+  const std::size_t n = table.joint_names.size();
+  std::vector<int> joint_of(n, -1);  // header column -> joint
+  std::size_t named = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    if (const auto j = k.find_joint(table.joint_names[c])) {
+      joint_of[c] = *j;
+      ++named;
+    }
+  }
+  if (named == 0) return true;
+  std::vector<std::string> joint_names;
+  for (const JointInfo& j : k.joint_infos()) joint_names.push_back(j.name);
+  std::vector<int> column_of(n, -1);  // joint -> header column
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto at =
+        fmt::format("{}:{}:{}: ", excerpt(file), table.header_line, table.header_columns[c]);
+    if (joint_of[c] < 0) {
+      report(ctx.diag, value,
+             fmt::format("{}header column '{}' is no joint of the robot{}; a header names every "
+                         "joint or none",
+                         at, excerpt(table.joint_names[c]),
+                         did_you_mean(table.joint_names[c], joint_names)));
+      return false;
+    }
+    int& column = column_of[static_cast<std::size_t>(joint_of[c])];
+    if (column >= 0) {
+      report(ctx.diag, value,
+             fmt::format("{}joint '{}' is named twice in the header", at,
+                         excerpt(table.joint_names[c])));
+      return false;
+    }
+    column = static_cast<int>(c);
+  }
+  const std::size_t fields = n + 1;
+  for (std::size_t w = 0; w < table.waypoints.size(); ++w) {
+    const Eigen::VectorXd q = table.waypoints[w].q;
+    const std::vector<int> columns(table.columns.begin() + static_cast<long>(w * fields),
+                                   table.columns.begin() + static_cast<long>((w + 1) * fields));
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto c = static_cast<std::size_t>(column_of[j]);
+      table.waypoints[w].q[static_cast<Eigen::Index>(j)] = q[static_cast<Eigen::Index>(c)];
+      table.columns[w * fields + 1 + j] = columns[1 + c];
+    }
+  }
+  return true;
+}
+
 std::vector<Waypoint> read_csv_waypoints(Context& ctx, const Value& value, const RobotSpec* robot,
                                          WaypointOrigin& origin) {
   const auto file = read_string(ctx.diag, value);
@@ -112,13 +181,14 @@ std::vector<Waypoint> read_csv_waypoints(Context& ctx, const Value& value, const
     return {};
   }
   if (robot == nullptr) return {};
-  const Eigen::Index n = static_cast<Eigen::Index>(robot->joints.size());
+  const Eigen::Index n = joint_count(*robot);
   if (table.waypoints.front().q.size() != n) {
     report(ctx.diag, value,
            fmt::format("waypoint file '{}' has {} joint columns, but the robot has {} joints",
                        excerpt(*file), table.waypoints.front().q.size(), n));
     return {};
   }
+  if (!match_csv_header(ctx, value, *file, *robot, table)) return {};
   origin.csv = value;
   origin.csv_file = *file;
   origin.csv_lines = std::move(table.lines);
@@ -130,7 +200,7 @@ std::vector<Waypoint> read_csv_waypoints(Context& ctx, const Value& value, const
     return ++problems >= kMaxCsvProblems;
   };
   std::vector<Quantity> quantities;
-  for (std::size_t j = 0; j < robot->joints.size(); ++j) {
+  for (std::size_t j = 0; j < static_cast<std::size_t>(n); ++j) {
     quantities.push_back(ctx.units.joint_value(revolute(*robot, j)));
   }
   for (std::size_t k = 0; k < table.waypoints.size(); ++k) {
@@ -144,8 +214,10 @@ std::vector<Waypoint> read_csv_waypoints(Context& ctx, const Value& value, const
     for (Eigen::Index j = 0; j < n && !stop; ++j) {
       const auto ju = static_cast<std::size_t>(j);
       if (const auto bad = quantity_problem(w.q[j], fmt::format("{}", w.q[j]), quantities[ju])) {
-        stop = problem_at(k, static_cast<int>(j) + 1,
-                          fmt::format("joint '{}': {}", excerpt(robot->joints[ju].name), *bad));
+        stop = problem_at(
+            k, static_cast<int>(j) + 1,
+            fmt::format("joint '{}': {}",
+                        excerpt(robot->kinematics->joint_info(static_cast<int>(j)).name), *bad));
       }
       w.q[j] *= quantities[ju].si_per_unit;
     }

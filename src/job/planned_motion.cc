@@ -9,7 +9,6 @@
 
 #include "contact/untrusted_file.h"
 #include "job/sections.h"
-#include "robot/dh_chain.h"
 #include "robot/slerp.h"
 #include "robot/trajectory.h"
 
@@ -117,15 +116,16 @@ Value cable_elements(const Value& root, std::size_t index) {
 }
 
 // "J1 = 12.5 deg, J2 = 150 mm": a robot pose in the job's units.
-std::string describe_pose(const Context& ctx, const RobotSpec& robot, const Eigen::VectorXd& q) {
+std::string describe_pose(const Context& ctx, const Kinematics& robot, const Eigen::VectorXd& q) {
   std::string out;
-  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
-    const double x = q[static_cast<Eigen::Index>(j)];
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const JointInfo& joint = robot.joint_info(j);
+    const double x = q[j];
     if (!out.empty()) out += ", ";
-    out += robot.joints[j].type == JointType::kRevolute
-               ? fmt::format("{} = {:.4g} {}", excerpt(robot.joints[j].name), x / ctx.units.angle,
+    out += joint.type == JointType::kRevolute
+               ? fmt::format("{} = {:.4g} {}", excerpt(joint.name), x / ctx.units.angle,
                              ctx.units.angle_name)
-               : fmt::format("{} = {}", excerpt(robot.joints[j].name), ctx.units.format_length(x));
+               : fmt::format("{} = {}", excerpt(joint.name), ctx.units.format_length(x));
   }
   return out;
 }
@@ -221,19 +221,18 @@ class PlannedMotionCheck {
   // A spline through unevenly timed waypoints can swing far past them between waypoints; the
   // joint values it reaches must stay within the bounds the waypoints themselves obey.
   bool check_joint_range(const Trajectory& trajectory) {
-    const RobotSpec& robot = *job_.robot;
-    const auto n = static_cast<Eigen::Index>(robot.joints.size());
+    const Kinematics& robot = *job_.robot->kinematics;
+    const int n = robot.num_joints();
     Eigen::VectorXd bound(n);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      bound[j] = robot.joints[static_cast<std::size_t>(j)].type == JointType::kRevolute
-                     ? bounds::kMaxAngle_rad
-                     : bounds::kMaxCoordinate_m;
+    for (int j = 0; j < n; ++j) {
+      bound[j] = robot.joint_info(j).type == JointType::kRevolute ? bounds::kMaxAngle_rad
+                                                                  : bounds::kMaxCoordinate_m;
     }
     const std::vector<LimitViolation> violations = trajectory.check_position_limits(-bound, bound);
     if (violations.empty()) return true;
     for (const LimitViolation& v : violations) {
-      const std::size_t j = static_cast<std::size_t>(v.joint);
-      const bool revolute = robot.joints[j].type == JointType::kRevolute;
+      const JointInfo& joint = robot.joint_info(v.joint);
+      const bool revolute = joint.type == JointType::kRevolute;
       const std::size_t k = waypoint_ending(job_.trajectory.waypoints, v.time);
       const std::string reached =
           revolute ? fmt::format("{:.4g} {}", v.value / ctx_.units.angle, ctx_.units.angle_name)
@@ -243,7 +242,7 @@ class PlannedMotionCheck {
           fmt::format("the spline through the waypoints swings joint '{}' to {} at t = {:.6g} s, "
                       "beyond the bounds of a joint value: the waypoint times are too uneven for "
                       "'interpolation: spline' (use 'stop', or even out the times)",
-                      excerpt(robot.joints[j].name), reached, v.time));
+                      excerpt(joint.name), reached, v.time));
       break;  // one is enough: the others follow from the same spline
     }
     return false;
@@ -258,9 +257,8 @@ class PlannedMotionCheck {
       report_grid(grid_step_count(trajectory.end_time() - trajectory.start_time(), options));
       return false;
     }
-    const RobotSpec& robot = *job_.robot;
-    const std::size_t j = static_cast<std::size_t>(count.joint);
-    const bool revolute = robot.joints[j].type == JointType::kRevolute;
+    const JointInfo& joint = job_.robot->kinematics->joint_info(count.joint);
+    const bool revolute = joint.type == JointType::kRevolute;
     const double unit = revolute ? ctx_.units.angle : ctx_.units.length;
     const std::string unit_name = revolute ? ctx_.units.angle_name : ctx_.units.length_name;
     const std::size_t k = waypoint_ending(job_.trajectory.waypoints,
@@ -271,9 +269,8 @@ class PlannedMotionCheck {
                     "steps of at most max_joint_increment ({:.4g} {}) need {:.4g} steps there: "
                     "the plan would have more than {:.0f} motion steps, {}; slow the motion "
                     "down or raise max_joint_increment",
-                    excerpt(robot.joints[j].name), count.peak_speed / unit, unit_name,
-                    count.interval_start, count.interval_end,
-                    job_.trajectory.max_joint_increment_rad / ctx_.units.angle,
+                    excerpt(joint.name), count.peak_speed / unit, unit_name, count.interval_start,
+                    count.interval_end, job_.trajectory.max_joint_increment_rad / ctx_.units.angle,
                     ctx_.units.angle_name, count.substeps, motion_limit_,
                     motion_limit_ >= kMaxMotionSteps ? "the most a plan may have"
                                                      : "beyond the memory budget of the results"));
@@ -290,8 +287,7 @@ class PlannedMotionCheck {
   // Every planned step: the attachments where the robot and the paths put them (finite, and each
   // span's chord against its arc length) and the bodies (finite poses).
   void check_poses(const StepPlan& plan, const std::optional<Trajectory>& trajectory) {
-    std::optional<DhChain> chain;
-    if (job_.robot) chain.emplace(job_.robot->joints, job_.robot->X_W0, job_.robot->X_NT);
+    const Kinematics* chain = job_.robot ? job_.robot->kinematics.get() : nullptr;
     Eigen::VectorXd q;
     std::vector<Eigen::Isometry3d> X_WL;
     const auto frame = [&](int link) {
@@ -352,7 +348,8 @@ class PlannedMotionCheck {
         const AttachmentSpec& a = cable.attachments[i - 1];
         const AttachmentSpec& b = cable.attachments[i];
         const std::string pose =
-            job_.robot ? " (" + describe_pose(ctx_, *job_.robot, w.q) + ")" : std::string();
+            job_.robot ? " (" + describe_pose(ctx_, *job_.robot->kinematics, w.q) + ")"
+                       : std::string();
         ctx_.diag.warning(
             b.mark,
             fmt::format("at t = {:.4g} s{} attachments '{}' and '{}' of cable '{}' are {} apart, "

@@ -37,17 +37,28 @@ struct Context {
 // What bodies and attachments may be fixed to.
 struct LinkRange {
   bool has_robot = false;
-  bool known = true;   // false when the robot block is broken: link numbers cannot be checked
-  int num_joints = 0;  // links 0..num_joints exist when has_robot
+  bool known = true;  // false when the robot block is broken: links cannot be checked
+  // The robot's kinematics when has_robot and known: its link frames and their names.
+  const Kinematics* kinematics = nullptr;
+  bool dh = true;  // a DH robot (links 0 = base .. n), for messages
 };
 
-// `link: N` (0 = base, 1..n) or `link: world`; absent = world. Reports links that do not exist.
+// `link: N` (a link frame number: 0 = base, 1..n for a DH robot), `link: NAME` (a link frame's
+// name: base, link_1 .. link_n for a DH robot, the URDF's link names) or `link: world`; absent =
+// world. Reports links that do not exist, names with a "did you mean".
 [[nodiscard]] std::optional<int> parse_link(Context& ctx, const std::optional<Value>& value,
                                             const LinkRange& links);
 
-// The robot block; nullopt (with reports) when it is broken. The chain is validated by
-// constructing a DhChain.
+// The robot block; nullopt (with reports) when it is broken. The description is validated by
+// constructing its Kinematics (a DhChain, or a UrdfChain for `urdf:`), which the spec keeps.
 [[nodiscard]] std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value);
+
+// The robot block of a URDF robot (map has the key `urdf`, urdf_value is its value): the file
+// (through input_file and the URDF reader's size and file-type checks), the chain from base_link
+// to tip_link, the driven joints and held values. Problems in the file are reported at the
+// `urdf` key with the file's own line and column; problems of the request at its key.
+[[nodiscard]] std::optional<RobotSpec> parse_urdf_robot(Context& ctx, const MapReader& map,
+                                                        const Value& urdf_value);
 
 // Where a robot job's waypoints were written: inline (each waypoint's mapping) or in a CSV file
 // (the `csv` key and the file's own positions), for messages about the motion they make.

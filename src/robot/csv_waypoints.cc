@@ -109,7 +109,9 @@ WaypointTable parse_waypoints_csv(std::string_view text, std::string_view source
                      "' is not printable UTF-8 text (control characters or invalid bytes)");
           }
           table.joint_names.emplace_back(fields[i].text);
+          table.header_columns.push_back(static_cast<int>(fields[i].column));
         }
+        table.header_line = static_cast<int>(line_number);
         continue;
       }
     }

@@ -20,6 +20,8 @@ struct CsvLimits {
 
 struct WaypointTable {
   std::vector<std::string> joint_names;  // From the header; empty when the file has none.
+  int header_line = 0;                   // the header's line (1-based), 0 without one ...
+  std::vector<int> header_columns;       // ... and where each joint name starts in it
   std::vector<Waypoint> waypoints;
   // Where each value was written, for messages about a value the reader itself cannot judge
   // (units, bounds, the motion it makes): waypoint k's field i (0 = time, 1.. = joints) starts at
@@ -33,7 +35,8 @@ struct WaypointTable {
 // Format: one waypoint per line, "time,q1,...,qn", comma separated, whitespace around fields
 // ignored. '#' starts a comment running to the end of the line; blank lines are skipped; CRLF
 // line ends and a UTF-8 byte-order mark are accepted. The first data line may be a header whose
-// first field is "time" and whose other fields name the joints. Quoted fields are not supported.
+// first field is "time" and whose other fields name the joints (matching them to a robot's joints
+// is the caller's business). Quoted fields are not supported.
 // Numbers are returned exactly as written: no unit conversion (src/job converts once).
 // Throws std::runtime_error "source:line:column: message" (1-based, column of the field's first
 // character; a field is quoted in at most 40 characters) for a non-numeric or non-finite field

@@ -103,9 +103,23 @@ Json joint_json(const DhJoint& j, const FileUnits& u) {
   return out;
 }
 
+// A URDF robot as its job names it: the file (canonical), the resolved base and tip links, the
+// driven joints and the held values in the file's units.
+Json urdf_robot_json(const RobotSpec& robot, const FileUnits& u) {
+  const UrdfRobotSpec& urdf = *robot.urdf;
+  Json hold = Json::object();
+  for (const HeldJoint& h : urdf.hold) {
+    hold[h.name] = h.type == JointType::kRevolute ? angle(h.value, u) : length(h.value, u);
+  }
+  return Json{{"urdf", urdf.file.string()},  {"base", pose(robot.X_W0, u)},
+              {"base_link", urdf.base_link}, {"tip_link", urdf.tip_link},
+              {"joints", urdf.joints},       {"hold", hold}};
+}
+
 Json robot_json(const RobotSpec& robot, const FileUnits& u) {
+  if (robot.urdf) return urdf_robot_json(robot, u);
   Json joints = Json::array();
-  for (const DhJoint& j : robot.joints) joints.push_back(joint_json(j, u));
+  for (const DhJoint& j : robot.dh_joints) joints.push_back(joint_json(j, u));
   return Json{{"base", pose(robot.X_W0, u)}, {"tool", pose(robot.X_NT, u)}, {"joints", joints}};
 }
 
@@ -119,7 +133,7 @@ Json trajectory_json(const Job& job, const FileUnits& u) {
       Json q = Json::array();
       for (Eigen::Index i = 0; i < w.q.size(); ++i) {
         const bool revolute =
-            job.robot->joints[static_cast<size_t>(i)].type == JointType::kRevolute;
+            job.robot->kinematics->joint_info(static_cast<int>(i)).type == JointType::kRevolute;
         q.push_back(revolute ? angle(w.q[i], u) : length(w.q[i], u));
       }
       waypoints.push_back(Json{{"time", w.time}, {"joints", q}});

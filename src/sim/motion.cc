@@ -6,14 +6,12 @@
 #include <stdexcept>
 
 #include "job/planned_motion.h"
-#include "robot/dh_chain.h"
 
 namespace wiresim {
 
 Motion::Motion(const Job& job) : job_(job) {
   if (job.robot) {
-    kinematics_ =
-        std::make_shared<const DhChain>(job.robot->joints, job.robot->X_W0, job.robot->X_NT);
+    kinematics_ = job.robot->kinematics;
     trajectory_.emplace(job.trajectory.waypoints, job.trajectory.interpolation);
   }
   const MotionInterval interval = motion_interval(job);

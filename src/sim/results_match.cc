@@ -105,7 +105,8 @@ class Matcher {
                                            results_.angles_in_degrees ? "deg" : "rad",
                                            job_.angles_in_degrees ? "deg" : "rad"));
     }
-    const size_t joints = job_.robot ? job_.robot->joints.size() : 0;
+    const size_t joints =
+        job_.robot ? static_cast<size_t>(job_.robot->kinematics->num_joints()) : 0;
     Motion motion(job_);
     for (size_t k = 0; k < results_.run.steps.size(); ++k) {
       const StepResult& step = results_.run.steps[k];

@@ -80,6 +80,46 @@ const std::string kZeroAreaStl =
     "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 2 0 0\n"
     " endloop\nendfacet\nendsolid z\n";
 
+// A two-link arm (revolute j1, prismatic j2) with a side branch (j3 to link `side`).
+const std::string kArmUrdf = R"(<robot name="arm">
+  <link name="base_link"/>
+  <link name="link_a"/>
+  <link name="link_b"/>
+  <link name="side"/>
+  <joint name="j1" type="revolute">
+    <parent link="base_link"/><child link="link_a"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" velocity="2"/>
+  </joint>
+  <joint name="j2" type="prismatic">
+    <parent link="link_a"/><child link="link_b"/>
+    <origin xyz="0.3 0 0" rpy="0 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.5" velocity="0.5"/>
+  </joint>
+  <joint name="j3" type="revolute">
+    <parent link="base_link"/><child link="side"/>
+    <origin xyz="0 0.3 0" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1"/>
+  </joint>
+</robot>
+)";
+
+// kRobotJob on arm.urdf: the robot block keeps its four lines, so the other positions hold.
+std::string urdf_job(const std::string& file = "arm.urdf") {
+  return with(kRobotJob,
+              "  joints:\n    - {name: J1, d: 0.5, limits: [-90, 90]}\n"
+              "    - {name: J2, type: prismatic, a: 0.3, alpha: 90, limits: [0, 0.5]}\n",
+              "  urdf: " + file + "\n  joints: [j1, j2]\n  tip_link: link_b\n");
+}
+
+// Writes kArmUrdf, edited, as dir/name.
+std::function<void(const fs::path&)> arm_urdf(std::string name, std::string from = "",
+                                              std::string to = "") {
+  return [=](const fs::path& dir) {
+    write(dir / name, from.empty() ? kArmUrdf : with(kArmUrdf, from, to));
+  };
+}
+
 std::vector<BadInput> bad_inputs() {
   std::vector<BadInput> cases;
   const auto add = [&](
@@ -145,6 +185,38 @@ std::vector<BadInput> bad_inputs() {
   add("symlink_escape", with_mesh("link.stl"), "6:31: bodies[0].mesh.file",
       "(it resolves to /etc/passwd)",
       [](const fs::path& dir) { fs::create_symlink("/etc/passwd", dir / "link.stl"); });
+  // URDF robots: problems in the file at the `urdf` key with the file's own line and column,
+  // problems of the request at its key.
+  add("urdf_missing", urdf_job("missing.urdf"), "2:9: robot.urdf",
+      "cannot use URDF file 'missing.urdf': missing.urdf: no such file");
+  add("urdf_with_a_loop", urdf_job(), "2:9: robot.urdf",
+      "arm.urdf:12:35: joint[j2].child.link: link 'link_a' already has the parent joint 'j1' "
+      "(line 6): a URDF is a tree, it cannot describe a closed loop",
+      arm_urdf("arm.urdf", R"(<parent link="link_a"/><child link="link_b"/>)",
+               R"(<parent link="link_b"/><child link="link_a"/>)"));
+  add("urdf_malformed_xml", urdf_job(), "2:9: robot.urdf", "arm.urdf:9:5: malformed XML",
+      arm_urdf("arm.urdf", R"(upper="3" velocity="2")", R"(upper=3 velocity="2")"));
+  add("urdf_lacks_a_joint", with(urdf_job(), "[j1, j2]", "[j1, j_2]"), "3:16: robot.joints[1]",
+      "no joint 'j_2'", arm_urdf("arm.urdf"));
+  add("urdf_chain_not_serial",
+      with(urdf_job(), "joints: [j1, j2]\n  tip_link: link_b",
+           "base_link: link_a\n  tip_link: side"),
+      "4:13: robot.tip_link",
+      "link 'side' is not below base_link 'link_a': the path between them goes up to "
+      "'base_link' and down again, which is not a serial chain",
+      arm_urdf("arm.urdf"));
+  add("urdf_waypoint_with_three_values", with(urdf_job(), "[45, 0.2]", "[45, 0.2, 3]"),
+      "10:25: trajectory.waypoints[1].joints",
+      "has 3 joint values, but the robot has 2 joints (j1, j2)", arm_urdf("arm.urdf"));
+  add("urdf_unknown_link_name", with(urdf_job(), "link: 1, capsule", "link: lnk_a, capsule"),
+      "6:23: bodies[0].link", "the robot has no link 'lnk_a' (did you mean 'link_a'?)",
+      arm_urdf("arm.urdf"));
+  add("urdf_outside_the_folder", urdf_job("../arm.urdf"), "2:9: robot.urdf",
+      "URDF file '../arm.urdf' lies outside the job file's folder");
+  add("fifo_as_urdf", urdf_job("pipe.urdf"), "2:9: robot.urdf",
+      "cannot use URDF file 'pipe.urdf': pipe.urdf: is not a regular file (a FIFO, device or "
+      "socket)",
+      [](const fs::path& dir) { ASSERT_EQ(::mkfifo((dir / "pipe.urdf").c_str(), 0600), 0); });
   return cases;
 }
 

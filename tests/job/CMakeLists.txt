@@ -13,6 +13,7 @@ wiresim_test(test_job
     plausibility_test.cc
     robot_test.cc
     units_test.cc
+    urdf_job_test.cc
     yaml_reader_test.cc
     yaml_guard_test.cc
   DEPS wiresim_job)

@@ -68,7 +68,7 @@ TEST(JobConfigs, Kr120RobotInSi) {
   EXPECT_EQ(job.name, "KR 120 R2700 dress pack");
   EXPECT_TRUE(job.angles_in_degrees);
   ASSERT_TRUE(job.robot);
-  const std::vector<DhJoint>& j = job.robot->joints;
+  const std::vector<DhJoint>& j = job.robot->dh_joints;
   ASSERT_EQ(j.size(), 6u);
   // docs/robots.md 1.3: d1 = 675 mm, alpha1 = 90 deg, A3 offset 90 deg, d6 = -215 mm.
   EXPECT_DOUBLE_EQ(j[0].d, 0.675);
@@ -170,11 +170,11 @@ TEST(JobConfigs, Kr120ReachIsCheckedWithTheRobotAtTheFirstWaypoint) {
 TEST(JobConfigs, ThesisB5) {
   const Job job = load_config("thesis_robot_b5.yaml");
   ASSERT_TRUE(job.robot);
-  ASSERT_EQ(job.robot->joints.size(), 6u);
+  ASSERT_EQ(job.robot->dh_joints.size(), 6u);
   // Thesis table 6.2: a2 = 3.0, alpha2 = pi in the row into frame 3; d4 = 2.0.
-  EXPECT_DOUBLE_EQ(job.robot->joints[2].a_prev, 3.0);
-  EXPECT_DOUBLE_EQ(job.robot->joints[2].alpha_prev, std::numbers::pi);
-  EXPECT_DOUBLE_EQ(job.robot->joints[3].d, 2.0);
+  EXPECT_DOUBLE_EQ(job.robot->dh_joints[2].a_prev, 3.0);
+  EXPECT_DOUBLE_EQ(job.robot->dh_joints[2].alpha_prev, std::numbers::pi);
+  EXPECT_DOUBLE_EQ(job.robot->dh_joints[3].d, 2.0);
   EXPECT_EQ(job.trajectory.step_count, 100);
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints.back().q[3], 2 * std::numbers::pi);
   EXPECT_EQ(job.solver.init_steps, 20);
@@ -190,8 +190,8 @@ TEST(JobConfigs, ThesisB5) {
 TEST(JobConfigs, Ur10eFromCsvAndDiameter) {
   const Job job = load_config("ur10e.yaml");
   ASSERT_TRUE(job.robot);
-  EXPECT_DOUBLE_EQ(job.robot->joints[3].a_prev, -0.57155);
-  EXPECT_DOUBLE_EQ(job.robot->joints[0].max_speed, 120 * kDeg);
+  EXPECT_DOUBLE_EQ(job.robot->dh_joints[3].a_prev, -0.57155);
+  EXPECT_DOUBLE_EQ(job.robot->dh_joints[0].max_speed, 120 * kDeg);
   const TrajectorySpec& t = job.trajectory;
   EXPECT_EQ(t.interpolation, Interpolation::kSpline);
   EXPECT_EQ(t.step_count, 0);

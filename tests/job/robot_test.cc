@@ -19,11 +19,11 @@ std::string robot_job_with(std::string_view from, std::string_view to) {
 TEST(JobRobot, MinimalJobLoadsInSi) {
   const Job job = parse_job(kRobotJob, "good.yaml");
   ASSERT_TRUE(job.robot);
-  const DhJoint& j2 = job.robot->joints.at(1);
+  const DhJoint& j2 = job.robot->dh_joints.at(1);
   EXPECT_EQ(j2.type, JointType::kPrismatic);
   EXPECT_DOUBLE_EQ(j2.alpha_prev, std::numbers::pi / 2);
   EXPECT_DOUBLE_EQ(j2.upper, 0.5);  // prismatic limits in the length unit, m
-  EXPECT_DOUBLE_EQ(job.robot->joints[0].upper, std::numbers::pi / 2);
+  EXPECT_DOUBLE_EQ(job.robot->dh_joints[0].upper, std::numbers::pi / 2);
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints.at(1).q[0], std::numbers::pi / 4);
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints[1].q[1], 0.2);  // metres, not degrees
 }
@@ -49,7 +49,8 @@ TEST(JobRobot, LinkNumberWithoutARobot) {
 TEST(JobRobot, LinkIsANumberOrWorld) {
   expect_single_error(robot_job_with("{link: 2, position", "{link: wrld, position"), 17, 16,
                       "cables[0].attachments[1].link",
-                      "expected a link number or 'world', got a string 'wrld'");
+                      "the robot has no link 'wrld' (did you mean 'world'?); its links are 'base', "
+                      "'link_1', 'link_2', or 'world'");
   expect_single_error(robot_job_with("{link: 2, position", "{link: -1, position"), 17, 16,
                       "cables[0].attachments[1].link", "link -1 does not exist");
 }

@@ -40,12 +40,12 @@ render: {camera: {eye: [1000, 0, 0], target: [0, 0, 0], fov: 0.5}}
   const RobotSpec& r = *job.robot;
   EXPECT_DOUBLE_EQ(r.X_W0.translation().x(), 0.1);
   EXPECT_LT((r.X_W0.linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
-  EXPECT_DOUBLE_EQ(r.joints[0].d, 0.5);
-  EXPECT_DOUBLE_EQ(r.joints[0].upper, 3.0);      // rad, unchanged
-  EXPECT_DOUBLE_EQ(r.joints[0].max_speed, 2.0);  // rad/s
-  EXPECT_DOUBLE_EQ(r.joints[1].a_prev, 0.3);
-  EXPECT_DOUBLE_EQ(r.joints[1].upper, 0.5);       // prismatic: mm -> m
-  EXPECT_DOUBLE_EQ(r.joints[1].max_speed, 0.25);  // mm/s -> m/s
+  EXPECT_DOUBLE_EQ(r.dh_joints[0].d, 0.5);
+  EXPECT_DOUBLE_EQ(r.dh_joints[0].upper, 3.0);      // rad, unchanged
+  EXPECT_DOUBLE_EQ(r.dh_joints[0].max_speed, 2.0);  // rad/s
+  EXPECT_DOUBLE_EQ(r.dh_joints[1].a_prev, 0.3);
+  EXPECT_DOUBLE_EQ(r.dh_joints[1].upper, 0.5);       // prismatic: mm -> m
+  EXPECT_DOUBLE_EQ(r.dh_joints[1].max_speed, 0.25);  // mm/s -> m/s
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints[0].q[0], 0.5);
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints[0].q[1], 0.1);
   EXPECT_DOUBLE_EQ(job.trajectory.max_joint_increment_rad, 0.01);

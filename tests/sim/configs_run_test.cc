@@ -1,5 +1,6 @@
 // The example robot jobs run, and no converged step lets the cable sink into a link deeper than
 // its own radius (issue #4).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -55,6 +56,27 @@ TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
   expect_no_deep_penetration(job, result);
+}
+
+// The UR10e from its URDF (configs/ur10e_urdf.yaml) is the DH job configs/ur10e.yaml on links
+// named by the URDF: the same frames, so the same run, step for step.
+TEST(ConfigsRun, Ur10eUrdfJobRunsAsItsDhTwin) {
+  const Job urdf = load_job(config("ur10e_urdf.yaml"));
+  const Job dh = load_job(config("ur10e.yaml"));
+  const RunResult a = run_job(urdf);
+  const RunResult b = run_job(dh);
+  ASSERT_TRUE(a.summary.ok) << a.summary.failure;
+  expect_no_deep_penetration(urdf, a);
+  EXPECT_EQ(a.summary.motion_steps, b.summary.motion_steps);
+  EXPECT_EQ(a.summary.motion_newton_iterations, b.summary.motion_newton_iterations);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  double worst_m = 0.0;
+  for (size_t k = 0; k < a.steps.size(); ++k) {
+    const auto& na = a.steps[k].cables[0].nodes_W;
+    const auto& nb = b.steps[k].cables[0].nodes_W;
+    for (size_t i = 0; i < na.size(); ++i) worst_m = std::max(worst_m, (na[i] - nb[i]).norm());
+  }
+  EXPECT_LT(worst_m, 1e-9);
 }
 
 TEST(ConfigsRun, B4JobEndsOnTheAnalyticHelix) {
