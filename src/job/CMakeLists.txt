@@ -5,6 +5,7 @@ wiresim_library(wiresim_job
     cable_mesh.cc
     cable_section.cc
     diagnostics.cc
+    joint_limits.cc
     links.cc
     load_job.cc
     parse_attachments.cc

@@ -160,6 +160,7 @@ class PlannedMotionCheck {
     if (job_.robot) {
       trajectory.emplace(job_.trajectory.waypoints, job_.trajectory.interpolation);
       if (!check_joint_range(*trajectory) || !check_step_count(*trajectory)) return;
+      warn_joint_limits(ctx_, job_, parsed_.origin, *trajectory);
     } else if (!check_world_step_count()) {
       return;
     }

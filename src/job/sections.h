@@ -14,6 +14,7 @@
 #include "job/units.h"
 #include "job/yaml_reader.h"
 #include "robot/dh_chain.h"
+#include "robot/trajectory.h"
 
 namespace wiresim::job_detail {
 
@@ -104,6 +105,11 @@ void finish_motion(Context& ctx, ParsedTrajectory& trajectory, bool robot_presen
 // that would have to stretch. Called only for a job without errors so far.
 void check_planned_motion(Context& ctx, Job& job, const ParsedTrajectory& trajectory,
                           const Value& root);
+
+// Warnings (not errors) where the trajectory leaves a joint's limits or exceeds its max_speed
+// (from the DH rows or the URDF), at the waypoint that ends the segment: one per joint and kind.
+void warn_joint_limits(Context& ctx, const Job& job, const WaypointOrigin& origin,
+                       const Trajectory& trajectory);
 
 // Bodies; names_out receives every name read (also of broken bodies, so that contact.bodies
 // is not reported again for a body that has an error of its own).

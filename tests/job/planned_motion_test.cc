@@ -86,7 +86,9 @@ TEST(JobPlannedMotion, SplineSwingingBeyondTheBoundsPointsAtTheWaypoint) {
 // A 2 m cable between link 1's origin and a point on the prismatic link 2 (0.3 m out, 0.1 m
 // along it): the chord is sqrt(0.3^2 + (q2 + 0.1)^2), 2.22 m when J2 reaches 2.1 m at t = 2 s.
 TEST(JobPlannedMotion, SpanStretchedDuringTheMotionIsAWarning) {
-  const std::string far = with(kRobotJob, "[45, 0.2]", "[45, 2.1]");
+  // J2's travel widened from 0.5 m, so that its limit adds no warning of its own.
+  const std::string long_j2 = with(kRobotJob, "limits: [0, 0.5]", "limits: [0, 2.5]");
+  const std::string far = with(long_j2, "[45, 0.2]", "[45, 2.1]");
   const Job job = parse_job(far, "stretch.yaml");
   ASSERT_EQ(job.warnings.size(), 1u);
   const JobDiagnostic& w = job.warnings[0];
@@ -97,7 +99,7 @@ TEST(JobPlannedMotion, SpanStretchedDuringTheMotionIsAWarning) {
             "stretch that much (the warning starts at 2 %); check the attachments' s and "
             "positions, or the motion");
   // 1.1 % (J2 = 1.9 m) is within what a cable stretches.
-  EXPECT_TRUE(parse_job(with(kRobotJob, "[45, 0.2]", "[45, 1.9]"), "ok.yaml").warnings.empty());
+  EXPECT_TRUE(parse_job(with(long_j2, "[45, 0.2]", "[45, 1.9]"), "ok.yaml").warnings.empty());
   // The start pose is no different: there, a chord longer than the arc is an error already.
   EXPECT_TRUE(parse_job(kRobotJob, "ok.yaml").warnings.empty());
 }

@@ -55,6 +55,16 @@ TEST(JobRobot, LinkIsANumberOrWorld) {
                       "cables[0].attachments[1].link", "link -1 does not exist");
 }
 
+TEST(JobRobot, LeavingAJointLimitIsAWarningAtTheWaypoint) {
+  const Job job = parse_job(robot_job_with("[45, 0.2]", "[120, 0.2]"), "warn.yaml");
+  ASSERT_EQ(job.warnings.size(), 1u);
+  const JobDiagnostic& w = job.warnings[0];
+  EXPECT_EQ(w.mark.line, 8);
+  EXPECT_EQ(w.mark.column, 26);
+  EXPECT_EQ(w.mark.key_path, "trajectory.waypoints[1].joints[0]");
+  EXPECT_EQ(w.message, "joint 'J1' reaches 120 deg at t = 2 s, beyond its upper limit 90 deg");
+}
+
 TEST(JobRobot, WaypointTimesMustIncrease) {
   expect_single_error(robot_job_with("{time: 2,", "{time: 0,"), 8, 14,
                       "trajectory.waypoints[1].time",

@@ -214,6 +214,23 @@ TEST(JobUrdf, ArmDrivesItsLongestChainHoldsTheBranchAndNamesLinks) {
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints[1].q[1], 0.2);
 }
 
+// The URDF's velocity limits feed the same speed check as a DH joint's max_speed: a warning at
+// the waypoint that ends the segment, in the job's units.
+TEST(JobUrdf, UrdfVelocityLimitWarnsLikeADhMaxSpeed) {
+  const test::TempDir dir;
+  dir.write("arm.urdf", kArmUrdf);
+  const Job job = load_job(dir.write("job.yaml", test::with(kArmJob, "[45, 0.2]", "[170, 0.2]")));
+  ASSERT_EQ(job.warnings.size(), 1u);
+  const JobDiagnostic& w = job.warnings[0];
+  EXPECT_EQ(w.mark.line, 7);
+  EXPECT_EQ(w.mark.column, 26);
+  EXPECT_EQ(w.mark.key_path, "trajectory.waypoints[1].joints[0]");
+  // A stop segment peaks at 1.5 x 170 deg / 2 s = 127.5 deg/s; the URDF allows 2 rad/s.
+  EXPECT_EQ(w.message,
+            "joint 'j1' moves at up to 127.5 deg/s at t = 1 s, faster than its max_speed "
+            "114.6 deg/s");
+}
+
 // Requests the URDF cannot meet, each at its own key with file:line:column.
 TEST(JobUrdf, BadRequestsAreReportedAtTheirKeys) {
   const test::TempDir dir;
