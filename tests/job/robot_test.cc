@@ -55,6 +55,27 @@ TEST(JobRobot, LinkIsANumberOrWorld) {
                       "cables[0].attachments[1].link", "link -1 does not exist");
 }
 
+TEST(JobRobot, DhLinksHaveNames) {
+  // base, link_1, link_2: the same frames as 0, 1, 2.
+  const Job by_name = parse_job(
+      robot_job_with("{link: 1, position: [0, 0, 0]}", "{link: link_1, position: [0, 0, 0]}"),
+      "names.yaml");
+  EXPECT_EQ(by_name.cables[0].attachments[0].link, 1);
+  EXPECT_EQ(by_name.robot->kinematics->link_names(),
+            (std::vector<std::string>{"base", "link_1", "link_2"}));
+  const std::string body =
+      std::string(kRobotJob) + "bodies:\n  - {name: b, link: base, sphere: {radius: 0.1}}\n";
+  EXPECT_EQ(parse_job(body, "base.yaml").bodies.at(0).link, 0);
+  expect_single_error(robot_job_with("{link: 2, position", "{link: link_3, position"), 17, 16,
+                      "cables[0].attachments[1].link",
+                      "the robot has no link 'link_3' (did you mean 'link_1'?)");
+}
+
+TEST(JobRobot, UrdfKeysInADhRobot) {
+  expect_single_error(robot_job_with("robot:\n", "robot:\n  hold: {J1: 0}\n"), 2, 9, "robot.hold",
+                      "'hold' belongs to a URDF robot ('urdf: FILE')");
+}
+
 TEST(JobRobot, LeavingAJointLimitIsAWarningAtTheWaypoint) {
   const Job job = parse_job(robot_job_with("[45, 0.2]", "[120, 0.2]"), "warn.yaml");
   ASSERT_EQ(job.warnings.size(), 1u);
