@@ -13,11 +13,14 @@
 namespace wiresim::job_detail {
 namespace {
 
-std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t index) {
-  const MapReader map(
-      ctx.diag, value,
-      {"name", "type", "a", "alpha", "d", "theta", "sign", "offset", "limits", "max_speed"});
+// One DH row; link_value receives the row's `link` (the name of the frame it moves), if given.
+std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t index,
+                                   std::optional<Value>& link_value) {
+  const MapReader map(ctx.diag, value,
+                      {"name", "link", "type", "a", "alpha", "d", "theta", "sign", "offset",
+                       "limits", "max_speed"});
   if (!map.is_map()) return std::nullopt;
+  link_value = map.get("link");
   const std::size_t before = ctx.diag.count();
   DhJoint j;
   j.name = fmt::format("J{}", index + 1);
@@ -82,11 +85,29 @@ std::optional<DhJoint> parse_joint(Context& ctx, const Value& value, std::size_t
   return j;
 }
 
-// The link frame names of a DH robot: base, link_1 .. link_n (those of the same bodies in
-// the usual URDFs, e.g. configs/robots/kuka_kr210r2700extra).
-std::vector<std::string> dh_link_names(std::size_t joints) {
+// The link frame names of a DH robot: base, then per row its `link` or link_<i> (the names of
+// the same bodies in the usual URDFs, e.g. configs/robots/kuka_kr210r2700extra). Reports a
+// name that is not text, is 'world' or is used twice.
+std::vector<std::string> dh_link_names(Context& ctx, const std::vector<Value>& rows,
+                                       const std::vector<std::optional<Value>>& links) {
   std::vector<std::string> names{"base"};
-  for (std::size_t i = 1; i <= joints; ++i) names.push_back(fmt::format("link_{}", i));
+  std::set<std::string> used{"base"};
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    std::string name = fmt::format("link_{}", i + 1);
+    const Value& where = links[i] ? *links[i] : rows[i];
+    if (links[i]) {
+      if (const auto s = read_string(ctx.diag, *links[i])) {
+        name = *s;
+        if (name == "world") {
+          report(ctx.diag, where, "'world' is the world frame; name the link otherwise");
+        }
+      }
+    }
+    if (!used.insert(name).second) {
+      report(ctx.diag, where, fmt::format("link name '{}' is used twice", excerpt(name)));
+    }
+    names.push_back(std::move(name));
+  }
   return names;
 }
 
@@ -106,8 +127,10 @@ std::optional<RobotSpec> parse_dh_robot(Context& ctx, const MapReader& map, cons
     if (const auto X = parse_pose(ctx.diag, *v, ctx.units)) robot.X_NT = *X;
   }
   const auto joints = map.require("joints");
+  std::vector<std::optional<Value>> link_values;  // per row
+  std::vector<Value> rows;
   if (joints) {
-    const std::vector<Value> rows = items(ctx.diag, *joints);
+    rows = items(ctx.diag, *joints);
     if (joints->node.IsSequence() && rows.empty()) {
       report(ctx.diag, *joints, "a robot needs at least one joint");
     }
@@ -119,7 +142,7 @@ std::optional<RobotSpec> parse_dh_robot(Context& ctx, const MapReader& map, cons
     }
     std::set<std::string> names;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      std::optional<DhJoint> j = parse_joint(ctx, rows[i], i);
+      std::optional<DhJoint> j = parse_joint(ctx, rows[i], i, link_values.emplace_back());
       if (!j) continue;
       if (!names.insert(j->name).second) {
         report(ctx.diag, member_or_self(rows[i], "name"),
@@ -128,11 +151,12 @@ std::optional<RobotSpec> parse_dh_robot(Context& ctx, const MapReader& map, cons
       robot.dh_joints.push_back(std::move(*j));
     }
   }
+  std::vector<std::string> link_names = dh_link_names(ctx, rows, link_values);
   if (ctx.diag.count() != before) return std::nullopt;
   try {
     // The chain's own checks (rigid transforms, finite parameters) as a last line of defence.
     robot.kinematics = std::make_shared<const DhChain>(robot.dh_joints, robot.X_W0, robot.X_NT,
-                                                       dh_link_names(robot.dh_joints.size()));
+                                                       std::move(link_names));
   } catch (const std::invalid_argument& e) {
     report(ctx.diag, value, e.what());
     return std::nullopt;

@@ -119,7 +119,13 @@ Json urdf_robot_json(const RobotSpec& robot, const FileUnits& u) {
 Json robot_json(const RobotSpec& robot, const FileUnits& u) {
   if (robot.urdf) return urdf_robot_json(robot, u);
   Json joints = Json::array();
-  for (const DhJoint& j : robot.dh_joints) joints.push_back(joint_json(j, u));
+  for (std::size_t i = 0; i < robot.dh_joints.size(); ++i) {
+    Json joint = joint_json(robot.dh_joints[i], u);
+    // A link name is written only where the job gave one (the default is link_<i>).
+    const std::string& link = robot.kinematics->link_name(static_cast<int>(i) + 1);
+    if (link != fmt::format("link_{}", i + 1)) joint["link"] = link;
+    joints.push_back(std::move(joint));
+  }
   return Json{{"base", pose(robot.X_W0, u)}, {"tool", pose(robot.X_NT, u)}, {"joints", joints}};
 }
 

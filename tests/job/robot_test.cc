@@ -71,6 +71,16 @@ TEST(JobRobot, DhLinksHaveNames) {
                       "the robot has no link 'link_3' (did you mean 'link_1'?)");
 }
 
+TEST(JobRobot, DhRowsMayNameTheirLinks) {
+  const Job job = parse_job(robot_job_with("{name: J2,", "{name: J2, link: slide,"), "ok.yaml");
+  EXPECT_EQ(job.robot->kinematics->link_names(),
+            (std::vector<std::string>{"base", "link_1", "slide"}));
+  expect_single_error(robot_job_with("{name: J2,", "{name: J2, link: link_1,"), 4, 24,
+                      "robot.joints[1].link", "link name 'link_1' is used twice");
+  expect_single_error(robot_job_with("{name: J2,", "{name: J2, link: world,"), 4, 24,
+                      "robot.joints[1].link", "'world' is the world frame");
+}
+
 TEST(JobRobot, UrdfKeysInADhRobot) {
   expect_single_error(robot_job_with("robot:\n", "robot:\n  hold: {J1: 0}\n"), 2, 9, "robot.hold",
                       "'hold' belongs to a URDF robot ('urdf: FILE')");
