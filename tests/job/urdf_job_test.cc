@@ -3,6 +3,7 @@
 // by joint name, held joints keep their value, and bad requests are reported at their keys.
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <numbers>
 
@@ -120,6 +121,9 @@ TEST(JobUrdf, Ur10eUrdfExampleMatchesTheDhJob) {
     EXPECT_EQ(urdf.trajectory.waypoints[k].q, dh.trajectory.waypoints[k].q) << k;
   }
   const Deviation d = compare_jobs(dh, urdf, test::ur10e_offsets());
+  // UR rounds pi/2 in its joint origins (docs/robots.md 4): a few 1e-10 m, not round-off.
+  std::cout << "configs/ur10e_urdf.yaml vs configs/ur10e.yaml, " << plan_motion(dh).times.size()
+            << " steps: position " << d.position_m << " m, rotation " << d.rotation << '\n';
   EXPECT_LT(d.position_m, 1e-9);
   EXPECT_LT(d.rotation, 1e-9);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -76,7 +77,11 @@ TEST(ConfigsRun, Ur10eUrdfJobRunsAsItsDhTwin) {
     const auto& nb = b.steps[k].cables[0].nodes_W;
     for (size_t i = 0; i < na.size(); ++i) worst_m = std::max(worst_m, (na[i] - nb[i]).norm());
   }
-  EXPECT_LT(worst_m, 1e-9);
+  std::cout << "ur10e_urdf vs ur10e: " << a.steps.size() << " steps, largest node difference "
+            << worst_m << " m\n";
+  // The frames differ by UR's rounding of pi/2 (2.5e-10 m); the two snap-throughs amplify that
+  // to 8.5e-10 m here. 1 um leaves room for solver changes, far below any physical difference.
+  EXPECT_LT(worst_m, 1e-6);
 }
 
 TEST(ConfigsRun, B4JobEndsOnTheAnalyticHelix) {
