@@ -5,6 +5,7 @@ wiresim_library(wiresim_job
     cable_mesh.cc
     cable_section.cc
     diagnostics.cc
+    joint_limits.cc
     links.cc
     load_job.cc
     parse_attachments.cc
@@ -14,6 +15,7 @@ wiresim_library(wiresim_job
     parse_robot.cc
     parse_settings.cc
     parse_trajectory.cc
+    parse_urdf_robot.cc
     planned_motion.cc
     plausibility.cc
     suggest.cc

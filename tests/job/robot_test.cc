@@ -19,11 +19,11 @@ std::string robot_job_with(std::string_view from, std::string_view to) {
 TEST(JobRobot, MinimalJobLoadsInSi) {
   const Job job = parse_job(kRobotJob, "good.yaml");
   ASSERT_TRUE(job.robot);
-  const DhJoint& j2 = job.robot->joints.at(1);
+  const DhJoint& j2 = job.robot->dh_joints.at(1);
   EXPECT_EQ(j2.type, JointType::kPrismatic);
   EXPECT_DOUBLE_EQ(j2.alpha_prev, std::numbers::pi / 2);
   EXPECT_DOUBLE_EQ(j2.upper, 0.5);  // prismatic limits in the length unit, m
-  EXPECT_DOUBLE_EQ(job.robot->joints[0].upper, std::numbers::pi / 2);
+  EXPECT_DOUBLE_EQ(job.robot->dh_joints[0].upper, std::numbers::pi / 2);
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints.at(1).q[0], std::numbers::pi / 4);
   EXPECT_DOUBLE_EQ(job.trajectory.waypoints[1].q[1], 0.2);  // metres, not degrees
 }
@@ -49,9 +49,51 @@ TEST(JobRobot, LinkNumberWithoutARobot) {
 TEST(JobRobot, LinkIsANumberOrWorld) {
   expect_single_error(robot_job_with("{link: 2, position", "{link: wrld, position"), 17, 16,
                       "cables[0].attachments[1].link",
-                      "expected a link number or 'world', got a string 'wrld'");
+                      "the robot has no link 'wrld' (did you mean 'world'?); its links are 'base', "
+                      "'link_1', 'link_2', or 'world'");
   expect_single_error(robot_job_with("{link: 2, position", "{link: -1, position"), 17, 16,
                       "cables[0].attachments[1].link", "link -1 does not exist");
+}
+
+TEST(JobRobot, DhLinksHaveNames) {
+  // base, link_1, link_2: the same frames as 0, 1, 2.
+  const Job by_name = parse_job(
+      robot_job_with("{link: 1, position: [0, 0, 0]}", "{link: link_1, position: [0, 0, 0]}"),
+      "names.yaml");
+  EXPECT_EQ(by_name.cables[0].attachments[0].link, 1);
+  EXPECT_EQ(by_name.robot->kinematics->link_names(),
+            (std::vector<std::string>{"base", "link_1", "link_2"}));
+  const std::string body =
+      std::string(kRobotJob) + "bodies:\n  - {name: b, link: base, sphere: {radius: 0.1}}\n";
+  EXPECT_EQ(parse_job(body, "base.yaml").bodies.at(0).link, 0);
+  expect_single_error(robot_job_with("{link: 2, position", "{link: link_3, position"), 17, 16,
+                      "cables[0].attachments[1].link",
+                      "the robot has no link 'link_3' (did you mean 'link_1'?)");
+}
+
+TEST(JobRobot, DhRowsMayNameTheirLinks) {
+  const Job job = parse_job(robot_job_with("{name: J2,", "{name: J2, link: slide,"), "ok.yaml");
+  EXPECT_EQ(job.robot->kinematics->link_names(),
+            (std::vector<std::string>{"base", "link_1", "slide"}));
+  expect_single_error(robot_job_with("{name: J2,", "{name: J2, link: link_1,"), 4, 24,
+                      "robot.joints[1].link", "link name 'link_1' is used twice");
+  expect_single_error(robot_job_with("{name: J2,", "{name: J2, link: world,"), 4, 24,
+                      "robot.joints[1].link", "'world' is the world frame");
+}
+
+TEST(JobRobot, UrdfKeysInADhRobot) {
+  expect_single_error(robot_job_with("robot:\n", "robot:\n  hold: {J1: 0}\n"), 2, 9, "robot.hold",
+                      "'hold' belongs to a URDF robot ('urdf: FILE')");
+}
+
+TEST(JobRobot, LeavingAJointLimitIsAWarningAtTheWaypoint) {
+  const Job job = parse_job(robot_job_with("[45, 0.2]", "[120, 0.2]"), "warn.yaml");
+  ASSERT_EQ(job.warnings.size(), 1u);
+  const JobDiagnostic& w = job.warnings[0];
+  EXPECT_EQ(w.mark.line, 8);
+  EXPECT_EQ(w.mark.column, 26);
+  EXPECT_EQ(w.mark.key_path, "trajectory.waypoints[1].joints[0]");
+  EXPECT_EQ(w.message, "joint 'J1' reaches 120 deg at t = 2 s, beyond its upper limit 90 deg");
 }
 
 TEST(JobRobot, WaypointTimesMustIncrease) {
