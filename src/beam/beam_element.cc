@@ -4,14 +4,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "beam/skew.h"
+
 namespace wiresim {
 namespace {
-
-Mat3 skew(const Vec3& v) {
-  Mat3 m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
 
 // r' and r'' at a point: derivatives of the Hermite interpolation.
 void centreline_derivatives(const ElementVector& q, const HermiteBasis& b, Vec3& a, Vec3& c) {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "beam/material_triad.h"
+#include "beam/random_vectors.h"
 #include "beam/smallest_rotation.h"
 
 namespace wiresim {
@@ -18,16 +19,6 @@ namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-Vector3d random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Vector3d(n(rng), n(rng), n(rng)).normalized();
-}
-
-Vector3d random_normal_to(std::mt19937& rng, const Vector3d& unit) {
-  const Vector3d v = random_unit(rng);
-  return (v - v.dot(unit) * unit).normalized();
-}
 
 Matrix3d random_rotation(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);

@@ -9,14 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "beam/autodiff_hessian.h"
+#include "beam/random_vectors.h"
 
 namespace wiresim {
 namespace {
-
-Eigen::Vector3d random_unit(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-}
 
 // The closed-form gradient and Hessian of beta against nested forward-mode AutoDiff of the
 // scalar-generic untwisted_relative_angle, for non-unit tangents turned up to ~1 rad from each

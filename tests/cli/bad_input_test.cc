@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "job/arm_urdf.h"
 #include "support/run_command.h"
 
 namespace {
@@ -81,29 +82,6 @@ const std::string kZeroAreaStl =
     " endloop\nendfacet\nendsolid z\n";
 
 // A two-link arm (revolute j1, prismatic j2) with a side branch (j3 to link `side`).
-const std::string kArmUrdf = R"(<robot name="arm">
-  <link name="base_link"/>
-  <link name="link_a"/>
-  <link name="link_b"/>
-  <link name="side"/>
-  <joint name="j1" type="revolute">
-    <parent link="base_link"/><child link="link_a"/>
-    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-3" upper="3" velocity="2"/>
-  </joint>
-  <joint name="j2" type="prismatic">
-    <parent link="link_a"/><child link="link_b"/>
-    <origin xyz="0.3 0 0" rpy="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="0" upper="0.5" velocity="0.5"/>
-  </joint>
-  <joint name="j3" type="revolute">
-    <parent link="base_link"/><child link="side"/>
-    <origin xyz="0 0.3 0" rpy="0 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-1" upper="1" velocity="1"/>
-  </joint>
-</robot>
-)";
-
 // kRobotJob on arm.urdf: the robot block keeps its four lines, so the other positions hold.
 std::string urdf_job(const std::string& file = "arm.urdf") {
   return with(kRobotJob,
@@ -116,7 +94,8 @@ std::string urdf_job(const std::string& file = "arm.urdf") {
 std::function<void(const fs::path&)> arm_urdf(std::string name, std::string from = "",
                                               std::string to = "") {
   return [=](const fs::path& dir) {
-    write(dir / name, from.empty() ? kArmUrdf : with(kArmUrdf, from, to));
+    const std::string urdf(wiresim::kArmUrdf);
+    write(dir / name, from.empty() ? urdf : with(urdf, from, to));
   };
 }
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "job/arm_urdf.h"
 #include "job/planned_motion.h"
 #include "job_test_support.h"
 #include "robot/trajectory.h"
@@ -152,30 +153,6 @@ TEST(JobUrdf, Ur10eUrdfExampleMatchesTheDhJob) {
   }
   EXPECT_LT(worst_m, 1e-9);
 }
-
-// A two-link arm with a side branch, for the requests below.
-constexpr std::string_view kArmUrdf = R"(<robot name="arm">
-  <link name="base_link"/>
-  <link name="link_a"/>
-  <link name="link_b"/>
-  <link name="side"/>
-  <joint name="j1" type="revolute">
-    <parent link="base_link"/><child link="link_a"/>
-    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-3" upper="3" velocity="2"/>
-  </joint>
-  <joint name="j2" type="prismatic">
-    <parent link="link_a"/><child link="link_b"/>
-    <origin xyz="0.3 0 0" rpy="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="0" upper="0.5" velocity="0.5"/>
-  </joint>
-  <joint name="j3" type="revolute">
-    <parent link="base_link"/><child link="side"/>
-    <origin xyz="0 0.3 0" rpy="0 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-1" upper="1" velocity="1"/>
-  </joint>
-</robot>
-)";
 
 constexpr std::string_view kArmJob = R"(robot:
   urdf: arm.urdf
