@@ -1,5 +1,9 @@
 #include "job/job.h"
 
+#include <numbers>
+
+#include "beam/torsion_element.h"
+
 namespace wiresim {
 
 Section cable_section(const CableSpec& cable) {
@@ -7,6 +11,15 @@ Section cable_section(const CableSpec& cable) {
   return Section::from_stiffness(cable.axial_stiffness_N.value_or(solid.axial_stiffness_N),
                                  cable.bending_stiffness_Nm2.value_or(solid.bending_stiffness_Nm2),
                                  cable.radius_m);
+}
+
+double cable_torsional_stiffness(const CableSpec& cable) {
+  if (cable.torsional_stiffness_Nm2) return *cable.torsional_stiffness_Nm2;
+  if (cable.shear_modulus_Pa) {
+    const double r = cable.radius_m;
+    return *cable.shear_modulus_Pa * std::numbers::pi * r * r * r * r / 2.0;
+  }
+  return default_torsional_stiffness(cable_section(cable), cable.poisson_ratio);
 }
 
 }  // namespace wiresim

@@ -75,10 +75,22 @@ struct AttachmentKey {
   std::optional<Eigen::Vector3d> tangent_W;  // unit; present iff the attachment has a tangent
 };
 
-// Where and how the cable is held. With a tangent it is a clamp (position and tangent direction
-// prescribed, tangent length free); without, a pin (position only).
+// How an attachment holds the cable (issue "Cables that twist"):
+//  - clamp: position, tangent direction and the roll of the cross-section about the tangent, all
+//    following the link (the tangent's length, the local stretch, stays free);
+//  - pin: position only;
+//  - swivel: position and tangent direction; free to turn about the cable axis (a rotating clamp:
+//    no torque passes).
+enum class AttachmentKind { kClamp, kPin, kSwivel };
+
+// Where and how the cable is held. `type:` in the file; without it an attachment with a tangent
+// is a clamp and one without a pin. tangent_L is present iff kind is kClamp or kSwivel.
 struct AttachmentSpec {
   std::string name;
+  AttachmentKind kind = AttachmentKind::kPin;
+  // Clamps only: the cable's cross-section is turned by this angle about the tangent relative to
+  // how it lies when mounted (a pre-twist), rad. 0 = gripped as it lies (twist-free mounting).
+  double roll_rad = 0.0;
   int link = kWorldLink;
   Eigen::Vector3d p_L = Eigen::Vector3d::Zero();  // in the link frame, m
   std::optional<Eigen::Vector3d> tangent_L;       // unit, in the link frame
@@ -123,7 +135,13 @@ struct LimitsSpec {
   std::optional<double> max_contact_force_N_m;  // line force, N/m
   std::optional<double> max_clamp_force_N;
   std::optional<double> max_tautness;  // chord length / cable length between attachments
+  std::optional<double> max_twist_rate_radpm;  // |d(twist)/ds|, rad/m (the file: angle unit / m)
+  std::optional<double> max_torque_Nm;         // |torsional moment|, N m
 };
+
+// The cable's rod model: the Kirchhoff rod with torsion (default), or the torsion-free rod of the
+// source thesis (bit for bit its results; no twist, no torque).
+enum class CableModelKind { kTorsion, kTorsionFree };
 
 struct CableSpec {
   std::string name;
@@ -134,6 +152,12 @@ struct CableSpec {
   double youngs_modulus_Pa = 0.0;           // with radius_m gives EA, EI of a solid circle ...
   std::optional<double> axial_stiffness_N;  // ... unless EA and EI are given directly
   std::optional<double> bending_stiffness_Nm2;
+  CableModelKind model = CableModelKind::kTorsion;
+  // GJ: at most one of torsional_stiffness and shear_modulus (G, with J = pi r^4 / 2 of the solid
+  // circle) is given; otherwise GJ = EI / (1 + poisson_ratio) (a solid circle, J = 2 I).
+  std::optional<double> torsional_stiffness_Nm2;
+  std::optional<double> shear_modulus_Pa;
+  double poisson_ratio = 0.5;  // in (-1, 0.5]; 0.5 for elastomer-jacketed cables
   double weight_per_length_N_m = 0.0;       // along `gravity`
   std::vector<AttachmentSpec> attachments;  // sorted by s_m; at least two
   std::vector<LineLoadSpec> line_loads;
@@ -146,6 +170,8 @@ struct CableSpec {
 // The cable's section: EA and EI as given, else from E and the radius; stresses on the solid
 // circle of the cable's radius.
 Section cable_section(const CableSpec& cable);
+// The cable's torsional stiffness GJ, N m^2 (see CableSpec); > 0.
+double cable_torsional_stiffness(const CableSpec& cable);
 
 // A joint of a URDF robot that is not driven, held at a constant value (robot.hold).
 struct HeldJoint {
@@ -200,7 +226,7 @@ struct SolverSpec {
   std::optional<double> max_increment_m;
 };
 
-enum class ColourField { kStress, kBendUtilisation, kAxialStrain, kContactForce };
+enum class ColourField { kStress, kBendUtilisation, kAxialStrain, kContactForce, kTwist };
 
 struct CameraSpec {
   std::string view = "iso";  // iso, front, side, top, or "user" when eye/target are given

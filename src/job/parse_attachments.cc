@@ -105,6 +105,7 @@ std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::si
     }
   }
   if (ctx.diag.count() != before) return std::nullopt;
+  a.kind = a.tangent_L ? AttachmentKind::kClamp : AttachmentKind::kPin;
   return out;
 }
 

@@ -15,7 +15,10 @@ const char* phase_name(Phase phase);  // "init", "weight", "motion"
 struct ReactionResult {
   std::string attachment;
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();    // support on cable
-  Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();  // bending part (no torsion in the model)
+  // Support moment on the cable: bending part plus, for the rod with torsion, the torque about
+  // the cable axis (torque_Nm times the unit tangent).
+  Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();
+  double torque_Nm = 0.0;  // component of moment_Nm along the unit nodal tangent
 };
 
 struct ContactResult {
@@ -40,7 +43,17 @@ struct SectionSample {
   double bend_radius_m = 0.0;  // +infinity where straight
   double stress_axial_Pa = 0.0;
   double stress_bending_Pa = 0.0;
-  double stress_max_Pa = 0.0;  // |sigma_axial| + sigma_bending
+  // Torsion (all 0 for the torsion-free model): twist angle of the cross-section relative to the
+  // cable's start, integral of the twist rate kappa_3 from s = 0 (rad); kappa_3 (rad/m);
+  // torsional moment GJ kappa_3 (N m); shear stress at the surface T r / J, J = pi r^4 / 2 (Pa).
+  double twist_angle_rad = 0.0;
+  double twist_rate_radpm = 0.0;
+  double torque_Nm = 0.0;
+  double stress_shear_Pa = 0.0;
+  // Largest stress of the section: the von Mises combination sqrt(sigma^2 + 3 tau^2) of the
+  // normal stress sigma = |sigma_axial| + sigma_bending and the shear stress tau (= sigma when
+  // there is no torsion).
+  double stress_max_Pa = 0.0;
 };
 
 struct CableStepResult {
