@@ -24,16 +24,16 @@ Section bench_section() {
 
 // An element on a circle of radius 2 m, stretched 0.1 %, its nodes rolled by 0.05 rad relative to
 // each other, reference triads off the tangents.
-TorsionElementVector bent_twisted_state() {
+ElementVector bent_twisted_state() {
   const double radius_m = 2.0, angle = kLengthM / radius_m;
-  TorsionElementVector q = TorsionElementVector::Zero();
-  q.segment<3>(torsion_hermite_dof(0)) = Vec3(0.0, 0.0, 0.0);
-  q.segment<3>(torsion_hermite_dof(1)) = 1.001 * Vec3(1.0, 0.0, 0.01);
-  q.segment<3>(torsion_hermite_dof(2)) =
+  ElementVector q = ElementVector::Zero();
+  q.segment<3>(element_hermite_dof(0)) = Vec3(0.0, 0.0, 0.0);
+  q.segment<3>(element_hermite_dof(1)) = 1.001 * Vec3(1.0, 0.0, 0.01);
+  q.segment<3>(element_hermite_dof(2)) =
       1.001 * radius_m * Vec3(std::sin(angle), 1.0 - std::cos(angle), 0.0);
-  q.segment<3>(torsion_hermite_dof(3)) = 1.001 * Vec3(std::cos(angle), std::sin(angle), -0.01);
-  q[torsion_twist_dof(0)] = 0.02;
-  q[torsion_twist_dof(1)] = 0.07;
+  q.segment<3>(element_hermite_dof(3)) = 1.001 * Vec3(std::cos(angle), std::sin(angle), -0.01);
+  q[element_twist_dof(0)] = 0.02;
+  q[element_twist_dof(1)] = 0.07;
   return q;
 }
 
@@ -45,7 +45,7 @@ ElementReferenceTriads bench_references() {
 
 void BM_BeamElement(benchmark::State& state) {
   const BeamElement element(bench_section(), kLengthM, gauss_legendre(kGaussPoints));
-  const ElementVector q = beam_element_vector(bent_twisted_state());
+  const ElementVector q = bent_twisted_state();
   ElementVector residual;
   ElementMatrix tangent;
   ElementMatrix* tangent_or_null = state.range(0) != 0 ? &tangent : nullptr;
@@ -60,11 +60,11 @@ void BM_TorsionElement(benchmark::State& state) {
   const Section section = bench_section();
   const TorsionElement element(section, default_torsional_stiffness(section), kLengthM,
                                gauss_legendre(kGaussPoints));
-  const TorsionElementVector q = bent_twisted_state();
+  const ElementVector q = bent_twisted_state();
   const ElementReferenceTriads references = bench_references();
-  TorsionElementVector residual;
-  TorsionElementMatrix tangent;
-  TorsionElementMatrix* tangent_or_null = state.range(0) != 0 ? &tangent : nullptr;
+  ElementVector residual;
+  ElementMatrix tangent;
+  ElementMatrix* tangent_or_null = state.range(0) != 0 ? &tangent : nullptr;
   for (auto _ : state) {
     element.internal_force(q, references, residual, tangent_or_null);
     benchmark::DoNotOptimize(residual.data());

@@ -40,6 +40,8 @@ double field_value(ColourField field, const SectionSample& s, double min_bend_ra
                  : 0.0;
     case ColourField::kAxialStrain:
       return s.axial_strain * 100.0;
+    case ColourField::kTwist:
+      return std::abs(s.twist_rate_radpm) * 180.0 / std::numbers::pi;
     case ColourField::kContactForce:
       return 0.0;  // filled from the contact samples
   }
@@ -54,6 +56,8 @@ std::string field_label(ColourField field) {
       return "bend utilisation rho_min/rho [-]";
     case ColourField::kAxialStrain:
       return "axial strain [%]";
+    case ColourField::kTwist:
+      return "twist rate [deg/m]";
     case ColourField::kContactForce:
       return "contact line force [N/m]";
   }

@@ -7,14 +7,18 @@
 
 namespace wiresim {
 
-// Node-major: node i owns the kDofsPerNode consecutive DOFs from node_first_dof(i), its position
+// Node-major: node i owns the kDofsPerNode consecutive DOFs from node_first_dof(i): its position
 // x_i (m) at kPositionOffset and its tangent t_i = dr/ds (unitless) at kTangentOffset, three
-// global components each. Element e (nodes e, e+1) touches the kElementDofs consecutive DOFs from
-// element_first_dof(e), so a cable's global tangent has half-bandwidth kHalfBandwidth whatever
-// its length. Compile-time, so element vectors and matrices stay fixed-size (no heap).
-inline constexpr int kDofsPerNode = 6;
+// global components each, and its twist alpha_i (rad, the roll of the cross-section about t_i,
+// beam/material_triad.h) at kTwistOffset. Element e (nodes e, e+1) touches the kElementDofs
+// consecutive DOFs from element_first_dof(e), so a cable's global tangent has half-bandwidth
+// kHalfBandwidth whatever its length. Compile-time, so element vectors and matrices stay
+// fixed-size (no heap). The torsion-free element (BeamElement) leaves the twist rows zero; the
+// system holds them (solver/cable_system.h).
+inline constexpr int kDofsPerNode = 7;
 inline constexpr int kPositionOffset = 0;
 inline constexpr int kTangentOffset = 3;
+inline constexpr int kTwistOffset = 6;
 inline constexpr int kNodesPerElement = 2;
 inline constexpr int kElementDofs = kNodesPerElement * kDofsPerNode;
 inline constexpr int kHalfBandwidth = kElementDofs - 1;
@@ -27,12 +31,18 @@ constexpr int local_position_dof(int axis = 0) {
 constexpr int local_tangent_dof(int axis = 0) {
   return kTangentOffset + axis;
 }
-// Whether node-local DOF k is a position or a tangent component.
+constexpr int local_twist_dof() {
+  return kTwistOffset;
+}
+// Whether node-local DOF k is a position or a tangent component, or the twist.
 constexpr bool is_position_dof(int k) {
   return k >= kPositionOffset && k < kPositionOffset + 3;
 }
 constexpr bool is_tangent_dof(int k) {
   return k >= kTangentOffset && k < kTangentOffset + 3;
+}
+constexpr bool is_twist_dof(int k) {
+  return k == kTwistOffset;
 }
 
 // Global index of node-local DOF k of node `node`.
@@ -49,6 +59,9 @@ constexpr int position_dof(int node, int axis = 0) {
 constexpr int tangent_dof(int node, int axis = 0) {
   return node_dof(node, local_tangent_dof(axis));
 }
+constexpr int twist_dof(int node) {
+  return node_dof(node, kTwistOffset);
+}
 // DOFs of a cable of `nodes` nodes.
 constexpr int cable_dofs(int nodes) {
   return kDofsPerNode * nodes;
@@ -64,6 +77,10 @@ constexpr int element_first_dof(int e) {
 constexpr int element_hermite_dof(int k) {
   return kDofsPerNode * (k / 2) + (k % 2 == 0 ? kPositionOffset : kTangentOffset);
 }
+// Index in the element vector of the twist of element node `node` (0 or 1).
+constexpr int element_twist_dof(int node) {
+  return kDofsPerNode * node + kTwistOffset;
+}
 
 // Element nodal vector and matrices, and a node's block of a matrix.
 using ElementVector = Eigen::Matrix<double, kElementDofs, 1>;
@@ -72,5 +89,7 @@ using NodeMatrix = Eigen::Matrix<double, kDofsPerNode, kDofsPerNode>;
 
 static_assert(kPositionOffset + 3 <= kDofsPerNode && kTangentOffset + 3 <= kDofsPerNode);
 static_assert(kPositionOffset + 3 <= kTangentOffset || kTangentOffset + 3 <= kPositionOffset);
+static_assert(kTwistOffset < kDofsPerNode && !is_position_dof(kTwistOffset) &&
+              !is_tangent_dof(kTwistOffset));
 
 }  // namespace wiresim

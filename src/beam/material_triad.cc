@@ -16,6 +16,19 @@ ReferenceTriad reference_triad_of(const Eigen::Matrix3d& triad) {
   return {triad.col(0), triad.col(1)};
 }
 
+ReferenceTriad transported_reference(const Eigen::Vector3d& tangent_W,
+                                     const ReferenceTriad& reference) {
+  const Eigen::Vector3d unit = tangent_W.normalized();
+  if (!smallest_rotation_defined(reference.tangent_W, unit)) {
+    throw std::domain_error("reference triad: the tangent turned antiparallel to its reference");
+  }
+  Eigen::Vector3d director =
+      apply_smallest_rotation<double>(reference.tangent_W, unit, reference.director_W);
+  // Keep the pair orthonormal against round-off accumulating over many transports.
+  director -= director.dot(unit) * unit;
+  return {unit, director.normalized()};
+}
+
 Eigen::Matrix3d nodal_triad(const Eigen::Vector3d& tangent_W, double twist_rad,
                             const ReferenceTriad& reference) {
   const Eigen::Vector3d unit = tangent_W.normalized();

@@ -6,9 +6,10 @@
 // Nodal triad (the physical frame of node i):
 //   Lambda_i = Rot(t_hat_i, alpha_i) Lambda_SR(t_ref_i -> t_hat_i) Lambda_ref_i,
 // t_hat_i = t_i / |t_i| the unit nodal tangent, alpha_i the nodal twist DOF (rad) and Lambda_ref_i
-// a reference triad: history data, reset by the caller at converged steps (reference_triad_of a
-// converged nodal triad, with alpha_i back to 0) so that alpha and the tangent's turn stay small
-// within a step. Energies are functions of Lambda_i only, so this bookkeeping never changes them.
+// a reference triad: history data that the caller moves along with the tangent
+// (transported_reference) so the tangent's turn from it stays small. Energies are functions of
+// Lambda_i only, so this bookkeeping never changes them; alpha_i then accumulates the node's roll
+// (it may leave (-pi, pi]: a wrist turning 350 degrees takes it there).
 #pragma once
 
 #include <cmath>
@@ -36,6 +37,13 @@ Eigen::Matrix3d triad_matrix(const ReferenceTriad& reference);
 // The reference triad equal to triad (its first two columns): what a node's history becomes at
 // a converged step (the caller then sets the node's twist DOF to 0).
 ReferenceTriad reference_triad_of(const Eigen::Matrix3d& triad);
+
+// The reference triad at the unit tangent of tangent_W with the same untwisted frame:
+// Lambda_SR(t_ref -> t_hat) Lambda_ref, so nodal_triad(tangent_W, alpha, result) equals
+// nodal_triad(tangent_W, alpha, reference) for every alpha. Throws std::domain_error when t_hat is
+// (nearly) antiparallel to reference.tangent_W.
+ReferenceTriad transported_reference(const Eigen::Vector3d& tangent_W,
+                                     const ReferenceTriad& reference);
 
 // Lambda_i of the header comment for the (non-unit) nodal tangent tangent_W and twist twist_rad.
 // Throws std::domain_error when t_hat is (nearly) antiparallel to reference.tangent_W.

@@ -18,8 +18,8 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 
-Vec3 nodal_tangent(const TorsionElementVector& q, int node) {
-  return q.segment<3>(torsion_hermite_dof(2 * node + 1));
+Vec3 nodal_tangent(const ElementVector& q, int node) {
+  return q.segment<3>(element_hermite_dof(2 * node + 1));
 }
 
 void require_domain(bool inside, const char* what) {
@@ -28,7 +28,7 @@ void require_domain(bool inside, const char* what) {
 
 // alpha_12 in (-pi, pi] and, when gradient_t is not null, d alpha_12 / d(t_1, t_2) (and the
 // Hessian). The twists enter linearly with coefficients -1, +1.
-double relative_twist_angle_of(const TorsionElementVector& q,
+double relative_twist_angle_of(const ElementVector& q,
                                const ElementReferenceTriads& references, Vec6* gradient_t,
                                Mat6* hessian_t) {
   Vec6 x;
@@ -45,17 +45,17 @@ double relative_twist_angle_of(const TorsionElementVector& q,
           ? untwisted_relative_angle<double>(x.head<3>(), x.tail<3>(), references[0], references[1])
           : untwisted_relative_angle_derivatives(x, references[0], references[1], *gradient_t,
                                                  hessian_t);
-  const double twist = q[torsion_twist_dof(1)] - q[torsion_twist_dof(0)] + beta;
+  const double twist = q[element_twist_dof(1)] - q[element_twist_dof(0)] + beta;
   return std::remainder(twist, 2.0 * std::numbers::pi);
 }
 
 // The inputs (t_1, r', r'') of omega_SR at a point.
-Vec9 point_inputs(const TorsionElementVector& q, const HermiteBasis& basis) {
+Vec9 point_inputs(const ElementVector& q, const HermiteBasis& basis) {
   Vec9 u = Vec9::Zero();
   u.head<3>() = nodal_tangent(q, 0);
   for (int k = 0; k < kHermiteShapes; ++k) {
-    u.segment<3>(3) += basis.d_ds[k] * q.segment<3>(torsion_hermite_dof(k));
-    u.segment<3>(6) += basis.d2_ds2[k] * q.segment<3>(torsion_hermite_dof(k));
+    u.segment<3>(3) += basis.d_ds[k] * q.segment<3>(element_hermite_dof(k));
+    u.segment<3>(6) += basis.d2_ds2[k] * q.segment<3>(element_hermite_dof(k));
   }
   return u;
 }
@@ -70,11 +70,11 @@ double input_weight(const HermiteBasis& basis, int block, int k) {
 }
 
 // B^T v.
-TorsionElementVector pull_back(const HermiteBasis& basis, const Vec9& v) {
-  TorsionElementVector out = TorsionElementVector::Zero();
+ElementVector pull_back(const HermiteBasis& basis, const Vec9& v) {
+  ElementVector out = ElementVector::Zero();
   for (int k = 0; k < kHermiteShapes; ++k) {
     for (int x = 0; x < 3; ++x) {
-      out.segment<3>(torsion_hermite_dof(k)) += input_weight(basis, x, k) * v.segment<3>(3 * x);
+      out.segment<3>(element_hermite_dof(k)) += input_weight(basis, x, k) * v.segment<3>(3 * x);
     }
   }
   return out;
@@ -82,7 +82,7 @@ TorsionElementVector pull_back(const HermiteBasis& basis, const Vec9& v) {
 
 // tangent += scale B^T H B.
 void add_pulled_back(const HermiteBasis& basis, const Mat9& h, double scale,
-                     TorsionElementMatrix& tangent) {
+                     ElementMatrix& tangent) {
   std::array<std::array<Mat3, kHermiteShapes>, 3> h_b;  // (H B) in 3x3 blocks (X, m)
   for (int x = 0; x < 3; ++x) {
     for (int m = 0; m < kHermiteShapes; ++m) {
@@ -96,7 +96,7 @@ void add_pulled_back(const HermiteBasis& basis, const Mat9& h, double scale,
     const double w1 = scale * input_weight(basis, 1, k);
     const double w2 = scale * input_weight(basis, 2, k);
     for (int m = 0; m < kHermiteShapes; ++m) {
-      tangent.block<3, 3>(torsion_hermite_dof(k), torsion_hermite_dof(m)) +=
+      tangent.block<3, 3>(element_hermite_dof(k), element_hermite_dof(m)) +=
           w0 * h_b[0][m] + w1 * h_b[1][m] + w2 * h_b[2][m];
     }
   }
@@ -125,12 +125,6 @@ double default_torsional_stiffness(const Section& section, double poisson_ratio)
   return section.bending_stiffness_Nm2 / (1.0 + poisson_ratio);
 }
 
-ElementVector beam_element_vector(const TorsionElementVector& q) {
-  ElementVector beam_q;
-  for (int i = 0; i < kElementDofs; ++i) beam_q[i] = q[torsion_dof_of_beam_dof(i)];
-  return beam_q;
-}
-
 TorsionElement::TorsionElement(const Section& section, double torsional_stiffness_Nm2,
                                double length_m, const GaussRule& rule, AxialStrain axial_strain)
     : beam_(section, length_m, rule, axial_strain),
@@ -140,7 +134,7 @@ TorsionElement::TorsionElement(const Section& section, double torsional_stiffnes
   }
 }
 
-double TorsionElement::torsion_energy(const TorsionElementVector& q,
+double TorsionElement::torsion_energy(const ElementVector& q,
                                       const ElementReferenceTriads& references) const {
   const double alpha_12 = relative_twist_angle_of(q, references, nullptr, nullptr);
   const double l = length();
@@ -153,41 +147,28 @@ double TorsionElement::torsion_energy(const TorsionElementVector& q,
   return total;
 }
 
-double TorsionElement::energy(const TorsionElementVector& q,
+double TorsionElement::energy(const ElementVector& q,
                               const ElementReferenceTriads& references) const {
-  return beam_.energy(beam_element_vector(q)) + torsion_energy(q, references);
+  return beam_.energy(q) + torsion_energy(q, references);
 }
 
-void TorsionElement::internal_force(const TorsionElementVector& q,
+void TorsionElement::internal_force(const ElementVector& q,
                                     const ElementReferenceTriads& references,
-                                    TorsionElementVector& residual,
-                                    TorsionElementMatrix* tangent) const {
-  // Bending and axial: the torsion-free element, scattered into this layout.
-  ElementVector beam_residual;
-  ElementMatrix beam_tangent;
-  beam_.internal_force(beam_element_vector(q), beam_residual,
-                       tangent != nullptr ? &beam_tangent : nullptr);
-  residual.setZero();
-  for (int i = 0; i < kElementDofs; ++i) residual[torsion_dof_of_beam_dof(i)] = beam_residual[i];
-  if (tangent != nullptr) {
-    tangent->setZero();
-    for (int i = 0; i < kElementDofs; ++i) {
-      for (int j = 0; j < kElementDofs; ++j) {
-        (*tangent)(torsion_dof_of_beam_dof(i), torsion_dof_of_beam_dof(j)) = beam_tangent(i, j);
-      }
-    }
-  }
+                                    ElementVector& residual,
+                                    ElementMatrix* tangent) const {
+  // Bending and axial: the torsion-free element (its twist rows are zero).
+  beam_.internal_force(q, residual, tangent);
 
   // alpha_12 and its derivatives with respect to q.
   Vec6 beta_gradient;
   Mat6 beta_hessian;
   const double alpha_12 = relative_twist_angle_of(q, references, &beta_gradient,
                                                   tangent != nullptr ? &beta_hessian : nullptr);
-  TorsionElementVector alpha_gradient = TorsionElementVector::Zero();
-  alpha_gradient.segment<3>(torsion_hermite_dof(1)) = beta_gradient.head<3>();
-  alpha_gradient.segment<3>(torsion_hermite_dof(3)) = beta_gradient.tail<3>();
-  alpha_gradient[torsion_twist_dof(0)] = -1.0;
-  alpha_gradient[torsion_twist_dof(1)] = 1.0;
+  ElementVector alpha_gradient = ElementVector::Zero();
+  alpha_gradient.segment<3>(element_hermite_dof(1)) = beta_gradient.head<3>();
+  alpha_gradient.segment<3>(element_hermite_dof(3)) = beta_gradient.tail<3>();
+  alpha_gradient[element_twist_dof(0)] = -1.0;
+  alpha_gradient[element_twist_dof(1)] = 1.0;
 
   // Pi_T = sum_g w_g GJ/2 kappa_3^2 with kappa_3 = alpha_12 / l + omega(B_g q):
   //   dPi_T = sum w GJ kappa_3 dkappa_3,  dkappa_3 = B^T domega + dalpha_12 / l,
@@ -203,7 +184,7 @@ void TorsionElement::internal_force(const TorsionElementVector& q,
                                     tangent != nullptr ? &omega_hessian : nullptr);
     const double kappa_3 = alpha_12 / l + omega;
     const double w = beam_.rule().weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
-    const TorsionElementVector kappa_gradient =
+    const ElementVector kappa_gradient =
         pull_back(basis, omega_gradient) + alpha_gradient / l;
     residual += w * kappa_3 * kappa_gradient;
     if (tangent == nullptr) continue;
@@ -212,8 +193,8 @@ void TorsionElement::internal_force(const TorsionElementVector& q,
     alpha_hessian_factor += w * kappa_3 / l;
   }
   if (tangent != nullptr) {
-    const int t1 = torsion_hermite_dof(1);
-    const int t2 = torsion_hermite_dof(3);
+    const int t1 = element_hermite_dof(1);
+    const int t2 = element_hermite_dof(3);
     tangent->block<3, 3>(t1, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 0);
     tangent->block<3, 3>(t1, t2) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 3);
     tangent->block<3, 3>(t2, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(3, 0);
@@ -221,22 +202,37 @@ void TorsionElement::internal_force(const TorsionElementVector& q,
   }
 }
 
-double TorsionElement::relative_twist(const TorsionElementVector& q,
+double TorsionElement::relative_twist(const ElementVector& q,
                                       const ElementReferenceTriads& references) const {
   return relative_twist_angle_of(q, references, nullptr, nullptr);
 }
 
 std::array<Eigen::Matrix3d, kNodesPerElement> TorsionElement::nodal_triads(
-    const TorsionElementVector& q, const ElementReferenceTriads& references) const {
+    const ElementVector& q, const ElementReferenceTriads& references) const {
   std::array<Eigen::Matrix3d, kNodesPerElement> triads;
   for (int node = 0; node < kNodesPerElement; ++node) {
     triads[node] =
-        nodal_triad(nodal_tangent(q, node), q[torsion_twist_dof(node)], references[node]);
+        nodal_triad(nodal_tangent(q, node), q[element_twist_dof(node)], references[node]);
   }
   return triads;
 }
 
-TorsionPoint TorsionElement::evaluate(const TorsionElementVector& q,
+double TorsionElement::twist_from_start(const ElementVector& q,
+                                        const ElementReferenceTriads& references,
+                                        double xi) const {
+  static const GaussRule rule = gauss_legendre(6);
+  const double half_span = 0.5 * (xi + 1.0);  // d(xi) / d(eta) on eta in [-1, 1]
+  const double l = length();
+  double omega_integral = 0.0;
+  for (int g = 0; g < rule.count; ++g) {
+    const double at = -1.0 + half_span * (rule.points[g] + 1.0);
+    omega_integral += rule.weights[g] * half_span * 0.5 * l *
+                      twist_rate(point_inputs(q, hermite_basis(at, l)));
+  }
+  return relative_twist(q, references) * 0.5 * (xi + 1.0) + omega_integral;
+}
+
+TorsionPoint TorsionElement::evaluate(const ElementVector& q,
                                       const ElementReferenceTriads& references, double xi) const {
   const double omega = twist_rate(point_inputs(q, hermite_basis(xi, length())));
   TorsionPoint p{};

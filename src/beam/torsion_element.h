@@ -44,32 +44,6 @@
 
 namespace wiresim {
 
-// Node layout of this element: the beam node of beam/dof_layout.h (position, tangent) followed by
-// the twist alpha (rad). Local to this element until the solver adopts the 7-DOF node.
-inline constexpr int kTwistOffset = kDofsPerNode;
-inline constexpr int kTorsionDofsPerNode = kDofsPerNode + 1;
-inline constexpr int kTorsionElementDofs = kNodesPerElement * kTorsionDofsPerNode;
-inline constexpr int kTorsionHalfBandwidth = kTorsionElementDofs - 1;
-
-// Index in the torsion element vector of node-local DOF k of element node `node` (0 or 1).
-constexpr int torsion_element_dof(int node, int k) {
-  return kTorsionDofsPerNode * node + k;
-}
-// Index of the twist of element node `node`.
-constexpr int torsion_twist_dof(int node) {
-  return torsion_element_dof(node, kTwistOffset);
-}
-// Index of the first component of Hermite coefficient k (0..3 = x1, t1, x2, t2).
-constexpr int torsion_hermite_dof(int k) {
-  return torsion_element_dof(k / 2, element_hermite_dof(k) - kDofsPerNode * (k / 2));
-}
-// Index of the DOF that is DOF i (0 <= i < kElementDofs) of the torsion-free element vector.
-constexpr int torsion_dof_of_beam_dof(int i) {
-  return torsion_element_dof(i / kDofsPerNode, i % kDofsPerNode);
-}
-
-using TorsionElementVector = Eigen::Matrix<double, kTorsionElementDofs, 1>;
-using TorsionElementMatrix = Eigen::Matrix<double, kTorsionElementDofs, kTorsionElementDofs>;
 // The reference triads of the element's two nodes (history data of the nodes).
 using ElementReferenceTriads = std::array<ReferenceTriad, kNodesPerElement>;
 
@@ -98,33 +72,35 @@ class TorsionElement {
   [[nodiscard]] const BeamElement& beam() const { return beam_; }
 
   // Internal energy Pi_beam + Pi_T, J.
-  [[nodiscard]] double energy(const TorsionElementVector& q,
+  [[nodiscard]] double energy(const ElementVector& q,
                               const ElementReferenceTriads& references) const;
   // Torsion energy Pi_T alone, J.
-  [[nodiscard]] double torsion_energy(const TorsionElementVector& q,
+  [[nodiscard]] double torsion_energy(const ElementVector& q,
                                       const ElementReferenceTriads& references) const;
 
   // Gradient of energy() into residual, its Hessian into *tangent when tangent is not null; both
   // overwritten, not accumulated.
-  void internal_force(const TorsionElementVector& q, const ElementReferenceTriads& references,
-                      TorsionElementVector& residual, TorsionElementMatrix* tangent) const;
+  void internal_force(const ElementVector& q, const ElementReferenceTriads& references,
+                      ElementVector& residual, ElementMatrix* tangent) const;
 
   // alpha_12 of the header comment, rad.
-  [[nodiscard]] double relative_twist(const TorsionElementVector& q,
+  [[nodiscard]] double relative_twist(const ElementVector& q,
                                       const ElementReferenceTriads& references) const;
   // The physical triads Lambda_1, Lambda_2 of the two nodes.
   [[nodiscard]] std::array<Eigen::Matrix3d, kNodesPerElement> nodal_triads(
-      const TorsionElementVector& q, const ElementReferenceTriads& references) const;
+      const ElementVector& q, const ElementReferenceTriads& references) const;
+  // The twist angle accumulated from node 1 to xi in [-1, 1]: the integral of kappa_3 over the
+  // reference arc length (rad; alpha_12 at xi = 1 plus the centreline's share). 6-point Gauss
+  // rule on [-1, xi].
+  [[nodiscard]] double twist_from_start(const ElementVector& q,
+                                        const ElementReferenceTriads& references, double xi) const;
   // Torsion resultants at xi in [-1, 1].
-  [[nodiscard]] TorsionPoint evaluate(const TorsionElementVector& q,
+  [[nodiscard]] TorsionPoint evaluate(const ElementVector& q,
                                       const ElementReferenceTriads& references, double xi) const;
 
  private:
   BeamElement beam_;
   double torsional_stiffness_Nm2_;
 };
-
-// The torsion-free element vector (positions and tangents) inside q.
-ElementVector beam_element_vector(const TorsionElementVector& q);
 
 }  // namespace wiresim

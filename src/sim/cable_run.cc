@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "beam/dof_layout.h"
+#include "beam/smallest_rotation.h"
 #include "job/cable_mesh.h"
 
 namespace wiresim {
@@ -25,12 +26,18 @@ NewtonSettings newton_settings(const SolverSpec& solver) {
 
 CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     : spec_(spec), bodies_(bodies), gravity_W_(job.gravity_W.normalized()) {
-  model_ = std::make_unique<CableModel>(cable_section(spec), cable_node_s(spec), spec.gauss_points);
+  const std::optional<double> torsional_stiffness =
+      spec.model == CableModelKind::kTorsion
+          ? std::optional<double>(cable_torsional_stiffness(spec))
+          : std::nullopt;
+  model_ = std::make_unique<CableModel>(cable_section(spec), cable_node_s(spec), spec.gauss_points,
+                                        AxialStrain::kMinimallyConstrained, torsional_stiffness);
   system_ = std::make_unique<CableSystem>(*model_);
   constraints_ = Constraints(model_->nodes());
   // The mesh has a node at every attachment (job/cable_mesh.h).
   for (const AttachmentSpec& a : spec.attachments) nodes_.push_back(model_->nearest_node(a.s_m));
   targets_.resize(nodes_.size());
+  grip_director_A_.resize(nodes_.size());
 
   const Eigen::Vector3d weight_N_m = spec.weight_per_length_N_m * job.gravity_W.normalized();
   loads_.line_loads.push_back({[weight_N_m](double) { return weight_N_m; }});
@@ -91,11 +98,40 @@ void CableRun::start_straight(const std::vector<AttachmentTarget>& mounted,
   // Attachments act on their nodes, so the straight cable places them at the nodes' arc lengths.
   const double s0 = model_->node_s(nodes_.front());
   u_ = model_->straight_state(first.p_W - s0 * direction, direction);
+  system_->reset_references(u_);
   on_straight.resize(mounted.size());
   for (size_t i = 0; i < mounted.size(); ++i) {
     on_straight[i].p_W = first.p_W + (model_->node_s(nodes_[i]) - s0) * direction;
     if (mounted[i].tangent_W) on_straight[i].tangent_W = direction;
   }
+}
+
+void CableRun::grip(const std::vector<AttachmentTarget>& at) {
+  if (!model_->torsion()) return;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    if (spec_.attachments[i].kind != AttachmentKind::kClamp) continue;
+    const Eigen::Vector3d director_W = system_->nodal_triad(u_, nodes_[i]).col(1);
+    grip_director_A_[i] = at[i].R_WA.transpose() * director_W;
+  }
+}
+
+void CableRun::hold_twist(const PhaseSetup& setup, double tau, Constraints& constraints) const {
+  if (!model_->torsion()) return;  // its twist rows are decoupled (solver/cable_system.h)
+  bool held = false;
+  if (setup.roll_fraction) {
+    const double fraction = setup.roll_fraction(tau);
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      if (!grip_director_A_[i] || !targets_[i].tangent_W) continue;
+      const Eigen::Matrix3d& R_WA = targets_[i].R_WA;
+      const Eigen::Vector3d tangent_A = R_WA.transpose() * *targets_[i].tangent_W;
+      const double roll = fraction * spec_.attachments[i].roll_rad;
+      constraints.hold_roll(nodes_[i], R_WA * (rotation_about(tangent_A, roll) * *grip_director_A_[i]));
+      held = true;
+    }
+  }
+  // Nothing holds the roll (mounting, or only pins and swivels): the twist is fixed at one node,
+  // where no torque can act, so the cable turns freely as a whole but not singularly.
+  if (!held) constraints.keep_twist(nodes_.front());
 }
 
 void CableRun::set_contact_enabled(bool enabled) {
@@ -128,9 +164,38 @@ StepOutcome CableRun::advance(double from, double to, const PhaseSetup& setup) {
         constraints.pin(nodes_[i], targets_[i].p_W);
       }
     }
+    hold_twist(setup, tau, constraints);
     system_->set_loads(loads_, setup.load_factor ? setup.load_factor(tau) : 1.0);
   };
   return stepper_->advance(u_, from, to, step_setup, constraints_);
+}
+
+SectionSample CableRun::sample(int e, double xi, double twist_before_rad) const {
+  const ElementVector q = CableModel::element_dofs(u_, e);
+  const BeamPoint p = model_->element(e).evaluate(q, xi);
+  SectionSample s;
+  s.s_m = model_->element_s(e, xi);
+  s.axial_strain = p.axial_strain;
+  s.curvature_1_m = p.curvature_W.norm();
+  s.axial_force_N = p.axial_force_N;
+  s.bending_moment_Nm = p.bending_moment_Nm;
+  s.bend_radius_m = p.bend_radius_m;
+  s.stress_axial_Pa = p.axial_stress_Pa;
+  s.stress_bending_Pa = p.bending_stress_Pa;
+  s.stress_max_Pa = p.max_stress_Pa;
+  if (!model_->torsion()) return s;
+  const ElementReferenceTriads references{system_->references()[e], system_->references()[e + 1]};
+  const TorsionElement& element = model_->torsion_element(e);
+  const TorsionPoint t = element.evaluate(q, references, xi);
+  s.twist_angle_rad = twist_before_rad + element.twist_from_start(q, references, xi);
+  s.twist_rate_radpm = t.twist_curvature_radpm;
+  s.torque_Nm = t.torque_Nm;
+  // Shear at the surface of the equivalent solid circle: tau = T R / J, J = 2 I.
+  const Section& section = model_->section();
+  s.stress_shear_Pa = t.torque_Nm * section.outer_radius_m / (2.0 * section.second_moment_m4);
+  s.stress_max_Pa = std::sqrt(p.max_stress_Pa * p.max_stress_Pa +
+                              3.0 * s.stress_shear_Pa * s.stress_shear_Pa);
+  return s;
 }
 
 CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
@@ -151,6 +216,7 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
       if (reaction.node != nodes_[a]) continue;
       r.force_N = reaction.force_N;
       r.moment_Nm = reaction.moment_Nm;
+      r.torque_Nm = reaction.torque_Nm;
     }
     out.reactions.push_back(r);
   }
@@ -171,26 +237,15 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
       out.contact.push_back(c);
     }
   }
-  const auto sample = [&](int e, double xi) {
-    const BeamPoint p = model_->element(e).evaluate(CableModel::element_dofs(u_, e), xi);
-    SectionSample s;
-    s.s_m = model_->element_s(e, xi);
-    s.axial_strain = p.axial_strain;
-    s.curvature_1_m = p.curvature_W.norm();
-    s.axial_force_N = p.axial_force_N;
-    s.bending_moment_Nm = p.bending_moment_Nm;
-    s.bend_radius_m = p.bend_radius_m;
-    s.stress_axial_Pa = p.axial_stress_Pa;
-    s.stress_bending_Pa = p.bending_stress_Pa;
-    s.stress_max_Pa = p.max_stress_Pa;
-    return s;
-  };
+  double twist_rad = 0.0;  // at node e
   for (int e = 0; e < model_->elements(); ++e) {
     for (int k = 0; k < kSectionSamplesPerElement; ++k) {
-      out.sections.push_back(sample(e, -1.0 + 2.0 * k / kSectionSamplesPerElement));
+      out.sections.push_back(sample(e, -1.0 + 2.0 * k / kSectionSamplesPerElement, twist_rad));
     }
+    const SectionSample end = sample(e, 1.0, twist_rad);
+    twist_rad = end.twist_angle_rad;
+    if (e + 1 == model_->elements()) out.sections.push_back(end);
   }
-  out.sections.push_back(sample(model_->elements() - 1, 1.0));
   out.iterations = outcome.iterations;
   out.cutbacks = outcome.cutbacks;
   out.snap_throughs = outcome.snap_throughs;

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ struct PhaseSetup {
   std::function<void(double tau, std::vector<AttachmentTarget>& targets)> targets;
   std::function<double(double tau)> load_factor;    // empty = 1
   std::function<double(double tau)> penalty_scale;  // empty = 1
+  // Clamps hold the cross-section as gripped (grip()) turned by this fraction of their `roll`;
+  // empty = they let it turn about the cable axis (the mounting, so the mounted cable is
+  // twist-free).
+  std::function<double(double tau)> roll_fraction;
 };
 
 class CableRun {
@@ -48,6 +53,11 @@ class CableRun {
   // attachment, where it sits on that straight cable.
   void start_straight(const std::vector<AttachmentTarget>& mounted,
                       std::vector<AttachmentTarget>& on_straight);
+
+  // Every clamp grips the cable's cross-section as it lies now, at its attachment's target
+  // `at` (its frame A): from now on a roll-holding step keeps it fixed in A (turned by the
+  // clamp's roll). For the rod with torsion; no effect on the torsion-free one.
+  void grip(const std::vector<AttachmentTarget>& at);
 
   // Contact on or off (on after construction). The wiring initialisation runs without it: the
   // straight cable it starts from may pass through links and the floor, and pushing it out of
@@ -69,6 +79,11 @@ class CableRun {
   [[nodiscard]] CableStepResult snapshot(const StepOutcome& outcome) const;
 
  private:
+  // The twist constraints of one step: roll-holding clamps, else a gauge at the first node.
+  void hold_twist(const PhaseSetup& setup, double tau, Constraints& constraints) const;
+  // Section quantities at xi of element e, twist_before_rad the twist angle at its node 1.
+  [[nodiscard]] SectionSample sample(int e, double xi, double twist_before_rad) const;
+
   const CableSpec& spec_;
   const Bodies& bodies_;
   Eigen::Vector3d gravity_W_;      // unit
@@ -82,6 +97,9 @@ class CableRun {
   Loads loads_;
   std::vector<int> nodes_;  // per attachment
   std::vector<AttachmentTarget> targets_;
+  // Per attachment: the first director of the gripped cross-section in the attachment frame A
+  // (clamps of a rod with torsion, once gripped).
+  std::vector<std::optional<Eigen::Vector3d>> grip_director_A_;
   Eigen::VectorXd u_;
 };
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "beam/smallest_rotation.h"
 #include "job/planned_motion.h"
 
 namespace wiresim {
@@ -39,18 +40,40 @@ Eigen::Isometry3d Motion::X_WL(int link) const {
   return link_poses_[link];
 }
 
+namespace {
+
+// The smallest rotations from key to key up to time_s, then to the current tangent: slerp turns
+// about one axis per segment, so this is the transport along the path (consecutive keys are never
+// antiparallel: slerp would be undefined; such a pair keeps the rotation so far).
+Eigen::Matrix3d path_rotation(const std::vector<AttachmentKey>& path, double time_s,
+                              const Eigen::Vector3d& tangent_W) {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d last = *path.front().tangent_W;
+  const auto turn_to = [&](const Eigen::Vector3d& next) {
+    if (smallest_rotation_defined(last, next)) rotation = smallest_rotation(last, next) * rotation;
+    last = next;
+  };
+  for (size_t k = 1; k < path.size() && path[k].time_s <= time_s; ++k) turn_to(*path[k].tangent_W);
+  turn_to(tangent_W.normalized());
+  return rotation;
+}
+
+}  // namespace
+
 AttachmentTarget Motion::target(const AttachmentSpec& a) const {
   AttachmentTarget target;
   if (a.link != kWorldLink || a.path.empty()) {
     const Eigen::Isometry3d X = X_WL(a.link);
     target.p_W = X * a.p_L;
     if (a.tangent_L) target.tangent_W = (X.linear() * *a.tangent_L).normalized();
+    target.R_WA = X.linear();
     return target;
   }
   // A world attachment on a keyframed path: positions lerped, tangents slerped.
   const PathPoint point = path_point(a.path, time_s_);
   target.p_W = point.p_W;
   target.tangent_W = point.tangent_W;
+  if (point.tangent_W) target.R_WA = path_rotation(a.path, time_s_, *point.tangent_W);
   return target;
 }
 

@@ -19,6 +19,11 @@ namespace wiresim {
 struct AttachmentTarget {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   std::optional<Eigen::Vector3d> tangent_W;  // unit; none = pin
+  // Orientation of the attachment's frame A in W: its link's frame, or for a world attachment on
+  // a path the smallest rotation from the first key's tangent to the current one (a moving
+  // clamp swings without turning about its tangent). A clamp holds the cable's cross-section
+  // fixed in A.
+  Eigen::Matrix3d R_WA = Eigen::Matrix3d::Identity();
 };
 
 // Robot pose q(t) and link frames for a job; a job without a robot has no joints and only the

@@ -141,15 +141,19 @@ class Runner {
       };
       if (!step(Phase::kInit, 0.5 * (k - 1) / steps, 0.5 * k / steps, setup, 0.0)) return false;
     }
-    for (auto& cable : cables_) {
-      cable->set_contact_enabled(true);
-      cable->reset_history();
+    // The clamps grip the mounted cross-sections (so the mounted cable is twist-free); their
+    // `roll` pre-twists it over the contact ramp.
+    for (size_t c = 0; c < cables_.size(); ++c) {
+      cables_[c]->grip(mounted_[c]);
+      cables_[c]->set_contact_enabled(true);
+      cables_[c]->reset_history();
     }
     const int ramp = std::max(job_.solver.weight_steps, 1);
     for (int k = 1; k <= ramp; ++k) {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
         s.targets = [this, c](double, std::vector<AttachmentTarget>& out) { out = mounted_[c]; };
+        s.roll_fraction = [](double tau) { return 2.0 * tau - 1.0; };
         if (!contact_from_start_[c]) {
           s.penalty_scale = [](double tau) { return std::max(2.0 * tau - 1.0, 1e-6); };
         }
@@ -172,6 +176,7 @@ class Runner {
         PhaseSetup s;
         World& world = *worlds_[c];
         s.move_world = [&world](double t) { world.move_to(t); };
+        s.roll_fraction = [](double) { return 1.0; };
         s.targets = [this, c, &world](double, std::vector<AttachmentTarget>& out) {
           const std::vector<AttachmentSpec>& specs = cables_[c]->spec().attachments;
           for (size_t i = 0; i < out.size(); ++i) out[i] = world.motion.target(specs[i]);

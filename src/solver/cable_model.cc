@@ -19,11 +19,12 @@ std::vector<double> uniform_nodes(double length_m, int elements) {
 }  // namespace
 
 CableModel::CableModel(const Section& section, double length_m, int elements, int gauss_points,
-                       AxialStrain axial_strain)
-    : CableModel(section, uniform_nodes(length_m, elements), gauss_points, axial_strain) {}
+                       AxialStrain axial_strain, std::optional<double> torsional_stiffness_Nm2)
+    : CableModel(section, uniform_nodes(length_m, elements), gauss_points, axial_strain,
+                 torsional_stiffness_Nm2) {}
 
 CableModel::CableModel(const Section& section, std::vector<double> node_s_m, int gauss_points,
-                       AxialStrain axial_strain)
+                       AxialStrain axial_strain, std::optional<double> torsional_stiffness_Nm2)
     : section_(section), node_s_(std::move(node_s_m)) {
   if (node_s_.size() < 2 || node_s_.front() != 0.0) {
     throw std::invalid_argument("cable: the nodes must start at s = 0 and make an element");
@@ -37,6 +38,14 @@ CableModel::CableModel(const Section& section, std::vector<double> node_s_m, int
     if (!(h > 0.0)) throw std::invalid_argument("cable: node arc lengths must increase");
     shortest_ = std::min(shortest_, h);
     elements_.emplace_back(section, h, rule, axial_strain);
+  }
+  if (torsional_stiffness_Nm2) {
+    torsional_stiffness_Nm2_ = *torsional_stiffness_Nm2;
+    torsion_elements_.reserve(elements_.size());
+    for (int e = 0; e < elements(); ++e) {
+      torsion_elements_.emplace_back(section, torsional_stiffness_Nm2_, element_length(e), rule,
+                                     axial_strain);
+    }
   }
 }
 
@@ -54,6 +63,7 @@ Eigen::VectorXd CableModel::straight_state(const Vec3& start_W, const Vec3& dire
   for (int i = 0; i < nodes(); ++i) {
     u.segment<3>(position_dof(i)) = start_W + node_s(i) * e;
     u.segment<3>(tangent_dof(i)) = e;
+    u[twist_dof(i)] = 0.0;
   }
   return u;
 }

@@ -1,6 +1,7 @@
 // The discretised cable: mesh, DOF numbering and elements.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -9,21 +10,35 @@
 #include "beam/dof_layout.h"
 #include "beam/gauss_legendre.h"
 #include "beam/section.h"
+#include "beam/torsion_element.h"
 
 namespace wiresim {
 
 // A cable of reference length L split into elements, DOFs laid out as in beam/dof_layout.h.
+// With a torsional stiffness GJ the elements are Kirchhoff rods with torsion (TorsionElement);
+// without, the torsion-free rod of the source thesis (BeamElement), whose twist DOFs carry nothing.
 // Invariant: node arc lengths 0 = s_0 < s_1 < ... < s_n = L.
 class CableModel {
  public:
   // `elements` equal elements.
   CableModel(const Section& section, double length_m, int elements, int gauss_points = 6,
-             AxialStrain axial_strain = AxialStrain::kMinimallyConstrained);
+             AxialStrain axial_strain = AxialStrain::kMinimallyConstrained,
+             std::optional<double> torsional_stiffness_Nm2 = std::nullopt);
   // Nodes at the given reference arc lengths (a mesh with a node at every clamp, see
-  // job/cable_mesh.h). Throws std::invalid_argument unless they increase strictly from 0.
+  // job/cable_mesh.h). Throws std::invalid_argument unless they increase strictly from 0, or for
+  // a torsional stiffness that is not positive.
   CableModel(const Section& section, std::vector<double> node_s_m, int gauss_points = 6,
-             AxialStrain axial_strain = AxialStrain::kMinimallyConstrained);
+             AxialStrain axial_strain = AxialStrain::kMinimallyConstrained,
+             std::optional<double> torsional_stiffness_Nm2 = std::nullopt);
 
+  // Whether the elements carry torsion (a torsional stiffness was given).
+  [[nodiscard]] bool torsion() const { return !torsion_elements_.empty(); }
+  // GJ, N m^2; 0 for the torsion-free model.
+  [[nodiscard]] double torsional_stiffness() const { return torsional_stiffness_Nm2_; }
+  // Element e with torsion; only when torsion().
+  [[nodiscard]] const TorsionElement& torsion_element(int e) const {
+    return torsion_elements_[e];
+  }
   [[nodiscard]] const Section& section() const { return section_; }
   [[nodiscard]] double length() const { return length_m_; }
   [[nodiscard]] int elements() const { return static_cast<int>(elements_.size()); }
@@ -49,7 +64,7 @@ class CableModel {
     return u.segment<kElementDofs>(element_first_dof(e));
   }
 
-  // The straight, unstressed configuration from start_W along unit direction_W.
+  // The straight, unstressed, untwisted configuration from start_W along unit direction_W.
   [[nodiscard]] Eigen::VectorXd straight_state(const Vec3& start_W, const Vec3& direction_W) const;
 
  private:
@@ -58,6 +73,8 @@ class CableModel {
   std::vector<double> node_s_;
   double shortest_;
   std::vector<BeamElement> elements_;
+  double torsional_stiffness_Nm2_ = 0.0;
+  std::vector<TorsionElement> torsion_elements_;  // empty for the torsion-free model
 };
 
 }  // namespace wiresim

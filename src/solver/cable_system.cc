@@ -43,7 +43,41 @@ AxisAngle axis_angle(const Vec3& t, const Vec3& axis_unit) {
 }  // namespace
 
 CableSystem::CableSystem(const CableModel& model)
-    : model_(model), dead_load_(Eigen::VectorXd::Zero(model.dofs())) {}
+    : model_(model),
+      dead_load_(Eigen::VectorXd::Zero(model.dofs())),
+      references_(static_cast<size_t>(model.nodes()), ReferenceTriad{Vec3::UnitX(), Vec3::UnitY()}),
+      saved_references_(references_) {}
+
+double CableSystem::decoupled_twist_stiffness() const {
+  return model_.section().bending_stiffness_Nm2 / model_.mean_element_length();
+}
+
+void CableSystem::reset_references(Eigen::VectorXd& u) {
+  Vec3 director = Vec3::Zero();
+  for (int i = 0; i < model_.nodes(); ++i) {
+    const Vec3 unit = u.segment<3>(tangent_dof(i)).normalized();
+    if (i == 0 || !smallest_rotation_defined(references_[i - 1].tangent_W, unit)) {
+      director = unit.unitOrthogonal();
+    } else {
+      director = transported_reference(unit, references_[i - 1]).director_W;
+    }
+    references_[i] = {unit, director};
+    u[twist_dof(i)] = 0.0;
+  }
+  saved_references_ = references_;
+}
+
+void CableSystem::update_references(const Eigen::VectorXd& u) {
+  if (!model_.torsion()) return;
+  for (int i = 0; i < model_.nodes(); ++i) {
+    references_[i] = transported_reference(u.segment<3>(tangent_dof(i)), references_[i]);
+  }
+}
+
+Mat3 CableSystem::nodal_triad(const Eigen::VectorXd& u, int node) const {
+  const double twist = model_.torsion() ? u[twist_dof(node)] : 0.0;
+  return wiresim::nodal_triad(u.segment<3>(tangent_dof(node)), twist, references_[node]);
+}
 
 void CableSystem::set_loads(const Loads& loads, double factor) {
   dead_load_.setZero();
@@ -76,12 +110,25 @@ void CableSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& residual,
   if (contact_ != nullptr) contact_->begin_assembly(u);
   ElementVector r_e;
   ElementMatrix k_e;
+  const bool torsion = model_.torsion();
   for (int e = 0; e < model_.elements(); ++e) {
     const ElementVector q = CableModel::element_dofs(u, e);
-    model_.element(e).internal_force(q, r_e, tangent != nullptr ? &k_e : nullptr);
+    if (torsion) {
+      model_.torsion_element(e).internal_force(q, {references_[e], references_[e + 1]}, r_e,
+                                               tangent != nullptr ? &k_e : nullptr);
+    } else {
+      model_.element(e).internal_force(q, r_e, tangent != nullptr ? &k_e : nullptr);
+    }
     if (contact_ != nullptr) contact_->add_element(e, q, r_e, tangent != nullptr ? &k_e : nullptr);
     residual.segment<kElementDofs>(element_first_dof(e)) += r_e;
     if (tangent != nullptr) tangent->add_block(element_first_dof(e), k_e);
+  }
+  if (!torsion) {
+    const double stiffness = decoupled_twist_stiffness();
+    for (int i = 0; i < model_.nodes(); ++i) {
+      residual[twist_dof(i)] += stiffness * u[twist_dof(i)];
+      if (tangent != nullptr) tangent->add(twist_dof(i), twist_dof(i), stiffness);
+    }
   }
   for (const PointMoment& m : moments_) {
     const double magnitude = m.moment_Nm.norm();
@@ -96,7 +143,14 @@ void CableSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& residual,
 double CableSystem::energy(const Eigen::VectorXd& u) const {
   double total = -dead_load_.dot(u);
   for (int e = 0; e < model_.elements(); ++e) {
-    total += model_.element(e).energy(CableModel::element_dofs(u, e));
+    const ElementVector q = CableModel::element_dofs(u, e);
+    total += model_.torsion()
+                 ? model_.torsion_element(e).energy(q, {references_[e], references_[e + 1]})
+                 : model_.element(e).energy(q);
+  }
+  if (!model_.torsion()) {
+    const double stiffness = decoupled_twist_stiffness();
+    for (int i = 0; i < model_.nodes(); ++i) total += 0.5 * stiffness * u[twist_dof(i)] * u[twist_dof(i)];
   }
   if (contact_ != nullptr) total += contact_->energy(u);
   for (const PointMoment& m : moments_) {

@@ -1,7 +1,11 @@
 // The discrete equilibrium equations of one cable: residual and tangent of its total energy.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
+
+#include "beam/material_triad.h"
 
 #include "solver/band_matrix.h"
 #include "solver/cable_model.h"
@@ -15,11 +19,32 @@ class PenaltyContact;
 // potential energy() of the cable at the current loads and body poses; tangent K(u) = dr/du,
 // symmetric, half-bandwidth kHalfBandwidth. All in global coordinates; constraints are the solver's
 // business.
+//
+// Twist: with a torsion model the state's twist DOFs are measured from per-node reference triads
+// (beam/material_triad.h), history data kept here. They start as the twist-free frame of a state
+// (reset_references) and move with the tangents (update_references, which changes no physical
+// triad); a caller that restores an earlier state restores them too (save_references,
+// restore_references). For the torsion-free model the twist rows are decoupled: a spring
+// EI / h alpha^2 / 2 per node that holds every twist DOF at 0 (where the states start), so they
+// never move and change none of the other rows.
 class CableSystem {
  public:
   explicit CableSystem(const CableModel& model);
 
   [[nodiscard]] const CableModel& model() const { return model_; }
+
+  // Reference triads: the twist-free frame along u (node 0's director normal to its tangent,
+  // carried from node to node by smallest rotation), with every twist DOF of u set to 0.
+  void reset_references(Eigen::VectorXd& u);
+  // Moves every reference triad to the current nodal tangent of u (no allocation). Throws
+  // std::domain_error for a tangent that turned antiparallel to its reference since the last call.
+  void update_references(const Eigen::VectorXd& u);
+  void save_references() { saved_references_ = references_; }
+  void restore_references() { references_ = saved_references_; }
+  [[nodiscard]] const std::vector<ReferenceTriad>& references() const { return references_; }
+  // The physical cross-section triad of node i (columns: unit tangent, directors d1, d2), for the
+  // torsion model; the twist-free frame of reset_references for the torsion-free one.
+  [[nodiscard]] Mat3 nodal_triad(const Eigen::VectorXd& u, int node) const;
 
   // Loads at load factor `factor`. Integrates the dead loads once, so Newton iterations within a
   // step only read them. Call it before every step whose loads change.
@@ -38,9 +63,14 @@ class CableSystem {
   [[nodiscard]] const Eigen::VectorXd& dead_load() const { return dead_load_; }
 
  private:
+  // The spring of the torsion-free model's twist DOFs, N m / rad.
+  [[nodiscard]] double decoupled_twist_stiffness() const;
+
   const CableModel& model_;
   Eigen::VectorXd dead_load_;
   std::vector<PointMoment> moments_;  // scaled by the load factor
+  std::vector<ReferenceTriad> references_;  // per node
+  std::vector<ReferenceTriad> saved_references_;
   PenaltyContact* contact_ = nullptr;
 };
 

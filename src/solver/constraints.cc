@@ -46,6 +46,26 @@ void Constraints::pin(int node, const Vec3& p_W) {
   }
 }
 
+void Constraints::hold_roll(int node, const Vec3& director_W) {
+  NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
+  const Vec3 axis = c.tangent_basis.col(0);
+  const Vec3 normal = director_W - director_W.dot(axis) * axis;
+  if (!c.clamp_direction || !normal.allFinite() ||
+      !(normal.norm() > 1e-6 * director_W.norm())) {
+    throw std::invalid_argument(
+        "hold_roll: needs a clamp and a finite director not along its direction");
+  }
+  c.prescribed[local_twist_dof()] = true;
+  c.twist_hold = NodeConstraint::TwistHold::kDirector;
+  c.director_W = normal.normalized();
+}
+
+void Constraints::keep_twist(int node) {
+  NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
+  c.prescribed[local_twist_dof()] = true;
+  c.twist_hold = NodeConstraint::TwistHold::kKeep;
+}
+
 void Constraints::fix_dof(int node, int dof, double value) {
   if (dof < 0 || dof >= kDofsPerNode) {
     throw std::invalid_argument("fix_dof: DOF index must be 0.." +
@@ -54,6 +74,7 @@ void Constraints::fix_dof(int node, int dof, double value) {
   NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
   c.prescribed[dof] = true;
   c.value[dof] = value;
+  if (is_twist_dof(dof)) c.twist_hold = NodeConstraint::TwistHold::kValue;
 }
 
 }  // namespace wiresim

@@ -17,9 +17,16 @@ namespace wiresim {
 // The bases are local to the node, so the band of the global matrix is kept.
 //
 // Local DOF k of the node (0 <= k < kDofsPerNode, laid out as in beam/dof_layout.h): position
-// components in position_basis, tangent components in tangent_basis. prescribed[k] marks a DOF
-// whose value is value[k].
+// components in position_basis, tangent components in tangent_basis, the twist as it is.
+// prescribed[k] marks a DOF whose value is value[k] -- for the twist, as twist_hold says.
 struct NodeConstraint {
+  // How a prescribed twist is held. kValue: alpha = value[kTwistOffset]. kKeep: alpha stays as it
+  // is (no increment; the gauge of a cable whose roll nothing holds, which would otherwise turn
+  // freely). kDirector: the cross-section turns about the tangent until its first director
+  // points along director_W (its part normal to the tangent): a clamp holding the roll. The
+  // twist DOF is measured from history data (solver/cable_system.h), so a physical target is
+  // the one a moving clamp can give.
+  enum class TwistHold { kValue, kKeep, kDirector };
   Mat3 position_basis = Mat3::Identity();
   Mat3 tangent_basis = Mat3::Identity();
   std::array<bool, kDofsPerNode> prescribed{};
@@ -27,6 +34,8 @@ struct NodeConstraint {
   // A clamp: Newton starts the step by turning the nodal tangent to the (new) direction,
   // tangent_basis.col(0), keeping its magnitude.
   bool clamp_direction = false;
+  TwistHold twist_hold = TwistHold::kValue;
+  Vec3 director_W = Vec3::Zero();
 
   [[nodiscard]] bool any() const {
     for (bool p : prescribed) {
@@ -49,6 +58,12 @@ class Constraints {
   void clamp(int node, const Vec3& p_W, const Vec3& direction_W);
   // Position prescribed, tangent free.
   void pin(int node, const Vec3& p_W);
+  // In addition to a clamp (after clamp()): the roll of the cross-section, its first director
+  // along director_W (normal to the clamp direction; its tangential part is ignored). Throws
+  // std::invalid_argument when director_W is (nearly) along the clamp direction or not finite.
+  void hold_roll(int node, const Vec3& director_W);
+  // In addition to any constraint: the twist DOF keeps its current value.
+  void keep_twist(int node);
   // Node-local DOF `dof` (0 <= dof < kDofsPerNode, e.g. local_tangent_dof(2) for t_z) prescribed,
   // in the node's current bases: call it only for nodes whose bases are the identity (no clamp at
   // that node).

@@ -49,6 +49,16 @@ NodeMatrix node_transform(const NodeConstraint& c) {
   return t;
 }
 
+// The energy at a trial state, +infinity outside the elements' domain (a tangent turned by half a
+// turn), which the line search then backs away from.
+double energy_or_infinity(const CableSystem& system, const Eigen::VectorXd& u) {
+  try {
+    return system.energy(u);
+  } catch (const std::domain_error&) {
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
 }  // namespace
 
 const char* describe(NewtonOutcome outcome) {
@@ -61,6 +71,8 @@ const char* describe(NewtonOutcome outcome) {
       return "the residual became non-finite (NaN or infinity)";
     case NewtonOutcome::kSingular:
       return "the tangent matrix is singular";
+    case NewtonOutcome::kOutOfDomain:
+      return "a nodal tangent turned by half a turn within one iteration (element domain left)";
   }
   return "unknown";
 }
@@ -204,7 +216,7 @@ double NewtonSolver::line_search(const Eigen::VectorXd& u) {
   double alpha = 1.0;
   for (int k = 0; k < kMaxBacktracks; ++k) {
     trial_.noalias() = u + alpha * step_;
-    if (system_.energy(trial_) <= energy_0 + kArmijo * alpha * slope + slack) break;
+    if (energy_or_infinity(system_, trial_) <= energy_0 + kArmijo * alpha * slope + slack) break;
     alpha *= 0.5;
   }
   if (alpha < 1.0) step_ *= alpha;
@@ -231,6 +243,24 @@ void NewtonSolver::turn_clamped_tangents(Eigen::VectorXd& u, const Constraints& 
   }
 }
 
+double NewtonSolver::twist_left(const Eigen::VectorXd& u, const NodeConstraint& c, int a) const {
+  switch (c.twist_hold) {
+    case NodeConstraint::TwistHold::kValue:
+      return c.value[local_twist_dof()] - u[twist_dof(a)];
+    case NodeConstraint::TwistHold::kKeep:
+      return 0.0;
+    case NodeConstraint::TwistHold::kDirector: {
+      // The turn about the tangent that takes the current director to the target's part normal
+      // to the tangent: the shortest one, so a clamp turning on and on winds the twist up.
+      const Mat3 triad = system_.nodal_triad(u, a);
+      const Vec3 axis = triad.col(0);
+      const Vec3 target = c.director_W - c.director_W.dot(axis) * axis;
+      return std::atan2(axis.dot(triad.col(1).cross(target)), triad.col(1).dot(target));
+    }
+  }
+  return 0.0;
+}
+
 bool NewtonSolver::prescribe_increments(const Eigen::VectorXd& u, const Constraints& constraints) {
   const CableModel& model = system_.model();
   prescribed_step_.setZero();
@@ -244,8 +274,14 @@ bool NewtonSolver::prescribe_increments(const Eigen::VectorXd& u, const Constrai
       if (!c.prescribed[k]) continue;
       const bool position = is_position_dof(k);
       // Reached up to round-off of the basis change: nothing is left to prescribe.
-      const double left =
-          c.value[k] - (position ? x_local[k - kPositionOffset] : t_local[k - kTangentOffset]);
+      double left = 0.0;
+      if (position) {
+        left = c.value[k] - x_local[k - kPositionOffset];
+      } else if (is_tangent_dof(k)) {
+        left = c.value[k] - t_local[k - kTangentOffset];
+      } else {
+        left = twist_left(u, c, a);
+      }
       const double reached = 1e-13 * (position ? model.length() + std::abs(c.value[k]) : 1.0);
       const int i = node_dof(a, k);
       prescribed_step_[i] = std::abs(left) > reached ? left : 0.0;
@@ -315,6 +351,7 @@ double NewtonSolver::increment_size() const {
     increment = std::max(increment,
                          step_.segment<3>(position_dof(a)).cwiseAbs().maxCoeff() / model.length());
     increment = std::max(increment, step_.segment<3>(tangent_dof(a)).cwiseAbs().maxCoeff());
+    increment = std::max(increment, std::abs(step_[twist_dof(a)]));
   }
   return increment;
 }
@@ -348,6 +385,17 @@ int NewtonSolver::count_negative_eigenvalues(const Constraints& constraints) {
   return solver_.factorize(tangent_) ? solver_.negative_eigenvalues() : -1;
 }
 
+bool NewtonSolver::assemble_at(const Eigen::VectorXd& u, const Constraints& constraints) {
+  try {
+    system_.update_references(u);
+    system_.assemble(u, residual_, &tangent_);
+  } catch (const std::domain_error&) {
+    return false;
+  }
+  to_local(constraints);
+  return true;
+}
+
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints) {
   return solve(u, constraints, settings_.max_iterations);
 }
@@ -362,8 +410,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   NewtonReport report;
   const Scales step_scales = scales(constraints);
   turn_clamped_tangents(u, constraints);
-  system_.assemble(u, residual_, &tangent_);
-  to_local(constraints);
+  if (!assemble_at(u, constraints)) {
+    report.outcome = NewtonOutcome::kOutOfDomain;
+    return report;
+  }
   for (int iteration = 0; iteration < iteration_limit; ++iteration) {
     const bool any_prescribed_step = prescribe_increments(u, constraints);
     set_right_hand_side(constraints, any_prescribed_step);
@@ -381,12 +431,14 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     u += step_;
     report.iterations = iteration + 1;
 
-    system_.assemble(u, residual_, &tangent_);
+    if (!assemble_at(u, constraints)) {
+      report.outcome = NewtonOutcome::kOutOfDomain;
+      return report;
+    }
     if (!residual_.allFinite()) {
       report.outcome = NewtonOutcome::kNonFinite;
       return report;
     }
-    to_local(constraints);
     if (converged(u, constraints, step_scales, iteration, report)) {
       report.outcome = NewtonOutcome::kConverged;
       break;
@@ -412,6 +464,13 @@ void NewtonSolver::reactions(const Eigen::VectorXd& u, const Constraints& constr
     if (any_prescribed(c, kTangentOffset)) {
       // The tangent rows carry g = (M x t) / |t|^2, so t x g is the bending part of M.
       reaction.moment_Nm = Vec3(u.segment<3>(t0)).cross(Vec3(residual_.segment<3>(t0)));
+    }
+    if (c.prescribed[local_twist_dof()] && system_.model().torsion()) {
+      // The reference triads sit at the current tangents (assemble_at), where a virtual rotation
+      // dtheta of the node's cross-section moves the tangent by dtheta x t and the twist by
+      // dtheta . t_hat: the twist row is the moment's component along t_hat.
+      reaction.torque_Nm = residual_[twist_dof(a)];
+      reaction.moment_Nm += reaction.torque_Nm * Vec3(u.segment<3>(t0)).normalized();
     }
     out.push_back(reaction);
   }

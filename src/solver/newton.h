@@ -43,7 +43,7 @@ struct NewtonSettings {
   bool check_stability = true;
 };
 
-enum class NewtonOutcome { kConverged, kMaxIterations, kNonFinite, kSingular };
+enum class NewtonOutcome { kConverged, kMaxIterations, kNonFinite, kSingular, kOutOfDomain };
 
 const char* describe(NewtonOutcome outcome);
 
@@ -68,7 +68,10 @@ struct NewtonReport {
 struct NodeReaction {
   int node = 0;
   Vec3 force_N = Vec3::Zero();
-  Vec3 moment_Nm = Vec3::Zero();  // bending moment only: the model carries no torsion
+  // Bending moment plus the torque about the unit nodal tangent (torque_Nm times it; 0 for the
+  // torsion-free model or a node whose twist is free).
+  Vec3 moment_Nm = Vec3::Zero();
+  double torque_Nm = 0.0;
 };
 
 // Solves r(u) = 0 on the free DOFs of one cable with the constraints of the step.
@@ -90,6 +93,11 @@ class NewtonSolver {
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints);
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints, int iteration_limit);
 
+  // The history of the state (the system's reference triads): save with a state the caller may
+  // restore, restore with it.
+  void save_history() { system_.save_references(); }
+  void restore_history() { system_.restore_references(); }
+
   // Global residual at the last state solve() evaluated; at convergence the negated support
   // reactions are its prescribed rows.
   [[nodiscard]] const Eigen::VectorXd& residual() const { return residual_; }
@@ -108,6 +116,9 @@ class NewtonSolver {
   };
 
   // The steps of one solve(), in order. All work in the preallocated members; none allocates.
+  // Reference triads to u, then residual and tangent at u (rotated to the nodes' bases). False
+  // when u is outside the elements' domain (std::domain_error: a tangent turned antiparallel).
+  [[nodiscard]] bool assemble_at(const Eigen::VectorXd& u, const Constraints& constraints);
   [[nodiscard]] Scales scales(const Constraints& constraints) const;
   // A clamp whose direction moved: turns the nodal tangent of u to the new direction, keeping its
   // magnitude (the free nodal stretch).
@@ -115,6 +126,8 @@ class NewtonSolver {
   // Rotates residual_ and tangent_ into the nodes' constraint bases (local_residual_, tangent_
   // in place).
   void to_local(const Constraints& constraints);
+  // What is left of node a's prescribed twist at u (rad).
+  [[nodiscard]] double twist_left(const Eigen::VectorXd& u, const NodeConstraint& c, int a) const;
   // prescribed_step_ = what is left between the targets and u, in the nodes' bases; true when
   // any of it is non-zero. The first iteration (the predictor) applies it all; later ones see
   // zero unless increment limiting cut an earlier update short, and then finish the motion.
@@ -140,7 +153,7 @@ class NewtonSolver {
   // tolerance.
   bool converged(const Eigen::VectorXd& u, const Constraints& constraints, const Scales& scales,
                  int iteration, NewtonReport& report) const;
-  // Size of step_: max norm, positions relative to the cable length, tangents absolute.
+  // Size of step_: max norm, positions relative to the cable length, tangents and twists absolute.
   [[nodiscard]] double increment_size() const;
   // Negative eigenvalues of the free tangent_ (-1 when singular).
   int count_negative_eigenvalues(const Constraints& constraints);

@@ -25,6 +25,7 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
     if (next >= to - 1e-12 * std::abs(full)) next = to;
     setup(next, constraints);
     backup_ = u;
+    newton_.save_history();
     if (settings_.extrapolate && has_history_)
       u += ((next - tau) / previous_size_) * previous_change_;
     const int snaps_before = outcome.snap_throughs;
@@ -35,6 +36,7 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
     if (!report.converged() && finest && settings_.snap_iterations > 0 &&
         newton_.settings().stabilise) {
       u = backup_;
+      newton_.restore_history();
       report = newton_.solve(u, constraints, settings_.snap_iterations);
       outcome.iterations += report.iterations;
       outcome.last = report;
@@ -57,6 +59,7 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
       continue;
     }
     u = backup_;
+    newton_.restore_history();
     if (finest) {
       setup(tau, constraints);  // leave the constraints of the converged state
       return outcome;

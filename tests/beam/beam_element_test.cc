@@ -48,7 +48,7 @@ TEST(BeamElement, ResidualAndTangentAreDerivativesOfTheEnergy) {
     const double h = 1e-6;
     ElementVector r_fd;
     ElementMatrix k_fd;
-    for (int i = 0; i < 12; ++i) {
+    for (int i = 0; i < kElementDofs; ++i) {
       ElementVector qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;

@@ -25,20 +25,20 @@ Matrix3d random_rotation(std::mt19937& rng) {
   return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
 }
 
-TorsionElementVector element_vector(const Vector3d& x1, const Vector3d& t1, double alpha1,
+ElementVector element_vector(const Vector3d& x1, const Vector3d& t1, double alpha1,
                                     const Vector3d& x2, const Vector3d& t2, double alpha2) {
-  TorsionElementVector q = TorsionElementVector::Zero();
-  q.segment<3>(torsion_hermite_dof(0)) = x1;
-  q.segment<3>(torsion_hermite_dof(1)) = t1;
-  q.segment<3>(torsion_hermite_dof(2)) = x2;
-  q.segment<3>(torsion_hermite_dof(3)) = t2;
-  q[torsion_twist_dof(0)] = alpha1;
-  q[torsion_twist_dof(1)] = alpha2;
+  ElementVector q = ElementVector::Zero();
+  q.segment<3>(element_hermite_dof(0)) = x1;
+  q.segment<3>(element_hermite_dof(1)) = t1;
+  q.segment<3>(element_hermite_dof(2)) = x2;
+  q.segment<3>(element_hermite_dof(3)) = t2;
+  q[element_twist_dof(0)] = alpha1;
+  q[element_twist_dof(1)] = alpha2;
   return q;
 }
 
 struct State {
-  TorsionElementVector q;
+  ElementVector q;
   ElementReferenceTriads references;
 };
 
@@ -69,16 +69,16 @@ struct Errors {
 };
 
 Errors finite_difference_errors(const TorsionElement& element, const State& s) {
-  TorsionElementVector r, r_fd;
-  TorsionElementMatrix k, k_fd;
+  ElementVector r, r_fd;
+  ElementMatrix k, k_fd;
   element.internal_force(s.q, s.references, r, &k);
   const double h = 1e-6;
-  for (int i = 0; i < kTorsionElementDofs; ++i) {
-    TorsionElementVector qp = s.q, qm = s.q;
+  for (int i = 0; i < kElementDofs; ++i) {
+    ElementVector qp = s.q, qm = s.q;
     qp[i] += h;
     qm[i] -= h;
     r_fd[i] = (element.energy(qp, s.references) - element.energy(qm, s.references)) / (2 * h);
-    TorsionElementVector rp, rm;
+    ElementVector rp, rm;
     element.internal_force(qp, s.references, rp, nullptr);
     element.internal_force(qm, s.references, rm, nullptr);
     k_fd.col(i) = (rp - rm) / (2 * h);
@@ -125,21 +125,21 @@ TEST(TorsionElement, ObjectiveUnderRigidMotion) {
     const State s = random_state(rng, element);
     const Matrix3d rotation = random_rotation(rng);
     const Vector3d shift = 2.0 * random_unit(rng);
-    TorsionElementMatrix transform = TorsionElementMatrix::Identity();
+    ElementMatrix transform = ElementMatrix::Identity();
     for (int k = 0; k < kHermiteShapes; ++k) {
-      transform.block<3, 3>(torsion_hermite_dof(k), torsion_hermite_dof(k)) = rotation;
+      transform.block<3, 3>(element_hermite_dof(k), element_hermite_dof(k)) = rotation;
     }
     State moved{transform * s.q, {}};
-    moved.q.segment<3>(torsion_hermite_dof(0)) += shift;
-    moved.q.segment<3>(torsion_hermite_dof(2)) += shift;
+    moved.q.segment<3>(element_hermite_dof(0)) += shift;
+    moved.q.segment<3>(element_hermite_dof(2)) += shift;
     for (int node = 0; node < 2; ++node) {
       moved.references[node] = {rotation * s.references[node].tangent_W,
                                 rotation * s.references[node].director_W};
     }
     const double energy = element.energy(s.q, s.references);
     EXPECT_NEAR(element.energy(moved.q, moved.references), energy, 1e-12 * energy);
-    TorsionElementVector r, r_moved;
-    TorsionElementMatrix k, k_moved;
+    ElementVector r, r_moved;
+    ElementMatrix k, k_moved;
     element.internal_force(s.q, s.references, r, &k);
     element.internal_force(moved.q, moved.references, r_moved, &k_moved);
     EXPECT_LT((r_moved - transform * r).norm(), 1e-10 * r.norm());
@@ -161,23 +161,23 @@ TEST(TorsionElement, PureTorsionOfAStraightElement) {
                                             ReferenceTriad{axis, director}};
     const Vector3d x1 = random_unit(rng);
     const double alpha1 = 0.9;
-    const TorsionElementVector q =
+    const ElementVector q =
         element_vector(x1, axis, alpha1, x1 + l * axis, axis, alpha1 + phi);
     const double energy = 0.5 * gj * phi * phi / l;
     const double torque = gj * phi / l;
     const double torque_tolerance = 1e-12 * std::abs(torque);
     EXPECT_NEAR(element.energy(q, references), energy, 1e-12 * energy) << "phi " << phi;
-    TorsionElementVector r;
-    TorsionElementMatrix k;
+    ElementVector r;
+    ElementMatrix k;
     element.internal_force(q, references, r, &k);
-    EXPECT_NEAR(r[torsion_twist_dof(1)], torque, torque_tolerance);
-    EXPECT_NEAR(r[torsion_twist_dof(0)], -torque, torque_tolerance);
-    EXPECT_NEAR(k(torsion_twist_dof(1), torsion_twist_dof(1)), gj / l, 1e-12 * gj / l);
+    EXPECT_NEAR(r[element_twist_dof(1)], torque, torque_tolerance);
+    EXPECT_NEAR(r[element_twist_dof(0)], -torque, torque_tolerance);
+    EXPECT_NEAR(k(element_twist_dof(1), element_twist_dof(1)), gj / l, 1e-12 * gj / l);
     EXPECT_NEAR(element.evaluate(q, references, 0.3).torque_Nm, torque, torque_tolerance);
     worst = std::max({worst, std::abs(element.energy(q, references) - energy) / energy,
-                      std::abs(r[torsion_twist_dof(1)] - torque) / std::abs(torque)});
+                      std::abs(r[element_twist_dof(1)] - torque) / std::abs(torque)});
 
-    const TorsionElementVector rolled =
+    const ElementVector rolled =
         element_vector(x1, axis, alpha1, x1 + l * axis, axis, alpha1);
     EXPECT_LT(element.torsion_energy(rolled, references), 1e-28);
   }
@@ -203,7 +203,7 @@ TEST(TorsionElement, PlanarArcHasNoTorsion) {
   const Vector3d normal = plane.col(2);
   const ElementReferenceTriads references{ReferenceTriad{tangent(0.0), normal},
                                           ReferenceTriad{tangent(span), normal}};
-  const TorsionElementVector q =
+  const ElementVector q =
       element_vector(point(0.0), tangent(0.0), 0.0, point(span), tangent(span), 0.0);
   double worst = 0.0;
   for (const double xi : {-1.0, -0.5, 0.0, 0.7, 1.0}) {
@@ -211,7 +211,7 @@ TEST(TorsionElement, PlanarArcHasNoTorsion) {
   }
   EXPECT_LT(worst, 1e-14);
   EXPECT_LT(element.torsion_energy(q, references), 1e-28);
-  EXPECT_NEAR(element.energy(q, references), element.beam().energy(beam_element_vector(q)), 1e-15);
+  EXPECT_NEAR(element.energy(q, references), element.beam().energy(q), 1e-15);
   std::printf("[ measured ] planar arc: worst |kappa_3| %.2e rad/m\n", worst);
 }
 
@@ -239,7 +239,7 @@ TEST(TorsionElement, HelixTwistIsTheFrenetTorsion) {
                                  gauss_legendre(6));
     const ElementReferenceTriads references{ReferenceTriad{tangent(phi1), normal(phi1)},
                                             ReferenceTriad{tangent(phi2), normal(phi2)}};
-    const TorsionElementVector q =
+    const ElementVector q =
         element_vector(point(phi1), tangent(phi1), 0.0, point(phi2), tangent(phi2), 0.0);
     double worst = 0.0, mean = 0.0;
     const GaussRule rule = gauss_legendre(6);
@@ -286,17 +286,17 @@ TEST(TorsionElement, EnergyIsIndependentOfTheReferencePath) {
         references[node] = reference_triad_of(nodal_triad(tangent, 0.3 * f, references[node]));
       }
     }
-    TorsionElementVector q = element_vector(Vector3d::Zero(), final_tangent[0], 0.0,
+    ElementVector q = element_vector(Vector3d::Zero(), final_tangent[0], 0.0,
                                             Vector3d(l, 0.05, 0.02), final_tangent[1], 0.0);
     for (int node = 0; node < 2; ++node) {
-      q[torsion_twist_dof(node)] = roll_angle(target[node], references[node]);
+      q[element_twist_dof(node)] = roll_angle(target[node], references[node]);
     }
     return State{q, references};
   };
   const State a = walk({Vector3d(0.0, 0.6, 0.3), Vector3d(0.0, -0.5, 0.5)});
   const State b = walk({Vector3d(0.1, -0.7, -0.4), Vector3d(0.2, 0.6, -0.5)});
   for (int node = 0; node < 2; ++node) {
-    EXPECT_GT(std::abs(a.q[torsion_twist_dof(node)] - b.q[torsion_twist_dof(node)]), 0.05)
+    EXPECT_GT(std::abs(a.q[element_twist_dof(node)] - b.q[element_twist_dof(node)]), 0.05)
         << "the two paths must parametrise the triads differently";
     const Matrix3d triad_a = element.nodal_triads(a.q, a.references)[node];
     const Matrix3d triad_b = element.nodal_triads(b.q, b.references)[node];
@@ -320,15 +320,15 @@ TEST(TorsionElement, SmallestRotationSingularityIsReported) {
   const Vector3d e(1.0, 0.0, 0.0);
   const ElementReferenceTriads references{ReferenceTriad{e, Vector3d(0.0, 1.0, 0.0)},
                                           ReferenceTriad{e, Vector3d(0.0, 1.0, 0.0)}};
-  TorsionElementVector r;
-  TorsionElementMatrix k;
+  ElementVector r;
+  ElementMatrix k;
   // Node 2's tangent reversed: antiparallel to node 1's and to its own reference.
-  const TorsionElementVector hairpin =
+  const ElementVector hairpin =
       element_vector(Vector3d::Zero(), e, 0.0, Vector3d(0.0, 0.3, 0.0), -e, 0.0);
   EXPECT_THROW(static_cast<void>(element.energy(hairpin, references)), std::domain_error);
   EXPECT_THROW(element.internal_force(hairpin, references, r, &k), std::domain_error);
   // Both nodal tangents fine, but the centreline reverses in between (a loop).
-  const TorsionElementVector loop =
+  const ElementVector loop =
       element_vector(Vector3d::Zero(), e, 0.0, Vector3d(-0.2 * l, 0.0, 0.0), e, 0.0);
   EXPECT_THROW(static_cast<void>(element.energy(loop, references)), std::domain_error);
 }

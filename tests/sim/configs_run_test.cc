@@ -103,15 +103,19 @@ TEST(ConfigsRun, B4JobEndsOnTheAnalyticHelix) {
   EXPECT_LT(worst, 2e-6);  // 16 elements; 4.7e-7 m measured
 }
 
-// The second robot: its mounting and its motion pass limit points where a loop snaps through
-// (solver.snap_iterations). Every motion state must still be an equilibrium: the supports, the
-// contact and the weight balance.
-TEST(ConfigsRun, Ur10eRunsThroughItsSnapThroughsInEquilibrium) {
-  const Job job = load_job(config("ur10e.yaml"));
+// The second robot. With the torsion-free rod its mounting and its motion pass limit points
+// where a loop snaps through (solver.snap_iterations); the rod with torsion (the default) goes
+// through the same motion without one. Every motion state must still be an equilibrium: the
+// supports, the contact and the weight balance.
+void expect_ur10e_runs_in_equilibrium(CableModelKind model) {
+  Job job = load_job(config("ur10e.yaml"));
+  job.cables[0].model = model;
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
   EXPECT_EQ(result.steps.back().time_s, job.trajectory.waypoints.back().time);
-  EXPECT_GT(result.summary.snap_throughs, 0);
+  if (model == CableModelKind::kTorsionFree) {
+    EXPECT_GT(result.summary.snap_throughs, 0);
+  }
   expect_no_deep_penetration(job, result);
   const CableSpec& cable = job.cables[0];
   const Eigen::Vector3d weight_N =
@@ -125,6 +129,14 @@ TEST(ConfigsRun, Ur10eRunsThroughItsSnapThroughsInEquilibrium) {
     }
     EXPECT_LT(sum.norm(), 1e-6 * weight_N.norm()) << "step " << step.index;
   }
+}
+
+TEST(ConfigsRun, Ur10eRunsThroughItsSnapThroughsInEquilibrium) {
+  expect_ur10e_runs_in_equilibrium(CableModelKind::kTorsionFree);
+}
+
+TEST(ConfigsRun, Ur10eWithTorsionRunsInEquilibrium) {
+  expect_ur10e_runs_in_equilibrium(CableModelKind::kTorsion);
 }
 
 // Cables are independent and solved on threads of their own: two cables in one job give, bit for

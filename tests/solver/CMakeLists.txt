@@ -4,6 +4,7 @@ wiresim_test(test_solver
     cable_system_test.cc
     newton_test.cc
     step_control_test.cc
+    torsion_solver_test.cc
   DEPS
     wiresim_solver
 )

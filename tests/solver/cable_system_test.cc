@@ -24,6 +24,7 @@ void expect_consistent_with_the_energy(const CableModel& model) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> noise(-0.15, 0.15);
   Eigen::VectorXd u = model.straight_state(Vec3(0.1, -0.2, 0.3), Vec3(1.0, 0.5, 0.2));
+  system.reset_references(u);
   for (Eigen::Index i = 0; i < u.size(); ++i) u[i] += noise(rng);
 
   Eigen::VectorXd r(model.dofs());
@@ -67,6 +68,13 @@ TEST(CableSystem, ResidualAndTangentAreConsistentWithTheEnergy) {
 TEST(CableSystem, GradedMeshIsConsistentWithTheEnergy) {
   expect_consistent_with_the_energy(
       CableModel(Section::from_stiffness(40.0, 1.5, 0.02), {0.0, 0.1, 0.5, 1.3, 1.7, 2.0}));
+}
+
+// With torsion: the twist DOFs (randomly perturbed too) couple to the tangents.
+TEST(CableSystem, RodWithTorsionIsConsistentWithTheEnergy) {
+  expect_consistent_with_the_energy(CableModel(Section::from_stiffness(40.0, 1.5, 0.02),
+                                               {0.0, 0.3, 0.7, 1.2, 1.6, 2.0}, 6,
+                                               AxialStrain::kMinimallyConstrained, 1.1));
 }
 
 TEST(CableSystem, DeadLoadIsTheConsistentNodalForce) {
