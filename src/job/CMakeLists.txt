@@ -14,6 +14,7 @@ wiresim_library(wiresim_job
     parse_limits.cc
     parse_robot.cc
     parse_settings.cc
+    parse_torsion.cc
     parse_trajectory.cc
     parse_urdf_robot.cc
     planned_motion.cc

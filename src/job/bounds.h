@@ -35,6 +35,9 @@ inline const Quantity kTimeStep{"s", 1.0, kMaxTime_s, kMinTimeStep_s};
 inline const Quantity kYoungsModulus{"Pa", 1.0, 1.0e13, 1.0};
 inline const Quantity kAxialStiffness{"N", 1.0, 1.0e16, 1.0e-9};
 inline const Quantity kBendingStiffness{"N m^2", 1.0, 1.0e16, 1.0e-18};
+// GJ and G: the bounds of EI and E, for the same reasons (GJ enters the same stiffness matrix).
+inline const Quantity kTorsionalStiffness{"N m^2", 1.0, 1.0e16, 1.0e-18};
+inline const Quantity kShearModulus{"Pa", 1.0, 1.0e13, 1.0};
 inline const Quantity kWeightPerLength{"N/m", 1.0, 1.0e6, 0.0};
 inline constexpr double kStandardGravity = 9.81;  // m/s^2, for mass_per_length
 inline const Quantity kMassPerLength{"kg/m", kStandardGravity, 1.0e6, 0.0};  // bound on the weight
@@ -45,6 +48,9 @@ inline const Quantity kStress{"Pa", 1.0, 1.0e15, 0.0};
 inline const Quantity kStrain{"", 1.0, 10.0, 0.0};
 inline const Quantity kLineForce{"N/m", 1.0, 1.0e12, 0.0};
 inline const Quantity kClampForce{"N", 1.0, 1.0e12, 0.0};
+inline const Quantity kTorque{"N m", 1.0, 1.0e12, 0.0};
+// |d(twist)/ds| limits, rad/m: 1000 turns over a micrometre is 6e9 rad/m.
+inline constexpr double kMaxTwistRate_radpm = 1.0e10;
 inline const Quantity kTautness{"", 1.0, 1.0, 0.0};
 inline const Quantity kDiameters{"d", 1.0, 1.0e6, 0.0};
 inline const Quantity kTolerance{"", 1.0, 1.0, 1.0e-16};

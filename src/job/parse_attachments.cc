@@ -66,9 +66,54 @@ bool parse_path(Context& ctx, const Value& value, AttachmentSpec& a) {
   return true;
 }
 
+// `type` and `roll`: how the attachment holds the cable. has_tangent: whether it gives a tangent
+// (every path key, for a path), nullopt when that is unknown because its path is broken.
+void parse_kind(Context& ctx, const MapReader& map, std::optional<bool> has_tangent,
+                AttachmentSpec& a) {
+  const bool path = map.has("path");
+  std::optional<AttachmentKind> kind;
+  const auto type_value = map.get("type");
+  if (!type_value) {
+    // Without a type, the tangent says it (as before types existed).
+    if (has_tangent) kind = *has_tangent ? AttachmentKind::kClamp : AttachmentKind::kPin;
+  } else if (const auto word = read_choice(ctx.diag, *type_value, {"clamp", "pin", "swivel"})) {
+    kind = *word == "clamp" ? AttachmentKind::kClamp
+           : *word == "pin" ? AttachmentKind::kPin
+                            : AttachmentKind::kSwivel;
+    if (has_tangent && *kind != AttachmentKind::kPin && !*has_tangent) {
+      report(ctx.diag, *type_value,
+             fmt::format("a {} holds the tangent direction: give 'tangent'{}", *word,
+                         path ? " in every path key" : ""));
+    } else if (has_tangent && *kind == AttachmentKind::kPin && *has_tangent) {
+      report(ctx.diag, *type_value,
+             fmt::format("a pin holds the position only: remove the tangent{}, or use "
+                         "'type: clamp' or 'type: swivel', which hold it",
+                         path ? "s of the path keys" : ""));
+    }
+  }
+  if (kind) a.kind = *kind;
+  const auto roll_value = map.get("roll");
+  if (!roll_value) return;
+  const auto roll = read_quantity(ctx.diag, *roll_value, ctx.units.angles());
+  if (!roll || !kind) return;
+  if (*kind == AttachmentKind::kClamp) {
+    a.roll_rad = *roll;
+    return;
+  }
+  // Only a clamp grips the cross-section; pins and swivels let it turn freely.
+  const std::string what = *kind == AttachmentKind::kSwivel ? "a swivel"
+                           : type_value                     ? "a pin"
+                                        : "an attachment without a tangent (a pin)";
+  report(ctx.diag, *roll_value,
+         fmt::format("{} lets the cable turn about its axis, so there is nothing to roll: 'roll' "
+                     "is for clamps",
+                     what));
+}
+
 std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::size_t index,
                                        const CableContext& cc) {
-  const MapReader map(ctx.diag, value, {"name", "link", "position", "tangent", "s", "path"});
+  const MapReader map(ctx.diag, value,
+                      {"name", "type", "link", "position", "tangent", "roll", "s", "path"});
   if (!map.is_map()) return std::nullopt;
   const std::size_t before = ctx.diag.count();
   Parsed out{AttachmentSpec{}, map.get("s"), value};
@@ -79,6 +124,7 @@ std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::si
     if (const auto s = read_string(ctx.diag, *v)) a.name = *s;
   }
   if (const auto link = parse_link(ctx, map.get("link"), cc.links)) a.link = *link;
+  bool path_ok = false;
   if (const auto pv = map.get("path")) {
     if (a.link != kWorldLink) {
       report(ctx.diag, *pv,
@@ -92,7 +138,7 @@ std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::si
                            key));
       }
     }
-    if (ctx.diag.count() == before) parse_path(ctx, *pv, a);
+    path_ok = ctx.diag.count() == before && parse_path(ctx, *pv, a);
   } else {
     if (const auto v = map.require("position")) {
       if (const auto p = read_vec3(ctx.diag, *v, ctx.units.coordinate())) a.p_L = *p;
@@ -104,8 +150,14 @@ std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::si
       a.s_m = *s;
     }
   }
+  std::optional<bool> has_tangent;
+  if (!map.has("path")) {
+    has_tangent = map.has("tangent");
+  } else if (path_ok) {
+    has_tangent = a.tangent_L.has_value();
+  }
+  parse_kind(ctx, map, has_tangent, a);
   if (ctx.diag.count() != before) return std::nullopt;
-  a.kind = a.tangent_L ? AttachmentKind::kClamp : AttachmentKind::kPin;
   return out;
 }
 

@@ -168,11 +168,11 @@ void parse_section(Context& ctx, const MapReader& map, CableSpec& cable) {
 
 std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size_t index,
                                      const CableContext& cc) {
-  const MapReader map(
-      ctx.diag, value,
-      {"name", "length", "elements", "gauss_points", "radius", "diameter", "youngs_modulus",
-       "axial_stiffness", "bending_stiffness", "weight_per_length", "mass_per_length",
-       "attachments", "contact", "loads", "limits"});
+  const MapReader map(ctx.diag, value,
+                      {"name", "length", "elements", "gauss_points", "radius", "diameter",
+                       "youngs_modulus", "axial_stiffness", "bending_stiffness", "model",
+                       "torsional_stiffness", "shear_modulus", "poisson_ratio", "weight_per_length",
+                       "mass_per_length", "attachments", "contact", "loads", "limits"});
   if (!map.is_map()) return std::nullopt;
   const std::size_t before = ctx.diag.count();
   CableSpec cable;
@@ -188,6 +188,7 @@ std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size
   if (const auto n = int_in_range(ctx.diag, map.get("gauss_points"), 1, 12))
     cable.gauss_points = *n;
   parse_section(ctx, map, cable);
+  parse_torsion(ctx, map, cable);
   if (const auto v = map.require("attachments")) {
     if (auto a = parse_attachments(ctx, *v, cc, length, length_value))
       cable.attachments = std::move(*a);

@@ -59,7 +59,7 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
   LimitsSpec limits = base;
   const MapReader map(ctx.diag, value,
                       {"min_bend_radius", "max_stress", "max_strain", "max_contact_force",
-                       "max_clamp_force", "max_tautness"});
+                       "max_clamp_force", "max_tautness", "max_twist_rate", "max_torque"});
   if (!map.is_map()) return limits;
   if (const auto v = map.get("min_bend_radius")) {
     if (clears(*v)) {
@@ -69,7 +69,7 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
       read_min_bend_radius(ctx, *v, limits);
     }
   }
-  // Forces and stresses are SI whatever `units:` says (N, Pa, N/m).
+  // Forces, torques and stresses are SI whatever `units:` says (N, N m, Pa, N/m).
   const auto positive = [&](std::string_view key, std::optional<double>& field,
                             const Quantity& quantity) {
     const auto v = map.get(key);
@@ -86,6 +86,10 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
   positive("max_clamp_force", limits.max_clamp_force_N, bounds::kClampForce);
   // At most 1: the chord can never exceed the cable length (the bound says so).
   positive("max_tautness", limits.max_tautness, bounds::kTautness);
+  // The twist rate in the file's angle unit per metre, also in a mm file: per-metre values stay
+  // per metre (as max_contact_force is N/m), so the number does not depend on the length unit.
+  positive("max_twist_rate", limits.max_twist_rate_radpm, ctx.units.twist_rate());
+  positive("max_torque", limits.max_torque_Nm, bounds::kTorque);
   return limits;
 }
 

@@ -103,12 +103,14 @@ RenderSpec parse_render(Context& ctx, const Value& value) {
   }
   if (const auto n = int_in_range(ctx.diag, map.get("supersample"), 1, 4)) r.supersample = *n;
   if (const auto v = map.get("field")) {
-    if (const auto f = read_choice(
-            ctx.diag, *v, {"stress", "bend_utilisation", "axial_strain", "contact_force"})) {
+    if (const auto f =
+            read_choice(ctx.diag, *v,
+                        {"stress", "bend_utilisation", "axial_strain", "contact_force", "twist"})) {
       r.field = *f == "stress"             ? ColourField::kStress
                 : *f == "bend_utilisation" ? ColourField::kBendUtilisation
                 : *f == "axial_strain"     ? ColourField::kAxialStrain
-                                           : ColourField::kContactForce;
+                : *f == "contact_force"    ? ColourField::kContactForce
+                                           : ColourField::kTwist;
     }
   }
   if (const auto v = map.get("views")) {

@@ -16,6 +16,26 @@ std::string pascal(double x) {
   return fmt::format("{:.3g} Pa", x);
 }
 
+// GJ / EI far from cables, at the key that set GJ (none given: the default nu = 0.5 gives 2/3).
+void check_torsion_ratio(Context& ctx, const MapReader& map, const CableSpec& cable) {
+  using namespace plausible;
+  if (cable.model != CableModelKind::kTorsion) return;
+  std::optional<Value> value;
+  for (std::string_view key : {"torsional_stiffness", "shear_modulus", "poisson_ratio"}) {
+    if (!value) value = map.get(key);
+  }
+  if (!value) return;
+  const double EI = cable_section(cable).bending_stiffness_Nm2;
+  const double GJ = cable_torsional_stiffness(cable);
+  const double ratio = GJ / EI;
+  if (ratio >= kMinTorsionRatio && ratio <= kMaxTorsionRatio) return;
+  warn_at(ctx, *value,
+          fmt::format("this gives GJ / EI = {:.3g} / {:.3g} = {:.3g}, far from cables and hoses "
+                      "({:g} ... {:g}: a solid elastomer rod has 2/3, stranded cables less); "
+                      "stiffnesses are SI (N m^2, Pa) whatever 'units' says",
+                      GJ, EI, ratio, kMinTorsionRatio, kMaxTorsionRatio));
+}
+
 }  // namespace
 
 void warn_implausible_section(Context& ctx, const MapReader& map, const CableSpec& cable) {
@@ -65,6 +85,7 @@ void warn_implausible_section(Context& ctx, const MapReader& map, const CableSpe
                           kMinDensity_kg_m3, kMaxDensity_kg_m3));
     }
   }
+  check_torsion_ratio(ctx, map, cable);
 }
 
 }  // namespace wiresim::job_detail

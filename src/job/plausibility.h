@@ -20,12 +20,17 @@ inline constexpr double kMaxModulus_Pa = 5.0e11;
 // (300 kg/m^3), a copper cable ~4000, tungsten 19 300; an order of magnitude beyond either.
 inline constexpr double kMinDensity_kg_m3 = 30.0;
 inline constexpr double kMaxDensity_kg_m3 = 2.0e5;
+// GJ / EI: 1 / (1 + nu) for a solid isotropic rod (2/3 for an elastomer); stranded cables and
+// hoses are torsionally softer, down to about a tenth. Beyond 2 needs nu < -0.5 (auxetic).
+inline constexpr double kMinTorsionRatio = 0.1;
+inline constexpr double kMaxTorsionRatio = 2.0;
 
 }  // namespace plausible
 
 // Adds warnings (ctx.diag.warning) at the keys of a cable's section whose values are far from
-// practice: diameter, E (or the moduli its EA and EI amount to) and the weight per length
-// against the section. cable is the parsed cable, map its mapping.
+// practice: diameter, E (or the moduli its EA and EI amount to), the weight per length against
+// the section, and a given torsional stiffness (or G, or nu) against EI. cable is the parsed cable,
+// map its mapping.
 void warn_implausible_section(Context& ctx, const MapReader& map, const CableSpec& cable);
 
 }  // namespace wiresim::job_detail

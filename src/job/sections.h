@@ -137,6 +137,11 @@ struct CableContext {
     Context& ctx, const Value& value, const CableContext& cc, std::optional<double> length_m,
     const std::optional<Value>& length_value);
 
+// A cable's `model` and the keys of its torsional stiffness (at most one of torsional_stiffness,
+// shear_modulus, poisson_ratio), into cable. Called after its section (radius, E, EA, EI) is read:
+// a derived GJ is checked against the bounds of a given one.
+void parse_torsion(Context& ctx, const MapReader& map, CableSpec& cable);
+
 [[nodiscard]] std::optional<std::vector<CableSpec>> parse_cables(Context& ctx, const Value& value,
                                                                  const CableContext& cc);
 

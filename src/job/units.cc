@@ -28,6 +28,10 @@ Quantity Units::angle_step() const {
   return {angle_name, angle, bounds::kMaxAngle_rad, bounds::kMinAngleIncrement_rad};
 }
 
+Quantity Units::twist_rate() const {
+  return {angle_name + "/m", angle, bounds::kMaxTwistRate_radpm, 0.0};
+}
+
 Quantity Units::joint_value(bool revolute) const {
   return revolute ? angles() : coordinate();
 }

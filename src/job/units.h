@@ -24,6 +24,9 @@ struct Units {
   [[nodiscard]] Quantity size() const;        // radii, lengths: 1 µm ... 10 km
   [[nodiscard]] Quantity angles() const;      // |a| <= 1000 turns
   [[nodiscard]] Quantity angle_step() const;  // max_joint_increment: 1e-6 rad ... 1000 turns
+  // A twist rate: the file's angle unit per metre whatever the length unit, like the other
+  // per-metre values (N/m): "deg/m", |x| <= 1e10 rad/m.
+  [[nodiscard]] Quantity twist_rate() const;
   // A joint's value q (angle or length), and its speed (per second).
   [[nodiscard]] Quantity joint_value(bool revolute) const;
   [[nodiscard]] Quantity joint_speed(bool revolute) const;

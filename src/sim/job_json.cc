@@ -208,8 +208,20 @@ Json body_json(const BodySpec& b, const FileUnits& u) {
   return out;
 }
 
+const char* kind_name(AttachmentKind kind) {
+  switch (kind) {
+    case AttachmentKind::kClamp:
+      return "clamp";
+    case AttachmentKind::kPin:
+      return "pin";
+    case AttachmentKind::kSwivel:
+      return "swivel";
+  }
+  return "pin";
+}
+
 Json attachment_json(const AttachmentSpec& a, const FileUnits& u) {
-  Json out{{"name", a.name}, {"link", link(a.link)}};
+  Json out{{"name", a.name}, {"type", kind_name(a.kind)}, {"link", link(a.link)}};
   if (a.path.empty()) {
     out["position"] = vec(a.p_L, u.length);
     if (a.tangent_L) out["tangent"] = direction(*a.tangent_L);
@@ -222,6 +234,7 @@ Json attachment_json(const AttachmentSpec& a, const FileUnits& u) {
     }
     out["path"] = path;
   }
+  if (a.kind == AttachmentKind::kClamp) out["roll"] = angle(a.roll_rad, u);
   out["s"] = length(a.s_m, u);
   return out;
 }
@@ -243,7 +256,11 @@ Json limits_json(const LimitsSpec& l, const FileUnits& u) {
               {"max_strain", optional_number(l.max_strain)},
               {"max_contact_force", optional_number(l.max_contact_force_N_m)},
               {"max_clamp_force", optional_number(l.max_clamp_force_N)},
-              {"max_tautness", optional_number(l.max_tautness)}};
+              {"max_tautness", optional_number(l.max_tautness)},
+              {"max_twist_rate", l.max_twist_rate_radpm
+                                     ? Json(angle(*l.max_twist_rate_radpm, u))  // angle unit / m
+                                     : Json(nullptr)},
+              {"max_torque", optional_number(l.max_torque_Nm)}};
 }
 
 Json cable_json(const CableSpec& c, const FileUnits& u) {
@@ -255,6 +272,14 @@ Json cable_json(const CableSpec& c, const FileUnits& u) {
            {"youngs_modulus", c.youngs_modulus_Pa}};
   if (c.axial_stiffness_N) out["axial_stiffness"] = *c.axial_stiffness_N;
   if (c.bending_stiffness_Nm2) out["bending_stiffness"] = *c.bending_stiffness_Nm2;
+  // GJ as the run uses it: the resolved value stands for the shear_modulus or poisson_ratio it
+  // came from (the loader takes only one of them), so the document reads back to the same job.
+  if (c.model == CableModelKind::kTorsion) {
+    out["model"] = "torsion";
+    out["torsional_stiffness"] = cable_torsional_stiffness(c);
+  } else {
+    out["model"] = "torsion_free";
+  }
   out["weight_per_length"] = c.weight_per_length_N_m;
   Json attachments = Json::array();
   for (const AttachmentSpec& a : c.attachments) attachments.push_back(attachment_json(a, u));
@@ -306,6 +331,8 @@ const char* field_name(ColourField f) {
       return "axial_strain";
     case ColourField::kContactForce:
       return "contact_force";
+    case ColourField::kTwist:
+      return "twist";
   }
   return "stress";
 }
@@ -496,7 +523,8 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
     return joint_unit(steps.back().index);
   }
   if (has({"time", "step_size", "duration"}, key)) return "s";
-  if (has({"alpha", "theta", "rpy", "max_joint_increment", "fov"}, key)) return angle_unit;
+  if (has({"alpha", "theta", "rpy", "roll", "max_joint_increment", "fov"}, key)) return angle_unit;
+  if (key == "max_twist_rate") return angle_unit + "/m";
   if (has({"position", "p0", "p1", "center", "point", "radius", "length", "s", "a", "d",
            "half_extents", "eye", "target", "min_bend_radius", "ignore_near_attachments",
            "smoothing", "max_increment"},
@@ -505,7 +533,8 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   }
   if (key == "youngs_modulus" || key == "max_stress") return "Pa";
   if (key == "axial_stiffness") return "N";
-  if (key == "bending_stiffness") return "N m2";
+  if (key == "bending_stiffness" || key == "torsional_stiffness") return "N m2";
+  if (key == "max_torque") return "N m";
   if (key == "penalty") return "N/m2";
   if (key == "weight_per_length" || key == "max_contact_force") return "N/m";
   if (key == "line" && parent == "loads") return "N/m";

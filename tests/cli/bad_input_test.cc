@@ -196,6 +196,24 @@ std::vector<BadInput> bad_inputs() {
       "cannot use URDF file 'pipe.urdf': pipe.urdf: is not a regular file (a FIFO, device or "
       "socket)",
       [](const fs::path& dir) { ASSERT_EQ(::mkfifo((dir / "pipe.urdf").c_str(), 0600), 0); });
+  // The rod with torsion: attachment kinds and the torsional stiffness.
+  add("swivel_without_tangent",
+      with(kRobotJob, "{name: a, link: 1,", "{name: a, type: swivel, link: 1,"),
+      "18:25: cables[0].attachments[0].type",
+      "a swivel holds the tangent direction: give 'tangent'");
+  add("roll_on_a_pin",
+      with(kRobotJob, "position: [0, -0.08, -0.2]}", "position: [0, -0.08, -0.2], roll: 5}"),
+      "18:62: cables[0].attachments[0].roll",
+      "an attachment without a tangent (a pin) lets the cable turn about its axis");
+  add("poisson_ratio_above_one_half",
+      with(kRobotJob, "    youngs_modulus: 1.0e9\n",
+           "    youngs_modulus: 1.0e9\n    poisson_ratio: 0.7\n"),
+      "17:20: cables[0].poisson_ratio", "Poisson's ratio must lie in (-1, 0.5], got 0.7");
+  add("two_torsional_stiffnesses",
+      with(kRobotJob, "    youngs_modulus: 1.0e9\n",
+           "    youngs_modulus: 1.0e9\n    shear_modulus: 4.0e8\n    torsional_stiffness: 2\n"),
+      "18:26: cables[0].torsional_stiffness",
+      "'torsional_stiffness' and 'shear_modulus' exclude each other");
   return cases;
 }
 

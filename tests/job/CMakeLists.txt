@@ -1,5 +1,6 @@
 wiresim_test(test_job
   SOURCES
+    attachment_kinds_test.cc
     bodies_test.cc
     bounds_test.cc
     cable_mesh_test.cc
@@ -12,6 +13,8 @@ wiresim_test(test_job
     planned_motion_test.cc
     plausibility_test.cc
     robot_test.cc
+    torsion_test.cc
+    twist_limits_test.cc
     units_test.cc
     urdf_job_test.cc
     yaml_reader_test.cc

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -235,6 +236,56 @@ render: {enabled: false, width: 320, height: 200, every: 3, supersample: 1, fiel
   EXPECT_EQ(doc["solver"]["max_increment"], "off");
   EXPECT_EQ(doc["render"]["camera"]["fov"].get<double>(), 0.6);
   fs::remove_all(dir);
+}
+
+// The rod with torsion: attachment types and roll, the cable model, GJ as the run uses it (the
+// resolved value stands for the shear modulus it came from) and the twist limits, in deg and mm.
+TEST(JobJson, TorsionKeysReadBack) {
+  const Job job = parse_job(R"(units: {angle: deg, length: mm}
+cables:
+  - name: twisted
+    length: 2000
+    radius: 10
+    youngs_modulus: 1.0e9
+    shear_modulus: 4.0e8
+    attachments:
+      - {type: swivel, position: [0, 0, 0], tangent: [1, 0, 0]}
+      - {position: [1000, 0, 0], tangent: [1, 0, 0], roll: 30}
+    limits: {max_twist_rate: off}
+  - name: plain
+    model: torsion_free
+    length: 2000
+    radius: 10
+    youngs_modulus: 1.0e9
+    attachments:
+      - {position: [0, 0, 0]}
+      - {type: clamp, position: [1000, 0, 0], tangent: [1, 0, 0]}
+limits: {max_twist_rate: 90, max_torque: 1.5}
+)",
+                            "torsion.yaml");
+  expect_round_trip(job);
+  const Json doc = job_document(job);
+  const Json& twisted = doc["cables"][0];
+  EXPECT_EQ(twisted["model"], "torsion");
+  // G pi r^4 / 2 = 4e8 pi 1e-8 / 2 = 2 pi N m^2, SI whatever the units.
+  EXPECT_NEAR(twisted["torsional_stiffness"].get<double>(), 2.0 * std::numbers::pi, 1e-14);
+  EXPECT_FALSE(twisted.contains("shear_modulus"));
+  EXPECT_EQ(twisted["attachments"][0]["type"], "swivel");
+  EXPECT_FALSE(twisted["attachments"][0].contains("roll"));  // only a clamp has a roll
+  EXPECT_EQ(twisted["attachments"][1]["type"], "clamp");
+  EXPECT_EQ(twisted["attachments"][1]["roll"].get<double>(), 30.0);  // deg, as written
+  EXPECT_EQ(twisted["limits"]["max_twist_rate"], nullptr);           // off for this cable
+  EXPECT_EQ(twisted["limits"]["max_torque"].get<double>(), 1.5);     // inherited
+  const Json& plain = doc["cables"][1];
+  EXPECT_EQ(plain["model"], "torsion_free");
+  EXPECT_FALSE(plain.contains("torsional_stiffness"));
+  EXPECT_EQ(plain["attachments"][0]["type"], "pin");
+  EXPECT_EQ(plain["attachments"][1]["roll"].get<double>(), 0.0);
+  EXPECT_EQ(doc["limits"]["max_twist_rate"].get<double>(), 90.0);  // deg per metre
+  EXPECT_EQ(job_value_unit(doc, "limits.max_twist_rate"), "deg/m");
+  EXPECT_EQ(job_value_unit(doc, "limits.max_torque"), "N m");
+  EXPECT_EQ(job_value_unit(doc, "cables[0].torsional_stiffness"), "N m2");
+  EXPECT_EQ(job_value_unit(doc, "cables[0].attachments[1].roll"), "deg");
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-# the colour field is one of stress, bend_utilisation, axial_strain, contact_force
+# the colour field is one of stress, bend_utilisation, axial_strain, contact_force, twist
 render: {field: colour}
 cables:
   - length: 2
