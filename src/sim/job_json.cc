@@ -329,8 +329,6 @@ const char* field_name(ColourField f) {
       return "bend_utilisation";
     case ColourField::kAxialStrain:
       return "axial_strain";
-    case ColourField::kTwist:
-      return "twist";
     case ColourField::kContactForce:
       return "contact_force";
     case ColourField::kTwist:
