@@ -1,6 +1,7 @@
 // The run pipeline on jobs whose answers are known independently.
 #include "sim/run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -49,6 +50,73 @@ double catenary_sag(double span, double length) {
   }
   const double a = std::sqrt(lo * hi);
   return a * (std::cosh(span / (2.0 * a)) - 1.0);
+}
+
+// A wrist turning about the cable: a straight cable from a world clamp up to a clamp on a link
+// that turns a full turn about the cable's axis. The clamps grip the mounted cable as it lies,
+// so the twist between them follows the joint: 2 pi after the turn, with the torque GJ 2 pi / L
+// of pure torsion. A swivel in place of the turning clamp passes no torque and leaves no twist.
+std::string turning_wrist_job(const std::string& top_clamp) {
+  return R"(
+name: wrist
+gravity: [1, 0, 0]
+robot:
+  joints:
+    - {name: a6, a: 0, alpha: 0, d: 0}
+trajectory:
+  waypoints:
+    - {time: 0, joints: [0]}
+    - {time: 1, joints: [360]}
+  steps: 72
+cables:
+  - name: hose
+    length: 0.8
+    radius: 0.01
+    axial_stiffness: 1.0e5
+    bending_stiffness: 0.4
+    torsional_stiffness: 0.3
+    weight_per_length: 0
+    elements: 8
+    attachments:
+      - {name: base, position: [0, 0, 0], tangent: [0, 0, 1]}
+      - {name: tool, link: link_1, position: [0, 0, 0.8], tangent: [0, 0, 1])" +
+         top_clamp + R"(}
+    contact: {enabled: false}
+render: {enabled: false}
+)";
+}
+
+TEST(Run, TwistFollowsAWristTurningAboutTheCable) {
+  const RunResult result = run_job(parse_job(turning_wrist_job(""), "wrist.yaml"));
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  const StepResult& mounted = *std::find_if(result.steps.begin(), result.steps.end(),
+                                            [](const StepResult& s) { return s.phase == Phase::kMotion; });
+  EXPECT_NEAR(mounted.cables[0].sections.back().twist_angle_rad, 0.0, 1e-9);
+  const CableStepResult& end = result.steps.back().cables[0];
+  const double turn = 2.0 * M_PI;
+  EXPECT_NEAR(end.sections.back().twist_angle_rad - end.sections.front().twist_angle_rad, turn,
+              1e-8 * turn);
+  const double torque = 0.3 * turn / 0.8;
+  for (const SectionSample& s : end.sections) EXPECT_NEAR(s.torque_Nm, torque, 1e-8 * torque);
+  EXPECT_NEAR(end.reactions[1].torque_Nm, torque, 1e-8 * torque);
+  // At every step the twist is the joint's turn so far: it follows the joint (in degrees in
+  // the results), not just at the end.
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    const std::vector<SectionSample>& sections = step.cables[0].sections;
+    EXPECT_NEAR(sections.back().twist_angle_rad - sections.front().twist_angle_rad,
+                step.joints[0] * M_PI / 180.0, 1e-8 * turn)
+        << "t = " << step.time_s;
+  }
+}
+
+TEST(Run, SwivelLetsTheCableTurnFreely) {
+  const RunResult result =
+      run_job(parse_job(turning_wrist_job(", type: swivel"), "wrist.yaml"));
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  const CableStepResult& end = result.steps.back().cables[0];
+  EXPECT_NEAR(end.sections.back().twist_angle_rad, 0.0, 1e-9);
+  EXPECT_NEAR(end.reactions[1].torque_Nm, 0.0, 1e-9);
 }
 
 TEST(Run, HangingRopeIsACatenary) {
