@@ -28,9 +28,8 @@ void require_domain(bool inside, const char* what) {
 
 // alpha_12 in (-pi, pi] and, when gradient_t is not null, d alpha_12 / d(t_1, t_2) (and the
 // Hessian). The twists enter linearly with coefficients -1, +1.
-double relative_twist_angle_of(const ElementVector& q,
-                               const ElementReferenceTriads& references, Vec6* gradient_t,
-                               Mat6* hessian_t) {
+double relative_twist_angle_of(const ElementVector& q, const ElementReferenceTriads& references,
+                               Vec6* gradient_t, Mat6* hessian_t) {
   Vec6 x;
   x << nodal_tangent(q, 0), nodal_tangent(q, 1);
   const Vec3 unit_1 = x.head<3>().normalized();
@@ -154,8 +153,7 @@ double TorsionElement::energy(const ElementVector& q,
 
 void TorsionElement::internal_force(const ElementVector& q,
                                     const ElementReferenceTriads& references,
-                                    ElementVector& residual,
-                                    ElementMatrix* tangent) const {
+                                    ElementVector& residual, ElementMatrix* tangent) const {
   // Bending and axial: the torsion-free element (its twist rows are zero).
   beam_.internal_force(q, residual, tangent);
 
@@ -184,8 +182,7 @@ void TorsionElement::internal_force(const ElementVector& q,
                                     tangent != nullptr ? &omega_hessian : nullptr);
     const double kappa_3 = alpha_12 / l + omega;
     const double w = beam_.rule().weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
-    const ElementVector kappa_gradient =
-        pull_back(basis, omega_gradient) + alpha_gradient / l;
+    const ElementVector kappa_gradient = pull_back(basis, omega_gradient) + alpha_gradient / l;
     residual += w * kappa_3 * kappa_gradient;
     if (tangent == nullptr) continue;
     tangent->noalias() += w * kappa_gradient * kappa_gradient.transpose();
@@ -218,16 +215,15 @@ std::array<Eigen::Matrix3d, kNodesPerElement> TorsionElement::nodal_triads(
 }
 
 double TorsionElement::twist_from_start(const ElementVector& q,
-                                        const ElementReferenceTriads& references,
-                                        double xi) const {
+                                        const ElementReferenceTriads& references, double xi) const {
   static const GaussRule rule = gauss_legendre(6);
   const double half_span = 0.5 * (xi + 1.0);  // d(xi) / d(eta) on eta in [-1, 1]
   const double l = length();
   double omega_integral = 0.0;
   for (int g = 0; g < rule.count; ++g) {
     const double at = -1.0 + half_span * (rule.points[g] + 1.0);
-    omega_integral += rule.weights[g] * half_span * 0.5 * l *
-                      twist_rate(point_inputs(q, hermite_basis(at, l)));
+    omega_integral +=
+        rule.weights[g] * half_span * 0.5 * l * twist_rate(point_inputs(q, hermite_basis(at, l)));
   }
   return relative_twist(q, references) * 0.5 * (xi + 1.0) + omega_integral;
 }

@@ -1,8 +1,7 @@
-#include "job/job.h"
-
 #include <numbers>
 
 #include "beam/torsion_element.h"
+#include "job/job.h"
 
 namespace wiresim {
 

@@ -134,7 +134,7 @@ struct LimitsSpec {
   std::optional<double> max_strain;
   std::optional<double> max_contact_force_N_m;  // line force, N/m
   std::optional<double> max_clamp_force_N;
-  std::optional<double> max_tautness;  // chord length / cable length between attachments
+  std::optional<double> max_tautness;          // chord length / cable length between attachments
   std::optional<double> max_twist_rate_radpm;  // |d(twist)/ds|, rad/m (the file: angle unit / m)
   std::optional<double> max_torque_Nm;         // |torsional moment|, N m
 };
@@ -157,7 +157,7 @@ struct CableSpec {
   // circle) is given; otherwise GJ = EI / (1 + poisson_ratio) (a solid circle, J = 2 I).
   std::optional<double> torsional_stiffness_Nm2;
   std::optional<double> shear_modulus_Pa;
-  double poisson_ratio = 0.5;  // in (-1, 0.5]; 0.5 for elastomer-jacketed cables
+  double poisson_ratio = 0.5;               // in (-1, 0.5]; 0.5 for elastomer-jacketed cables
   double weight_per_length_N_m = 0.0;       // along `gravity`
   std::vector<AttachmentSpec> attachments;  // sorted by s_m; at least two
   std::vector<LineLoadSpec> line_loads;

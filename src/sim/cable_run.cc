@@ -125,7 +125,8 @@ void CableRun::hold_twist(const PhaseSetup& setup, double tau, Constraints& cons
       const Eigen::Matrix3d& R_WA = targets_[i].R_WA;
       const Eigen::Vector3d tangent_A = R_WA.transpose() * *targets_[i].tangent_W;
       const double roll = fraction * spec_.attachments[i].roll_rad;
-      constraints.hold_roll(nodes_[i], R_WA * (rotation_about(tangent_A, roll) * *grip_director_A_[i]));
+      constraints.hold_roll(nodes_[i],
+                            R_WA * (rotation_about(tangent_A, roll) * *grip_director_A_[i]));
       held = true;
     }
   }
@@ -193,8 +194,8 @@ SectionSample CableRun::sample(int e, double xi, double twist_before_rad) const 
   // Shear at the surface of the equivalent solid circle: tau = T R / J, J = 2 I.
   const Section& section = model_->section();
   s.stress_shear_Pa = t.torque_Nm * section.outer_radius_m / (2.0 * section.second_moment_m4);
-  s.stress_max_Pa = std::sqrt(p.max_stress_Pa * p.max_stress_Pa +
-                              3.0 * s.stress_shear_Pa * s.stress_shear_Pa);
+  s.stress_max_Pa =
+      std::sqrt(p.max_stress_Pa * p.max_stress_Pa + 3.0 * s.stress_shear_Pa * s.stress_shear_Pa);
   return s;
 }
 

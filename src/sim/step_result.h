@@ -14,7 +14,7 @@ const char* phase_name(Phase phase);  // "init", "weight", "motion"
 
 struct ReactionResult {
   std::string attachment;
-  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();    // support on cable
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();  // support on cable
   // Support moment on the cable: bending part plus, for the rod with torsion, the torque about
   // the cable axis (torque_Nm times the unit tangent).
   Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();

@@ -36,9 +36,7 @@ class CableModel {
   // GJ, N m^2; 0 for the torsion-free model.
   [[nodiscard]] double torsional_stiffness() const { return torsional_stiffness_Nm2_; }
   // Element e with torsion; only when torsion().
-  [[nodiscard]] const TorsionElement& torsion_element(int e) const {
-    return torsion_elements_[e];
-  }
+  [[nodiscard]] const TorsionElement& torsion_element(int e) const { return torsion_elements_[e]; }
   [[nodiscard]] const Section& section() const { return section_; }
   [[nodiscard]] double length() const { return length_m_; }
   [[nodiscard]] int elements() const { return static_cast<int>(elements_.size()); }

@@ -150,7 +150,8 @@ double CableSystem::energy(const Eigen::VectorXd& u) const {
   }
   if (!model_.torsion()) {
     const double stiffness = decoupled_twist_stiffness();
-    for (int i = 0; i < model_.nodes(); ++i) total += 0.5 * stiffness * u[twist_dof(i)] * u[twist_dof(i)];
+    for (int i = 0; i < model_.nodes(); ++i)
+      total += 0.5 * stiffness * u[twist_dof(i)] * u[twist_dof(i)];
   }
   if (contact_ != nullptr) total += contact_->energy(u);
   for (const PointMoment& m : moments_) {

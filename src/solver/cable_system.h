@@ -6,7 +6,6 @@
 #include <Eigen/Core>
 
 #include "beam/material_triad.h"
-
 #include "solver/band_matrix.h"
 #include "solver/cable_model.h"
 #include "solver/loads.h"
@@ -68,7 +67,7 @@ class CableSystem {
 
   const CableModel& model_;
   Eigen::VectorXd dead_load_;
-  std::vector<PointMoment> moments_;  // scaled by the load factor
+  std::vector<PointMoment> moments_;        // scaled by the load factor
   std::vector<ReferenceTriad> references_;  // per node
   std::vector<ReferenceTriad> saved_references_;
   PenaltyContact* contact_ = nullptr;

@@ -50,8 +50,7 @@ void Constraints::hold_roll(int node, const Vec3& director_W) {
   NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
   const Vec3 axis = c.tangent_basis.col(0);
   const Vec3 normal = director_W - director_W.dot(axis) * axis;
-  if (!c.clamp_direction || !normal.allFinite() ||
-      !(normal.norm() > 1e-6 * director_W.norm())) {
+  if (!c.clamp_direction || !normal.allFinite() || !(normal.norm() > 1e-6 * director_W.norm())) {
     throw std::invalid_argument(
         "hold_roll: needs a clamp and a finite director not along its direction");
   }

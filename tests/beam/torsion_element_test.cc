@@ -26,7 +26,7 @@ Matrix3d random_rotation(std::mt19937& rng) {
 }
 
 ElementVector element_vector(const Vector3d& x1, const Vector3d& t1, double alpha1,
-                                    const Vector3d& x2, const Vector3d& t2, double alpha2) {
+                             const Vector3d& x2, const Vector3d& t2, double alpha2) {
   ElementVector q = ElementVector::Zero();
   q.segment<3>(element_hermite_dof(0)) = x1;
   q.segment<3>(element_hermite_dof(1)) = t1;
@@ -161,8 +161,7 @@ TEST(TorsionElement, PureTorsionOfAStraightElement) {
                                             ReferenceTriad{axis, director}};
     const Vector3d x1 = random_unit(rng);
     const double alpha1 = 0.9;
-    const ElementVector q =
-        element_vector(x1, axis, alpha1, x1 + l * axis, axis, alpha1 + phi);
+    const ElementVector q = element_vector(x1, axis, alpha1, x1 + l * axis, axis, alpha1 + phi);
     const double energy = 0.5 * gj * phi * phi / l;
     const double torque = gj * phi / l;
     const double torque_tolerance = 1e-12 * std::abs(torque);
@@ -177,8 +176,7 @@ TEST(TorsionElement, PureTorsionOfAStraightElement) {
     worst = std::max({worst, std::abs(element.energy(q, references) - energy) / energy,
                       std::abs(r[element_twist_dof(1)] - torque) / std::abs(torque)});
 
-    const ElementVector rolled =
-        element_vector(x1, axis, alpha1, x1 + l * axis, axis, alpha1);
+    const ElementVector rolled = element_vector(x1, axis, alpha1, x1 + l * axis, axis, alpha1);
     EXPECT_LT(element.torsion_energy(rolled, references), 1e-28);
   }
   std::printf("[ measured ] pure torsion: worst relative error %.2e\n", worst);
@@ -287,7 +285,7 @@ TEST(TorsionElement, EnergyIsIndependentOfTheReferencePath) {
       }
     }
     ElementVector q = element_vector(Vector3d::Zero(), final_tangent[0], 0.0,
-                                            Vector3d(l, 0.05, 0.02), final_tangent[1], 0.0);
+                                     Vector3d(l, 0.05, 0.02), final_tangent[1], 0.0);
     for (int node = 0; node < 2; ++node) {
       q[element_twist_dof(node)] = roll_angle(target[node], references[node]);
     }

@@ -89,8 +89,9 @@ render: {enabled: false}
 TEST(Run, TwistFollowsAWristTurningAboutTheCable) {
   const RunResult result = run_job(parse_job(turning_wrist_job(""), "wrist.yaml"));
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
-  const StepResult& mounted = *std::find_if(result.steps.begin(), result.steps.end(),
-                                            [](const StepResult& s) { return s.phase == Phase::kMotion; });
+  const StepResult& mounted =
+      *std::find_if(result.steps.begin(), result.steps.end(),
+                    [](const StepResult& s) { return s.phase == Phase::kMotion; });
   EXPECT_NEAR(mounted.cables[0].sections.back().twist_angle_rad, 0.0, 1e-9);
   const CableStepResult& end = result.steps.back().cables[0];
   const double turn = 2.0 * M_PI;
@@ -111,8 +112,7 @@ TEST(Run, TwistFollowsAWristTurningAboutTheCable) {
 }
 
 TEST(Run, SwivelLetsTheCableTurnFreely) {
-  const RunResult result =
-      run_job(parse_job(turning_wrist_job(", type: swivel"), "wrist.yaml"));
+  const RunResult result = run_job(parse_job(turning_wrist_job(", type: swivel"), "wrist.yaml"));
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
   const CableStepResult& end = result.steps.back().cables[0];
   EXPECT_NEAR(end.sections.back().twist_angle_rad, 0.0, 1e-9);

@@ -22,7 +22,7 @@ const Section kSection = Section::from_stiffness(1e4, 1.5, 0.01);
 // A straight rod along x, clamped at both ends; the far clamp's frame turns as frame(tau) says
 // (position fixed at (L, 0, 0)), the near one stays. Solved in `steps` equal steps.
 struct TurnedRod {
-  CableModel model{kSection, kLength, kElements, 6, AxialStrain::kMinimallyConstrained,
+  CableModel model{kSection,           kLength, kElements, 6, AxialStrain::kMinimallyConstrained,
                    kTorsionalStiffness};
   CableSystem system{model};
   NewtonSolver newton{system, tight_settings()};
@@ -61,10 +61,9 @@ struct TurnedRod {
   [[nodiscard]] double twist_between_clamps() const {
     double twist = 0.0;
     for (int e = 0; e < model.elements(); ++e) {
-      const ElementReferenceTriads references{system.references()[e],
-                                              system.references()[e + 1]};
-      twist += model.torsion_element(e).twist_from_start(CableModel::element_dofs(u, e),
-                                                         references, 1.0);
+      const ElementReferenceTriads references{system.references()[e], system.references()[e + 1]};
+      twist += model.torsion_element(e).twist_from_start(CableModel::element_dofs(u, e), references,
+                                                         1.0);
     }
     return twist;
   }
@@ -103,8 +102,8 @@ TEST(TorsionSolver, PureTorsionTorqueIsGjPhiOverL) {
     EXPECT_NEAR(rod.twist_between_clamps(), phi, 1e-10 * phi) << "phi " << phi;
     EXPECT_NEAR(rod.u[twist_dof(kElements)] - rod.u[twist_dof(0)], phi, 1e-10 * phi);
     for (int i = 0; i <= kElements; ++i) {
-      EXPECT_NEAR((rod.u.segment<3>(position_dof(i)) - Vec3(rod.model.node_s(i), 0, 0)).norm(),
-                  0.0, 1e-12);
+      EXPECT_NEAR((rod.u.segment<3>(position_dof(i)) - Vec3(rod.model.node_s(i), 0, 0)).norm(), 0.0,
+                  1e-12);
     }
   }
 }
