@@ -11,6 +11,7 @@ pkg_check_modules(WIRESIM_FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 add_library(wiresim_render STATIC
   camera.cc
   colormap.cc
+  colour_field.cc
   frames.cc
   framebuffer.cc
   lighting.cc

@@ -16,6 +16,7 @@
 #include "contact/stl_reader.h"
 #include "job/cable_mesh.h"
 #include "render/camera.h"
+#include "render/colour_field.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/video.h"
@@ -29,37 +30,6 @@ namespace fs = std::filesystem;
 
 constexpr int kSamplesPerElement = 12;  // tube rings per element: the Hermite curve looks smooth
 
-// The colour field of one cable section sample, and its name with units for the colour bar.
-double field_value(ColourField field, const SectionSample& s, double min_bend_radius_m) {
-  switch (field) {
-    case ColourField::kStress:
-      return s.stress_max_Pa * 1e-6;
-    case ColourField::kBendUtilisation:
-      return std::isfinite(s.bend_radius_m) && s.bend_radius_m > 0.0
-                 ? min_bend_radius_m / s.bend_radius_m
-                 : 0.0;
-    case ColourField::kAxialStrain:
-      return s.axial_strain * 100.0;
-    case ColourField::kContactForce:
-      return 0.0;  // filled from the contact samples
-  }
-  return 0.0;
-}
-
-std::string field_label(ColourField field) {
-  switch (field) {
-    case ColourField::kStress:
-      return "combined stress [MPa]";
-    case ColourField::kBendUtilisation:
-      return "bend utilisation rho_min/rho [-]";
-    case ColourField::kAxialStrain:
-      return "axial strain [%]";
-    case ColourField::kContactForce:
-      return "contact line force [N/m]";
-  }
-  return "";
-}
-
 // Everything fixed over the sequence: body meshes, the field range, the camera bounds.
 struct SequenceContext {
   std::vector<std::shared_ptr<const RenderMesh>> meshes;  // per job body (null unless a mesh)
@@ -68,12 +38,6 @@ struct SequenceContext {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
 };
-
-// The bend-radius limit the utilisation field is relative to: the cable's limit, else 10 d.
-double min_bend_radius(const CableSpec& cable) {
-  if (cable.limits.min_bend_radius_m) return *cable.limits.min_bend_radius_m;
-  return 20.0 * cable.radius_m;
-}
 
 std::vector<double> dense_field(const Job& job, const CableSpec& spec,
                                 const std::vector<double>& node_s, const CableStepResult& c,
@@ -95,13 +59,13 @@ std::vector<double> dense_field(const Job& job, const CableSpec& spec,
   }
   // Section samples are equally spaced in each element's xi: interpolate linearly between them.
   const int n = static_cast<int>(c.sections.size());
-  const double rho_min = min_bend_radius(spec);
+  const FieldScale scale = field_scale(job, spec);
   for (int i = 0; i < samples; ++i) {
     const double x = double(i) / (samples - 1) * (n - 1);
     const int k = std::min(static_cast<int>(x), n - 2);
     const double w = x - k;
-    field[i] = (1.0 - w) * field_value(kind, c.sections[k], rho_min) +
-               w * field_value(kind, c.sections[k + 1], rho_min);
+    field[i] = (1.0 - w) * field_value(kind, c.sections[k], scale) +
+               w * field_value(kind, c.sections[k + 1], scale);
   }
   return field;
 }
@@ -212,9 +176,8 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
     for (double q : step.joints) joints += fmt::format(" {:.1f}", q);
     o.lines.push_back(joints + (job.angles_in_degrees ? " deg" : " rad"));
   }
-  o.lines.push_back(
-      fmt::format("worst in frame: {:.3g} ({})", worst, field_label(job.render.field)));
-  o.colour_bar_label = field_label(job.render.field);
+  o.lines.push_back(fmt::format("worst in frame: {:.3g} ({})", worst, field_label(job)));
+  o.colour_bar_label = field_label(job);
   o.field_min = 0.0;
   o.field_max = context.field_max;
   return scene;
@@ -259,7 +222,7 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
       context.hi = context.hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
     }
   }
-  if (context.field_max <= 0.0) context.field_max = 1.0;
+  context.field_max = field_range_max(job, context.field_max);
   return context;
 }
 

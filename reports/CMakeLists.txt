@@ -2,9 +2,11 @@
 add_library(wiresim_reports STATIC
   compare.cc
   documents.cc
+  html_parts.cc
   limit_checks.cc
   metrics.cc
   plot.cc
+  twist_plots.cc
 )
 target_include_directories(wiresim_reports PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)

@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "reports/plot.h"
+#include "reports/html_parts.h"
+#include "reports/twist_plots.h"
+#include "sim/results_json.h"
 
 namespace wiresim::reports {
 namespace {
@@ -21,81 +23,6 @@ json finite_or_null(double x) {
 std::string fmt_value(double x, const std::string& unit) {
   if (!std::isfinite(x)) return "none";
   return unit.empty() ? fmt::format("{:.4g}", x) : fmt::format("{:.4g} {}", x, unit);
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-std::string base64(const std::string& bytes) {
-  static const char* kTable = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += kTable[(v >> 18) & 63];
-    out += kTable[(v >> 12) & 63];
-    out += kTable[(v >> 6) & 63];
-    out += kTable[v & 63];
-  }
-  if (i + 1 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    out += kTable[(v >> 18) & 63];
-    out += kTable[(v >> 12) & 63];
-    out += "==";
-  } else if (i + 2 == bytes.size()) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                       (static_cast<unsigned char>(bytes[i + 1]) << 8);
-    out += kTable[(v >> 18) & 63];
-    out += kTable[(v >> 12) & 63];
-    out += kTable[(v >> 6) & 63];
-    out += '=';
-  }
-  return out;
-}
-
-using Points = std::vector<std::pair<double, double>>;
-
-// One plot of the report: a series against time (or arc length) with the limit, via cairo, and
-// the baseline run's curve beneath it when there is one.
-std::string svg_plot(const std::string& title, const std::string& unit, const Points& points,
-                     const std::optional<double>& limit, const std::string& x_label = "time [s]",
-                     const Points& baseline = {}) {
-  if (points.empty() && baseline.empty()) return "";
-  PlotSpec plot;
-  plot.title = title;
-  plot.x_label = x_label;
-  plot.y_label = fmt::format("{} [{}]", title, unit.empty() ? "-" : unit);
-  const bool over_time = x_label.rfind("time", 0) == 0;
-  plot.series_name = !baseline.empty() ? "this run" : over_time ? "envelope" : "along the cable";
-  plot.points = points;
-  plot.baseline_points = baseline;
-  plot.limit = limit;
-  // As an image of its own: cairo names its glyphs alike in every SVG, so inline SVGs would
-  // borrow each other's letters.
-  return "<div><img alt='" + xml_escape(title) + "' src='data:image/svg+xml;base64," +
-         base64(line_plot_svg(plot)) + "'></div>\n";
 }
 
 // "" without snap-throughs in the motion, else " (motion: t = 1.250 s, 4.100 s)": the times a
@@ -134,6 +61,12 @@ Cells table_cells(const LimitCheck& c) {
   return cells;
 }
 
+// The limit's key, and for the stress what it measures: since the rod with torsion it combines
+// normal and shear stress, which a reader of "max_stress" would not guess.
+std::string limit_name(const LimitCheck& c) {
+  return c.limit == "max_stress" ? "max_stress (combined von Mises stress)" : c.limit;
+}
+
 }  // namespace
 
 Report make_report(const Job& job, const RunResult& result) {
@@ -144,8 +77,8 @@ Report make_report(const Job& job, const RunResult& result) {
 
 std::string describe(const LimitCheck& c) {
   if (c.status == CheckStatus::kNotEvaluated) {
-    std::string text = fmt::format("not evaluated cable '{}' {} (limit {}): {}", c.cable, c.limit,
-                                   fmt_value(c.limit_value, c.unit), c.reason);
+    std::string text = fmt::format("not evaluated cable '{}' {} (limit {}): {}", c.cable,
+                                   limit_name(c), fmt_value(c.limit_value, c.unit), c.reason);
     if (c.step >= 0) {
       text += fmt::format(
           "; over the converged steps the worst is {} at step {}, t = {:.3f} s, "
@@ -157,7 +90,7 @@ std::string describe(const LimitCheck& c) {
   }
   const bool passed = c.passed();
   std::string text = fmt::format("{} cable '{}' {}: worst {} {} limit {}", status_label(c.status),
-                                 c.cable, c.limit, fmt_value(c.worst_value, c.unit),
+                                 c.cable, limit_name(c), fmt_value(c.worst_value, c.unit),
                                  c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
                                  fmt_value(c.limit_value, c.unit));
   if (c.step >= 0) {
@@ -202,6 +135,10 @@ json report_json(const Report& report) {
                           {"max_clamp_force", s.max_clamp_force_N.value},
                           {"max_clamp_moment", s.max_clamp_moment_Nm.value},
                           {"max_tautness", s.max_tautness.value},
+                          {"max_shear_stress", s.max_shear_stress_Pa.value},
+                          {"max_twist_rate", s.max_twist_rate_radpm.value},
+                          {"max_torque", s.max_torque_Nm.value},
+                          {"end_to_end_twist", s.end_to_end_twist_rad},
                           {"iterations", s.iterations},
                           {"cutbacks", s.cutbacks},
                           {"unstable", s.unstable}});
@@ -409,13 +346,14 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
                           const std::optional<double>& limit) {
       html += svg_plot(title, unit, c.first, limit, "time [s]", c.second);
     };
-    plot("max combined stress", "MPa", curves(0, mega),
+    plot("max combined (von Mises) stress", "MPa", curves(0, mega),
          l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt);
     plot("1 / min bend radius (curvature)", "1/m", curves(4, inverse),
          radius ? std::optional<double>(1.0 / *radius) : std::nullopt);
     plot("max contact line force", "N/m", curves(5, same), l.max_contact_force_N_m);
     plot("max clamp force", "N", curves(6, same), l.max_clamp_force_N);
     plot("tautness (chord / length)", "-", curves(8, same), l.max_tautness);
+    html += twist_over_motion_html(report.job, i, m, old);
   }
   // Along the cable at the step of its largest stress: where it is worst.
   for (size_t i = 0; i < report.metrics.size(); ++i) {
@@ -457,7 +395,7 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
     const LimitsSpec& l = report.job.cables[i].limits;
     const std::optional<double> radius = min_bend_radius_limit_m(report.job.cables[i]);
     html +=
-        svg_plot("combined stress", "MPa", stress,
+        svg_plot("combined (von Mises) stress", "MPa", stress,
                  l.max_stress_Pa ? std::optional<double>(*l.max_stress_Pa * 1e-6) : std::nullopt,
                  "arc length s [m]", old_stress);
     html += svg_plot("curvature 1/rho", "1/m", curvature,
@@ -467,6 +405,9 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
       html += svg_plot("contact line force", "N/m", contact, l.max_contact_force_N_m,
                        "arc length s [m]", old_contact);
     }
+  }
+  for (size_t i = 0; i < report.metrics.size(); ++i) {
+    html += twist_along_cable_html(report.job, i, report.metrics[i], report.result);
   }
   // The job's parameters, so the document stands on its own.
   html +=
@@ -481,7 +422,7 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
     for (const AttachmentSpec& a : c.attachments) {
       attachments +=
           fmt::format("{}{} (s = {:.3f} m, {}{})", attachments.empty() ? "" : ", ",
-                      xml_escape(a.name), a.s_m, a.tangent_L ? "clamp" : "pin",
+                      xml_escape(a.name), a.s_m, attachment_kind_name(a.kind),
                       a.link == kWorldLink ? ", world" : fmt::format(", link {}", a.link));
     }
     html += fmt::format(

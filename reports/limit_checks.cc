@@ -67,6 +67,17 @@ LimitCheck check(const CableMetrics& cable, const std::string& name, const std::
   return c;
 }
 
+void not_evaluated_without_torsion(LimitCheck& c) {
+  c.status = CheckStatus::kNotEvaluated;
+  c.reason = "the cable's model is torsion-free: it computes no twist";
+  c.worst_value = kNaN;
+  c.margin = kNaN;
+  c.step = -1;
+  c.time_s = 0.0;
+  c.s_m = 0.0;
+  c.where.clear();
+}
+
 }  // namespace
 
 const char* status_key(CheckStatus status) {
@@ -111,6 +122,15 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
         &CableStepMetrics::max_contact_force_N_m);
     add("max_clamp_force", "N", l.max_clamp_force_N, &CableStepMetrics::max_clamp_force_N);
     add("max_tautness", "", l.max_tautness, &CableStepMetrics::max_tautness);
+    // The torque the cable carries (section samples, the attachment nodes included: there the
+    // section torque is the attachment's torque); a clamp's torque is not checked twice.
+    const size_t first_twist = out.size();
+    add("max_twist_rate", "rad/m", l.max_twist_rate_radpm, &CableStepMetrics::max_twist_rate_radpm);
+    add("max_torque", "N m", l.max_torque_Nm, &CableStepMetrics::max_torque_Nm);
+    // The torsion-free model computes no twist: its zeros would read as a pass.
+    if (job.cables[i].model == CableModelKind::kTorsionFree) {
+      for (size_t k = first_twist; k < out.size(); ++k) not_evaluated_without_torsion(out[k]);
+    }
   }
   return out;
 }

@@ -42,7 +42,9 @@ struct LimitCheck {
 };
 
 // Every limit set for every cable (job-wide limits with the cable's overrides), in the order
-// min_bend_radius, max_stress, max_strain, max_contact_force, max_clamp_force, max_tautness.
+// min_bend_radius, max_stress (the combined von Mises stress), max_strain, max_contact_force,
+// max_clamp_force, max_tautness, max_twist_rate, max_torque. The twist limits of a cable with
+// the torsion-free model are not evaluated (it computes no twist).
 // A check is failed when a converged motion step violates it (also in a run that stopped
 // early); passed only when the run finished (result.summary.ok) and no step violates it; not
 // evaluated otherwise: no converged motion step, a NaN value, or a run that stopped before the

@@ -44,7 +44,8 @@ struct QuantityInfo {
   StepQuantity member;
 };
 
-inline constexpr std::array<QuantityInfo, 9> kQuantities = {{
+// New quantities go at the end: the report's plots index this table.
+inline constexpr std::array<QuantityInfo, 12> kQuantities = {{
     {"max_stress", "Pa", false, &CableStepMetrics::max_stress_Pa},
     {"max_axial_stress", "Pa", false, &CableStepMetrics::max_axial_stress_Pa},
     {"max_bending_stress", "Pa", false, &CableStepMetrics::max_bending_stress_Pa},
@@ -54,6 +55,9 @@ inline constexpr std::array<QuantityInfo, 9> kQuantities = {{
     {"max_clamp_force", "N", false, &CableStepMetrics::max_clamp_force_N},
     {"max_clamp_moment", "N m", false, &CableStepMetrics::max_clamp_moment_Nm},
     {"max_tautness", "", false, &CableStepMetrics::max_tautness},
+    {"max_shear_stress", "Pa", false, &CableStepMetrics::max_shear_stress_Pa},
+    {"max_twist_rate", "rad/m", false, &CableStepMetrics::max_twist_rate_radpm},
+    {"max_torque", "N m", false, &CableStepMetrics::max_torque_Nm},
 }};
 
 }  // namespace wiresim::reports

@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -40,6 +41,30 @@ std::string step_label(const StepResult& step) {
   return fmt::format("{} {:.0f}%", phase_name(step.phase), 100.0 * step.phase_progress);
 }
 
+// The cable's largest twist rate and torque over the motion with place and time (the twist rate
+// in the job's angle unit, as its limit is written).
+std::string twist_summary(const reports::Report& report, const reports::CableMetrics& cable) {
+  using reports::CableStepMetrics;
+  std::string out;
+  const double per_rad = report.job.angles_in_degrees ? 180.0 / std::numbers::pi : 1.0;
+  const char* unit = report.job.angles_in_degrees ? "deg/m" : "rad/m";
+  if (const CableStepMetrics* rate =
+          reports::worst_step(cable, &CableStepMetrics::max_twist_rate_radpm, false)) {
+    const WorstPoint& w = rate->max_twist_rate_radpm;
+    out +=
+        fmt::format("    max twist rate      {:.4g} {} (step {}, t = {:.3f} s, s = {:.3f} m, {})\n",
+                    w.value * per_rad, unit, rate->step, rate->time_s, w.s_m, w.where);
+  }
+  if (const CableStepMetrics* torque =
+          reports::worst_step(cable, &CableStepMetrics::max_torque_Nm, false)) {
+    const WorstPoint& w = torque->max_torque_Nm;
+    out += fmt::format(
+        "    max torque          {:.4g} N m (step {}, t = {:.3f} s, s = {:.3f} m, {})\n", w.value,
+        torque->step, torque->time_s, w.s_m, w.where);
+  }
+  return out;
+}
+
 void print_summary(const reports::Report& report, const std::filesystem::path& dir) {
   const RunSummary& s = report.result.summary;
   fmt::print("{}: {}\n", report.job.name, s.ok ? "finished" : "FAILED");
@@ -56,7 +81,8 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
   }
   fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
   using reports::CableStepMetrics;
-  for (const reports::CableMetrics& cable : report.metrics) {
+  for (size_t i = 0; i < report.metrics.size(); ++i) {
+    const reports::CableMetrics& cable = report.metrics[i];
     // A run that stopped shows what converged, and says so.
     fmt::print("  cable '{}' over the {}:\n", cable.cable,
                s.ok ? "motion" : "converged part of the motion (the run stopped)");
@@ -85,6 +111,10 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     }
     fmt::print("    max clamp force     {:.4g} N at '{}' (step {})\n",
                clamp->max_clamp_force_N.value, clamp->max_clamp_force_N.where, clamp->step);
+    // The torsion-free model has no twist: its zeros would only be noise.
+    if (report.job.cables[i].model != CableModelKind::kTorsionFree) {
+      fmt::print("{}", twist_summary(report, cable));
+    }
   }
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     fmt::print("  warning            {}\n", describe(e));

@@ -20,7 +20,7 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
   w.key("reactions").begin_array();
   for (const ReactionResult& r : c.reactions) {
     w.begin_object().key("attachment").value(r.attachment).key("force").value(r.force_N);
-    w.key("moment").value(r.moment_Nm).end_object();
+    w.key("moment").value(r.moment_Nm).key("torque").value(r.torque_Nm).end_object();
   }
   w.end_array();
   w.key("contact").begin_array();
@@ -38,6 +38,8 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
     w.key("bending_moment").value(x.bending_moment_Nm);
     w.key("bend_radius").value(x.bend_radius_m);  // null when straight (infinite)
     w.key("stress_axial").value(x.stress_axial_Pa).key("stress_bending").value(x.stress_bending_Pa);
+    w.key("twist_angle").value(x.twist_angle_rad).key("twist_rate").value(x.twist_rate_radpm);
+    w.key("torque").value(x.torque_Nm).key("stress_shear").value(x.stress_shear_Pa);
     w.key("stress_max").value(x.stress_max_Pa).end_object();
   }
   w.end_array();
@@ -48,6 +50,18 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
 }
 
 }  // namespace
+
+const char* attachment_kind_name(AttachmentKind kind) {
+  switch (kind) {
+    case AttachmentKind::kClamp:
+      return "clamp";
+    case AttachmentKind::kPin:
+      return "pin";
+    case AttachmentKind::kSwivel:
+      return "swivel";
+  }
+  return "pin";
+}
 
 std::string results_json(const Job& job, const RunResult& result) {
   const RunSummary& s = result.summary;
@@ -76,7 +90,9 @@ std::string results_json(const Job& job, const RunResult& result) {
     w.key("attachments").begin_array();
     for (const AttachmentSpec& a : c.attachments) {
       w.begin_object().key("name").value(a.name).key("s").value(a.s_m).key("link").value(a.link);
-      w.key("clamp").value(a.tangent_L.has_value()).end_object();
+      // "clamp" (the tangent is held: clamp or swivel) is kept for readers from before "type".
+      w.key("clamp").value(a.tangent_L.has_value());
+      w.key("type").value(attachment_kind_name(a.kind)).end_object();
     }
     w.end_array().end_object();
   }
@@ -112,19 +128,25 @@ std::string steps_csv(const Job& job, const RunResult& result) {
         "{0}.max_contact_line_force_N_m,{0}.max_clamp_force_N",
         c.name);
   }
+  // Appended after every cable's earlier columns: those keep their positions.
+  for (const CableSpec& c : job.cables) {
+    out += fmt::format(",{0}.max_twist_rate_radpm,{0}.max_torque_Nm", c.name);
+  }
   out += "\n";
   std::vector<std::vector<double>> node_s;
   for (const CableSpec& c : job.cables) node_s.push_back(cable_node_s(c));
   for (const StepResult& step : result.steps) {
     out += fmt::format("{},{:.9g},{},{},{}", step.index, step.time_s, phase_name(step.phase),
                        step.iterations, step.cutbacks);
+    std::string twist;
     for (size_t c = 0; c < step.cables.size() && c < job.cables.size(); ++c) {
       const CableStepMetrics m = cable_step_metrics(job.cables[c], step, step.cables[c], node_s[c]);
       out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", m.max_stress_Pa.value,
                          m.min_bend_radius_m.value, m.max_strain.value,
                          m.max_contact_force_N_m.value, m.max_clamp_force_N.value);
+      twist += fmt::format(",{:.9g},{:.9g}", m.max_twist_rate_radpm.value, m.max_torque_Nm.value);
     }
-    out += "\n";
+    out += twist + "\n";
   }
   return out;
 }

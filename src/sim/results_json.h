@@ -15,6 +15,9 @@ namespace wiresim {
 
 inline constexpr const char* kResultsSchema = "wiresim.results/1";
 
+// "clamp", "pin", "swivel": the attachment's "type" in results.json.
+[[nodiscard]] const char* attachment_kind_name(AttachmentKind kind);
+
 // The whole document, one step per line. Numbers are written in their shortest round-trip form
 // (reading them back gives the same doubles).
 [[nodiscard]] std::string results_json(const Job& job, const RunResult& result);
@@ -46,7 +49,8 @@ struct ResultsAttachment {
   std::string name;
   double s_m = 0.0;
   int link = kWorldLink;
-  bool clamp = false;  // true: a clamp (position and tangent held), false: a pin
+  bool clamp = false;  // true: the tangent is held (a clamp or a swivel), false: a pin
+  AttachmentKind kind = AttachmentKind::kPin;  // files from before "type": from `clamp`
 };
 
 struct ResultsCable {
@@ -84,7 +88,8 @@ inline constexpr int kMaxResultsGaussPoints = 12;
 
 // One row per step: index, time, phase, iterations, cutbacks, then per cable the worst values of
 // the step (max stress, min bend radius, max axial strain, max contact line force, max clamp
-// force).
+// force), then per cable the worst twist rate and torque (appended after all cables, so the
+// columns before them keep their positions).
 [[nodiscard]] std::string steps_csv(const Job& job, const RunResult& result);
 
 }  // namespace wiresim

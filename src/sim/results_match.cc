@@ -80,11 +80,12 @@ class Matcher {
                                             "the job",
                                             y.name, of, x.link, y.link));
       }
-      if (x.clamp != y.tangent_L.has_value()) {
-        differ(where + ".clamp",
+      // The kind decides whether torque passes: a swivel for a clamp is another cable problem.
+      if (x.kind != y.kind || x.clamp != y.tangent_L.has_value()) {
+        differ(where + (x.clamp != y.tangent_L.has_value() ? ".clamp" : ".type"),
                fmt::format("attachment '{}' {} is a {} in the results, a {} in "
                            "the job",
-                           y.name, of, x.clamp ? "clamp" : "pin", y.tangent_L ? "clamp" : "pin"));
+                           y.name, of, attachment_kind_name(x.kind), attachment_kind_name(y.kind)));
       }
     }
     const std::vector<double> node_s = cable_node_s(j);

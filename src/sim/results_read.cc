@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -193,6 +194,26 @@ class Reader {
   fs::path file_;
 };
 
+// "type" of an attachment; `clamp` (read before it) must say the same: a clamp and a swivel hold
+// the tangent, a pin does not.
+AttachmentKind attachment_kind(const Reader& r, const Field& f, bool clamp) {
+  const std::string name = r.text(f);
+  AttachmentKind kind = AttachmentKind::kPin;
+  if (name == "clamp") {
+    kind = AttachmentKind::kClamp;
+  } else if (name == "swivel") {
+    kind = AttachmentKind::kSwivel;
+  } else if (name != "pin") {
+    r.fail(f.loc, "expected \"clamp\", \"pin\" or \"swivel\", found " + found(f.value));
+  }
+  if ((kind != AttachmentKind::kPin) != clamp) {
+    r.fail(f.loc, fmt::format("\"{}\" contradicts \"clamp\": {} (a clamp and a swivel hold the "
+                              "tangent, a pin does not)",
+                              name, clamp ? "true" : "false"));
+  }
+  return kind;
+}
+
 ResultsCable cable_record(const Reader& r, const json& j, const Loc& loc) {
   r.object(j, loc);
   ResultsCable c;
@@ -235,7 +256,10 @@ ResultsCable cable_record(const Reader& r, const json& j, const Loc& loc) {
     x.s_m = r.number(r.field(a, at, "s"), -slack, c.length_m + slack,
                      "an arc length on the cable (0 to its length)");
     x.link = r.integer(r.field(a, at, "link"), kWorldLink, kIntMax);
-    x.clamp = r.boolean(r.field(a, at, "clamp"));
+    const Field clamp = r.field(a, at, "clamp");
+    x.clamp = r.boolean(clamp);
+    x.kind = x.clamp ? AttachmentKind::kClamp : AttachmentKind::kPin;
+    if (r.optional(a, "type")) x.kind = attachment_kind(r, r.field(a, at, "type"), x.clamp);
     c.attachments.push_back(std::move(x));
   }
   return c;
@@ -299,6 +323,7 @@ CableStepResult cable_step(const Reader& r, const json& j, const Loc& loc,
     }
     reaction.force_N = r.vec3(r.field(x, at, "force"));
     reaction.moment_Nm = r.vec3(r.field(x, at, "moment"));
+    if (r.optional(x, "torque")) reaction.torque_Nm = r.number(r.field(x, at, "torque"));
     c.reactions.push_back(std::move(reaction));
   }
 
@@ -352,6 +377,15 @@ CableStepResult cable_step(const Reader& r, const json& j, const Loc& loc,
     q.bend_radius_m = r.radius_or_null(r.field(x, at, "bend_radius"));
     q.stress_axial_Pa = r.number(r.field(x, at, "stress_axial"));
     q.stress_bending_Pa = r.number(r.field(x, at, "stress_bending"));
+    // The torsion keys are absent in files from before the rod with torsion: 0, no twist.
+    for (const auto& [key, value] :
+         {std::pair{"twist_angle", &q.twist_angle_rad},
+          std::pair{"twist_rate", &q.twist_rate_radpm}, std::pair{"torque", &q.torque_Nm}}) {
+      if (r.optional(x, key)) *value = r.number(r.field(x, at, key));
+    }
+    if (r.optional(x, "stress_shear")) {
+      q.stress_shear_Pa = r.non_negative(r.field(x, at, "stress_shear"), "a shear stress");
+    }
     q.stress_max_Pa = r.number(r.field(x, at, "stress_max"));
     c.sections.push_back(q);
   }

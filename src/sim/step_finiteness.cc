@@ -50,6 +50,7 @@ std::optional<NonFiniteValue> first_in_cable(const CableStepResult& c, int cable
   for (size_t i = 0; i < c.reactions.size() && !f.found(); ++i) {
     f.vector(c.reactions[i].force_N, "reactions[{}].force", i);
     f.vector(c.reactions[i].moment_Nm, "reactions[{}].moment", i);
+    f.number(c.reactions[i].torque_Nm, "reactions[{}].torque", i);
   }
   for (size_t i = 0; i < c.contact.size() && !f.found(); ++i) {
     const ContactResult& k = c.contact[i];
@@ -72,6 +73,10 @@ std::optional<NonFiniteValue> first_in_cable(const CableStepResult& c, int cable
     }
     f.number(s.stress_axial_Pa, "sections[{}].stress_axial", i);
     f.number(s.stress_bending_Pa, "sections[{}].stress_bending", i);
+    f.number(s.twist_angle_rad, "sections[{}].twist_angle", i);
+    f.number(s.twist_rate_radpm, "sections[{}].twist_rate", i);
+    f.number(s.torque_Nm, "sections[{}].torque", i);
+    f.number(s.stress_shear_Pa, "sections[{}].stress_shear", i);
     f.number(s.stress_max_Pa, "sections[{}].stress_max", i);
   }
   return f.take();

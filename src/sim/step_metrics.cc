@@ -33,6 +33,16 @@ std::string place_on_cable(const CableSpec& spec, double s, const std::vector<do
   return before + " - " + after;
 }
 
+// The twist angle of the section sample nearest to arc length s: attachments sit on nodes, and
+// every node has a sample (xi = -1 of its element, or the cable's last node).
+double twist_angle_at(const CableStepResult& c, double s) {
+  const SectionSample* nearest = &c.sections.front();
+  for (const SectionSample& x : c.sections) {
+    if (std::abs(x.s_m - s) < std::abs(nearest->s_m - s)) nearest = &x;
+  }
+  return nearest->twist_angle_rad;
+}
+
 }  // namespace
 
 CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& step,
@@ -46,6 +56,9 @@ CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& ste
     take_max(m.max_axial_stress_Pa, std::abs(s.stress_axial_Pa), s.s_m);
     take_max(m.max_bending_stress_Pa, s.stress_bending_Pa, s.s_m);
     take_max(m.max_strain, std::abs(s.axial_strain), s.s_m);
+    take_max(m.max_shear_stress_Pa, std::abs(s.stress_shear_Pa), s.s_m);
+    take_max(m.max_twist_rate_radpm, std::abs(s.twist_rate_radpm), s.s_m);
+    take_max(m.max_torque_Nm, std::abs(s.torque_Nm), s.s_m);
     if (!std::isnan(m.min_bend_radius_m.value) &&
         (s.bend_radius_m < m.min_bend_radius_m.value || std::isnan(s.bend_radius_m))) {
       m.min_bend_radius_m = {s.bend_radius_m, s.s_m, ""};
@@ -60,7 +73,7 @@ CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& ste
   m.contact_force_per_body_N.assign(per_body.begin(), per_body.end());
   for (WorstPoint* section_worst :
        {&m.max_stress_Pa, &m.max_axial_stress_Pa, &m.max_bending_stress_Pa, &m.max_strain,
-        &m.min_bend_radius_m}) {
+        &m.min_bend_radius_m, &m.max_shear_stress_Pa, &m.max_twist_rate_radpm, &m.max_torque_Nm}) {
     section_worst->where = place_on_cable(spec, section_worst->s_m, node_s);
   }
   for (size_t a = 0; a < c.reactions.size() && a < spec.attachments.size(); ++a) {
@@ -76,6 +89,10 @@ CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& ste
     const double chord = (c.nodes_W[nodes[a + 1]] - c.nodes_W[nodes[a]]).norm();
     take_max(m.max_tautness, chord / length, 0.5 * (node_s[nodes[a]] + node_s[nodes[a + 1]]),
              spec.attachments[a].name + " - " + spec.attachments[a + 1].name);
+  }
+  if (spec.attachments.size() >= 2 && !c.sections.empty()) {
+    m.end_to_end_twist_rad = twist_angle_at(c, spec.attachments.back().s_m) -
+                             twist_angle_at(c, spec.attachments.front().s_m);
   }
   m.iterations = c.iterations;
   m.cutbacks = c.cutbacks;

@@ -33,7 +33,15 @@ struct CableStepMetrics {
   WorstPoint max_contact_force_N_m;
   WorstPoint max_clamp_force_N;
   WorstPoint max_clamp_moment_Nm;
-  WorstPoint max_tautness;         // chord / cable length of the tautest attachment span
+  WorstPoint max_tautness;  // chord / cable length of the tautest attachment span
+  // Torsion (0 for the torsion-free model). The torque is the one the cable carries, along it;
+  // an attachment's share is in max_clamp_moment (the reaction moment includes the torque).
+  WorstPoint max_shear_stress_Pa;   // torsional shear stress at the surface
+  WorstPoint max_twist_rate_radpm;  // |kappa_3|
+  WorstPoint max_torque_Nm;         // |torsional moment|
+  // Twist angle at the last attachment minus at the first: how far the motion wound the cable
+  // between its ends, rad (0 with fewer than two attachments).
+  double end_to_end_twist_rad = 0.0;
   double max_penetration_m = 0.0;  // max -gap over the contact points, >= 0
   std::vector<std::pair<std::string, double>> contact_force_per_body_N;  // total, by body
   int iterations = 0;

@@ -5,6 +5,8 @@ wiresim_test(test_reports
     documents_test.cc
     metrics_test.cc
     limit_checks_test.cc
+    twist_compare_test.cc
+    twist_limits_test.cc
     report_html_test.cc
   DEPS
     wiresim_reports
