@@ -7,6 +7,7 @@ add_library(wiresim_reports STATIC
   metrics.cc
   plot.cc
   twist_plots.cc
+  twist_summary.cc
 )
 target_include_directories(wiresim_reports PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(PkgConfig REQUIRED)

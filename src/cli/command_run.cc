@@ -8,7 +8,6 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <optional>
 #include <string>
 
@@ -21,6 +20,7 @@
 #include "job/load_job.h"
 #include "render/frames.h"
 #include "reports/documents.h"
+#include "reports/twist_summary.h"
 #include "sim/attachment_clearance.h"
 #include "sim/job_json.h"
 #include "sim/motion.h"
@@ -39,30 +39,6 @@ std::filesystem::path default_output(const std::string& job_path) {
 std::string step_label(const StepResult& step) {
   if (step.phase == Phase::kMotion) return fmt::format("motion t = {:.3f} s", step.time_s);
   return fmt::format("{} {:.0f}%", phase_name(step.phase), 100.0 * step.phase_progress);
-}
-
-// The cable's largest twist rate and torque over the motion with place and time (the twist rate
-// in the job's angle unit, as its limit is written).
-std::string twist_summary(const reports::Report& report, const reports::CableMetrics& cable) {
-  using reports::CableStepMetrics;
-  std::string out;
-  const double per_rad = report.job.angles_in_degrees ? 180.0 / std::numbers::pi : 1.0;
-  const char* unit = report.job.angles_in_degrees ? "deg/m" : "rad/m";
-  if (const CableStepMetrics* rate =
-          reports::worst_step(cable, &CableStepMetrics::max_twist_rate_radpm, false)) {
-    const WorstPoint& w = rate->max_twist_rate_radpm;
-    out +=
-        fmt::format("    max twist rate      {:.4g} {} (step {}, t = {:.3f} s, s = {:.3f} m, {})\n",
-                    w.value * per_rad, unit, rate->step, rate->time_s, w.s_m, w.where);
-  }
-  if (const CableStepMetrics* torque =
-          reports::worst_step(cable, &CableStepMetrics::max_torque_Nm, false)) {
-    const WorstPoint& w = torque->max_torque_Nm;
-    out += fmt::format(
-        "    max torque          {:.4g} N m (step {}, t = {:.3f} s, s = {:.3f} m, {})\n", w.value,
-        torque->step, torque->time_s, w.s_m, w.where);
-  }
-  return out;
 }
 
 void print_summary(const reports::Report& report, const std::filesystem::path& dir) {
@@ -111,10 +87,7 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     }
     fmt::print("    max clamp force     {:.4g} N at '{}' (step {})\n",
                clamp->max_clamp_force_N.value, clamp->max_clamp_force_N.where, clamp->step);
-    // The torsion-free model has no twist: its zeros would only be noise.
-    if (report.job.cables[i].model != CableModelKind::kTorsionFree) {
-      fmt::print("{}", twist_summary(report, cable));
-    }
+    fmt::print("{}", reports::twist_summary(report, i));
   }
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     fmt::print("  warning            {}\n", describe(e));

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "reports/documents.h"
+#include "reports/twist_summary.h"
 #include "support/twisted_cable.h"
 
 namespace wiresim::reports {
@@ -124,6 +125,19 @@ TEST(TwistDocuments, TheHtmlReportPlotsTheTwistOnlyForTheRodWithTorsion) {
   const std::string free = report_html(make_report(job, run), "");
   EXPECT_EQ(free.find("alt='max |twist rate|'"), std::string::npos);
   EXPECT_EQ(free.find("twist along its length"), std::string::npos);
+}
+
+TEST(TwistSummary, NamesTheLargestTwistRateAndTorqueWithPlaceAndTime) {
+  Job job = test_support::twisted_cable_job();
+  const RunResult run = test_support::twisted_cable_run();
+  EXPECT_EQ(twist_summary(make_report(job, run), 0),
+            "    max twist rate      229.2 deg/m (step 1, t = 0.500 s, s = 0.625 m, base - mid)\n"
+            "    max torque          0.5 N m (step 2, t = 1.000 s, s = 1.500 m, mid - tool)\n");
+  job.angles_in_degrees = false;
+  EXPECT_EQ(twist_summary(make_report(job, run), 0).rfind("    max twist rate      4 rad/m", 0),
+            0u);
+  job.cables[0].model = CableModelKind::kTorsionFree;
+  EXPECT_EQ(twist_summary(make_report(job, run), 0), "");
 }
 
 }  // namespace
