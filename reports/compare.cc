@@ -188,6 +188,9 @@ Report read_report(const std::filesystem::path& path) {
       const double time = step.at("time").number();
       const int index = step.at("step").integer();
       cable.series.steps.emplace_back(time, values);
+      if (step.has("end_to_end_twist")) {
+        cable.series.end_to_end_twist_rad.emplace_back(time, step.at("end_to_end_twist").number());
+      }
       // Reports from before `worst` existed: the envelope from the steps (no arc length).
       if (c.has("worst")) continue;
       for (size_t q = 0; q < kQuantities.size(); ++q) {
@@ -390,6 +393,27 @@ void compare_solver(const RunSummary& a, const RunSummary& b, RunComparison& out
   }
 }
 
+// The old run's twist angle along cable c at its largest-|twist rate| step.
+void add_twist_along_cable(const RunResult& old_results, size_t c, BaselineCable& cable) {
+  const StepResult* worst = nullptr;
+  double worst_rate = -kInf;
+  for (const StepResult& step : old_results.steps) {
+    if (step.phase != Phase::kMotion || c >= step.cables.size()) continue;
+    for (const SectionSample& s : step.cables[c].sections) {
+      if (std::abs(s.twist_rate_radpm) > worst_rate) {
+        worst_rate = std::abs(s.twist_rate_radpm);
+        worst = &step;
+      }
+    }
+  }
+  if (worst == nullptr) return;
+  cable.worst_twist_step = worst->index;
+  cable.worst_twist_time_s = worst->time_s;
+  for (const SectionSample& s : worst->cables[c].sections) {
+    cable.twist_angle_rad.emplace_back(s.s_m, s.twist_angle_rad);
+  }
+}
+
 // The old run along each cable at its largest-stress step, for the overlay plots.
 void add_along_cable(const RunResult& old_results, RunComparison& out) {
   for (size_t c = 0; c < out.old_cables.size(); ++c) {
@@ -416,6 +440,7 @@ void add_along_cable(const RunResult& old_results, RunComparison& out) {
       cable.contact_N_m.emplace_back(k.s_m, k.line_force_N_m);
     }
     std::sort(cable.contact_N_m.begin(), cable.contact_N_m.end());
+    add_twist_along_cable(old_results, c, cable);
   }
 }
 

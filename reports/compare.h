@@ -89,6 +89,13 @@ struct BaselineCable {
   std::vector<std::pair<double, double>> stress_Pa;
   std::vector<std::pair<double, double>> curvature_1_m;
   std::vector<std::pair<double, double>> contact_N_m;
+  // Per motion step: time and the end-to-end twist (report.json end_to_end_twist; empty for
+  // reports from before the rod with torsion).
+  std::vector<std::pair<double, double>> end_to_end_twist_rad;
+  // Along the cable at its largest-|twist rate| step (-1 without one): (s, twist angle).
+  int worst_twist_step = -1;
+  double worst_twist_time_s = 0.0;
+  std::vector<std::pair<double, double>> twist_angle_rad;
 };
 
 struct RunComparison {

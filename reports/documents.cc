@@ -61,10 +61,11 @@ Cells table_cells(const LimitCheck& c) {
   return cells;
 }
 
-// The limit's key, and for the stress what it measures: since the rod with torsion it combines
-// normal and shear stress, which a reader of "max_stress" would not guess.
-std::string limit_name(const LimitCheck& c) {
-  return c.limit == "max_stress" ? "max_stress (combined von Mises stress)" : c.limit;
+// "worst", and for the stress what it measures: since the rod with torsion it combines normal
+// and shear stress, which a reader of "max_stress" would not guess. After the limit's key, so
+// that lines keep the form "<cable> <limit>: worst ..." that scripts look for.
+std::string worst_label(const LimitCheck& c) {
+  return c.limit == "max_stress" ? "worst combined (von Mises) stress" : "worst";
 }
 
 }  // namespace
@@ -77,20 +78,20 @@ Report make_report(const Job& job, const RunResult& result) {
 
 std::string describe(const LimitCheck& c) {
   if (c.status == CheckStatus::kNotEvaluated) {
-    std::string text = fmt::format("not evaluated cable '{}' {} (limit {}): {}", c.cable,
-                                   limit_name(c), fmt_value(c.limit_value, c.unit), c.reason);
+    std::string text = fmt::format("not evaluated cable '{}' {} (limit {}): {}", c.cable, c.limit,
+                                   fmt_value(c.limit_value, c.unit), c.reason);
     if (c.step >= 0) {
       text += fmt::format(
-          "; over the converged steps the worst is {} at step {}, t = {:.3f} s, "
+          "; over the converged steps the {} is {} at step {}, t = {:.3f} s, "
           "s = {:.3f} m",
-          fmt_value(c.worst_value, c.unit), c.step, c.time_s, c.s_m);
+          worst_label(c), fmt_value(c.worst_value, c.unit), c.step, c.time_s, c.s_m);
       if (!c.where.empty()) text += fmt::format(" ({})", c.where);
     }
     return text;
   }
   const bool passed = c.passed();
-  std::string text = fmt::format("{} cable '{}' {}: worst {} {} limit {}", status_label(c.status),
-                                 c.cable, limit_name(c), fmt_value(c.worst_value, c.unit),
+  std::string text = fmt::format("{} cable '{}' {}: {} {} {} limit {}", status_label(c.status),
+                                 c.cable, c.limit, worst_label(c), fmt_value(c.worst_value, c.unit),
                                  c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
                                  fmt_value(c.limit_value, c.unit));
   if (c.step >= 0) {
@@ -407,7 +408,9 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
     }
   }
   for (size_t i = 0; i < report.metrics.size(); ++i) {
-    html += twist_along_cable_html(report.job, i, report.metrics[i], report.result);
+    const BaselineCable* old =
+        comparison != nullptr ? comparison->old_cable(report.metrics[i].cable) : nullptr;
+    html += twist_along_cable_html(report.job, i, report.metrics[i], report.result, old);
   }
   // The job's parameters, so the document stands on its own.
   html +=

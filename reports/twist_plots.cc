@@ -61,14 +61,20 @@ std::string twist_over_motion_html(const Job& job, size_t cable, const CableMetr
   for (const CableStepMetrics& s : metrics.steps) {
     twist.emplace_back(s.time_s, angle(job, s.end_to_end_twist_rad));
   }
+  Points old_twist;
+  if (old != nullptr) {
+    for (const auto& [time, rad] : old->end_to_end_twist_rad) {
+      old_twist.emplace_back(time, angle(job, rad));
+    }
+  }
   const std::string title =
       fmt::format("twist {} to {}", spec.attachments.front().name, spec.attachments.back().name);
-  html += svg_plot(title, angle_unit(job), twist, std::nullopt);
+  html += svg_plot(title, angle_unit(job), twist, std::nullopt, "time [s]", old_twist);
   return html;
 }
 
 std::string twist_along_cable_html(const Job& job, size_t cable, const CableMetrics& metrics,
-                                   const RunResult& result) {
+                                   const RunResult& result, const BaselineCable* old) {
   const CableSpec& spec = job.cables[cable];
   if (spec.model == CableModelKind::kTorsionFree) return "";
   const CableStepMetrics* worst =
@@ -83,13 +89,22 @@ std::string twist_along_cable_html(const Job& job, size_t cable, const CableMetr
   for (const SectionSample& s : step->cables[cable].sections) {
     twist.emplace_back(s.s_m, angle(job, s.twist_angle_rad));
   }
+  Points old_twist;
+  std::string old_step;
+  if (old != nullptr && old->worst_twist_step >= 0) {
+    for (const auto& [s_m, rad] : old->twist_angle_rad)
+      old_twist.emplace_back(s_m, angle(job, rad));
+    old_step = fmt::format("; the baseline's dashed at its step {}, t = {:.3f} s",
+                           old->worst_twist_step, old->worst_twist_time_s);
+  }
   return fmt::format(
              "<h2>Cable '{}' twist along its length at step {} (t = {:.3f} s, its largest twist "
-             "rate {:.4g} {}/m at s = {:.3f} m)</h2>\n",
+             "rate {:.4g} {}/m at s = {:.3f} m{})</h2>\n",
              xml_escape(spec.name), worst->step, worst->time_s,
              angle(job, worst->max_twist_rate_radpm.value), angle_unit(job),
-             worst->max_twist_rate_radpm.s_m) +
-         svg_plot("twist angle", angle_unit(job), twist, std::nullopt, "arc length s [m]");
+             worst->max_twist_rate_radpm.s_m, old_step) +
+         svg_plot("twist angle", angle_unit(job), twist, std::nullopt, "arc length s [m]",
+                  old_twist);
 }
 
 }  // namespace wiresim::reports

@@ -19,10 +19,11 @@ namespace wiresim::reports {
                                                  const CableMetrics& metrics,
                                                  const BaselineCable* old);
 
-// The twist angle along the cable at the step of its largest |twist rate|, with a heading; ""
-// for the torsion-free model or without a motion step.
+// The twist angle along the cable at the step of its largest |twist rate|, with a heading, and
+// the baseline's dashed at its own such step when `old` is given; "" for the torsion-free model
+// or without a motion step.
 [[nodiscard]] std::string twist_along_cable_html(const Job& job, size_t cable,
                                                  const CableMetrics& metrics,
-                                                 const RunResult& result);
+                                                 const RunResult& result, const BaselineCable* old);
 
 }  // namespace wiresim::reports

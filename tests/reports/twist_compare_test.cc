@@ -80,6 +80,16 @@ TEST_F(TwistCompare, MoreTwistIsWorseAndNamedWithItsPlace) {
   EXPECT_EQ(change(compare_runs(old_dir, new_dir, CompareOptions{0.6, false}), "max_twist_rate"),
             nullptr);
   EXPECT_FALSE(compare_runs(old_dir, old_dir, CompareOptions{1e-6, false}).changed());
+  // The baseline's twist for the report's overlays: end to end per step, along the cable at its
+  // largest-twist-rate step.
+  const BaselineCable* old = c.old_cable("rope");
+  ASSERT_NE(old, nullptr);
+  ASSERT_EQ(old->end_to_end_twist_rad.size(), 3u);
+  EXPECT_DOUBLE_EQ(old->end_to_end_twist_rad[2].second, 0.3 * 3 * 2.0);
+  EXPECT_EQ(old->worst_twist_step, 1);
+  EXPECT_EQ(old->worst_twist_time_s, 0.5);
+  ASSERT_EQ(old->twist_angle_rad.size(), 17u);
+  EXPECT_DOUBLE_EQ(old->twist_angle_rad[16].second, 0.3 * 2 * 2.0);
 }
 
 }  // namespace

@@ -89,7 +89,8 @@ TEST(TwistLimits, TheStressCheckSaysItIsTheCombinedVonMisesStress) {
   EXPECT_EQ(report.checks[0].worst_value, 2.0e6);  // stress_max, not the shear alone
   EXPECT_EQ(
       describe(report.checks[0])
-          .rfind("FAIL cable 'rope' max_stress (combined von Mises stress): worst 2e+06 Pa", 0),
+          .rfind("FAIL cable 'rope' max_stress: worst combined (von Mises) stress 2e+06 Pa > limit",
+                 0),
       0u)
       << describe(report.checks[0]);
 }
