@@ -20,6 +20,7 @@
 #include "job/load_job.h"
 #include "render/frames.h"
 #include "reports/documents.h"
+#include "reports/twist_summary.h"
 #include "sim/attachment_clearance.h"
 #include "sim/job_json.h"
 #include "sim/motion.h"
@@ -56,7 +57,8 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
   }
   fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
   using reports::CableStepMetrics;
-  for (const reports::CableMetrics& cable : report.metrics) {
+  for (size_t i = 0; i < report.metrics.size(); ++i) {
+    const reports::CableMetrics& cable = report.metrics[i];
     // A run that stopped shows what converged, and says so.
     fmt::print("  cable '{}' over the {}:\n", cable.cable,
                s.ok ? "motion" : "converged part of the motion (the run stopped)");
@@ -85,6 +87,7 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     }
     fmt::print("    max clamp force     {:.4g} N at '{}' (step {})\n",
                clamp->max_clamp_force_N.value, clamp->max_clamp_force_N.where, clamp->step);
+    fmt::print("{}", reports::twist_summary(report, i));
   }
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     fmt::print("  warning            {}\n", describe(e));
