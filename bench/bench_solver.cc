@@ -34,9 +34,9 @@ Eigen::VectorXd bent_state(const CableModel& model) {
 // The torsion-free rod of the thesis, or (torsion) the rod with torsion, GJ = EI / 1.5.
 CableModel make_cable(int elements, bool torsion = false) {
   const Section section = Section::circular(5.0e7, 0.01);
-  return CableModel(section, 1.5, elements, 6, AxialStrain::kMinimallyConstrained,
-                    torsion ? std::optional<double>(default_torsional_stiffness(section))
-                            : std::nullopt);
+  return CableModel(
+      section, 1.5, elements, 6, AxialStrain::kMinimallyConstrained,
+      torsion ? std::optional<double>(default_torsional_stiffness(section)) : std::nullopt);
 }
 
 // Argument 0: elements; argument 1: 1 for the rod with torsion ("per_element" is the assembly

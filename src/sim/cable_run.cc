@@ -193,7 +193,8 @@ SectionSample CableRun::sample(int e, double xi, double twist_before_rad) const 
   s.torque_Nm = t.torque_Nm;
   // Shear at the surface of the equivalent solid circle: tau = T R / J, J = 2 I.
   const Section& section = model_->section();
-  s.stress_shear_Pa = t.torque_Nm * section.outer_radius_m / (2.0 * section.second_moment_m4);
+  s.stress_shear_Pa =
+      std::abs(t.torque_Nm) * section.outer_radius_m / (2.0 * section.second_moment_m4);
   s.stress_max_Pa =
       std::sqrt(p.max_stress_Pa * p.max_stress_Pa + 3.0 * s.stress_shear_Pa * s.stress_shear_Pa);
   return s;

@@ -45,7 +45,8 @@ struct SectionSample {
   double stress_bending_Pa = 0.0;
   // Torsion (all 0 for the torsion-free model): twist angle of the cross-section relative to the
   // cable's start, integral of the twist rate kappa_3 from s = 0 (rad); kappa_3 (rad/m);
-  // torsional moment GJ kappa_3 (N m); shear stress at the surface T r / J, J = pi r^4 / 2 (Pa).
+  // torsional moment GJ kappa_3 (N m); shear stress at the surface |T| r / J, J = pi r^4 / 2 (Pa,
+  // >= 0).
   double twist_angle_rad = 0.0;
   double twist_rate_radpm = 0.0;
   double torque_Nm = 0.0;
