@@ -1,5 +1,6 @@
 #include "beam/torsion_element.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -79,31 +80,39 @@ ElementVector pull_back(const HermiteBasis& basis, const Vec9& v) {
   return out;
 }
 
-// tangent += scale B^T H B.
+// tangent += scale B^T H B for a symmetric H. Block 0 (t_1) enters only through the Hermite
+// coefficient k = 1, so its products are skipped elsewhere; the blocks below the diagonal are
+// computed and mirrored (half the 3x3 products of the plain double loop).
 void add_pulled_back(const HermiteBasis& basis, const Mat9& h, double scale,
                      ElementMatrix& tangent) {
   std::array<std::array<Mat3, kHermiteShapes>, 3> h_b;  // (H B) in 3x3 blocks (X, m)
   for (int x = 0; x < 3; ++x) {
     for (int m = 0; m < kHermiteShapes; ++m) {
-      h_b[x][m] = input_weight(basis, 0, m) * h.block<3, 3>(3 * x, 0) +
-                  input_weight(basis, 1, m) * h.block<3, 3>(3 * x, 3) +
-                  input_weight(basis, 2, m) * h.block<3, 3>(3 * x, 6);
+      h_b[x][m] =
+          basis.d_ds[m] * h.block<3, 3>(3 * x, 3) + basis.d2_ds2[m] * h.block<3, 3>(3 * x, 6);
     }
+    h_b[x][1] += h.block<3, 3>(3 * x, 0);
   }
   for (int k = 0; k < kHermiteShapes; ++k) {
-    const double w0 = scale * input_weight(basis, 0, k);
-    const double w1 = scale * input_weight(basis, 1, k);
-    const double w2 = scale * input_weight(basis, 2, k);
-    for (int m = 0; m < kHermiteShapes; ++m) {
-      tangent.block<3, 3>(element_hermite_dof(k), element_hermite_dof(m)) +=
-          w0 * h_b[0][m] + w1 * h_b[1][m] + w2 * h_b[2][m];
+    const double w1 = scale * basis.d_ds[k];
+    const double w2 = scale * basis.d2_ds2[k];
+    for (int m = 0; m <= k; ++m) {
+      Mat3 block = w1 * h_b[1][m] + w2 * h_b[2][m];
+      if (k == 1) block += scale * h_b[0][m];
+      tangent.block<3, 3>(element_hermite_dof(k), element_hermite_dof(m)) += block;
+      if (m != k) {
+        tangent.block<3, 3>(element_hermite_dof(m), element_hermite_dof(k)) += block.transpose();
+      }
     }
   }
 }
 
 // Lambda_SR(t_hat_1 -> t_hat(s)) must be defined at the point with inputs u = (t_1, r', r'').
+// (smallest_rotation_defined of the two unit vectors, without forming them: this runs at every
+// Gauss point of every evaluation.)
 void require_point_domain(const Vec9& u) {
-  require_domain(smallest_rotation_defined(u.head<3>().normalized(), u.segment<3>(3).normalized()),
+  const double norms = std::sqrt(u.head<3>().squaredNorm() * u.segment<3>(3).squaredNorm());
+  require_domain(norms + u.head<3>().dot(u.segment<3>(3)) > kSmallestRotationMinOnePlusCos * norms,
                  "the centreline tangent turns antiparallel to node 1's within the element");
 }
 
@@ -127,7 +136,11 @@ double default_torsional_stiffness(const Section& section, double poisson_ratio)
 TorsionElement::TorsionElement(const Section& section, double torsional_stiffness_Nm2,
                                double length_m, const GaussRule& rule, AxialStrain axial_strain)
     : beam_(section, length_m, rule, axial_strain),
-      torsional_stiffness_Nm2_(torsional_stiffness_Nm2) {
+      torsional_stiffness_Nm2_(torsional_stiffness_Nm2),
+      torsion_rule_(gauss_legendre(std::min(rule.count, kTorsionGaussPoints))) {
+  for (int g = 0; g < torsion_rule_.count; ++g) {
+    torsion_basis_[g] = hermite_basis(torsion_rule_.points[g], length_m);
+  }
   if (!(torsional_stiffness_Nm2 > 0.0)) {
     throw std::invalid_argument("torsion element: torsional stiffness GJ must be positive");
   }
@@ -138,10 +151,10 @@ double TorsionElement::torsion_energy(const ElementVector& q,
   const double alpha_12 = relative_twist_angle_of(q, references, nullptr, nullptr);
   const double l = length();
   double total = 0.0;
-  for (int g = 0; g < beam_.rule().count; ++g) {
-    const double kappa_3 =
-        alpha_12 / l + twist_rate(point_inputs(q, beam_.basis_at_gauss_point(g)));
-    total += beam_.rule().weights[g] * 0.5 * l * 0.5 * torsional_stiffness_Nm2_ * kappa_3 * kappa_3;
+  for (int g = 0; g < torsion_rule_.count; ++g) {
+    const double kappa_3 = alpha_12 / l + twist_rate(point_inputs(q, torsion_basis_[g]));
+    total +=
+        torsion_rule_.weights[g] * 0.5 * l * 0.5 * torsional_stiffness_Nm2_ * kappa_3 * kappa_3;
   }
   return total;
 }
@@ -174,14 +187,14 @@ void TorsionElement::internal_force(const ElementVector& q,
   //            d2alpha_12.
   const double l = length();
   double alpha_hessian_factor = 0.0;
-  for (int g = 0; g < beam_.rule().count; ++g) {
-    const HermiteBasis& basis = beam_.basis_at_gauss_point(g);
+  for (int g = 0; g < torsion_rule_.count; ++g) {
+    const HermiteBasis& basis = torsion_basis_[g];
     Vec9 omega_gradient;
     Mat9 omega_hessian;
     const double omega = twist_rate(point_inputs(q, basis), omega_gradient,
                                     tangent != nullptr ? &omega_hessian : nullptr);
     const double kappa_3 = alpha_12 / l + omega;
-    const double w = beam_.rule().weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
+    const double w = torsion_rule_.weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
     const ElementVector kappa_gradient = pull_back(basis, omega_gradient) + alpha_gradient / l;
     residual += w * kappa_3 * kappa_gradient;
     if (tangent == nullptr) continue;

@@ -58,6 +58,12 @@ struct TorsionPoint {
   double smallest_rotation_twist_rate_radpm;  // omega_SR, the part due to the centreline alone
 };
 
+// Gauss points of the torsion energy (fewer when the beam's rule has fewer). Its integrand
+// (alpha_12 / l + omega_SR)^2 is smoother than the bending one: omega_SR varies only with the
+// out-of-plane curvature, and four points are the least Meier, Popp and Wall (2014) found to keep
+// the element's order; the torsion term then costs two thirds of what the beam's six would.
+inline constexpr int kTorsionGaussPoints = 4;
+
 // One two-node element of reference length length_m (see the header comment).
 class TorsionElement {
  public:
@@ -101,6 +107,9 @@ class TorsionElement {
  private:
   BeamElement beam_;
   double torsional_stiffness_Nm2_;
+  // The torsion energy's own Gauss rule and shapes at its points (see kTorsionGaussPoints).
+  GaussRule torsion_rule_;
+  std::array<HermiteBasis, GaussRule::kMaxPoints> torsion_basis_{};
 };
 
 }  // namespace wiresim

@@ -46,22 +46,31 @@ double smallest_rotation_twist_rate_derivatives(const TwistRateInputs& inputs,
   gradient.head<3>() = jacobian * omega_x.head<3>();
   if (hessian == nullptr) return omega;
 
-  TwistRateHessian n_xx = TwistRateHessian::Zero(), d_xx = TwistRateHessian::Zero();
-  n_xx.block<3, 3>(0, 3) = -skew(c);
-  n_xx.block<3, 3>(0, 6) = skew(p);
-  n_xx.block<3, 3>(3, 6) = -skew(a);
-  n_xx.block<3, 3>(3, 0) = n_xx.block<3, 3>(0, 3).transpose();
-  n_xx.block<3, 3>(6, 0) = n_xx.block<3, 3>(0, 6).transpose();
-  n_xx.block<3, 3>(6, 3) = n_xx.block<3, 3>(3, 6).transpose();
-  const Mat3 pp = p * p.transpose();
-  d_xx.block<3, 3>(0, 3) = n * Mat3::Identity() + pp / n;
-  d_xx.block<3, 3>(3, 0) = d_xx.block<3, 3>(0, 3);
-  d_xx.block<3, 3>(3, 3) = 2.0 * Mat3::Identity() + (p * a.transpose() + a * p.transpose()) / n +
-                           a_p * (Mat3::Identity() / n - pp / (n * n * n));
+  // The dense part (outer products of the first derivatives), then the block-sparse second
+  // derivatives of N and D added block by block (N_xx has six non-zero blocks, D_xx three):
+  // forming them as dense 9x9 matrices cost a third of the whole torsion element.
   const double d2 = denominator * denominator;
-  TwistRateHessian h = -n_xx / denominator + (n_x * d_x.transpose() + d_x * n_x.transpose()) / d2 +
-                       (numerator / d2) * d_xx -
-                       (2.0 * numerator / (d2 * denominator)) * (d_x * d_x.transpose());
+  // (n_x d_x^T + d_x n_x^T) / D^2 - 2 N d_x d_x^T / D^3 = u d_x^T + d_x u^T:
+  const TwistRateInputs u = n_x / d2 - (numerator / (d2 * denominator)) * d_x;
+  TwistRateHessian h = u * d_x.transpose();
+  h += h.transpose().eval();
+  // -N_xy / D:
+  const double inv_d = 1.0 / denominator;
+  const Mat3 n_ap = inv_d * skew(c);
+  const Mat3 n_ac = -inv_d * skew(p);
+  const Mat3 n_pc = inv_d * skew(a);
+  const double dd = numerator / d2;
+  const Mat3 pp = p * p.transpose();
+  const Mat3 d_ap = dd * (n * Mat3::Identity() + pp / n);
+  const Mat3 d_pp = dd * (2.0 * Mat3::Identity() + (p * a.transpose() + a * p.transpose()) / n +
+                          a_p * (Mat3::Identity() / n - pp / (n * n * n)));
+  h.block<3, 3>(0, 3) += n_ap + d_ap;
+  h.block<3, 3>(3, 0) += n_ap.transpose() + d_ap;
+  h.block<3, 3>(0, 6) += n_ac;
+  h.block<3, 3>(6, 0) += n_ac.transpose();
+  h.block<3, 3>(3, 6) += n_pc;
+  h.block<3, 3>(6, 3) += n_pc.transpose();
+  h.block<3, 3>(3, 3) += d_pp;
 
   // Chain the a-rows and columns to t.
   const Vec3 g = omega_x.head<3>();
