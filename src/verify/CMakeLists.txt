@@ -6,6 +6,9 @@ wiresim_library(wiresim_verify
     case_b2.cc
     case_cantilever.cc
     case_contact.cc
+    case_t1.cc
+    case_t2.cc
+    case_t4.cc
     elastica.cc
     run_b3.cc
     run_b4.cc

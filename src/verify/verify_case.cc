@@ -13,6 +13,11 @@ const std::vector<VerifyCase>& verify_cases() {
        &verify_b4},
       {"mesh", "cable draped over a tessellated vs an analytic cylinder; sphere balance",
        &verify_mesh},
+      {"t1", "pure torsion: torque GJ phi / L and twist phi, turned past a full turn", &verify_t1},
+      {"t2", "roll-up of the rod with torsion into a full circle: order, twist stays 0",
+       &verify_t2},
+      {"t4", "Greenhill twist buckling: first negative pivot vs tan(mu/2) = mu/2, buckled past it",
+       &verify_t4},
   };
   return cases;
 }

@@ -33,5 +33,8 @@ CaseResult verify_cantilever();
 CaseResult verify_b3();
 CaseResult verify_b4();
 CaseResult verify_mesh();
+CaseResult verify_t1();
+CaseResult verify_t2();
+CaseResult verify_t4();
 
 }  // namespace wiresim

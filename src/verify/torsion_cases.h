@@ -1,0 +1,84 @@
+// The torsion cases t1, t2, t4 of `wiresim verify` (docs/verification.md), exposed for the tests.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "solver/cable_model.h"
+#include "solver/cable_system.h"
+
+namespace wiresim {
+
+// Twist accumulated along the whole rod, the integral of kappa_3 over the reference arc length
+// (rad): the sum of TorsionElement::twist_from_start over the elements. Torsion models only.
+double twist_along(const CableModel& model, const CableSystem& system, const Eigen::VectorXd& u);
+
+// t1, pure torsion: L = 1.3, EI = 1.5, GJ = 0.9, EA = 1e4, 8 elements, both ends clamped with the
+// roll held, the far clamp turned about the axis by phi in steps of at most pi/4.
+struct PureTorsionRow {
+  double phi = 0.0;  // rad
+  int steps = 0;
+  int newton_iterations = 0;
+  bool converged = false;
+  double torque_far_Nm = 0.0;   // reaction torque at the turned clamp
+  double torque_near_Nm = 0.0;  // at the fixed one
+  double torque_exact_Nm = 0.0;  // GJ phi / L
+  double torque_error = 0.0;     // max of both clamps' |T -/+ GJ phi / L| / (GJ phi / L)
+  double twist = 0.0;            // twist_along, rad
+  double twist_error = 0.0;      // |twist - phi| / phi
+};
+PureTorsionRow run_t1(double phi);
+inline constexpr double kT1Tolerance = 1e-10;
+
+// t2, roll-up with torsion: cantilever L = 1, EI = 1, GJ = 0.8, EA = 1e6, clamped at node 0 with
+// the roll held, end moment 2 pi EI / L about e3 in 16 load steps: a full circle.
+struct RollUpRow {
+  int elements = 0;
+  int steps = 0;
+  int newton_iterations = 0;
+  int cutbacks = 0;
+  bool converged = false;
+  double tip_error = 0.0;   // |tip - clamp| / L
+  double max_twist = 0.0;   // max over the nodes of |twist accumulated from node 0|, rad
+  double max_out_of_plane = 0.0;  // max |z| / L
+};
+RollUpRow run_t2(int elements);
+inline constexpr double kT2MinimumOrder = 3.5;  // between 4 and 32 elements
+inline constexpr double kT2TwistTolerance = 1e-9;  // rad: the rod stays planar and untwisted
+
+// t4, Greenhill: L = 1, EI = 1, GJ = 0.7, EA = 1e4, both ends clamped with the roll held, the far
+// end turned by phi. Critical twist phi_cr = mu EI / GJ, tan(mu/2) = mu/2.
+double greenhill_mu();  // 8.98681892...
+struct TwistBucklingRow {
+  int elements = 0;
+  double phi_critical = 0.0;   // measured: first phi with a negative pivot, bisected
+  double phi_reference = 0.0;  // mu EI / GJ
+  double relative_error = 0.0;
+  double bracket_relative = 0.0;  // final bracket width / phi_critical
+  int probes = 0;                 // solved twist states
+  bool converged = false;
+};
+TwistBucklingRow run_t4_critical(int elements);
+inline constexpr double kT4Tolerance = 1e-3;
+inline constexpr double kT4Bracket = 1e-5;
+
+// Past the critical twist: turned to factor * phi_cr with NewtonSettings::stabilise and a small
+// lateral imperfection force at midspan, which is then removed.
+struct BuckledRow {
+  int elements = 0;
+  double factor = 0.0;  // phi / phi_cr
+  bool converged = false;
+  int negative_eigenvalues = -1;      // of the final state, without the imperfection
+  int negative_eigenvalues_straight = -1;  // the straight state at the same twist
+  double max_deflection = 0.0;        // max distance of a node from the axis, / L
+  double torque_Nm = 0.0;             // reaction torque at the turned clamp
+  double torque_straight_Nm = 0.0;    // GJ phi / L
+  double end_force_N = 0.0;           // axial reaction force: the buckled rod is stretched
+  int newton_iterations = 0;
+  int cutbacks = 0;
+};
+BuckledRow run_t4_buckled(int elements, double factor);
+inline constexpr double kT4MinimumDeflection = 0.01;  // times L
+
+}  // namespace wiresim
