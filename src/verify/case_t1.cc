@@ -19,8 +19,8 @@ double twist_along(const CableModel& model, const CableSystem& system, const Eig
   double twist = 0.0;
   for (int e = 0; e < model.elements(); ++e) {
     const ElementReferenceTriads references{system.references()[e], system.references()[e + 1]};
-    twist += model.torsion_element(e).twist_from_start(CableModel::element_dofs(u, e), references,
-                                                       1.0);
+    twist +=
+        model.torsion_element(e).twist_from_start(CableModel::element_dofs(u, e), references, 1.0);
   }
   return twist;
 }
@@ -78,9 +78,9 @@ CaseResult verify_t1() {
   std::string table =
       "t1 pure torsion: L = 1.3, EI = 1.5, GJ = 0.9, EA = 1e4, 8 elements, far clamp turned by "
       "phi\n";
-  table += fmt::format("{:>9} {:>6} {:>7} {:>13} {:>13} {:>13} {:>10} {:>12} {:>10}\n", "phi",
-                       "steps", "iters", "T far", "T near", "GJ phi/L", "T error", "twist",
-                       "tw error");
+  table +=
+      fmt::format("{:>9} {:>6} {:>7} {:>13} {:>13} {:>13} {:>10} {:>12} {:>10}\n", "phi", "steps",
+                  "iters", "T far", "T near", "GJ phi/L", "T error", "twist", "tw error");
   const double pi = std::numbers::pi;
   for (const double phi : {0.4, 2.5, pi + 0.5, 2.0 * pi + 1.0, 4.0 * pi + 0.3}) {
     const PureTorsionRow row = run_t1(phi);

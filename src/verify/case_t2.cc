@@ -5,6 +5,7 @@
 // one held roll defines the twist); the tip is free.
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -16,45 +17,68 @@
 
 namespace wiresim {
 
-RollUpRow run_t2(int elements) {
-  constexpr double kLength = 1.0, kEI = 1.0, kGJ = 0.8, kEA = 1e6;
-  constexpr int kSteps = 16;  // 22.5 degrees of end rotation each
-  const CableModel model(Section::from_stiffness(kEA, kEI, 0.01), kLength, elements, 6,
-                         AxialStrain::kMinimallyConstrained, kGJ);
-  CableSystem system(model);
-  Loads loads;
-  loads.point_moments.push_back({elements, Vec3(0.0, 0.0, 2.0 * std::numbers::pi * kEI / kLength)});
-  NewtonSolver newton(system, NewtonSettings{});
-  StepController stepper(newton, model.dofs());
-  Constraints constraints(model.nodes());
-  constraints.clamp(0, Vec3::Zero(), Vec3::UnitX());
-  constraints.hold_roll(0, Vec3::UnitY());
-  Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
-  system.reset_references(u);
-  const StepSetup setup = [&](double factor, Constraints&) { system.set_loads(loads, factor); };
+namespace {
 
+constexpr double kLength = 1.0, kEI = 1.0, kGJ = 0.8, kEA = 1e6;
+constexpr int kSteps = 16;  // 22.5 degrees of end rotation each
+
+struct RollUp {
+  CableModel model;
+  CableSystem system{model};
+  Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
+  StepOutcome total;
+
+  // torsional_stiffness nullopt: the torsion-free rod of the thesis, for comparison.
+  RollUp(int elements, std::optional<double> torsional_stiffness)
+      : model(Section::from_stiffness(kEA, kEI, 0.01), kLength, elements, 6,
+              AxialStrain::kMinimallyConstrained, torsional_stiffness) {
+    system.reset_references(u);
+    Loads loads;
+    loads.point_moments.push_back(
+        {elements, Vec3(0.0, 0.0, 2.0 * std::numbers::pi * kEI / kLength)});
+    NewtonSolver newton(system, NewtonSettings{});
+    StepController stepper(newton, model.dofs());
+    Constraints constraints(model.nodes());
+    constraints.clamp(0, Vec3::Zero(), Vec3::UnitX());
+    if (model.torsion()) constraints.hold_roll(0, Vec3::UnitY());
+    const StepSetup setup = [&](double factor, Constraints&) { system.set_loads(loads, factor); };
+    total.converged = true;
+    for (int k = 1; k <= kSteps && total.converged; ++k) {
+      const StepOutcome step =
+          stepper.advance(u, double(k - 1) / kSteps, double(k) / kSteps, setup, constraints);
+      total.iterations += step.iterations;
+      total.cutbacks += step.cutbacks;
+      total.converged = step.converged;
+    }
+  }
+
+  [[nodiscard]] Vec3 tip() const { return u.segment<3>(position_dof(model.elements())); }
+};
+
+}  // namespace
+
+RollUpRow run_t2(int elements) {
+  const RollUp rod(elements, kGJ);
+  const RollUp torsion_free(elements, std::nullopt);
   RollUpRow row;
   row.elements = elements;
   row.steps = kSteps;
-  row.converged = true;
-  for (int k = 1; k <= kSteps && row.converged; ++k) {
-    const StepOutcome step =
-        stepper.advance(u, double(k - 1) / kSteps, double(k) / kSteps, setup, constraints);
-    row.newton_iterations += step.iterations;
-    row.cutbacks += step.cutbacks;
-    row.converged = step.converged;
-  }
-  row.tip_error = u.segment<3>(position_dof(elements)).norm() / kLength;
+  row.newton_iterations = rod.total.iterations;
+  row.cutbacks = rod.total.cutbacks;
+  row.converged = rod.total.converged && torsion_free.total.converged;
+  row.tip_error = rod.tip().norm() / kLength;
+  row.difference_torsion_free = (rod.tip() - torsion_free.tip()).norm() / kLength;
   double twist = 0.0;  // accumulated from the clamp
   for (int e = 0; e < elements; ++e) {
-    const ElementReferenceTriads references{system.references()[e], system.references()[e + 1]};
-    twist += model.torsion_element(e).twist_from_start(CableModel::element_dofs(u, e), references,
-                                                       1.0);
+    const ElementReferenceTriads references{rod.system.references()[e],
+                                            rod.system.references()[e + 1]};
+    twist += rod.model.torsion_element(e).twist_from_start(CableModel::element_dofs(rod.u, e),
+                                                           references, 1.0);
     row.max_twist = std::max(row.max_twist, std::abs(twist));
   }
   for (int i = 0; i <= elements; ++i) {
     row.max_out_of_plane =
-        std::max(row.max_out_of_plane, std::abs(u[position_dof(i, 2)]) / kLength);
+        std::max(row.max_out_of_plane, std::abs(rod.u[position_dof(i, 2)]) / kLength);
   }
   return row;
 }
@@ -65,14 +89,15 @@ CaseResult verify_t2() {
   std::string table =
       "t2 roll-up with torsion: cantilever L = 1, EI = 1, GJ = 0.8, EA = 1e6, end moment "
       "2 pi EI/L -> full circle\n";
-  table += fmt::format("{:>9} {:>6} {:>7} {:>9} {:>14} {:>7} {:>11} {:>11}\n", "elements",
+  table += fmt::format("{:>9} {:>6} {:>7} {:>9} {:>14} {:>7} {:>11} {:>11} {:>13}\n", "elements",
                        "steps", "iters", "cutbacks", "|tip-clamp|/L", "order", "max twist",
-                       "max |z|/L");
+                       "max |z|/L", "vs GJ-free/L");
   double previous = 0.0, error_4 = 0.0, error_32 = 0.0;
   for (int elements = 4; elements <= 32; elements *= 2) {
     const RollUpRow row = run_t2(elements);
     const bool ok = row.converged && row.max_twist <= kT2TwistTolerance &&
-                    row.max_out_of_plane <= kT2TwistTolerance;
+                    row.max_out_of_plane <= kT2TwistTolerance &&
+                    row.difference_torsion_free <= kT2TwistTolerance;
     result.passed = result.passed && ok;
     if (elements == 4) error_4 = row.tip_error;
     if (elements == 32) error_32 = row.tip_error;
@@ -86,10 +111,12 @@ CaseResult verify_t2() {
                     {"converged", row.converged},
                     {"tip_error", row.tip_error},
                     {"max_twist", row.max_twist},
-                    {"max_out_of_plane", row.max_out_of_plane}});
-    table += fmt::format("{:>9} {:>6} {:>7} {:>9} {:>14.3e} {:>7} {:>11.1e} {:>11.1e}{}\n",
-                         elements, row.steps, row.newton_iterations, row.cutbacks, row.tip_error,
-                         order, row.max_twist, row.max_out_of_plane, ok ? "" : "  FAIL");
+                    {"max_out_of_plane", row.max_out_of_plane},
+                    {"difference_torsion_free", row.difference_torsion_free}});
+    table += fmt::format(
+        "{:>9} {:>6} {:>7} {:>9} {:>14.3e} {:>7} {:>11.1e} {:>11.1e} {:>13.1e}{}\n", elements,
+        row.steps, row.newton_iterations, row.cutbacks, row.tip_error, order, row.max_twist,
+        row.max_out_of_plane, row.difference_torsion_free, ok ? "" : "  FAIL");
   }
   const double order = std::log(error_4 / error_32) / std::log(8.0);
   const bool order_ok = order >= kT2MinimumOrder;

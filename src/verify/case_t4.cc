@@ -67,7 +67,8 @@ struct TwistedRod {
       c.clamp(elements, Vec3(kLength, 0.0, 0.0), Vec3::UnitX());
       c.hold_roll(elements, rotation_about(Vec3::UnitX(), phi) * Vec3::UnitY());
     };
-    const int steps = std::max(1, static_cast<int>(std::ceil((phi_to - phi_from) / kMaxTurnPerStep)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((phi_to - phi_from) / kMaxTurnPerStep)));
     for (int k = 1; k <= steps; ++k) {
       const double a = phi_from + (phi_to - phi_from) * (k - 1) / steps;
       const double b = phi_from + (phi_to - phi_from) * k / steps;
@@ -126,6 +127,7 @@ TwistBucklingRow run_t4_critical(int elements) {
       if (!rod.turn(phi - kMaxTurnPerStep, phi)) return row;
       if (rod.negative_eigenvalues != 0) {
         unstable = phi;
+        row.negative_eigenvalues_past = rod.negative_eigenvalues;
         break;
       }
       stable = phi;
@@ -138,6 +140,7 @@ TwistBucklingRow run_t4_critical(int elements) {
     const int negative = straight_negative_eigenvalues(elements, mid);
     ++row.probes;
     if (negative < 0) return row;
+    if (negative > 0) row.negative_eigenvalues_past = negative;
     (negative == 0 ? stable : unstable) = mid;
   }
   row.converged = true;
@@ -155,7 +158,8 @@ BuckledRow run_t4_buckled(int elements, double factor) {
   TwistedRod rod(elements, true);
   // The imperfection: 1e-4 EI / L^2 along y at midspan, enough to pick a buckling direction.
   Loads imperfection;
-  imperfection.point_forces.push_back({elements / 2, Vec3(0.0, 1e-4 * kEI / (kLength * kLength), 0.0)});
+  imperfection.point_forces.push_back(
+      {elements / 2, Vec3(0.0, 1e-4 * kEI / (kLength * kLength), 0.0)});
   rod.system.set_loads(imperfection, 1.0);
   if (!rod.turn(0.0, phi)) return row;
   // Without the imperfection: the buckled shape of the perfect rod.
@@ -182,10 +186,13 @@ CaseResult verify_t4() {
       "t4 Greenhill twist buckling: L = 1, EI = 1, GJ = 0.7, EA = 1e4, both ends clamped; "
       "phi_cr = mu EI/GJ = {:.8f} (mu = {:.8f})\n",
       mu * kEI / kGJ, mu);
-  table += fmt::format("{:>9} {:>14} {:>10} {:>10} {:>7}\n", "elements", "phi_cr found",
-                       "rel error", "bracket", "probes");
+  table += fmt::format("{:>9} {:>14} {:>10} {:>10} {:>7} {:>11}\n", "elements", "phi_cr found",
+                       "rel error", "bracket", "probes", "neg pivots");
+  double error_16 = 0.0, error_32 = 0.0;
   for (const int elements : {8, 16, 32}) {
     const TwistBucklingRow row = run_t4_critical(elements);
+    if (elements == 16) error_16 = row.relative_error;
+    if (elements == 32) error_32 = row.relative_error;
     // 8 elements is printed to show the convergence; the bound is on the finer meshes.
     const bool bounded = elements >= 16;
     const bool ok = row.converged && (!bounded || row.relative_error <= kT4Tolerance);
@@ -197,11 +204,16 @@ CaseResult verify_t4() {
                     {"bounded", bounded},
                     {"bracket_relative", row.bracket_relative},
                     {"probes", row.probes},
+                    {"negative_eigenvalues_past", row.negative_eigenvalues_past},
                     {"converged", row.converged}});
-    table += fmt::format("{:>9} {:>14.8f} {:>10.2e} {:>10.1e} {:>7}{}\n", elements,
+    table += fmt::format("{:>9} {:>14.8f} {:>10.2e} {:>10.1e} {:>7} {:>11}{}\n", elements,
                          row.phi_critical, row.relative_error, row.bracket_relative, row.probes,
+                         row.negative_eigenvalues_past,
                          ok ? (bounded ? "" : "  (not bounded)") : "  FAIL");
   }
+  // The element's order for the critical twist (printed, not bounded: the bound is on the error).
+  const double order = std::log2(error_16 / error_32);
+  table += fmt::format("observed order of phi_cr between 16 and 32 elements: {:.2f}\n", order);
   const BuckledRow buckled = run_t4_buckled(16, 1.2);
   const bool buckled_ok = buckled.converged && buckled.negative_eigenvalues == 0 &&
                           buckled.negative_eigenvalues_straight > 0 &&
@@ -209,15 +221,16 @@ CaseResult verify_t4() {
   result.passed = result.passed && buckled_ok;
   table += fmt::format(
       "past it, 16 elements, phi = {:.1f} phi_cr, stabilised Newton: converged {}, negative "
-      "pivots {} (straight branch: {}), max deflection {:.4f} L (required >= {:.2f}), torque "
+      "pivots {} (straight branch: {}), max deflection {:.4f} L (required >= {:.3f}), torque "
       "{:.5f} (straight {:.5f}), axial end force {:.4f}, {} iterations, {} cutbacks{}\n",
       buckled.factor, buckled.converged, buckled.negative_eigenvalues,
       buckled.negative_eigenvalues_straight, buckled.max_deflection, kT4MinimumDeflection,
-      buckled.torque_Nm, buckled.torque_straight_Nm, buckled.end_force_N,
-      buckled.newton_iterations, buckled.cutbacks, buckled_ok ? "" : "  FAIL");
+      buckled.torque_Nm, buckled.torque_straight_Nm, buckled.end_force_N, buckled.newton_iterations,
+      buckled.cutbacks, buckled_ok ? "" : "  FAIL");
   result.json = {{"case", "t4"},
                  {"rows", rows},
                  {"mu", mu},
+                 {"order", order},
                  {"tolerance", kT4Tolerance},
                  {"buckled",
                   {{"elements", buckled.elements},

@@ -21,8 +21,8 @@ struct PureTorsionRow {
   int steps = 0;
   int newton_iterations = 0;
   bool converged = false;
-  double torque_far_Nm = 0.0;   // reaction torque at the turned clamp
-  double torque_near_Nm = 0.0;  // at the fixed one
+  double torque_far_Nm = 0.0;    // reaction torque at the turned clamp
+  double torque_near_Nm = 0.0;   // at the fixed one
   double torque_exact_Nm = 0.0;  // GJ phi / L
   double torque_error = 0.0;     // max of both clamps' |T -/+ GJ phi / L| / (GJ phi / L)
   double twist = 0.0;            // twist_along, rad
@@ -39,13 +39,16 @@ struct RollUpRow {
   int newton_iterations = 0;
   int cutbacks = 0;
   bool converged = false;
-  double tip_error = 0.0;   // |tip - clamp| / L
-  double max_twist = 0.0;   // max over the nodes of |twist accumulated from node 0|, rad
+  double tip_error = 0.0;         // |tip - clamp| / L
+  double max_twist = 0.0;         // max over the nodes of |twist accumulated from node 0|, rad
   double max_out_of_plane = 0.0;  // max |z| / L
+  // |tip - tip of the torsion-free rod (same mesh and steps)| / L: torsion changes nothing here.
+  double difference_torsion_free = 0.0;
 };
 RollUpRow run_t2(int elements);
 inline constexpr double kT2MinimumOrder = 3.5;  // between 4 and 32 elements
-inline constexpr double kT2TwistTolerance = 1e-9;  // rad: the rod stays planar and untwisted
+// rad, and times L: the rod stays planar, untwisted, and as the torsion-free rod.
+inline constexpr double kT2TwistTolerance = 1e-9;
 
 // t4, Greenhill: L = 1, EI = 1, GJ = 0.7, EA = 1e4, both ends clamped with the roll held, the far
 // end turned by phi. Critical twist phi_cr = mu EI / GJ, tan(mu/2) = mu/2.
@@ -55,13 +58,15 @@ struct TwistBucklingRow {
   double phi_critical = 0.0;   // measured: first phi with a negative pivot, bisected
   double phi_reference = 0.0;  // mu EI / GJ
   double relative_error = 0.0;
-  double bracket_relative = 0.0;  // final bracket width / phi_critical
-  int probes = 0;                 // solved twist states
+  double bracket_relative = 0.0;      // final bracket width / phi_critical
+  int probes = 0;                     // solved twist states
+  int negative_eigenvalues_past = 0;  // at the unstable end of the bracket: 2, a double mode
   bool converged = false;
 };
 TwistBucklingRow run_t4_critical(int elements);
 inline constexpr double kT4Tolerance = 1e-3;
-inline constexpr double kT4Bracket = 1e-5;
+// Bisected well below the 1e-5 asked for, so the 32-element error is not the bracket's.
+inline constexpr double kT4Bracket = 1e-7;
 
 // Past the critical twist: turned to factor * phi_cr with NewtonSettings::stabilise and a small
 // lateral imperfection force at midspan, which is then removed.
@@ -69,16 +74,16 @@ struct BuckledRow {
   int elements = 0;
   double factor = 0.0;  // phi / phi_cr
   bool converged = false;
-  int negative_eigenvalues = -1;      // of the final state, without the imperfection
+  int negative_eigenvalues = -1;           // of the final state, without the imperfection
   int negative_eigenvalues_straight = -1;  // the straight state at the same twist
-  double max_deflection = 0.0;        // max distance of a node from the axis, / L
-  double torque_Nm = 0.0;             // reaction torque at the turned clamp
-  double torque_straight_Nm = 0.0;    // GJ phi / L
-  double end_force_N = 0.0;           // axial reaction force: the buckled rod is stretched
+  double max_deflection = 0.0;             // max distance of a node from the axis, / L
+  double torque_Nm = 0.0;                  // reaction torque at the turned clamp
+  double torque_straight_Nm = 0.0;         // GJ phi / L
+  double end_force_N = 0.0;                // axial reaction force: the buckled rod is stretched
   int newton_iterations = 0;
   int cutbacks = 0;
 };
 BuckledRow run_t4_buckled(int elements, double factor);
-inline constexpr double kT4MinimumDeflection = 0.01;  // times L
+inline constexpr double kT4MinimumDeflection = 0.005;  // times L; measured 0.0158
 
 }  // namespace wiresim

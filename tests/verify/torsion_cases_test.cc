@@ -1,11 +1,12 @@
 // The torsion verification cases t1, t2, t4 (docs/verification.md): the measured numbers meet
 // their bounds.
+#include "verify/torsion_cases.h"
+
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
-#include "verify/torsion_cases.h"
 #include "verify/verify_case.h"
 
 namespace wiresim {
