@@ -89,13 +89,14 @@ CaseResult verify_t2() {
   std::string table =
       "t2 roll-up with torsion: cantilever L = 1, EI = 1, GJ = 0.8, EA = 1e6, end moment "
       "2 pi EI/L -> full circle\n";
-  table += fmt::format("{:>9} {:>6} {:>7} {:>9} {:>14} {:>7} {:>11} {:>11} {:>13}\n", "elements",
-                       "steps", "iters", "cutbacks", "|tip-clamp|/L", "order", "max twist",
-                       "max |z|/L", "vs GJ-free/L");
+  table += fmt::format("{:>9} {:>6} {:>7} {:>9} {:>14} {:>9} {:>7} {:>11} {:>11} {:>13}\n",
+                       "elements", "steps", "iters", "cutbacks", "|tip-clamp|/L", "bound", "order",
+                       "max twist", "max |z|/L", "vs GJ-free/L");
   double previous = 0.0, error_4 = 0.0, error_32 = 0.0;
   for (int elements = 4; elements <= 32; elements *= 2) {
     const RollUpRow row = run_t2(elements);
-    const bool ok = row.converged && row.max_twist <= kT2TwistTolerance &&
+    const double bound = kT2ErrorConstant / std::pow(double(elements), 4);
+    const bool ok = row.converged && row.tip_error <= bound && row.max_twist <= kT2TwistTolerance &&
                     row.max_out_of_plane <= kT2TwistTolerance &&
                     row.difference_torsion_free <= kT2TwistTolerance;
     result.passed = result.passed && ok;
@@ -110,13 +111,14 @@ CaseResult verify_t2() {
                     {"cutbacks", row.cutbacks},
                     {"converged", row.converged},
                     {"tip_error", row.tip_error},
+                    {"bound", bound},
                     {"max_twist", row.max_twist},
                     {"max_out_of_plane", row.max_out_of_plane},
                     {"difference_torsion_free", row.difference_torsion_free}});
     table += fmt::format(
-        "{:>9} {:>6} {:>7} {:>9} {:>14.3e} {:>7} {:>11.1e} {:>11.1e} {:>13.1e}{}\n", elements,
-        row.steps, row.newton_iterations, row.cutbacks, row.tip_error, order, row.max_twist,
-        row.max_out_of_plane, row.difference_torsion_free, ok ? "" : "  FAIL");
+        "{:>9} {:>6} {:>7} {:>9} {:>14.3e} {:>9.1e} {:>7} {:>11.1e} {:>11.1e} {:>13.1e}{}\n",
+        elements, row.steps, row.newton_iterations, row.cutbacks, row.tip_error, bound, order,
+        row.max_twist, row.max_out_of_plane, row.difference_torsion_free, ok ? "" : "  FAIL");
   }
   const double order = std::log(error_4 / error_32) / std::log(8.0);
   const bool order_ok = order >= kT2MinimumOrder;

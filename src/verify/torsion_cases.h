@@ -47,6 +47,9 @@ struct RollUpRow {
 };
 RollUpRow run_t2(int elements);
 inline constexpr double kT2MinimumOrder = 3.5;  // between 4 and 32 elements
+// Bound on |tip - clamp| / L of n elements: kT2ErrorConstant / n^4, twice the C of C / n^4 seen
+// (4.7 ... 6.5 for 4 ... 32 elements).
+inline constexpr double kT2ErrorConstant = 13.0;
 // rad, and times L: the rod stays planar, untwisted, and as the torsion-free rod.
 inline constexpr double kT2TwistTolerance = 1e-9;
 

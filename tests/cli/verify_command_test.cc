@@ -41,10 +41,18 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
       EXPECT_EQ(row["tip"].size(), 3u);
       EXPECT_EQ(row["reference_tip"].size(), 3u);
       EXPECT_TRUE(row.contains("load"));
+    } else if (name == "t1") {
+      EXPECT_TRUE(row.contains("phi") && row.contains("torque_far") && row.contains("twist"));
+    } else if (name == "t2") {
+      EXPECT_TRUE(row.contains("elements") && row.contains("tip_error"));
+      EXPECT_TRUE(j.contains("order"));
+    } else if (name == "t4") {
+      EXPECT_TRUE(row.contains("elements") && row.contains("phi_critical"));
+      EXPECT_EQ(j["buckled"]["negative_eigenvalues"].get<int>(), 0);
     }
     ++cases;
   }
-  EXPECT_GE(cases, 3);
+  EXPECT_GE(cases, 9);
 }
 
 TEST(VerifyCommand, UnknownCaseIsBadInput) {

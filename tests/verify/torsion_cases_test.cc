@@ -33,6 +33,8 @@ TEST(T2, RollUpIntoAFullCircle) {
   ASSERT_EQ(result.json["rows"].size(), 4u);
   for (const auto& row : result.json["rows"]) {
     EXPECT_TRUE(row["converged"].get<bool>());
+    EXPECT_LE(row["tip_error"].get<double>(), row["bound"].get<double>()) << row["elements"];
+    EXPECT_LE(row["difference_torsion_free"].get<double>(), kT2TwistTolerance);
     EXPECT_LE(row["max_twist"].get<double>(), kT2TwistTolerance);
     EXPECT_LE(row["max_out_of_plane"].get<double>(), kT2TwistTolerance);
   }
