@@ -15,6 +15,9 @@
 
 namespace wiresim {
 
+namespace {
+
+// The twist from the first clamp to the second: the integral of kappa_3 along the rod (rad).
 double twist_along(const CableModel& model, const CableSystem& system, const Eigen::VectorXd& u) {
   double twist = 0.0;
   for (int e = 0; e < model.elements(); ++e) {
@@ -24,6 +27,8 @@ double twist_along(const CableModel& model, const CableSystem& system, const Eig
   }
   return twist;
 }
+
+}  // namespace
 
 PureTorsionRow run_t1(double phi) {
   constexpr double kLength = 1.3, kEI = 1.5, kGJ = 0.9, kEA = 1e4;

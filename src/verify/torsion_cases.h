@@ -1,18 +1,7 @@
 // The torsion cases t1, t2, t4 of `wiresim verify` (docs/verification.md), exposed for the tests.
 #pragma once
 
-#include <vector>
-
-#include <Eigen/Core>
-
-#include "solver/cable_model.h"
-#include "solver/cable_system.h"
-
 namespace wiresim {
-
-// Twist accumulated along the whole rod, the integral of kappa_3 over the reference arc length
-// (rad): the sum of TorsionElement::twist_from_start over the elements. Torsion models only.
-double twist_along(const CableModel& model, const CableSystem& system, const Eigen::VectorXd& u);
 
 // t1, pure torsion: L = 1.3, EI = 1.5, GJ = 0.9, EA = 1e4, 8 elements, both ends clamped with the
 // roll held, the far clamp turned about the axis by phi in steps of at most pi/4.
