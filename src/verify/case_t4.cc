@@ -160,15 +160,15 @@ BuckledRow run_t4_buckled(int elements, double factor) {
   Loads imperfection;
   imperfection.point_forces.push_back(
       {elements / 2, Vec3(0.0, 1e-4 * kEI / (kLength * kLength), 0.0)});
+  // It stays on: the buckled shape of the perfect rod may turn freely about the axis (turning the
+  // whole shape about it and rolling every section back by the same angle changes no energy and
+  // meets both clamps), a zero eigenvalue whose sign round-off decides. The small load fixes the
+  // shape's direction, so "stable" means what it should.
   rod.system.set_loads(imperfection, 1.0);
-  if (!rod.turn(0.0, phi)) return row;
-  // Without the imperfection: the buckled shape of the perfect rod.
-  rod.system.set_loads(imperfection, 0.0);
-  const NewtonReport report = rod.newton.solve(rod.u, rod.constraints);
-  row.converged = report.converged();
-  row.newton_iterations = rod.iterations + report.iterations;
+  row.converged = rod.turn(0.0, phi);
+  row.newton_iterations = rod.iterations;
   row.cutbacks = rod.cutbacks;
-  row.negative_eigenvalues = report.negative_eigenvalues;
+  row.negative_eigenvalues = rod.negative_eigenvalues;
   row.max_deflection = rod.max_deflection();
   const NodeReaction far = rod.far_reaction();
   row.torque_Nm = far.torque_Nm;
