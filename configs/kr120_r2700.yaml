@@ -66,6 +66,10 @@ cables:
     radius: 20               # [T] 0.02 m
     youngs_modulus: 1.0e7    # Pa (SI whatever `units` says): EI = 1.26 N m^2, EA = 1.26e4 N
     weight_per_length: 57    # N/m [T] (5.81 kg/m, docs/robots.md 1.7)
+    # Torsion [C] (the thesis' rod is torsion-free; `model: torsion_free` gives it back):
+    # GJ = EI / (1 + nu) = 0.84 N m^2 with nu = 0.5, the elastomer-jacketed bundle's default.
+    model: torsion
+    poisson_ratio: 0.5
     attachments:
       # [T] table 6.3: 100 mm before A3 on the upper arm, pointing back to A2.
       - {name: upper_arm_clamp, link: 2, position: [1050, 0, 82.2], tangent: [-1, 0, 0]}
@@ -109,6 +113,9 @@ limits:
   max_contact_force: 500     # N/m, line force on a link
   max_clamp_force: 300       # N; the whole cable weighs 228 N
   max_tautness: 0.95         # chord / cable length between neighbouring clamps
+  # Robot cables are rated for a torsion of +-180 deg/m (igus CFROBOT) to +-360 deg/m (Lapp
+  # OELFLEX ROBOT, Helukabel ROBOFLEX), docs/robots.md 1.7: the stricter one [C].
+  max_twist_rate: 180        # deg/m (the job's angle unit per metre)
 
 render:
   enabled: true
