@@ -64,6 +64,11 @@ Cells table_cells(const LimitCheck& c) {
 // "worst", and for the stress what it measures: since the rod with torsion it combines normal
 // and shear stress, which a reader of "max_stress" would not guess. After the limit's key, so
 // that lines keep the form "<cable> <limit>: worst ..." that scripts look for.
+// A check's value as sentences and tables show it: in the unit the job writes the limit in.
+std::string shown(const LimitCheck& c, double si_value) {
+  return fmt_value(si_value * c.display_scale, c.display_unit.empty() ? c.unit : c.display_unit);
+}
+
 std::string worst_label(const LimitCheck& c) {
   return c.limit == "max_stress" ? "worst combined (von Mises) stress" : "worst";
 }
@@ -79,21 +84,21 @@ Report make_report(const Job& job, const RunResult& result) {
 std::string describe(const LimitCheck& c) {
   if (c.status == CheckStatus::kNotEvaluated) {
     std::string text = fmt::format("not evaluated cable '{}' {} (limit {}): {}", c.cable, c.limit,
-                                   fmt_value(c.limit_value, c.unit), c.reason);
+                                   shown(c, c.limit_value), c.reason);
     if (c.step >= 0) {
       text += fmt::format(
           "; over the converged steps the {} is {} at step {}, t = {:.3f} s, "
           "s = {:.3f} m",
-          worst_label(c), fmt_value(c.worst_value, c.unit), c.step, c.time_s, c.s_m);
+          worst_label(c), shown(c, c.worst_value), c.step, c.time_s, c.s_m);
       if (!c.where.empty()) text += fmt::format(" ({})", c.where);
     }
     return text;
   }
   const bool passed = c.passed();
   std::string text = fmt::format("{} cable '{}' {}: {} {} {} limit {}", status_label(c.status),
-                                 c.cable, c.limit, worst_label(c), fmt_value(c.worst_value, c.unit),
+                                 c.cable, c.limit, worst_label(c), shown(c, c.worst_value),
                                  c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
-                                 fmt_value(c.limit_value, c.unit));
+                                 shown(c, c.limit_value));
   if (c.step >= 0) {
     text += fmt::format(" at step {}, t = {:.3f} s, s = {:.3f} m", c.step, c.time_s, c.s_m);
   }
@@ -203,7 +208,7 @@ std::string report_markdown(const Report& report) {
     md +=
         fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                     c.status == CheckStatus::kFailed ? "**FAIL**" : status_label(c.status), c.cable,
-                    c.limit, fmt_value(c.worst_value, c.unit), fmt_value(c.limit_value, c.unit),
+                    c.limit, shown(c, c.worst_value), shown(c, c.limit_value),
                     cells.margin, cells.step, cells.time, cells.s, c.where, cells.note);
   }
   md += fmt::format(
@@ -300,8 +305,8 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
         "<tr><td class='{}'>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td style='text-align:left'>{}</td></tr>\n",
-        css, status_label(c.status), xml_escape(c.cable), c.limit, fmt_value(c.worst_value, c.unit),
-        fmt_value(c.limit_value, c.unit), cells.margin, cells.step, cells.time, cells.s,
+        css, status_label(c.status), xml_escape(c.cable), c.limit, shown(c, c.worst_value),
+        shown(c, c.limit_value), cells.margin, cells.step, cells.time, cells.s,
         xml_escape(c.where), xml_escape(cells.note));
   }
   html += "</table>\n";

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 #include <fmt/format.h>
@@ -126,6 +127,10 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
     // section torque is the attachment's torque); a clamp's torque is not checked twice.
     const size_t first_twist = out.size();
     add("max_twist_rate", "rad/m", l.max_twist_rate_radpm, &CableStepMetrics::max_twist_rate_radpm);
+    if (job.angles_in_degrees && out.size() > first_twist) {
+      out[first_twist].display_unit = "deg/m";
+      out[first_twist].display_scale = 180.0 / std::numbers::pi;
+    }
     add("max_torque", "N m", l.max_torque_Nm, &CableStepMetrics::max_torque_Nm);
     // The torsion-free model computes no twist: its zeros would read as a pass.
     if (job.cables[i].model == CableModelKind::kTorsionFree) {

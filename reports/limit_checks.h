@@ -36,6 +36,10 @@ struct LimitCheck {
   double time_s = 0.0;
   double s_m = 0.0;   // where along the cable
   std::string where;  // body or attachment, when it applies
+  // How sentences show the values (the JSON keeps SI): the unit the job file writes this limit
+  // in and the factor from SI to it, e.g. deg/m for a twist rate in a job in degrees.
+  std::string display_unit;  // empty: unit
+  double display_scale = 1.0;
 
   [[nodiscard]] bool passed() const { return status == CheckStatus::kPassed; }
   [[nodiscard]] bool is_minimum() const { return limit.rfind("min_", 0) == 0; }
