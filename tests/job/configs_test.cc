@@ -1,5 +1,6 @@
 // The example jobs in configs/ load, and their numbers arrive in SI as the files and the data
 // document (docs/robots.md) state them.
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <numbers>
@@ -159,8 +160,11 @@ TEST(JobConfigs, Kr120ReachIsCheckedWithTheRobotAtTheFirstWaypoint) {
                                       "position: [79, -300, 0]", "position: [-119, -300, 0]");
   const std::vector<JobDiagnostic> errors = test::job_errors(yaml, "kr120.yaml");
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].mark.line, 80);
-  EXPECT_EQ(errors[0].mark.column, 91);
+  // At the value of that `s`, wherever the line sits in the file.
+  const size_t value = yaml.find("s: 200}") + 3;
+  const size_t line_start = yaml.rfind('\n', value) + 1;
+  EXPECT_EQ(errors[0].mark.line, 1 + std::count(yaml.begin(), yaml.begin() + value, '\n'));
+  EXPECT_EQ(errors[0].mark.column, static_cast<int>(value - line_start) + 1);
   EXPECT_EQ(errors[0].mark.key_path, "cables[0].attachments[1].s");
   EXPECT_EQ(errors[0].message,
             "the cable between 'upper_arm_clamp' (s = 0 mm) and 'forearm_clamp' (s = 200 mm) is "
