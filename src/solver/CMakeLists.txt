@@ -5,6 +5,7 @@ wiresim_library(wiresim_solver
     cable_model.cc
     cable_system.cc
     constraints.cc
+    triad_moment.cc
     newton.cc
     step_control.cc
   DEPS

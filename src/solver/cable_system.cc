@@ -1,11 +1,13 @@
 #include "solver/cable_system.h"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
 #include "beam/dof_layout.h"
 #include "contact/penalty_contact.h"
+#include "solver/triad_moment.h"
 
 namespace wiresim {
 namespace {
@@ -46,7 +48,8 @@ CableSystem::CableSystem(const CableModel& model)
     : model_(model),
       dead_load_(Eigen::VectorXd::Zero(model.dofs())),
       references_(static_cast<size_t>(model.nodes()), ReferenceTriad{Vec3::UnitX(), Vec3::UnitY()}),
-      saved_references_(references_) {}
+      saved_references_(references_),
+      initial_triads_(static_cast<size_t>(model.nodes()), Mat3::Identity()) {}
 
 double CableSystem::decoupled_twist_stiffness() const {
   return model_.section().bending_stiffness_Nm2 / model_.mean_element_length();
@@ -63,8 +66,11 @@ void CableSystem::reset_references(Eigen::VectorXd& u) {
     }
     references_[i] = {unit, director};
     u[twist_dof(i)] = 0.0;
+    initial_triads_[i] = triad_matrix(references_[i]);
   }
   saved_references_ = references_;
+  moment_angles_.assign(moment_angles_.size(), std::numeric_limits<double>::quiet_NaN());
+  saved_moment_angles_ = moment_angles_;
 }
 
 void CableSystem::update_references(const Eigen::VectorXd& u) {
@@ -72,6 +78,14 @@ void CableSystem::update_references(const Eigen::VectorXd& u) {
   for (int i = 0; i < model_.nodes(); ++i) {
     references_[i] = transported_reference(u.segment<3>(tangent_dof(i)), references_[i]);
   }
+  for (size_t k = 0; k < moment_angles_.size(); ++k) moment_angles_[k] = moment_angle(u, k);
+}
+
+double CableSystem::moment_angle(const Eigen::VectorXd& u, size_t k) const {
+  const int node = unscaled_moments_[k].node;
+  const Mat3 rotation = nodal_triad(u, node) * initial_triads_[node].transpose();
+  const double psi = twist_angle_about<double>(rotation, moment_axes_[k]);
+  return std::isnan(moment_angles_[k]) ? psi : unwrapped_near(psi, moment_angles_[k]);
 }
 
 Mat3 CableSystem::nodal_triad(const Eigen::VectorXd& u, int node) const {
@@ -101,6 +115,29 @@ void CableSystem::set_loads(const Loads& loads, double factor) {
   }
   moments_ = loads.point_moments;
   for (PointMoment& m : moments_) m.moment_Nm *= factor;
+  // Triad law: same nodes and directions keep the tracked angles.
+  bool same = loads.point_moments.size() == unscaled_moments_.size();
+  for (size_t k = 0; same && k < unscaled_moments_.size(); ++k) {
+    const PointMoment& now = loads.point_moments[k];
+    const PointMoment& before = unscaled_moments_[k];
+    same = now.node == before.node &&
+           now.moment_Nm.cross(before.moment_Nm).norm() <=
+               1e-14 * now.moment_Nm.norm() * before.moment_Nm.norm() &&
+           now.moment_Nm.dot(before.moment_Nm) >= 0.0;
+  }
+  if (!same) {
+    unscaled_moments_ = loads.point_moments;
+    moment_axes_.clear();
+    for (const PointMoment& m : unscaled_moments_) {
+      const double size = m.moment_Nm.norm();
+      moment_axes_.push_back(size > 0.0 ? Vec3(m.moment_Nm / size) : Vec3::UnitX());
+    }
+    moment_angles_.assign(unscaled_moments_.size(), std::numeric_limits<double>::quiet_NaN());
+    saved_moment_angles_ = moment_angles_;
+  }
+  moment_sizes_.clear();
+  for (const PointMoment& m : loads.point_moments)
+    moment_sizes_.push_back(factor * m.moment_Nm.norm());
 }
 
 void CableSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& residual,
@@ -130,6 +167,20 @@ void CableSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& residual,
       if (tangent != nullptr) tangent->add(twist_dof(i), twist_dof(i), stiffness);
     }
   }
+  if (torsion) {
+    for (size_t k = 0; k < moment_sizes_.size(); ++k) {
+      if (moment_sizes_[k] == 0.0) continue;
+      const int node = unscaled_moments_[k].node;
+      const int t0 = tangent_dof(node);
+      const TriadMomentAngle a =
+          triad_moment_angle(u.segment<3>(t0), u[twist_dof(node)], references_[node],
+                             initial_triads_[node], moment_axes_[k], tangent != nullptr);
+      residual.segment<3>(t0) -= moment_sizes_[k] * a.gradient.head<3>();
+      residual[twist_dof(node)] -= moment_sizes_[k] * a.gradient[3];
+      if (tangent != nullptr) tangent->add_block(t0, (-moment_sizes_[k] * a.hessian).eval());
+    }
+    return;
+  }
   for (const PointMoment& m : moments_) {
     const double magnitude = m.moment_Nm.norm();
     if (magnitude == 0.0) continue;
@@ -154,6 +205,12 @@ double CableSystem::energy(const Eigen::VectorXd& u) const {
       total += 0.5 * stiffness * u[twist_dof(i)] * u[twist_dof(i)];
   }
   if (contact_ != nullptr) total += contact_->energy(u);
+  if (model_.torsion()) {
+    for (size_t k = 0; k < moment_sizes_.size(); ++k) {
+      if (moment_sizes_[k] != 0.0) total -= moment_sizes_[k] * moment_angle(u, k);
+    }
+    return total;
+  }
   for (const PointMoment& m : moments_) {
     const double magnitude = m.moment_Nm.norm();
     if (magnitude == 0.0) continue;

@@ -26,6 +26,15 @@ class PenaltyContact;
 // restore_references). For the torsion-free model the twist rows are decoupled: a spring
 // EI / h alpha^2 / 2 per node that holds every twist DOF at 0 (where the states start), so they
 // never move and change none of the other rows.
+//
+// Point moments: the torsion-free model keeps the tangent law of solver/loads.h. The torsion model
+// applies the triad law of solver/triad_moment.h: potential -|M| psi, psi the twist about the
+// moment's axis of Lambda Lambda_0^T, Lambda_0 the node's triad in the state given to
+// reset_references (the identity before the first call), i.e. the moment is exactly M in the
+// start state. psi is continued past +-pi by tracking: update_references (every Newton
+// iteration) unwraps it against its last tracked value, and save/restore_references keep it with
+// the reference triads. set_loads keeps the tracking while the moments' nodes and directions stay
+// (a load factor changes only their size) and starts it afresh otherwise.
 class CableSystem {
  public:
   explicit CableSystem(const CableModel& model);
@@ -38,8 +47,14 @@ class CableSystem {
   // Moves every reference triad to the current nodal tangent of u (no allocation). Throws
   // std::domain_error for a tangent that turned antiparallel to its reference since the last call.
   void update_references(const Eigen::VectorXd& u);
-  void save_references() { saved_references_ = references_; }
-  void restore_references() { references_ = saved_references_; }
+  void save_references() {
+    saved_references_ = references_;
+    saved_moment_angles_ = moment_angles_;
+  }
+  void restore_references() {
+    references_ = saved_references_;
+    moment_angles_ = saved_moment_angles_;
+  }
   [[nodiscard]] const std::vector<ReferenceTriad>& references() const { return references_; }
   // The physical cross-section triad of node i (columns: unit tangent, directors d1, d2), for the
   // torsion model; the twist-free frame of reset_references for the torsion-free one.
@@ -64,12 +79,22 @@ class CableSystem {
  private:
   // The spring of the torsion-free model's twist DOFs, N m / rad.
   [[nodiscard]] double decoupled_twist_stiffness() const;
+  // psi of moment k of the triad law, unwrapped against its tracked value when there is one.
+  [[nodiscard]] double moment_angle(const Eigen::VectorXd& u, size_t k) const;
 
   const CableModel& model_;
   Eigen::VectorXd dead_load_;
   std::vector<PointMoment> moments_;        // scaled by the load factor
   std::vector<ReferenceTriad> references_;  // per node
   std::vector<ReferenceTriad> saved_references_;
+  // Triad law (torsion model): Lambda_0 per node, the unscaled moments, their unit axes and signed
+  // sizes at the current factor, and the tracked psi per moment (NaN: not yet tracked).
+  std::vector<Mat3> initial_triads_;
+  std::vector<PointMoment> unscaled_moments_;
+  std::vector<Vec3> moment_axes_;
+  std::vector<double> moment_sizes_;
+  std::vector<double> moment_angles_;
+  std::vector<double> saved_moment_angles_;
   PenaltyContact* contact_ = nullptr;
 };
 

@@ -5,6 +5,7 @@ wiresim_test(test_solver
     newton_test.cc
     step_control_test.cc
     torsion_solver_test.cc
+    triad_moment_test.cc
   DEPS
     wiresim_solver
 )

@@ -1,5 +1,6 @@
 #include "solver/cable_system.h"
 
+#include <optional>
 #include <random>
 
 #include <Eigen/Dense>
@@ -12,13 +13,16 @@ namespace {
 
 // Residual = gradient of the total energy and tangent = gradient of the residual for a randomly
 // deformed 5-element cable with a line load, a point force and a point moment (central
-// differences, relative error < 1e-6).
+// differences, relative error < 1e-6). The moments have components along and across the cable:
+// for the rod with torsion they exercise the triad law (solver/triad_moment.h) in the tangent and
+// twist rows.
 void expect_consistent_with_the_energy(const CableModel& model) {
   CableSystem system(model);
   Loads loads;
   loads.line_loads.push_back({[](double s) { return Vec3(0.1 * s, -2.0, 0.5 * std::sin(s)); }});
   loads.point_forces.push_back({3, Vec3(0.4, 0.2, -0.1)});
   loads.point_moments.push_back({5, Vec3(0.1, -0.3, 0.7)});
+  loads.point_moments.push_back({2, Vec3(0.6, 0.4, 0.1)});  // mostly along (1, 0.5, 0.2)
   system.set_loads(loads, 0.8);
 
   std::mt19937 rng(11);
@@ -75,6 +79,33 @@ TEST(CableSystem, RodWithTorsionIsConsistentWithTheEnergy) {
   expect_consistent_with_the_energy(CableModel(Section::from_stiffness(40.0, 1.5, 0.02),
                                                {0.0, 0.3, 0.7, 1.2, 1.6, 2.0}, 6,
                                                AxialStrain::kMinimallyConstrained, 1.1));
+}
+
+// The triad law loads the twist rows of the rod with torsion with the moment's component along the
+// cable (in the start state exactly M . t_hat); the torsion-free model's twist rows take none.
+TEST(CableSystem, PointMomentAlongTheCableTwistsTheRodWithTorsion) {
+  const Vec3 direction = Vec3(1.0, 0.5, 0.2).normalized();
+  const Vec3 moment(0.6, 0.4, 0.1);
+  for (const bool torsion : {false, true}) {
+    const CableModel model(Section::from_stiffness(40.0, 1.5, 0.02), 2.0, 5, 6,
+                           AxialStrain::kMinimallyConstrained,
+                           torsion ? std::optional<double>(1.1) : std::nullopt);
+    CableSystem system(model);
+    Loads loads;
+    loads.point_moments.push_back({2, moment});
+    system.set_loads(loads, 1.0);
+    Eigen::VectorXd u = model.straight_state(Vec3::Zero(), direction);
+    system.reset_references(u);
+    Eigen::VectorXd r(model.dofs());
+    system.assemble(u, r, nullptr);
+    // Straight and untwisted: only the moment loads the cable.
+    EXPECT_NEAR(r[twist_dof(2)], torsion ? -moment.dot(direction) : 0.0, 1e-12);
+    // Tangent rows (|t| = 1): the triad law's -M x t_hat (a variation dt turns the triad by
+    // t_hat x dt); the tangent law's -M x t_hat / |t_hat normal to M|^2.
+    const double normal2 = 1.0 - std::pow(moment.normalized().dot(direction), 2);
+    const Vec3 expected = -moment.cross(direction) / (torsion ? 1.0 : normal2);
+    EXPECT_LT((r.segment<3>(tangent_dof(2)) - expected).norm(), 1e-12) << torsion;
+  }
 }
 
 TEST(CableSystem, DeadLoadIsTheConsistentNodalForce) {
