@@ -8,6 +8,7 @@ wiresim_library(wiresim_verify
     case_contact.cc
     case_t1.cc
     case_t2.cc
+    case_t3.cc
     case_t4.cc
     elastica.cc
     run_b3.cc

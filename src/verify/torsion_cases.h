@@ -1,5 +1,8 @@
-// The torsion cases t1, t2, t4 of `wiresim verify` (docs/verification.md), exposed for the tests.
+// The torsion cases t1, t2, t3, t4 of `wiresim verify` (docs/verification.md), exposed for the
+// tests.
 #pragma once
+
+#include <array>
 
 namespace wiresim {
 
@@ -41,6 +44,29 @@ inline constexpr double kT2MinimumOrder = 3.5;  // between 4 and 32 elements
 inline constexpr double kT2ErrorConstant = 13.0;
 // rad, and times L: the rod stays planar, untwisted, and as the torsion-free rod.
 inline constexpr double kT2TwistTolerance = 1e-9;
+
+// t3, end moment with torsion: cantilever L = 1, EI = 1, GJ = 0.8, EA = 1e6, clamped at node 0
+// along e1 with the roll held, end moment |M| L / EI = 1.5 at 40 degrees to the cable in 8 load
+// steps (triad law), vs the closed-form helix for the moment the law applies at the exact tip.
+struct EndMomentRow {
+  int elements = 0;
+  int steps = 0;
+  int newton_iterations = 0;
+  int cutbacks = 0;
+  bool converged = false;
+  std::array<double, 3> tip{};            // FE tip position, m
+  std::array<double, 3> reference_tip{};  // closed form
+  std::array<double, 3> moment{};         // the spatial moment of the reference, N m
+  double tip_error = 0.0;                 // |tip - reference| / L
+  double frame_error = 0.0;               // rotation angle from the reference tip triad, rad
+  double moment_error = 0.0;              // |law moment at the FE tip - reference moment| / |M|
+  double fixed_point_residual = 0.0;      // of the reference's three equations, / |M|
+  double along_cable = 0.0;               // m . t_hat_tip / |m|: the twisting part
+};
+EndMomentRow run_t3(int elements);
+inline constexpr double kT3Tolerance = 1e-6;  // tip error / L and frame error, rad, at 32 elements
+inline constexpr double kT3FixedPointTolerance = 1e-12;
+inline constexpr double kT3MinimumOrder = 3.5;  // between 8 and 32 elements
 
 // t4, Greenhill: L = 1, EI = 1, GJ = 0.7, EA = 1e4, both ends clamped with the roll held, the far
 // end turned by phi. Critical twist phi_cr = mu EI / GJ, tan(mu/2) = mu/2.

@@ -16,6 +16,8 @@ const std::vector<VerifyCase>& verify_cases() {
       {"t1", "pure torsion: torque GJ phi / L and twist phi, turned past a full turn", &verify_t1},
       {"t2", "roll-up of the rod with torsion into a full circle: order, twist stays 0",
        &verify_t2},
+      {"t3", "end moment at 40 deg to the rod with torsion: helix of the triad law vs closed form",
+       &verify_t3},
       {"t4", "Greenhill twist buckling: first negative pivot vs tan(mu/2) = mu/2, buckled past it",
        &verify_t4},
   };

@@ -35,6 +35,7 @@ CaseResult verify_b4();
 CaseResult verify_mesh();
 CaseResult verify_t1();
 CaseResult verify_t2();
+CaseResult verify_t3();
 CaseResult verify_t4();
 
 }  // namespace wiresim

@@ -23,6 +23,7 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
   std::istringstream lines(r.out);
   std::string line;
   int cases = 0;
+  int t3_cases = 0;
   while (std::getline(lines, line)) {
     const nlohmann::json j = nlohmann::json::parse(line);
     ASSERT_TRUE(j.contains("case"));
@@ -46,13 +47,22 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
     } else if (name == "t2") {
       EXPECT_TRUE(row.contains("elements") && row.contains("tip_error"));
       EXPECT_TRUE(j.contains("order"));
+    } else if (name == "t3") {
+      EXPECT_TRUE(row.contains("elements") && row.contains("tip_error") &&
+                  row.contains("frame_error") && row.contains("fixed_point_residual"));
+      EXPECT_EQ(row["tip"].size(), 3u);
+      EXPECT_EQ(row["reference_tip"].size(), 3u);
+      EXPECT_EQ(row["moment"].size(), 3u);
+      EXPECT_TRUE(j.contains("order"));
+      ++t3_cases;
     } else if (name == "t4") {
       EXPECT_TRUE(row.contains("elements") && row.contains("phi_critical"));
       EXPECT_EQ(j["buckled"]["negative_eigenvalues"].get<int>(), 0);
     }
     ++cases;
   }
-  EXPECT_GE(cases, 9);
+  EXPECT_GE(cases, 10);
+  EXPECT_EQ(t3_cases, 1);
 }
 
 TEST(VerifyCommand, UnknownCaseIsBadInput) {

@@ -1,4 +1,4 @@
-// The torsion verification cases t1, t2, t4 (docs/verification.md): the measured numbers meet
+// The torsion verification cases t1 to t4 (docs/verification.md): the measured numbers meet
 // their bounds.
 #include "verify/torsion_cases.h"
 
@@ -40,6 +40,25 @@ TEST(T2, RollUpIntoAFullCircle) {
   }
   EXPECT_LT(result.json["rows"][3]["tip_error"].get<double>(), 1e-4);
   EXPECT_GE(result.json["order"].get<double>(), kT2MinimumOrder);
+  EXPECT_TRUE(result.passed);
+}
+
+// t3: the tip of the cantilever under an end moment at 40 degrees to it meets the closed-form helix
+// of the triad law to 1e-6 (position / L and frame, rad) at 32 elements, at order >= 3.5, with a
+// clear twisting share of the moment.
+TEST(T3, EndMomentAlongAndAcrossTheRod) {
+  const CaseResult result = verify_t3();
+  ASSERT_EQ(result.json["rows"].size(), 3u);
+  for (const auto& row : result.json["rows"]) {
+    EXPECT_TRUE(row["converged"].get<bool>());
+    EXPECT_LE(row["fixed_point_residual"].get<double>(), kT3FixedPointTolerance);
+    EXPECT_GE(row["along_cable"].get<double>(), 0.5) << row["elements"];
+  }
+  const auto& finest = result.json["rows"][2];
+  EXPECT_EQ(finest["elements"].get<int>(), 32);
+  EXPECT_LE(finest["tip_error"].get<double>(), kT3Tolerance);
+  EXPECT_LE(finest["frame_error"].get<double>(), kT3Tolerance);
+  EXPECT_GE(result.json["order"].get<double>(), kT3MinimumOrder);
   EXPECT_TRUE(result.passed);
 }
 
