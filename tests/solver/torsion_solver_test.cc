@@ -144,5 +144,33 @@ TEST(TorsionSolver, SwingingClampTwistsTheBentRod) {
   EXPECT_GT(std::abs(rod.reaction(kElements).torque_Nm), 1e-3);
 }
 
+// An end moment along a cantilever (triad law, solver/triad_moment.h) twists it uniformly by
+// M L / GJ, here past a full half turn: the law's angle psi is continued past pi by tracking, so
+// the line searches see the continuous energy -M theta + GJ theta^2 / (2 L), at equilibrium
+// -M^2 L / (2 GJ).
+TEST(TorsionSolver, EndMomentAlongTheRodTwistsItPastAHalfTurn) {
+  TurnedRod rod;
+  const double angle = 1.5 * std::numbers::pi + 0.5;
+  const double moment = kTorsionalStiffness * angle / kLength;
+  Loads loads;
+  loads.point_moments.push_back({kElements, Vec3(moment, 0.0, 0.0)});
+  rod.constraints.clamp(0, Vec3::Zero(), Vec3::UnitX());
+  rod.constraints.hold_roll(0, Vec3::UnitY());
+  const StepSetup setup = [&](double factor, Constraints&) { rod.system.set_loads(loads, factor); };
+  constexpr int kSteps = 12;
+  for (int k = 1; k <= kSteps; ++k) {
+    ASSERT_TRUE(
+        rod.stepper
+            .advance(rod.u, double(k - 1) / kSteps, double(k) / kSteps, setup, rod.constraints)
+            .converged)
+        << k;
+  }
+  EXPECT_NEAR(rod.twist_between_clamps(), angle, 1e-10);
+  const Mat3 tip = rod.system.nodal_triad(rod.u, kElements);
+  EXPECT_LT((tip - rotation_about(Vec3::UnitX(), angle)).norm(), 1e-10);
+  EXPECT_NEAR(rod.system.energy(rod.u), -moment * moment * kLength / (2.0 * kTorsionalStiffness),
+              1e-10);
+}
+
 }  // namespace
 }  // namespace wiresim
