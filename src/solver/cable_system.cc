@@ -121,6 +121,7 @@ void CableSystem::set_loads(const Loads& loads, double factor) {
     const PointMoment& now = loads.point_moments[k];
     const PointMoment& before = unscaled_moments_[k];
     same = now.node == before.node &&
+           (now.moment_Nm.norm() == 0.0) == (before.moment_Nm.norm() == 0.0) &&
            now.moment_Nm.cross(before.moment_Nm).norm() <=
                1e-14 * now.moment_Nm.norm() * before.moment_Nm.norm() &&
            now.moment_Nm.dot(before.moment_Nm) >= 0.0;

@@ -108,6 +108,29 @@ TEST(CableSystem, PointMomentAlongTheCableTwistsTheRodWithTorsion) {
   }
 }
 
+// set_loads with the same moment directions keeps the triad law's axis and tracking; a moment that
+// changes from zero to non-zero, or turns, takes its new axis (straight along e1: the residual is
+// -M x e1 in the tangent rows, -M . e1 in the twist row).
+TEST(CableSystem, TriadLawFollowsChangedMoments) {
+  const CableModel model(Section::from_stiffness(40.0, 1.5, 0.02), 2.0, 4, 6,
+                         AxialStrain::kMinimallyConstrained, 1.1);
+  CableSystem system(model);
+  Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
+  system.reset_references(u);
+  Eigen::VectorXd r(model.dofs());
+  for (const Vec3& moment :
+       {Vec3(0.0, 0.0, 0.0), Vec3(0.7, 0.0, 0.0), Vec3(0.0, 0.0, 0.5), Vec3(-0.3, 0.0, 0.0)}) {
+    Loads loads;
+    loads.point_moments.push_back({4, moment});
+    for (const double factor : {0.5, 1.0}) {
+      system.set_loads(loads, factor);
+      system.assemble(u, r, nullptr);
+      EXPECT_NEAR(r[twist_dof(4)], -factor * moment.x(), 1e-14) << moment.transpose();
+      EXPECT_NEAR(r[tangent_dof(4, 1)], -factor * moment.z(), 1e-14) << moment.transpose();
+    }
+  }
+}
+
 TEST(CableSystem, DeadLoadIsTheConsistentNodalForce) {
   // Total of the consistent nodal forces of a constant line load equals w L.
   const CableModel model(Section::circular(1e7, 0.02), 4.0, 16);
