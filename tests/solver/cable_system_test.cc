@@ -119,7 +119,7 @@ TEST(CableSystem, TriadLawFollowsChangedMoments) {
   system.reset_references(u);
   Eigen::VectorXd r(model.dofs());
   for (const Vec3& moment :
-       {Vec3(0.0, 0.0, 0.0), Vec3(0.7, 0.0, 0.0), Vec3(0.0, 0.0, 0.5), Vec3(-0.3, 0.0, 0.0)}) {
+       {Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 0.5), Vec3(0.7, 0.0, 0.0), Vec3(-0.3, 0.0, 0.0)}) {
     Loads loads;
     loads.point_moments.push_back({4, moment});
     for (const double factor : {0.5, 1.0}) {
