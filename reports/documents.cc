@@ -205,11 +205,10 @@ std::string report_markdown(const Report& report) {
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const LimitCheck& c : report.checks) {
     const Cells cells = table_cells(c);
-    md +=
-        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                    c.status == CheckStatus::kFailed ? "**FAIL**" : status_label(c.status), c.cable,
-                    c.limit, shown(c, c.worst_value), shown(c, c.limit_value),
-                    cells.margin, cells.step, cells.time, cells.s, c.where, cells.note);
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      c.status == CheckStatus::kFailed ? "**FAIL**" : status_label(c.status),
+                      c.cable, c.limit, shown(c, c.worst_value), shown(c, c.limit_value),
+                      cells.margin, cells.step, cells.time, cells.s, c.where, cells.note);
   }
   md += fmt::format(
       "\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step, "
@@ -306,8 +305,8 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td style='text-align:left'>{}</td></tr>\n",
         css, status_label(c.status), xml_escape(c.cable), c.limit, shown(c, c.worst_value),
-        shown(c, c.limit_value), cells.margin, cells.step, cells.time, cells.s,
-        xml_escape(c.where), xml_escape(cells.note));
+        shown(c, c.limit_value), cells.margin, cells.step, cells.time, cells.s, xml_escape(c.where),
+        xml_escape(cells.note));
   }
   html += "</table>\n";
   const RunComparison* comparison =
