@@ -9,6 +9,7 @@
 
 #include "reports/html_parts.h"
 #include "reports/twist_plots.h"
+#include "reports/twist_summary.h"
 #include "sim/results_json.h"
 
 namespace wiresim::reports {
@@ -67,6 +68,31 @@ Cells table_cells(const LimitCheck& c) {
 // A check's value as sentences and tables show it: in the unit the job writes the limit in.
 std::string shown(const LimitCheck& c, double si_value) {
   return fmt_value(si_value * c.display_scale, c.display_unit.empty() ? c.unit : c.display_unit);
+}
+
+// The summary's twist lines (largest twist rate and torque with step, time and place) of every
+// cable with torsion, as a list: they are reported whether or not a twist limit is set.
+std::string twist_markdown(const Report& report) {
+  std::string md;
+  for (size_t i = 0; i < report.job.cables.size(); ++i) {
+    const std::string lines = twist_summary(report, i);
+    if (lines.empty()) continue;
+    md += fmt::format("\nTwist of cable '{}':\n\n", report.job.cables[i].name);
+    size_t start = 0;
+    while (start < lines.size()) {
+      const size_t end = lines.find('\n', start);
+      const std::string line = lines.substr(start, end - start);
+      start = end == std::string::npos ? lines.size() : end + 1;
+      // "    max twist rate      229.2 deg/m (...)" -> "- max twist rate 229.2 deg/m (...)"
+      std::string item;
+      for (const char ch : line) {
+        if (ch == ' ' && (item.empty() || item.back() == ' ')) continue;
+        item += ch;
+      }
+      md += "- " + item + "\n";
+    }
+  }
+  return md;
 }
 
 std::string worst_label(const LimitCheck& c) {
@@ -216,6 +242,7 @@ std::string report_markdown(const Report& report) {
       s.steps, s.motion_steps,
       s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0, s.cutbacks,
       s.unstable_steps, s.snap_throughs, motion_snap_through_times(report.result), s.solve_seconds);
+  md += twist_markdown(report);
   if (!report.result.embedded_attachments.empty()) {
     md += "\n## Warnings\n\n";
     for (const EmbeddedAttachment& e : report.result.embedded_attachments) {

@@ -141,5 +141,18 @@ TEST(TwistSummary, NamesTheLargestTwistRateAndTorqueWithPlaceAndTime) {
   EXPECT_EQ(twist_summary(make_report(job, run), 0), "");
 }
 
+// report.md names them too, also without a twist limit, and not for the torsion-free model.
+TEST(TwistSummary, TheMarkdownReportListsTheLargestTwistRateAndTorque) {
+  Job job = test_support::twisted_cable_job();
+  const RunResult run = test_support::twisted_cable_run();
+  const std::string md = report_markdown(make_report(job, run));
+  EXPECT_NE(md.find("- max twist rate 229.2 deg/m (step 1, t = 0.500 s, s = 0.625 m, base - mid)\n"
+                    "- max torque 0.5 N m (step 2, t = 1.000 s, s = 1.500 m, mid - tool)\n"),
+            std::string::npos)
+      << md;
+  job.cables[0].model = CableModelKind::kTorsionFree;
+  EXPECT_EQ(report_markdown(make_report(job, run)).find("max torque"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace wiresim::reports
