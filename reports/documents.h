@@ -26,6 +26,10 @@ struct Report {
 };
 
 [[nodiscard]] Report make_report(const Job& job, const RunResult& result);
+// A Report refers to its job and result: temporaries would dangle.
+Report make_report(const Job&& job, const RunResult& result) = delete;
+Report make_report(const Job& job, const RunResult&& result) = delete;
+Report make_report(const Job&& job, const RunResult&& result) = delete;
 
 // A reference run for the report (`wiresim run --baseline DIR`): the comparison with it, or why
 // there is none.

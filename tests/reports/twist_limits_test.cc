@@ -61,7 +61,9 @@ TEST(TwistLimits, AViolatedTwistRateAndTorqueNameTheirWorstPlaceAndTime) {
 }
 
 TEST(TwistLimits, LimitsAboveTheWorstPass) {
-  const Report report = make_report(job_with_limits(4.5, 0.6), test_support::twisted_cable_run());
+  const Job job = job_with_limits(4.5, 0.6);
+  const RunResult run = test_support::twisted_cable_run();
+  const Report report = make_report(job, run);
   ASSERT_EQ(report.checks.size(), 2u);
   for (const LimitCheck& c : report.checks) EXPECT_EQ(c.status, CheckStatus::kPassed) << c.limit;
   EXPECT_DOUBLE_EQ(find(report.checks, "max_torque")->margin, (0.6 - 0.5) / 0.6);
@@ -84,7 +86,8 @@ TEST(TwistLimits, TheTorsionFreeModelIsNotEvaluatedNotPassed) {
 TEST(TwistLimits, TheStressCheckSaysItIsTheCombinedVonMisesStress) {
   Job job = test_support::twisted_cable_job();
   job.cables[0].limits.max_stress_Pa = 1.0e6;
-  const Report report = make_report(job, test_support::twisted_cable_run());
+  const RunResult run = test_support::twisted_cable_run();
+  const Report report = make_report(job, run);
   ASSERT_EQ(report.checks.size(), 1u);
   EXPECT_EQ(report.checks[0].worst_value, 2.0e6);  // stress_max, not the shear alone
   EXPECT_EQ(
@@ -96,7 +99,9 @@ TEST(TwistLimits, TheStressCheckSaysItIsTheCombinedVonMisesStress) {
 }
 
 TEST(TwistDocuments, ReportJsonHoldsTheTwistEnvelopeAndWorsts) {
-  const Report report = make_report(job_with_limits(3.0, 0.4), test_support::twisted_cable_run());
+  const Job job = job_with_limits(3.0, 0.4);
+  const RunResult run = test_support::twisted_cable_run();
+  const Report report = make_report(job, run);
   const nlohmann::json j = report_json(report);
   const nlohmann::json& cable = j["cables"][0];
   EXPECT_EQ(cable["worst"]["max_twist_rate"]["value"], kWorstTwistRate);
