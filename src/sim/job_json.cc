@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/results_json.h"
+
 namespace wiresim {
 namespace {
 
@@ -208,20 +210,8 @@ Json body_json(const BodySpec& b, const FileUnits& u) {
   return out;
 }
 
-const char* kind_name(AttachmentKind kind) {
-  switch (kind) {
-    case AttachmentKind::kClamp:
-      return "clamp";
-    case AttachmentKind::kPin:
-      return "pin";
-    case AttachmentKind::kSwivel:
-      return "swivel";
-  }
-  return "pin";
-}
-
 Json attachment_json(const AttachmentSpec& a, const FileUnits& u) {
-  Json out{{"name", a.name}, {"type", kind_name(a.kind)}, {"link", link(a.link)}};
+  Json out{{"name", a.name}, {"type", attachment_kind_name(a.kind)}, {"link", link(a.link)}};
   if (a.path.empty()) {
     out["position"] = vec(a.p_L, u.length);
     if (a.tangent_L) out["tangent"] = direction(*a.tangent_L);
