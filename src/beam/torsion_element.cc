@@ -8,6 +8,7 @@
 #include <string>
 
 #include "beam/hermite.h"
+#include "beam/skew.h"
 #include "beam/twist_rate.h"
 #include "beam/untwisted_angle.h"
 
@@ -17,11 +18,13 @@ namespace {
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
-using Mat9 = Eigen::Matrix<double, 9, 9>;
 
 Vec3 nodal_tangent(const ElementVector& q, int node) {
   return q.segment<3>(element_hermite_dof(2 * node + 1));
 }
+
+constexpr const char* kPointOutsideDomain =
+    "the centreline tangent turns antiparallel to node 1's within the element";
 
 void require_domain(bool inside, const char* what) {
   if (!inside) throw std::domain_error(std::string("torsion element: ") + what);
@@ -61,51 +64,106 @@ Vec9 point_inputs(const ElementVector& q, const HermiteBasis& basis) {
 }
 
 // The inputs (t_1, r', r'') are three 3-blocks X = 0, 1, 2, each a sum over the Hermite
-// coefficients k of input_weight(X, k) * q_k: d(input X)/dq_k = input_weight(X, k) I. Products
-// with this Jacobian B are done blockwise (B is 9x14 and mostly zeros; dense, Eigen's GEMM path
-// cost more than the rest of the element).
-double input_weight(const HermiteBasis& basis, int block, int k) {
-  if (block == 0) return k == 1 ? 1.0 : 0.0;
-  return block == 1 ? basis.d_ds[k] : basis.d2_ds2[k];
-}
-
-// B^T v.
+// coefficients k of E(X, k) q_k with E(0, k) = [k = 1], E(1, k) = d_ds[k], E(2, k) = d2_ds2[k]:
+// d(input X)/dq_k = E(X, k) I. B^T v, for this Jacobian B, blockwise (B is 9x14 and mostly
+// zeros; dense, Eigen's GEMM path cost more than the rest of the element).
 ElementVector pull_back(const HermiteBasis& basis, const Vec9& v) {
   ElementVector out = ElementVector::Zero();
   for (int k = 0; k < kHermiteShapes; ++k) {
-    for (int x = 0; x < 3; ++x) {
-      out.segment<3>(element_hermite_dof(k)) += input_weight(basis, x, k) * v.segment<3>(3 * x);
-    }
+    out.segment<3>(element_hermite_dof(k)) =
+        basis.d_ds[k] * v.segment<3>(3) + basis.d2_ds2[k] * v.segment<3>(6);
   }
+  out.segment<3>(element_hermite_dof(1)) += v.head<3>();
   return out;
 }
 
-// tangent += scale B^T H B for a symmetric H. Block 0 (t_1) enters only through the Hermite
-// coefficient k = 1, so its products are skipped elsewhere; the blocks below the diagonal are
-// computed and mirrored (half the 3x3 products of the plain double loop).
-void add_pulled_back(const HermiteBasis& basis, const Mat9& h, double scale,
-                     ElementMatrix& tangent) {
-  std::array<std::array<Mat3, kHermiteShapes>, 3> h_b;  // (H B) in 3x3 blocks (X, m)
-  for (int x = 0; x < 3; ++x) {
-    for (int m = 0; m < kHermiteShapes; ++m) {
-      h_b[x][m] =
-          basis.d_ds[m] * h.block<3, 3>(3 * x, 3) + basis.d2_ds2[m] * h.block<3, 3>(3 * x, 6);
-    }
-    h_b[x][1] += h.block<3, 3>(3 * x, 0);
-  }
-  for (int k = 0; k < kHermiteShapes; ++k) {
-    const double w1 = scale * basis.d_ds[k];
-    const double w2 = scale * basis.d2_ds2[k];
-    for (int m = 0; m <= k; ++m) {
-      Mat3 block = w1 * h_b[1][m] + w2 * h_b[2][m];
-      if (k == 1) block += scale * h_b[0][m];
-      tangent.block<3, 3>(element_hermite_dof(k), element_hermite_dof(m)) += block;
-      if (m != k) {
-        tangent.block<3, 3>(element_hermite_dof(m), element_hermite_dof(k)) += block.transpose();
+// (p p^T)'s unique entries xx, yx, zx, yy, zy, zz and the symmetric matrix they make.
+Vec6 unique_outer(const Vec3& p) {
+  Vec6 u;
+  u << p.x() * p.x(), p.y() * p.x(), p.z() * p.x(), p.y() * p.y(), p.z() * p.y(), p.z() * p.z();
+  return u;
+}
+Mat3 symmetric_from(const Vec6& u) {
+  Mat3 m;
+  m << u[0], u[1], u[2], u[1], u[3], u[4], u[2], u[4], u[5];
+  return m;
+}
+
+// sum_g scale_g B_g^T S_g B_g over the Gauss points for the sparse part S of omega_SR's second
+// derivative (twist_rate.h), gathered per element. With E as above, block (k, m) of B^T S B is
+//   E1k E1m S_pp + (E1k E2m - E2k E1m) [a]x / D + [k = 1] (E1m S_ap + E2m S_ac) (chained to t_1)
+//   + its transpose's counterpart for [m = 1],
+// and every S block is a sum of I, [v]x, p a^T and p p^T with scalar weights, a being node 1's
+// tangent at every point. The points only store their scalars and vectors; each 3x3 block is then
+// formed once, its sums over the points being short dot and matrix-vector products (forming the
+// blocks per point cost a quarter of the element).
+class SparseHessianSum {
+ public:
+  SparseHessianSum(const std::array<HermiteBasis, GaussRule::kMaxPoints>& bases, int points) {
+    for (int g = 0; g < kTorsionGaussPoints; ++g) {
+      for (int k = 0; k < kHermiteShapes; ++k) {
+        d1_(g, k) = g < points ? bases[g].d_ds[k] : 0.0;
+        d2_(g, k) = g < points ? bases[g].d2_ds2[k] : 0.0;
       }
     }
   }
-}
+
+  // Point g's share with weight scale (points not added weigh zero).
+  void add(int g, const Vec3& p, const Vec3& c, const TwistRateExpansion& e, double scale) {
+    p_.col(g) = p;
+    c_.col(g) = c;
+    pp_.col(g) = unique_outer(p);
+    pp_identity_[g] = scale * e.pp_identity;
+    pp_outer_[g] = scale * e.pp_outer;
+    ap_identity_[g] = scale * e.ap_identity;
+    ap_outer_[g] = scale * e.ap_outer;
+    over_d_[g] = scale * e.inverse_denominator;
+  }
+
+  // tangent += the sum, with the t_1 row chained through a = t_1 / |t_1|.
+  void add_to(const UnitVectorChain& chain, ElementMatrix& tangent) const {
+    const Vec3& a = chain.unit;
+    const Mat3 a_cross = skew(a);
+    for (int k = 0; k < kHermiteShapes; ++k) {
+      for (int m = 0; m <= k; ++m) {
+        const Points c_km = d1_.col(k).array() * d1_.col(m).array();
+        const Vec3 cross = p_ * (c_km * ap_outer_).matrix();
+        const double axial =
+            ((d1_.col(k).array() * d2_.col(m).array() - d2_.col(k).array() * d1_.col(m).array()) *
+             over_d_)
+                .sum();
+        Mat3 block = symmetric_from(pp_ * (c_km * pp_outer_).matrix()) + cross * a.transpose() +
+                     a * cross.transpose() + axial * a_cross;
+        block.diagonal().array() += (c_km * pp_identity_).sum();
+        tangent.block<3, 3>(element_hermite_dof(k), element_hermite_dof(m)) += block;
+        if (m != k) {
+          tangent.block<3, 3>(element_hermite_dof(m), element_hermite_dof(k)) += block.transpose();
+        }
+      }
+    }
+    const int t1 = element_hermite_dof(1);
+    for (int m = 0; m < kHermiteShapes; ++m) {
+      const Points d1_m = d1_.col(m).array();
+      Mat3 unchained =
+          symmetric_from(pp_ * (d1_m * ap_outer_).matrix()) +
+          skew(c_ * (d1_m * over_d_).matrix() - p_ * (d2_.col(m).array() * over_d_).matrix());
+      unchained.diagonal().array() += (d1_m * ap_identity_).sum();
+      const Mat3 row = chain.jacobian * unchained;
+      tangent.block<3, 3>(t1, element_hermite_dof(m)) += row;
+      tangent.block<3, 3>(element_hermite_dof(m), t1) += row.transpose();
+    }
+  }
+
+ private:
+  using Points = Eigen::Array<double, kTorsionGaussPoints, 1>;
+  // d_ds and d2_ds2 per point (row) and Hermite coefficient (column).
+  Eigen::Matrix<double, kTorsionGaussPoints, kHermiteShapes> d1_, d2_;
+  Eigen::Matrix<double, 3, kTorsionGaussPoints> p_ = decltype(p_)::Zero();
+  Eigen::Matrix<double, 3, kTorsionGaussPoints> c_ = decltype(c_)::Zero();
+  Eigen::Matrix<double, 6, kTorsionGaussPoints> pp_ = decltype(pp_)::Zero();
+  Points pp_identity_ = Points::Zero(), pp_outer_ = Points::Zero();
+  Points ap_identity_ = Points::Zero(), ap_outer_ = Points::Zero(), over_d_ = Points::Zero();
+};
 
 // Lambda_SR(t_hat_1 -> t_hat(s)) must be defined at the point with inputs u = (t_1, r', r'').
 // (smallest_rotation_defined of the two unit vectors, without forming them: this runs at every
@@ -113,18 +171,13 @@ void add_pulled_back(const HermiteBasis& basis, const Mat9& h, double scale,
 void require_point_domain(const Vec9& u) {
   const double norms = std::sqrt(u.head<3>().squaredNorm() * u.segment<3>(3).squaredNorm());
   require_domain(norms + u.head<3>().dot(u.segment<3>(3)) > kSmallestRotationMinOnePlusCos * norms,
-                 "the centreline tangent turns antiparallel to node 1's within the element");
+                 kPointOutsideDomain);
 }
 
 // omega_SR at a point from its inputs, after the domain check (with derivatives: twist_rate.h).
 double twist_rate(const Vec9& u) {
   require_point_domain(u);
   return smallest_rotation_twist_rate<double>(u.head<3>(), u.segment<3>(3), u.segment<3>(6));
-}
-
-double twist_rate(const Vec9& u, Vec9& gradient, Mat9* hessian) {
-  require_point_domain(u);
-  return smallest_rotation_twist_rate_derivatives(u, gradient, hessian);
 }
 
 }  // namespace
@@ -175,41 +228,80 @@ void TorsionElement::internal_force(const ElementVector& q,
   Mat6 beta_hessian;
   const double alpha_12 = relative_twist_angle_of(q, references, &beta_gradient,
                                                   tangent != nullptr ? &beta_hessian : nullptr);
-  ElementVector alpha_gradient = ElementVector::Zero();
-  alpha_gradient.segment<3>(element_hermite_dof(1)) = beta_gradient.head<3>();
-  alpha_gradient.segment<3>(element_hermite_dof(3)) = beta_gradient.tail<3>();
-  alpha_gradient[element_twist_dof(0)] = -1.0;
-  alpha_gradient[element_twist_dof(1)] = 1.0;
+  const double l = length();
+  ElementVector alpha_gradient_over_l = ElementVector::Zero();
+  alpha_gradient_over_l.segment<3>(element_hermite_dof(1)) = beta_gradient.head<3>() / l;
+  alpha_gradient_over_l.segment<3>(element_hermite_dof(3)) = beta_gradient.tail<3>() / l;
+  alpha_gradient_over_l[element_twist_dof(0)] = -1.0 / l;
+  alpha_gradient_over_l[element_twist_dof(1)] = 1.0 / l;
 
   // Pi_T = sum_g w_g GJ/2 kappa_3^2 with kappa_3 = alpha_12 / l + omega(B_g q):
-  //   dPi_T = sum w GJ kappa_3 dkappa_3,  dkappa_3 = B^T domega + dalpha_12 / l,
-  //   d2Pi_T = sum w GJ (dkappa_3 dkappa_3^T + kappa_3 B^T d2omega B) + (sum w GJ kappa_3 / l)
-  //            d2alpha_12.
-  const double l = length();
+  //   dPi_T = sum w GJ kappa_3 k,  k = dkappa_3 = B^T omega_u + dalpha_12 / l,
+  //   d2Pi_T = sum w GJ (k k^T + kappa_3 B^T omega_uu B) + (sum w GJ kappa_3 / l) d2alpha_12.
+  // With omega_uu = -(omega_u D_u^T + D_u omega_u^T) / D + S (twist_rate.h) and e = B^T D_u,
+  // B^T omega_u = k - dalpha_12 / l turns the dense part of a point into
+  //   w GJ [(k - beta e)(k - beta e)^T - beta^2 e e^T] + (w GJ kappa_3 / D)(dalpha e^T + e
+  //   dalpha^T)/l
+  // with beta = kappa_3 / D: two columns per point of one product V W V^T for the element, and
+  // the sparse S summed per element (SparseHessianSum).
+  const UnitVectorChain chain(nodal_tangent(q, 0));
+  constexpr int kColumns = 2 * kTorsionGaussPoints;
+  using ColumnEntries = Eigen::Matrix<double, kColumns, 1>;
+  // Stored as rows (one contiguous kColumns-vector per DOF) for the dot products below.
+  Eigen::Matrix<double, kColumns, kElementDofs> columns_t =
+      Eigen::Matrix<double, kColumns, kElementDofs>::Zero();
+  ColumnEntries column_weights = ColumnEntries::Zero();
+  ElementVector e_sum = ElementVector::Zero();
+  SparseHessianSum sparse(torsion_basis_, torsion_rule_.count);
+  Vec3 omega_a_sum = Vec3::Zero();
   double alpha_hessian_factor = 0.0;
   for (int g = 0; g < torsion_rule_.count; ++g) {
     const HermiteBasis& basis = torsion_basis_[g];
-    Vec9 omega_gradient;
-    Mat9 omega_hessian;
-    const double omega = twist_rate(point_inputs(q, basis), omega_gradient,
-                                    tangent != nullptr ? &omega_hessian : nullptr);
-    const double kappa_3 = alpha_12 / l + omega;
+    const Vec9 u = point_inputs(q, basis);
+    const TwistRateExpansion e =
+        smallest_rotation_twist_rate_expansion(chain.unit, u.segment<3>(3), u.segment<3>(6));
+    require_domain(e.one_plus_cos > kSmallestRotationMinOnePlusCos, kPointOutsideDomain);
+    Vec9 omega_u = e.gradient_x;
+    omega_u.head<3>() = chain.jacobian * e.gradient_x.head<3>();
+    const double kappa_3 = alpha_12 / l + e.omega;
     const double w = torsion_rule_.weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
-    const ElementVector kappa_gradient = pull_back(basis, omega_gradient) + alpha_gradient / l;
-    residual += w * kappa_3 * kappa_gradient;
+    const ElementVector k = pull_back(basis, omega_u) + alpha_gradient_over_l;
+    residual += w * kappa_3 * k;
     if (tangent == nullptr) continue;
-    tangent->noalias() += w * kappa_gradient * kappa_gradient.transpose();
-    add_pulled_back(basis, omega_hessian, w * kappa_3, *tangent);
+    Vec9 d_u = e.denominator_x;
+    d_u.head<3>() = chain.jacobian * e.denominator_x.head<3>();
+    const ElementVector e_vector = pull_back(basis, d_u);
+    const double beta = kappa_3 * e.inverse_denominator;
+    columns_t.row(2 * g) = (k - beta * e_vector).transpose();
+    columns_t.row(2 * g + 1) = e_vector.transpose();
+    column_weights[2 * g] = w;
+    column_weights[2 * g + 1] = -w * beta * beta;
+    e_sum += (w * beta) * e_vector;
+    sparse.add(g, u.segment<3>(3), u.segment<3>(6), e, w * kappa_3);
+    omega_a_sum += (w * kappa_3) * e.gradient_x.head<3>();
     alpha_hessian_factor += w * kappa_3 / l;
   }
-  if (tangent != nullptr) {
-    const int t1 = element_hermite_dof(1);
-    const int t2 = element_hermite_dof(3);
-    tangent->block<3, 3>(t1, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 0);
-    tangent->block<3, 3>(t1, t2) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 3);
-    tangent->block<3, 3>(t2, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(3, 0);
-    tangent->block<3, 3>(t2, t2) += alpha_hessian_factor * beta_hessian.block<3, 3>(3, 3);
+  if (tangent == nullptr) return;
+  // V W V^T + dalpha e_sum^T + e_sum dalpha^T, symmetric: each lower entry once, mirrored.
+  const Eigen::Matrix<double, kColumns, kElementDofs> weighted_t =
+      column_weights.asDiagonal() * columns_t;
+  for (int j = 0; j < kElementDofs; ++j) {
+    for (int i = j; i < kElementDofs; ++i) {
+      const double entry = weighted_t.col(i).dot(columns_t.col(j)) +
+                           alpha_gradient_over_l[i] * e_sum[j] +
+                           e_sum[i] * alpha_gradient_over_l[j];
+      (*tangent)(i, j) += entry;
+      if (i != j) (*tangent)(j, i) += entry;
+    }
   }
+  sparse.add_to(chain, *tangent);
+  const int t1 = element_hermite_dof(1);
+  const int t2 = element_hermite_dof(3);
+  tangent->block<3, 3>(t1, t1) += chain.curvature_term(omega_a_sum);
+  tangent->block<3, 3>(t1, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 0);
+  tangent->block<3, 3>(t1, t2) += alpha_hessian_factor * beta_hessian.block<3, 3>(0, 3);
+  tangent->block<3, 3>(t2, t1) += alpha_hessian_factor * beta_hessian.block<3, 3>(3, 0);
+  tangent->block<3, 3>(t2, t2) += alpha_hessian_factor * beta_hessian.block<3, 3>(3, 3);
 }
 
 double TorsionElement::relative_twist(const ElementVector& q,

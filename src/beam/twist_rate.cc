@@ -12,77 +12,93 @@ using Mat3 = Eigen::Matrix3d;
 
 }  // namespace
 
+UnitVectorChain::UnitVectorChain(const Vec3& t) {
+  const double norm = t.norm();
+  unit = t / norm;
+  jacobian = (Mat3::Identity() - unit * unit.transpose()) / norm;
+  inverse_norm_squared = 1.0 / (norm * norm);
+}
+
+// g contracted with d2a/dt2 for a = t/|t|: (3 (g.a) a a^T - a g^T - g a^T - (g.a) I) / |t|^2.
+Mat3 UnitVectorChain::curvature_term(const Vec3& g) const {
+  const double g_a = g.dot(unit);
+  return (3.0 * g_a * unit * unit.transpose() - unit * g.transpose() - g * unit.transpose() -
+          g_a * Mat3::Identity()) *
+         inverse_norm_squared;
+}
+
 // omega = -N / D with N = a . (p x c) = det[a, p, c] and D = n (n + a . p), p = r', c = r'',
-// n = |p|, differentiated first in x = (a, p, c) and then chained through a = t / |t|:
+// n = |p|, in x = (a, p, c):
 //   N_x = (p x c, c x a, a x p),  N_ap = -[c], N_ac = [p], N_pc = -[a], other N_xy = 0;
 //   D_x = (n p, 2p + (a.p) p/n + n a, 0),  D_ap = n I + p p^T/n,
 //   D_pp = 2I + (p a^T + a p^T)/n + (a.p)(I/n - p p^T/n^3), other D_xy = 0;
 //   omega_x = -N_x/D + N D_x/D^2,
 //   omega_xy = -N_xy/D + (N_x D_y^T + D_x N_y^T)/D^2 + N D_xy/D^2 - 2 N D_x D_y^T/D^3.
-// With J = da/dt = (I - a a^T)/|t| (symmetric) and g = omega_a: omega_t = J g and
-//   omega_tt = J omega_aa J + (3 (g.a) a a^T - a g^T - g a^T - (g.a) I) / |t|^2,
-// the last term being g contracted with the second derivative of the normalisation.
+// The outer products there are -(omega_x D_y^T + D_x omega_y^T)/D, which leaves
+// S = -N_xy/D + N D_xy/D^2.
+TwistRateExpansion smallest_rotation_twist_rate_expansion(const Vec3& unit_a, const Vec3& r_s,
+                                                          const Vec3& r_ss) {
+  const Vec3& a = unit_a;
+  const Vec3& p = r_s;
+  const Vec3& c = r_ss;
+  const double n = p.norm();
+  const double inv_n = 1.0 / n;
+  const double a_p = a.dot(p);
+  const double numerator = a.dot(p.cross(c));
+
+  TwistRateExpansion e;
+  e.one_plus_cos = 1.0 + a_p * inv_n;
+  e.inverse_denominator = inv_n / (n + a_p);
+  e.omega = -numerator * e.inverse_denominator;
+  const double n_over_d2 = numerator * e.inverse_denominator * e.inverse_denominator;
+  e.denominator_x << n * p, (2.0 + a_p * inv_n) * p + n * a, Vec3::Zero();
+  TwistRateInputs n_x;
+  n_x << p.cross(c), c.cross(a), a.cross(p);
+  e.gradient_x = -e.inverse_denominator * n_x + n_over_d2 * e.denominator_x;
+  e.ap_identity = n_over_d2 * n;
+  e.ap_outer = n_over_d2 * inv_n;
+  e.pp_identity = n_over_d2 * (2.0 + a_p * inv_n);
+  e.pp_outer = -n_over_d2 * a_p * inv_n * inv_n * inv_n;
+  return e;
+}
+
+// The expansion with its a-rows and -columns chained to t_1 (omega_t = J omega_a,
+// omega_tt = J omega_aa J + curvature_term(omega_a), omega_ty = J omega_ay).
 double smallest_rotation_twist_rate_derivatives(const TwistRateInputs& inputs,
                                                 TwistRateInputs& gradient,
                                                 TwistRateHessian* hessian) {
-  const Vec3 t = inputs.segment<3>(0);
+  const UnitVectorChain chain(inputs.segment<3>(0));
+  const Vec3 a = chain.unit;
   const Vec3 p = inputs.segment<3>(3);
   const Vec3 c = inputs.segment<3>(6);
-  const double t_norm = t.norm();
-  const Vec3 a = t / t_norm;
-  const double n = p.norm();
-  const double a_p = a.dot(p);
-  const double numerator = a.dot(p.cross(c));
-  const double denominator = n * (n + a_p);
-  const double omega = -numerator / denominator;
+  const TwistRateExpansion e = smallest_rotation_twist_rate_expansion(a, p, c);
+  gradient = e.gradient_x;
+  gradient.head<3>() = chain.jacobian * e.gradient_x.head<3>();
+  if (hessian == nullptr) return e.omega;
 
-  TwistRateInputs n_x, d_x;
-  n_x << p.cross(c), c.cross(a), a.cross(p);
-  d_x << n * p, 2.0 * p + (a_p / n) * p + n * a, Vec3::Zero();
-  const TwistRateInputs omega_x =
-      -n_x / denominator + (numerator / (denominator * denominator)) * d_x;
-  const Mat3 jacobian = (Mat3::Identity() - a * a.transpose()) / t_norm;
-  gradient = omega_x;
-  gradient.head<3>() = jacobian * omega_x.head<3>();
-  if (hessian == nullptr) return omega;
-
-  // The dense part (outer products of the first derivatives), then the block-sparse second
-  // derivatives of N and D added block by block (N_xx has six non-zero blocks, D_xx three):
-  // forming them as dense 9x9 matrices cost a third of the whole torsion element.
-  const double d2 = denominator * denominator;
-  // (n_x d_x^T + d_x n_x^T) / D^2 - 2 N d_x d_x^T / D^3 = u d_x^T + d_x u^T:
-  const TwistRateInputs u = n_x / d2 - (numerator / (d2 * denominator)) * d_x;
-  TwistRateHessian h = u * d_x.transpose();
+  TwistRateHessian h = -e.inverse_denominator * e.gradient_x * e.denominator_x.transpose();
   h += h.transpose().eval();
-  // -N_xy / D:
-  const double inv_d = 1.0 / denominator;
-  const Mat3 n_ap = inv_d * skew(c);
-  const Mat3 n_ac = -inv_d * skew(p);
-  const Mat3 n_pc = inv_d * skew(a);
-  const double dd = numerator / d2;
   const Mat3 pp = p * p.transpose();
-  const Mat3 d_ap = dd * (n * Mat3::Identity() + pp / n);
-  const Mat3 d_pp = dd * (2.0 * Mat3::Identity() + (p * a.transpose() + a * p.transpose()) / n +
-                          a_p * (Mat3::Identity() / n - pp / (n * n * n)));
-  h.block<3, 3>(0, 3) += n_ap + d_ap;
-  h.block<3, 3>(3, 0) += n_ap.transpose() + d_ap;
-  h.block<3, 3>(0, 6) += n_ac;
-  h.block<3, 3>(6, 0) += n_ac.transpose();
-  h.block<3, 3>(3, 6) += n_pc;
-  h.block<3, 3>(6, 3) += n_pc.transpose();
-  h.block<3, 3>(3, 3) += d_pp;
+  const Mat3 s_ap =
+      e.inverse_denominator * skew(c) + e.ap_identity * Mat3::Identity() + e.ap_outer * pp;
+  const Mat3 s_ac = -e.inverse_denominator * skew(p);
+  const Mat3 s_pp = e.pp_identity * Mat3::Identity() +
+                    e.ap_outer * (p * a.transpose() + a * p.transpose()) + e.pp_outer * pp;
+  h.block<3, 3>(0, 3) += s_ap;
+  h.block<3, 3>(3, 0) += s_ap.transpose();
+  h.block<3, 3>(0, 6) += s_ac;
+  h.block<3, 3>(6, 0) += s_ac.transpose();
+  const Mat3 s_pc = e.inverse_denominator * skew(a);
+  h.block<3, 3>(3, 6) += s_pc;
+  h.block<3, 3>(6, 3) += s_pc.transpose();
+  h.block<3, 3>(3, 3) += s_pp;
 
-  // Chain the a-rows and columns to t.
-  const Vec3 g = omega_x.head<3>();
-  const double g_a = g.dot(a);
-  const Mat3 normalisation = (3.0 * g_a * a * a.transpose() - a * g.transpose() -
-                              g * a.transpose() - g_a * Mat3::Identity()) /
-                             (t_norm * t_norm);
-  h.block<3, 3>(0, 0) = jacobian * h.block<3, 3>(0, 0) * jacobian + normalisation;
-  h.block<3, 6>(0, 3) = jacobian * h.block<3, 6>(0, 3);
+  h.block<3, 3>(0, 0) = chain.jacobian * h.block<3, 3>(0, 0) * chain.jacobian +
+                        chain.curvature_term(e.gradient_x.head<3>());
+  h.block<3, 6>(0, 3) = chain.jacobian * h.block<3, 6>(0, 3);
   h.block<6, 3>(3, 0) = h.block<3, 6>(0, 3).transpose();
   *hessian = h;
-  return omega;
+  return e.omega;
 }
 
 }  // namespace wiresim

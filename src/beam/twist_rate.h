@@ -18,4 +18,38 @@ double smallest_rotation_twist_rate_derivatives(const TwistRateInputs& inputs,
                                                 TwistRateInputs& gradient,
                                                 TwistRateHessian* hessian);
 
+// a = t / |t| and what the chain rule through it needs: da/dt = jacobian (symmetric), and for a
+// function f(a) with gradient g = f_a, the term g . d2a/dt2 that d2f/dt2 adds to
+// jacobian f_aa jacobian. Requires t nonzero.
+struct UnitVectorChain {
+  explicit UnitVectorChain(const Eigen::Vector3d& t);
+  [[nodiscard]] Eigen::Matrix3d curvature_term(const Eigen::Vector3d& g) const;
+
+  Eigen::Vector3d unit;
+  Eigen::Matrix3d jacobian;
+  double inverse_norm_squared;
+};
+
+// omega_SR = -N / D in the variables x = (a, p = r', c = r''), a = t_1 / |t_1| given as unit_a
+// (node 1's unit tangent, the same at every point of an element), with its second derivative in
+// a form whose pieces are each cheap to pull back to element DOFs:
+//   omega_xx = -(omega_x D_x^T + D_x omega_x^T) / D + S,
+// where S's only non-zero blocks are (S_pa = S_ap^T, S_ca = S_ac^T, S_cp = S_pc^T)
+//   S_ap = [c]x / D + ap_identity I + ap_outer p p^T,     S_ac = -[p]x / D,
+//   S_pp = pp_identity I + ap_outer (p a^T + a p^T) + pp_outer p p^T,     S_pc = [a]x / D.
+// The torsion element uses it at every Gauss point; the dense derivatives above are assembled
+// from it. one_plus_cos = 1 + a . p/|p| tells the caller whether the point lies in the domain
+// (smallest_rotation.h) before it uses the rest. Requires p nonzero.
+struct TwistRateExpansion {
+  double omega;
+  TwistRateInputs gradient_x;     // omega_x
+  TwistRateInputs denominator_x;  // D_x; its r'' block is zero
+  double inverse_denominator;     // 1 / D
+  double one_plus_cos;
+  double ap_identity, ap_outer, pp_identity, pp_outer;
+};
+TwistRateExpansion smallest_rotation_twist_rate_expansion(const Eigen::Vector3d& unit_a,
+                                                          const Eigen::Vector3d& r_s,
+                                                          const Eigen::Vector3d& r_ss);
+
 }  // namespace wiresim
