@@ -229,6 +229,7 @@ NewtonSolver::Scales NewtonSolver::scales(const Constraints& constraints) const 
   s.bending_N = model.section().bending_stiffness_Nm2 / (model.length() * model.length());
   s.dead_load_N = weighted_norm(system_.dead_load(), constraints, true);
   s.axial_stiffness_N = model.section().axial_stiffness_N;
+  s.bending_stiffness_Nm2 = model.section().bending_stiffness_Nm2;
   return s;
 }
 
@@ -361,12 +362,17 @@ bool NewtonSolver::converged(const Eigen::VectorXd& u, const Constraints& constr
   const CableModel& model = system_.model();
   const double reaction_scale = weighted_norm(local_residual_, constraints, false);
   report.force_scale_N = std::max({scales.dead_load_N, reaction_scale, scales.bending_N});
-  // The residual cannot be smaller than the axial force of a few ulps of the coordinates: its
-  // floor grows with |x|_max / h (the shortest h). Asking for less would stall a large model
-  // at round-off.
-  const double roundoff_floor = kRoundoffUlps * std::numeric_limits<double>::epsilon() *
-                                scales.axial_stiffness_N * std::sqrt(double(model.nodes())) *
-                                coordinate_scale(u) / model.shortest_element_length();
+  // The residual cannot be smaller than the elastic forces of a few ulps of the coordinates.
+  // An ulp of |x|_max on a node of an element of length h strains it by ~ulp/h (a force EA ulp/h)
+  // and bends it by ~ulp/h^2 (a moment EI ulp/h^2, nodal forces EI ulp/h^3): bending dominates
+  // once h is below the section's radius of gyration, so a fine mesh of a thick cable has a far
+  // higher floor than the axial term alone (at 10 000 elements of a 4 m, 20 mm cable, 5x). Over
+  // the nodes the errors add like a random walk. Asking for less would stall at round-off.
+  const double h = model.shortest_element_length();
+  const double roundoff_floor =
+      kRoundoffUlps * std::numeric_limits<double>::epsilon() * std::sqrt(double(model.nodes())) *
+      coordinate_scale(u) *
+      (scales.axial_stiffness_N / h + scales.bending_stiffness_Nm2 / (h * h * h));
   const double free_residual = weighted_norm(local_residual_, constraints, true);
   const double relative_residual = free_residual / report.force_scale_N;
   report.relative_residual = relative_residual;

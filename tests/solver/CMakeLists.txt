@@ -2,6 +2,7 @@ wiresim_test(test_solver
   SOURCES
     band_solver_test.cc
     cable_system_test.cc
+    long_cable_test.cc
     newton_test.cc
     step_control_test.cc
     torsion_solver_test.cc
