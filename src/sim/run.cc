@@ -218,13 +218,18 @@ class Runner {
       if (!outcome.converged) {
         const int index = static_cast<int>(result_.steps.size());
         result_.summary.failure = fmt::format(
-            "step {} ({} phase, {}): cable '{}' did not converge after {} cutbacks (reached {:.6g} "
-            "of [{:.6g}, {:.6g}]; last Newton attempt: {} after {} iterations)",
+            "step {} ({} phase, {}): cable '{}' did not converge after {} cutbacks and {} Newton "
+            "iterations (reached {:.6g} of [{:.6g}, {:.6g}]; last Newton attempt: {} after {} "
+            "iterations)",
             index, phase_name(phase),
             phase == Phase::kMotion ? fmt::format("t = {:.4f} s", to)
                                     : fmt::format("progress {:.3f}", to),
-            cables_[c]->spec().name, outcome.cutbacks, outcome.reached, from, to,
-            describe(outcome.last.outcome), outcome.last.iterations);
+            cables_[c]->spec().name, outcome.cutbacks, outcome.iterations, outcome.reached, from,
+            to, describe(outcome.last.outcome), outcome.last.iterations);
+        // The work spent on the failed step counts: a run that fails after minutes of cutbacks
+        // must not report that it did nothing.
+        for (const StepOutcome& spent : outcomes)
+          result_.summary.newton_iterations += spent.iterations;
         return false;
       }
     }

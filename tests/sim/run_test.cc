@@ -171,6 +171,14 @@ TEST(Run, AFailingStepKeepsEveryConvergedStep) {
   // Whatever converged is kept, in order, and the failure names the next step.
   EXPECT_NE(result.summary.failure.find("step " + std::to_string(result.steps.size())),
             std::string::npos);
+  // The failed step's Newton iterations count in the summary (at least one attempt of
+  // max_iterations), and the message says how many were spent.
+  int kept_iterations = 0;
+  for (const StepResult& step : result.steps) kept_iterations += step.iterations;
+  EXPECT_GE(result.summary.newton_iterations, kept_iterations + strict.solver.max_iterations);
+  const std::string spent =
+      std::to_string(result.summary.newton_iterations - kept_iterations) + " Newton iterations";
+  EXPECT_NE(result.summary.failure.find(spent), std::string::npos) << result.summary.failure;
 }
 
 TEST(Run, SameJobGivesTheSameResultsBitForBit) {
