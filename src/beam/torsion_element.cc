@@ -99,7 +99,7 @@ Mat3 symmetric_from(const Vec6& u) {
 // blocks per point cost a quarter of the element).
 class SparseHessianSum {
  public:
-  SparseHessianSum(const std::array<HermiteBasis, GaussRule::kMaxPoints>& bases, int points) {
+  SparseHessianSum(const std::array<HermiteBasis, kTorsionGaussPoints>& bases, int points) {
     for (int g = 0; g < kTorsionGaussPoints; ++g) {
       for (int k = 0; k < kHermiteShapes; ++k) {
         d1_(g, k) = g < points ? bases[g].d_ds[k] : 0.0;

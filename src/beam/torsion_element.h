@@ -109,7 +109,7 @@ class TorsionElement {
   double torsional_stiffness_Nm2_;
   // The torsion energy's own Gauss rule and shapes at its points (see kTorsionGaussPoints).
   GaussRule torsion_rule_;
-  std::array<HermiteBasis, GaussRule::kMaxPoints> torsion_basis_{};
+  std::array<HermiteBasis, kTorsionGaussPoints> torsion_basis_{};
 };
 
 }  // namespace wiresim
