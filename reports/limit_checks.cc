@@ -4,6 +4,8 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -68,9 +70,9 @@ LimitCheck check(const CableMetrics& cable, const std::string& name, const std::
   return c;
 }
 
-void not_evaluated_without_torsion(LimitCheck& c) {
+void not_evaluated(LimitCheck& c, std::string reason) {
   c.status = CheckStatus::kNotEvaluated;
-  c.reason = "the cable's model is torsion-free: it computes no twist";
+  c.reason = std::move(reason);
   c.worst_value = kNaN;
   c.margin = kNaN;
   c.step = -1;
@@ -123,6 +125,10 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
         &CableStepMetrics::max_contact_force_N_m);
     add("max_clamp_force", "N", l.max_clamp_force_N, &CableStepMetrics::max_clamp_force_N);
     add("max_tautness", "", l.max_tautness, &CableStepMetrics::max_tautness);
+    // A cable with one attachment has no span between attachments to pull taut.
+    if (l.max_tautness && job.cables[i].attachments.size() < 2) {
+      not_evaluated(out.back(), "the cable has one attachment: no span between attachments");
+    }
     // The torque the cable carries (section samples, the attachment nodes included: there the
     // section torque is the attachment's torque); a clamp's torque is not checked twice.
     const size_t first_twist = out.size();
@@ -134,7 +140,9 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
     add("max_torque", "N m", l.max_torque_Nm, &CableStepMetrics::max_torque_Nm);
     // The torsion-free model computes no twist: its zeros would read as a pass.
     if (job.cables[i].model == CableModelKind::kTorsionFree) {
-      for (size_t k = first_twist; k < out.size(); ++k) not_evaluated_without_torsion(out[k]);
+      for (size_t k = first_twist; k < out.size(); ++k) {
+        not_evaluated(out[k], "the cable's model is torsion-free: it computes no twist");
+      }
     }
   }
   return out;

@@ -57,6 +57,8 @@ std::string twist_over_motion_html(const Job& job, size_t cable, const CableMetr
   const auto torque = curves(&CableStepMetrics::max_torque_Nm, 1.0);
   html += svg_plot("max |torque|", "N m", torque.first, spec.limits.max_torque_Nm, "time [s]",
                    torque.second);
+  // Between the ends of a cable with one attachment there is nothing that winds it up.
+  if (spec.attachments.size() < 2) return html;
   Points twist;
   for (const CableStepMetrics& s : metrics.steps) {
     twist.emplace_back(s.time_s, angle(job, s.end_to_end_twist_rad));

@@ -1,19 +1,33 @@
 #include "job/cable_mesh.h"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
+
+#include "job/bounds.h"
 
 namespace wiresim {
 
 namespace {
 
-// 0, every attachment's s, L: strictly increasing.
+// 0, every attachment's s, every point load's s, L: strictly increasing. A point load closer
+// than the loader's smallest spacing (1 µm, bounds::kMinSize_m) to another break shares its node:
+// an element that short would only make the stiffness ill-conditioned.
 std::vector<double> span_ends(const CableSpec& cable) {
-  std::vector<double> breaks{0.0};
-  for (const AttachmentSpec& a : cable.attachments) {
-    if (a.s_m > breaks.back()) breaks.push_back(a.s_m);
+  std::vector<double> breaks{0.0, cable.length_m};
+  for (const AttachmentSpec& a : cable.attachments) breaks.push_back(a.s_m);
+  std::sort(breaks.begin(), breaks.end());
+  breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+  std::vector<double> loads;
+  for (const PointLoadSpec& p : cable.point_loads) loads.push_back(p.s_m);
+  std::sort(loads.begin(), loads.end());
+  for (const double s : loads) {
+    const auto next = std::lower_bound(breaks.begin(), breaks.end(), s);
+    const bool near_next = next != breaks.end() && *next - s < job_detail::bounds::kMinSize_m;
+    const bool near_previous =
+        next != breaks.begin() && s - *std::prev(next) < job_detail::bounds::kMinSize_m;
+    if (!near_next && !near_previous) breaks.insert(next, s);
   }
-  if (cable.length_m > breaks.back()) breaks.push_back(cable.length_m);
   return breaks;
 }
 

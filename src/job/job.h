@@ -106,9 +106,12 @@ struct LineLoadSpec {
   Eigen::Vector3d force_per_length_N_m = Eigen::Vector3d::Zero();
 };
 
-struct PointForceSpec {
-  double s_m = 0.0;  // snapped to the nearest node by the simulation
+// A point load at arc length s: a force and a moment, world frame (docs/job-format.md,
+// loads.point). The mesh has a node at s (job/cable_mesh.h), so it acts exactly there.
+struct PointLoadSpec {
+  double s_m = 0.0;
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();
 };
 
 struct ContactSpec {
@@ -157,11 +160,13 @@ struct CableSpec {
   // circle) is given; otherwise GJ = EI / (1 + poisson_ratio) (a solid circle, J = 2 I).
   std::optional<double> torsional_stiffness_Nm2;
   std::optional<double> shear_modulus_Pa;
-  double poisson_ratio = 0.5;               // in (-1, 0.5]; 0.5 for elastomer-jacketed cables
-  double weight_per_length_N_m = 0.0;       // along `gravity`
-  std::vector<AttachmentSpec> attachments;  // sorted by s_m; at least two
+  double poisson_ratio = 0.5;          // in (-1, 0.5]; 0.5 for elastomer-jacketed cables
+  double weight_per_length_N_m = 0.0;  // along `gravity`
+  // Sorted by s_m; at least one. One attachment leaves a free end (a hose hanging from the
+  // tool); a lone one is a clamp (a lone pin or swivel would leave the cable free to turn).
+  std::vector<AttachmentSpec> attachments;
   std::vector<LineLoadSpec> line_loads;
-  std::vector<PointForceSpec> point_forces;
+  std::vector<PointLoadSpec> point_loads;
   ContactSpec contact;
   LimitsSpec limits;  // the job's limits with this cable's overrides applied
   SourceMark mark;

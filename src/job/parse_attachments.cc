@@ -175,9 +175,8 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
     const std::optional<Value>& length_value) {
   const std::size_t before = ctx.diag.count();
   const std::vector<Value> list = items(ctx.diag, value);
-  if (value.node.IsSequence() && list.size() < 2) {
-    report(ctx.diag, value,
-           fmt::format("a cable needs at least two attachments, got {}", list.size()));
+  if (value.node.IsSequence() && list.empty()) {
+    report(ctx.diag, value, "a cable needs at least one attachment, got none");
   }
   std::vector<std::optional<Parsed>> parsed;
   std::set<std::string> names;
@@ -189,7 +188,19 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
                          excerpt(parsed.back()->spec.name)));
     }
   }
+  // A lone attachment leaves the cable a free end (a hose hanging from the tool). Only a clamp
+  // holds it soundly: about a lone pin the cable could swing freely, and about a lone swivel turn
+  // freely about the swivel's axis (with no weight, or along that axis, no position is preferred).
+  if (list.size() == 1 && parsed[0] && parsed[0]->spec.kind != AttachmentKind::kClamp) {
+    report(ctx.diag, member_or_self(list[0], "type"),
+           fmt::format("a cable with one attachment hangs from it, so it must be a clamp ('type: "
+                       "clamp' with a 'tangent'): a lone {} would let the cable {} freely",
+                       parsed[0]->spec.kind == AttachmentKind::kPin ? "pin" : "swivel",
+                       parsed[0]->spec.kind == AttachmentKind::kPin ? "swing" : "turn"));
+    parsed[0].reset();
+  }
   // Arc lengths: ends default to 0 and the length; every other one must be written.
+  // A lone attachment is the first: at s = 0 unless written.
   for (std::size_t i = 0; i < parsed.size(); ++i) {
     if (!parsed[i] || parsed[i]->s_value) continue;
     if (i == 0) {

@@ -1,4 +1,5 @@
 // The `cables:` list: section properties, discretisation, contact, loads and limits per cable.
+#include <algorithm>
 #include <numbers>
 #include <set>
 
@@ -89,8 +90,9 @@ void parse_loads(Context& ctx, const Value& value, std::optional<double> length_
   }
   if (const auto v = map.get("point")) {
     for (const Value& item : items(ctx.diag, *v)) {
-      const MapReader pm(ctx.diag, item, {"s", "force"});
+      const MapReader pm(ctx.diag, item, {"s", "force", "moment"});
       if (!pm.is_map()) continue;
+      const std::size_t before = ctx.diag.count();
       const auto sv = pm.require("s");
       const auto s = non_negative_number(ctx.diag, sv, ctx.units.coordinate());
       if (s && length_m && *s > *length_m * (1.0 + 1e-12)) {
@@ -98,9 +100,22 @@ void parse_loads(Context& ctx, const Value& value, std::optional<double> length_
                fmt::format("s = {} lies beyond the cable's end (length {})",
                            ctx.units.format_length(*s), ctx.units.format_length(*length_m)));
       }
-      const auto fv = pm.require("force");
-      const auto force = fv ? read_vec3(ctx.diag, *fv, bounds::kForce) : std::nullopt;
-      if (s && force) cable.point_forces.push_back({*s, *force});
+      const auto fv = pm.get("force");
+      const auto mv = pm.get("moment");
+      if (!fv && !mv) {
+        report(ctx.diag, item, "a point load needs 'force' (N), 'moment' (N m) or both");
+      }
+      PointLoadSpec load;
+      if (fv) {
+        if (const auto force = read_vec3(ctx.diag, *fv, bounds::kForce)) load.force_N = *force;
+      }
+      if (mv) {
+        if (const auto moment = read_vec3(ctx.diag, *mv, bounds::kMoment)) load.moment_Nm = *moment;
+      }
+      if (!s || ctx.diag.count() != before) continue;
+      // The end of a cable of length L is written as L; s up to L (1 + 1e-12) is L itself.
+      load.s_m = length_m ? std::min(*s, *length_m) : *s;
+      cable.point_loads.push_back(load);
     }
   }
 }
@@ -193,16 +208,18 @@ std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size
     if (auto a = parse_attachments(ctx, *v, cc, length, length_value))
       cable.attachments = std::move(*a);
   }
-  if (cable.elements < cable_spans(cable)) {
-    report(ctx.diag, member_or_self(value, "elements"),
-           fmt::format("{} element(s) cannot mesh the {} spans between the attachments and the "
-                       "ends (the mesh has a node at every attachment): use at least {}",
-                       cable.elements, cable_spans(cable), cable_spans(cable)));
-  }
   // "auto" values are resolved here, once; job.json shows them as the run uses them.
   cable.contact.smoothing_m = 0.25 * cable.radius_m;
   if (const auto v = map.get("contact")) cable.contact = parse_contact(ctx, *v, cc, cable.contact);
   if (const auto v = map.get("loads")) parse_loads(ctx, *v, length, cable);
+  if (cable.elements < cable_spans(cable)) {
+    report(ctx.diag, member_or_self(value, "elements"),
+           fmt::format("{} element(s) cannot mesh the {} spans between the attachments{} and the "
+                       "ends (the mesh has a node at every attachment{}): use at least {}",
+                       cable.elements, cable_spans(cable),
+                       cable.point_loads.empty() ? "" : ", point loads",
+                       cable.point_loads.empty() ? "" : " and point load", cable_spans(cable)));
+  }
   cable.limits = cc.job_limits;
   if (const auto v = map.get("limits")) cable.limits = parse_limits(ctx, *v, cc.job_limits);
   // "10d" becomes a length with this cable's diameter.

@@ -45,8 +45,14 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     const Eigen::Vector3d f = load.force_per_length_N_m;
     loads_.line_loads.push_back({[f](double) { return f; }});
   }
-  for (const PointForceSpec& force : spec.point_forces) {
-    loads_.point_forces.push_back({model_->nearest_node(force.s_m), force.force_N});
+  // The mesh has a node at every point load (job/cable_mesh.h).
+  for (const PointLoadSpec& load : spec.point_loads) {
+    const int node = model_->nearest_node(load.s_m);
+    if (load.force_N != Eigen::Vector3d::Zero())
+      loads_.point_forces.push_back({node, load.force_N});
+    if (load.moment_Nm != Eigen::Vector3d::Zero()) {
+      loads_.point_moments.push_back({node, load.moment_Nm});
+    }
   }
 
   const std::vector<const ContactBody*> touched = bodies.for_cable(spec, body_indices_);
@@ -90,7 +96,11 @@ void CableRun::start_straight(const std::vector<AttachmentTarget>& mounted,
   const Eigen::Vector3d down = gravity_W_;
   Eigen::Vector3d direction = mounted.back().p_W - first.p_W;
   direction -= direction.dot(down) * down;
-  if (direction.norm() < 1e-6 && first.tangent_W) {
+  if (mounted.size() == 1 && first.tangent_W) {
+    // A lone clamp (a free end): straight along its tangent, so the straight cable is already
+    // mounted and the loads act on the cable as the clamp holds it.
+    direction = *first.tangent_W;
+  } else if (direction.norm() < 1e-6 && first.tangent_W) {
     direction = *first.tangent_W - first.tangent_W->dot(down) * down;
   }
   if (direction.norm() < 1e-6) direction = down.unitOrthogonal();

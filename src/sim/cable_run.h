@@ -49,8 +49,9 @@ class CableRun {
   [[nodiscard]] const std::vector<int>& attachment_nodes() const { return nodes_; }
 
   // The straight, unstressed cable the run starts from (thesis 6.2.2, wiring init): through
-  // the first attachment's target, horizontal, towards the last attachment. Also returns, per
-  // attachment, where it sits on that straight cable.
+  // the first attachment's target, horizontal, towards the last attachment; for a lone clamp
+  // (a free end) along its tangent, i.e. as mounted. Also returns, per attachment, where it sits
+  // on that straight cable.
   void start_straight(const std::vector<AttachmentTarget>& mounted,
                       std::vector<AttachmentTarget>& on_straight);
 

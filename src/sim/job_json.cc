@@ -289,8 +289,9 @@ Json cable_json(const CableSpec& c, const FileUnits& u) {
   Json line = Json::array();
   for (const LineLoadSpec& l : c.line_loads) line.push_back(vec(l.force_per_length_N_m));
   Json point = Json::array();
-  for (const PointForceSpec& p : c.point_forces) {
-    point.push_back(Json{{"s", length(p.s_m, u)}, {"force", vec(p.force_N)}});
+  for (const PointLoadSpec& p : c.point_loads) {
+    point.push_back(
+        Json{{"s", length(p.s_m, u)}, {"force", vec(p.force_N)}, {"moment", vec(p.moment_Nm)}});
   }
   out["loads"] = Json{{"line", line}, {"point", point}};
   out["limits"] = limits_json(c.limits, u);

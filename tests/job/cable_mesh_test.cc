@@ -57,6 +57,47 @@ TEST(CableMesh, UniformWhenTheAttachmentsAllowIt) {
   for (size_t i = 0; i < nodes.size(); ++i) EXPECT_DOUBLE_EQ(nodes[i], expected[i]) << i;
 }
 
+CableSpec with_point_loads(CableSpec cable, const std::vector<double>& s) {
+  for (const double x : s) {
+    PointLoadSpec load;
+    load.s_m = x;
+    load.force_N = Eigen::Vector3d::UnitZ();
+    cable.point_loads.push_back(load);
+  }
+  return cable;
+}
+
+TEST(CableMesh, ANodeSitsExactlyOnEveryPointLoad) {
+  // Clamped at 0 and 2 m with 4 elements the nodes would be 0, 0.5, 1, 1.5, 2; a load at 0.7 m
+  // splits the cable into 0.7 + 1.3 m, meshed 2 + 2.
+  const std::vector<double> nodes =
+      cable_node_s(with_point_loads(cable_with(2.0, 4, {0.0, 2.0}), {0.7}));
+  const std::vector<double> expected{0.0, 0.35, 0.7, 1.35, 2.0};
+  ASSERT_EQ(nodes.size(), expected.size());
+  for (size_t i = 0; i < nodes.size(); ++i) EXPECT_DOUBLE_EQ(nodes[i], expected[i]) << i;
+  EXPECT_EQ(nodes[2], 0.7);
+  EXPECT_EQ(cable_spans(with_point_loads(cable_with(2.0, 4, {0.0, 2.0}), {0.7})), 2);
+}
+
+TEST(CableMesh, APointLoadOnAnAttachmentOrAnotherLoadSharesItsNode) {
+  // At the clamp at 1 m, within 1 µm of it, twice at 1.5 m and at the free end: no new spans.
+  const CableSpec cable =
+      with_point_loads(cable_with(2.0, 4, {0.0, 1.0}), {1.0, 1.0 + 4e-7, 1.5, 1.5, 2.0});
+  EXPECT_EQ(cable_spans(cable), 3);
+  const std::vector<double> nodes = cable_node_s(cable);
+  const std::vector<double> expected{0.0, 0.5, 1.0, 1.5, 2.0};
+  ASSERT_EQ(nodes.size(), expected.size());
+  for (size_t i = 0; i < nodes.size(); ++i) EXPECT_EQ(nodes[i], expected[i]) << i;
+}
+
+TEST(CableMesh, OneAttachmentInTheMiddleLeavesTwoFreeEnds) {
+  const std::vector<double> nodes = cable_node_s(cable_with(2.0, 4, {0.5}));
+  const std::vector<double> expected{0.0, 0.5, 1.0, 1.5, 2.0};
+  ASSERT_EQ(nodes.size(), expected.size());
+  for (size_t i = 0; i < nodes.size(); ++i) EXPECT_DOUBLE_EQ(nodes[i], expected[i]) << i;
+  EXPECT_EQ(attachment_nodes(cable_with(2.0, 4, {0.5}), nodes), std::vector<int>{1});
+}
+
 TEST(CableMesh, FewerElementsThanSpansIsRejected) {
   EXPECT_THROW((void)cable_node_s(cable_with(2.0, 2, {0.5, 1.5})), std::invalid_argument);
   EXPECT_EQ(cable_node_s(cable_with(2.0, 3, {0.5, 1.5})).size(), 4u);

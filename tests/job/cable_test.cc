@@ -82,9 +82,44 @@ TEST(JobCable, IntermediateAttachmentNeedsS) {
                       "an attachment between the first and the last needs 's'");
 }
 
-TEST(JobCable, AtLeastTwoAttachments) {
-  expect_single_error(world_job_with("      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n", ""), 7,
-                      7, "cables[0].attachments", "a cable needs at least two attachments, got 1");
+TEST(JobCable, AtLeastOneAttachment) {
+  expect_single_error(world_job_with("    attachments:\n      - {position: [0, 0, 0], tangent: "
+                                     "[1, 0, 0]}\n      - {position: [1, 0, 0], tangent: [1, 0, "
+                                     "0]}\n",
+                                     "    attachments: []\n"),
+                      6, 18, "cables[0].attachments", "a cable needs at least one attachment");
+}
+
+// One clamp: a free end (a hose hanging from the tool), at s = 0 unless written.
+TEST(JobCable, OneClampLeavesAFreeEnd) {
+  const Job job = parse_job(
+      world_job_with("      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n", ""), "a.yaml");
+  ASSERT_EQ(job.cables[0].attachments.size(), 1u);
+  EXPECT_EQ(job.cables[0].attachments[0].kind, AttachmentKind::kClamp);
+  EXPECT_EQ(job.cables[0].attachments[0].s_m, 0.0);
+  const Job at_end =
+      parse_job(world_job_with("      - {position: [0, 0, 0], tangent: [1, 0, 0]}\n"
+                               "      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n",
+                               "      - {position: [0, 0, 0], tangent: [1, 0, 0], s: 2}\n"),
+                "a.yaml");
+  EXPECT_EQ(at_end.cables[0].attachments[0].s_m, 2.0);
+}
+
+TEST(JobCable, ALonePinIsRefused) {
+  expect_single_error(world_job_with("      - {position: [0, 0, 0], tangent: [1, 0, 0]}\n"
+                                     "      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n",
+                                     "      - {position: [0, 0, 0]}\n"),
+                      7, 9, "cables[0].attachments[0]",
+                      "a cable with one attachment hangs from it, so it must be a clamp ('type: "
+                      "clamp' with a 'tangent'): a lone pin would let the cable swing freely");
+}
+
+TEST(JobCable, ALoneSwivelIsRefusedAtItsType) {
+  expect_single_error(
+      world_job_with("      - {position: [0, 0, 0], tangent: [1, 0, 0]}\n"
+                     "      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n",
+                     "      - {position: [0, 0, 0], tangent: [1, 0, 0], type: swivel}\n"),
+      7, 57, "cables[0].attachments[0].type", "a lone swivel would let the cable turn freely");
 }
 
 TEST(JobCable, StiffnessMissing) {
@@ -153,6 +188,41 @@ TEST(JobCable, PointLoadBeyondTheEnd) {
                       9, 25, "cables[0].loads.point[0].s", "s = 3 m lies beyond the cable's end");
 }
 
+TEST(JobCable, PointMomentNotANumber) {
+  expect_single_error(std::string(kWorldJob) + "    loads: {point: [{s: 1, moment: [0, x, 1]}]}\n",
+                      9, 40, "cables[0].loads.point[0].moment[1]", "expected a number");
+}
+
+TEST(JobCable, PointLoadWithNeitherForceNorMoment) {
+  expect_single_error(std::string(kWorldJob) + "    loads: {point: [{s: 1}]}\n", 9, 21,
+                      "cables[0].loads.point[0]",
+                      "a point load needs 'force' (N), 'moment' (N m) or both");
+}
+
+TEST(JobCable, PointMomentBeyondItsBounds) {
+  expect_single_error(
+      std::string(kWorldJob) + "    loads: {point: [{s: 1, moment: [0, 0, 2e9]}]}\n", 9, 43,
+      "cables[0].loads.point[0].moment[2]", "must be at most 1e+09 N m, got 2e9");
+}
+
+TEST(JobCable, PointMomentBeyondTheEnd) {
+  expect_single_error(
+      std::string(kWorldJob) + "    loads: {point: [{s: 2.5, moment: [0, 0, 1]}]}\n", 9, 25,
+      "cables[0].loads.point[0].s", "s = 2.5 m lies beyond the cable's end");
+}
+
+// Each point load adds a span to mesh: attachments at the ends (s = 0 and 2 m) and a load in
+// between need two elements.
+TEST(JobCable, PointLoadsCountAsSpans) {
+  const std::string job =
+      test::with(std::string(kWorldJob), "    length: 2\n", "    length: 2\n    elements: 1\n") +
+      "    loads: {point: [{s: 0.5, force: [0, 0, 1]}]}\n";
+  expect_single_error(job, 4, 15, "cables[0].elements",
+                      "1 element(s) cannot mesh the 2 spans between the attachments, point loads "
+                      "and the ends (the mesh has a node at every attachment and point load): use "
+                      "at least 2");
+}
+
 TEST(JobCable, LoadsInSi) {
   const Job job = parse_job(std::string(kWorldJob) +
                                 "    loads:\n      line: [[0, 0, -1], [1, 0, 0]]\n"
@@ -161,9 +231,25 @@ TEST(JobCable, LoadsInSi) {
   const CableSpec& c = job.cables[0];
   ASSERT_EQ(c.line_loads.size(), 2u);
   EXPECT_EQ(c.line_loads[1].force_per_length_N_m, Eigen::Vector3d(1, 0, 0));
-  ASSERT_EQ(c.point_forces.size(), 1u);
-  EXPECT_EQ(c.point_forces[0].s_m, 1.5);
-  EXPECT_EQ(c.point_forces[0].force_N, Eigen::Vector3d(0, 0, -10));
+  ASSERT_EQ(c.point_loads.size(), 1u);
+  EXPECT_EQ(c.point_loads[0].s_m, 1.5);
+  EXPECT_EQ(c.point_loads[0].force_N, Eigen::Vector3d(0, 0, -10));
+  EXPECT_EQ(c.point_loads[0].moment_Nm, Eigen::Vector3d::Zero());
+}
+
+TEST(JobCable, PointMomentsWithAndWithoutForce) {
+  const Job job =
+      parse_job(std::string(kWorldJob) +
+                    "    loads: {point: [{s: 2, moment: [0, 0, 3]},\n"
+                    "                    {s: 0.5, force: [1, 0, 0], moment: [1, 2, 3]}]}\n",
+                "good.yaml");
+  const CableSpec& c = job.cables[0];
+  ASSERT_EQ(c.point_loads.size(), 2u);
+  EXPECT_EQ(c.point_loads[0].s_m, 2.0);
+  EXPECT_EQ(c.point_loads[0].force_N, Eigen::Vector3d::Zero());
+  EXPECT_EQ(c.point_loads[0].moment_Nm, Eigen::Vector3d(0, 0, 3));
+  EXPECT_EQ(c.point_loads[1].force_N, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(c.point_loads[1].moment_Nm, Eigen::Vector3d(1, 2, 3));
 }
 
 TEST(JobCableContact, UnknownBodySuggestsTheNearest) {

@@ -8,6 +8,7 @@ wiresim_test(test_sim
     results_match_test.cc
     results_read_test.cc
     run_test.cc
+    free_end_test.cc
     results_torsion_test.cc
     step_finiteness_test.cc
   DEPS

@@ -1,4 +1,4 @@
-# a cable needs at least two attachments
+# a cable with one attachment hangs from it, so it must be a clamp (a lone pin would swing)
 cables:
   - length: 2
     radius: 0.01
