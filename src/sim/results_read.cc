@@ -253,8 +253,21 @@ ResultsCable cable_record(const Reader& r, const json& j, const Loc& loc) {
     r.object(a, at);
     ResultsAttachment x;
     x.name = r.name(r.field(a, at, "name"));
-    x.s_m = r.number(r.field(a, at, "s"), -slack, c.length_m + slack,
-                     "an arc length on the cable (0 to its length)");
+    const Field s = r.field(a, at, "s");
+    x.s_m = r.number(s, -slack, c.length_m + slack, "an arc length on the cable (0 to its length)");
+    // The mesh has a node at every attachment, which acts there (job/cable_mesh.h), and the
+    // attachments run along the cable.
+    const auto node = std::lower_bound(c.node_s_m.begin(), c.node_s_m.end(), x.s_m - slack);
+    if (node == c.node_s_m.end() || std::abs(*node - x.s_m) > slack) {
+      r.fail(s.loc, fmt::format("{} m is not the arc length of a node (the mesh has a node at "
+                                "every attachment)",
+                                x.s_m));
+    }
+    if (!c.attachments.empty() && !(x.s_m > c.attachments.back().s_m)) {
+      r.fail(s.loc, fmt::format("{} m is not after the previous attachment's {} m (attachments "
+                                "run along the cable)",
+                                x.s_m, c.attachments.back().s_m));
+    }
     x.link = r.integer(r.field(a, at, "link"), kWorldLink, kIntMax);
     const Field clamp = r.field(a, at, "clamp");
     x.clamp = r.boolean(clamp);

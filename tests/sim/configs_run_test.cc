@@ -139,6 +139,40 @@ TEST(ConfigsRun, Ur10eWithTorsionRunsInEquilibrium) {
   expect_ur10e_runs_in_equilibrium(CableModelKind::kTorsion);
 }
 
+// The hose hanging from the UR10e's tool (one clamp, a free end, a connector's weight on it)
+// touches nothing, so at every motion step its clamp carries exactly its weight and the
+// connector's, and the free end neither bends nor pulls.
+TEST(ConfigsRun, Ur10eHangingHoseHangsFromItsClamp) {
+  const Job job = load_job(config("ur10e_hose.yaml"));
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  EXPECT_EQ(result.steps.back().time_s, job.trajectory.waypoints.back().time);
+  const CableSpec& cable = job.cables[0];
+  ASSERT_EQ(cable.attachments.size(), 1u);
+  ASSERT_EQ(cable.point_loads.size(), 1u);
+  const Eigen::Vector3d load_N =
+      cable.weight_per_length_N_m * cable.length_m * job.gravity_W.normalized() +
+      cable.point_loads[0].force_N;
+  const double h = cable.length_m / cable.elements;
+  int motion_steps = 0;
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    ++motion_steps;
+    const CableStepResult& c = step.cables[0];
+    EXPECT_TRUE(c.contact.empty()) << "step " << step.index;
+    ASSERT_EQ(c.reactions.size(), 1u);
+    EXPECT_LT((c.reactions[0].force_N + load_N).norm(), 1e-9 * load_N.norm())
+        << "step " << step.index;
+    // No bending moment at the free end: a natural boundary condition, which the cubic elements
+    // meet to O(w h^2) under the hose's own weight w.
+    const SectionSample& end = c.sections.back();
+    EXPECT_EQ(end.s_m, cable.length_m);
+    EXPECT_LT(std::abs(end.bending_moment_Nm), cable.weight_per_length_N_m * h * h)
+        << "step " << step.index;
+  }
+  EXPECT_EQ(motion_steps, result.summary.motion_steps + 1);
+}
+
 // Cables are independent and solved on threads of their own: two cables in one job give, bit for
 // bit, what each gives alone.
 TEST(ConfigsRun, TwoCablesGiveWhatEachGivesAlone) {

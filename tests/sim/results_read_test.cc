@@ -261,6 +261,13 @@ TEST_F(ReadResults, CableRecords) {
                "the last node is at 1.1 m, not at the cable's end (1 m)");
   expect_error([](json& j) { j["cables"][1]["attachments"][1]["s"] = 2.0; },
                "cables[1].attachments[1].s", "an arc length on the cable");
+  // A node at every attachment (the tether's nodes are 0.1 m apart), in increasing s.
+  expect_error([](json& j) { j["cables"][1]["attachments"][1]["s"] = 0.65; },
+               "cables[1].attachments[1].s", "0.65 m is not the arc length of a node");
+  expect_error([](json& j) { j["cables"][1]["attachments"][1]["s"] = 0.0; },
+               "cables[1].attachments[1].s", "0 m is not after the previous attachment's 0 m");
+  expect_error([](json& j) { j["cables"][1]["attachments"] = json::array(); },
+               "cables[1].attachments", "expected at least one attachment");
   expect_error([](json& j) { j["cables"][1]["attachments"][1]["link"] = -2; },
                "cables[1].attachments[1].link", "expected an integer from -1 to");
   expect_error([](json& j) { j["cables"][1]["attachments"][1]["clamp"] = 1; },
