@@ -525,7 +525,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   if (key == "youngs_modulus" || key == "max_stress") return "Pa";
   if (key == "axial_stiffness") return "N";
   if (key == "bending_stiffness" || key == "torsional_stiffness") return "N m2";
-  if (key == "max_torque") return "N m";
+  if (key == "max_torque" || key == "moment") return "N m";
   if (key == "penalty") return "N/m2";
   if (key == "weight_per_length" || key == "max_contact_force") return "N/m";
   if (key == "line" && parent == "loads") return "N/m";

@@ -111,6 +111,32 @@ TEST(FreeEnd, TipMomentRollsTheCantileverWithTorsionIntoAnArc) {
   expect_rolls_into_arc("torsion");
 }
 
+// A tip moment along the cable of the rod with torsion: pure torsion, the twist rate T / GJ all
+// along it and the tip turned by T L / GJ (the triad law applies exactly T while the tip turns
+// about the moment's axis); the clamp takes the torque.
+TEST(FreeEnd, TipTorqueTwistsTheCableWithTorsion) {
+  constexpr double kTorque_Nm = 0.5;
+  const std::string yaml = cantilever_job(
+      "torsion", 8,
+      fmt::format("{{point: [{{s: {}, moment: [{}, 0, 0]}}]}}", kLength_m, kTorque_Nm));
+  const Job job = parse_job(yaml, "free_end.yaml");
+  const double gj = cable_torsional_stiffness(job.cables[0]);
+  const RunResult result = run_yaml(yaml);
+  ASSERT_FALSE(result.steps.empty());
+  const CableStepResult& cable = result.steps.back().cables[0];
+  for (const SectionSample& s : cable.sections) {
+    EXPECT_NEAR(s.torque_Nm, kTorque_Nm, 1e-9 * kTorque_Nm) << s.s_m;
+    EXPECT_NEAR(s.twist_rate_radpm, kTorque_Nm / gj, 1e-9 * kTorque_Nm / gj) << s.s_m;
+    EXPECT_NEAR(s.bending_moment_Nm, 0.0, 1e-9 * kTorque_Nm) << s.s_m;
+  }
+  EXPECT_NEAR(cable.sections.back().twist_angle_rad, kTorque_Nm * kLength_m / gj,
+              1e-9 * kTorque_Nm * kLength_m / gj);
+  EXPECT_NEAR(cable.reactions[0].torque_Nm, -kTorque_Nm, 1e-9 * kTorque_Nm);
+  for (size_t i = 0; i < cable.nodes_W.size(); ++i) {
+    EXPECT_NEAR(cable.nodes_W[i].tail<2>().norm(), 0.0, 1e-12) << i;  // it stays straight
+  }
+}
+
 // A hose hanging straight down from a clamp: the clamp carries the whole weight w L, the free end
 // nothing; the hose stays straight, with the tension w (L - s) along it.
 TEST(FreeEnd, HangingHoseHangsFromItsClamp) {

@@ -98,11 +98,39 @@ void expect_round_trip(const Job& job) {
 }
 
 TEST(JobJson, EveryExampleJobReadsBackToTheSameJob) {
-  for (const char* name : {"kr120_r2700.yaml", "thesis_robot_b5.yaml", "ur10e.yaml",
-                           "benchmarks/b3_patch.yaml", "benchmarks/b4_helix.yaml"}) {
+  for (const char* name :
+       {"kr120_r2700.yaml", "thesis_robot_b5.yaml", "ur10e.yaml", "ur10e_hose.yaml",
+        "benchmarks/b3_patch.yaml", "benchmarks/b4_helix.yaml"}) {
     SCOPED_TRACE(name);
     expect_round_trip(load_job(config(name)));
   }
+}
+
+// Point loads carry their force and moment (N, N m whatever the units), at s in the file's unit.
+TEST(JobJson, PointLoadsWithMoments) {
+  const Job job = parse_job(R"(units: {length: mm}
+cables:
+  - name: hose
+    length: 1000
+    radius: 10
+    youngs_modulus: 1.0e7
+    attachments: [{position: [0, 0, 0], tangent: [1, 0, 0]}]
+    loads: {point: [{s: 1000, moment: [0, 0, 2]}, {s: 300, force: [0, 0, -1], moment: [1, 0, 0]}]}
+)",
+                            "moment.yaml");
+  const Json doc = job_document(job);
+  const Json& point = doc["cables"][0]["loads"]["point"];
+  ASSERT_EQ(point.size(), 2u);
+  EXPECT_EQ(point[0]["s"].get<double>(), 1000.0);
+  EXPECT_EQ(point[0]["force"], Json::array({0.0, 0.0, 0.0}));
+  EXPECT_EQ(point[0]["moment"], Json::array({0.0, 0.0, 2.0}));
+  EXPECT_EQ(point[1]["s"].get<double>(), 300.0);
+  EXPECT_EQ(point[1]["force"], Json::array({0.0, 0.0, -1.0}));
+  EXPECT_EQ(point[1]["moment"], Json::array({1.0, 0.0, 0.0}));
+  EXPECT_EQ(job_value_unit(doc, "cables[0].loads.point[1].s"), "mm");
+  EXPECT_EQ(job_value_unit(doc, "cables[0].loads.point[1].force[2]"), "N");
+  EXPECT_EQ(job_value_unit(doc, "cables[0].loads.point[1].moment[0]"), "N m");
+  expect_round_trip(job);
 }
 
 // The KR 120 job is written in mm and deg: the numbers of the file come back as written.
