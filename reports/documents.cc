@@ -384,7 +384,10 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
          radius ? std::optional<double>(1.0 / *radius) : std::nullopt);
     plot("max contact line force", "N/m", curves(5, same), l.max_contact_force_N_m);
     plot("max clamp force", "N", curves(6, same), l.max_clamp_force_N);
-    plot("tautness (chord / length)", "-", curves(8, same), l.max_tautness);
+    // A cable with one attachment has no span to pull taut.
+    if (report.job.cables[i].attachments.size() >= 2) {
+      plot("tautness (chord / length)", "-", curves(8, same), l.max_tautness);
+    }
     html += twist_over_motion_html(report.job, i, m, old);
   }
   // Along the cable at the step of its largest stress: where it is worst.
