@@ -214,6 +214,21 @@ std::vector<BadInput> bad_inputs() {
            "    youngs_modulus: 1.0e9\n    shear_modulus: 4.0e8\n    torsional_stiffness: 2\n"),
       "18:26: cables[0].torsional_stiffness",
       "'torsional_stiffness' and 'shear_modulus' exclude each other");
+  // Point loads and free ends.
+  const auto with_loads = [](const std::string& loads) {
+    return with(kRobotJob, "render: {enabled: false}\n",
+                "    loads: " + loads + "\nrender: {enabled: false}\n");
+  };
+  add("point_moment_not_a_number", with_loads("{point: [{s: 1, moment: [0, x, 1]}]}"),
+      "20:40: cables[0].loads.point[0].moment[1]", "expected a number");
+  add("point_load_without_force_or_moment", with_loads("{point: [{s: 1}]}"),
+      "20:21: cables[0].loads.point[0]", "a point load needs 'force' (N), 'moment' (N m) or both");
+  add("point_moment_beyond_the_end", with_loads("{point: [{s: 3, moment: [0, 0, 1]}]}"),
+      "20:25: cables[0].loads.point[0].s", "s = 3 m lies beyond the cable's end (length 2 m)");
+  add("lone_pin",
+      with(kRobotJob, "      - {name: b, link: 2, position: [0, 0, 0.1], tangent: [0, 0, 1]}\n",
+           ""),
+      "18:9: cables[0].attachments[0]", "a lone pin would let the cable swing freely");
   return cases;
 }
 

@@ -219,5 +219,37 @@ TEST(LimitVerdicts, ANotANumberValueIsNotEvaluated) {
   EXPECT_EQ(report.checks[1].status, reports::CheckStatus::kPassed);
 }
 
+// A cable with one clamp has no span between attachments: its tautness is not evaluated (a 0
+// would read as a pass), while its clamp force is checked as on any cable.
+TEST(LimitVerdicts, TautnessOfACableWithOneAttachmentIsNotEvaluated) {
+  const Job job = parse_job(R"(name: hose
+gravity: [0, 0, -9.81]
+cables:
+  - name: hose
+    length: 0.5
+    radius: 0.005
+    axial_stiffness: 1.0e5
+    bending_stiffness: 0.01
+    weight_per_length: 10
+    elements: 8
+    attachments: [{name: tool, position: [0, 0, 1], tangent: [1, 0, 0]}]
+    limits: {max_tautness: 0.9, max_clamp_force: 10}
+solver: {init_steps: 2, weight_steps: 4}
+render: {enabled: false}
+)",
+                            "hose.yaml");
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  const reports::Report report = reports::make_report(job, result);
+  ASSERT_EQ(report.checks.size(), 2u);
+  EXPECT_EQ(report.checks[0].limit, "max_clamp_force");
+  EXPECT_EQ(report.checks[0].status, reports::CheckStatus::kPassed);
+  EXPECT_NEAR(report.checks[0].worst_value, 5.0, 1e-9);  // the weight, 10 N/m x 0.5 m
+  EXPECT_EQ(report.checks[1].limit, "max_tautness");
+  EXPECT_EQ(report.checks[1].status, reports::CheckStatus::kNotEvaluated);
+  EXPECT_EQ(report.checks[1].reason, "the cable has one attachment: no span between attachments");
+  EXPECT_TRUE(std::isnan(report.checks[1].worst_value));
+}
+
 }  // namespace
 }  // namespace wiresim
