@@ -137,6 +137,53 @@ TEST(FreeEnd, TipTorqueTwistsTheCableWithTorsion) {
   }
 }
 
+// A moment M in the middle of a cable clamped at both ends (2 m apart, the cable 2 m long and
+// straight): by antisymmetry each half is a beam fixed at its far end and pinned under M / 2 at
+// the middle, which turns there by (M / 2) (L / 2) / (4 EI) = M L / (16 EI). The turn is 1e-5 rad:
+// between fixed ends bending stretches the cable, and the tension that stiffens it grows as the
+// turn squared (1.1 % stiffer at 1e-3 rad, measured), so linear theory, for which the cubic
+// elements are exact, holds to 1e-5 only for so small a turn.
+TEST(FreeEnd, PointMomentBetweenTwoClampsTurnsTheMiddle) {
+  constexpr double kSpan_m = 2.0;
+  constexpr double kTurn_rad = 1e-5;
+  constexpr double kMoment_Nm = 16.0 * kBendingStiffness_Nm2 * kTurn_rad / kSpan_m;
+  constexpr int kElements = 8;
+  for (const std::string model : {"torsion", "torsion_free"}) {
+    const std::string yaml = fmt::format(R"(
+gravity: [0, 0, -1]
+cables:
+  - name: beam
+    model: {}
+    length: {}
+    radius: 0.01
+    axial_stiffness: 1.0e7
+    bending_stiffness: {}
+    weight_per_length: 0
+    elements: {}
+    attachments:
+      - {{name: a, position: [0, 0, 0], tangent: [1, 0, 0]}}
+      - {{name: b, position: [{}, 0, 0], tangent: [1, 0, 0]}}
+    loads: {{point: [{{s: {}, moment: [0, 0, {:.17g}]}}]}}
+    contact: {{enabled: false}}
+render: {{enabled: false}}
+)",
+                                         model, kSpan_m, kBendingStiffness_Nm2, kElements, kSpan_m,
+                                         0.5 * kSpan_m, kMoment_Nm);
+    const RunResult result = run_yaml(yaml);
+    ASSERT_FALSE(result.steps.empty());
+    const CableStepResult& cable = result.steps.back().cables[0];
+    const Eigen::Vector3d& t = cable.tangents_W[kElements / 2];  // s = 1 m
+    EXPECT_NEAR(std::atan2(t.y(), t.x()), kTurn_rad, 1e-5 * kTurn_rad) << model;
+    EXPECT_NEAR(cable.nodes_W[kElements / 2].norm() - 0.5 * kSpan_m, 0.0, 1e-9)
+        << model;  // no deflection
+    // The clamps' moments and the couple of their forces balance M.
+    const Eigen::Vector3d total =
+        cable.reactions[0].moment_Nm + cable.reactions[1].moment_Nm +
+        (cable.nodes_W.back() - cable.nodes_W.front()).cross(cable.reactions[1].force_N);
+    EXPECT_NEAR(total.z(), -kMoment_Nm, 1e-6 * kMoment_Nm) << model;
+  }
+}
+
 // A hose hanging straight down from a clamp: the clamp carries the whole weight w L, the free end
 // nothing; the hose stays straight, with the tension w (L - s) along it.
 TEST(FreeEnd, HangingHoseHangsFromItsClamp) {
