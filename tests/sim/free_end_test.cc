@@ -1,6 +1,7 @@
 // Cables with a free end (one clamp) and point loads, through the job loader and the run, against
-// closed forms: a cantilever under a tip moment, a hanging hose, a point force between the nodes
-// of the mesh it would have had without it.
+// closed forms: a cantilever under a tip moment and a tip torque, a moment between two clamps, a
+// hanging and a sagging hose, a point force between the nodes of the mesh it would have had
+// without it.
 #include <cmath>
 #include <string>
 
