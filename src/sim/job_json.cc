@@ -289,8 +289,9 @@ Json cable_json(const CableSpec& c, const FileUnits& u) {
   Json line = Json::array();
   for (const LineLoadSpec& l : c.line_loads) line.push_back(vec(l.force_per_length_N_m));
   Json point = Json::array();
-  for (const PointForceSpec& p : c.point_forces) {
-    point.push_back(Json{{"s", length(p.s_m, u)}, {"force", vec(p.force_N)}});
+  for (const PointLoadSpec& p : c.point_loads) {
+    point.push_back(
+        Json{{"s", length(p.s_m, u)}, {"force", vec(p.force_N)}, {"moment", vec(p.moment_Nm)}});
   }
   out["loads"] = Json{{"line", line}, {"point", point}};
   out["limits"] = limits_json(c.limits, u);
@@ -524,7 +525,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   if (key == "youngs_modulus" || key == "max_stress") return "Pa";
   if (key == "axial_stiffness") return "N";
   if (key == "bending_stiffness" || key == "torsional_stiffness") return "N m2";
-  if (key == "max_torque") return "N m";
+  if (key == "max_torque" || key == "moment") return "N m";
   if (key == "penalty") return "N/m2";
   if (key == "weight_per_length" || key == "max_contact_force") return "N/m";
   if (key == "line" && parent == "loads") return "N/m";
