@@ -1,46 +1,31 @@
-# Default job: a 4 m dress pack on a KUKA KR 120 R2700 (B6: Barzanooni 2019, 6.2.3, example 2).
+# Default job: a 4 m dress pack on a KUKA KR 120 R2700 (B6: Barzanooni 2019, 6.2.3, example 2),
+# on the KR QUANTEC arm's URDF and collision meshes (configs/robots/kuka_kr210r2700extra,
+# docs/robots.md section 4). The same cable, clamps and trajectory as the DH job with capsule
+# envelopes, configs/kr120_r2700_capsules.yaml; the clamps are written in the URDF link frames.
 # Sources: docs/robots.md, by section. [S] = from a named public source, [T] = from the thesis,
-# [C] = our documented choice (the thesis does not print its frames, radii or trajectory).
+# [C] = our documented choice (the thesis does not print its frames or trajectory).
 name: KR 120 R2700 dress pack
 description: >-
-  Thesis example 2 (6.2.3) with the DH table, envelope set T and trajectory of docs/robots.md
-  section 1; realistic link-3 clamp on the forearm tube.
+  Thesis example 2 (6.2.3) on the KR 210 R2700 extra URDF (the KR QUANTEC arm the KR 120 R2700
+  shares) with its collision meshes as contact bodies, the trajectory of docs/robots.md section 1
+  and the clamps of section 1.5 in URDF link frames (section 4.4).
 units: {angle: deg, length: mm}  # every length below is mm, every angle deg (forces stay SI)
 gravity: [0, 0, -1]              # direction only; the weight is weight_per_length
 
 robot:
-  base: {position: [0, 0, 0], rpy: [0, 0, 0]}  # frame 0 = KUKA $ROBROOT on the floor, z up
-  # Modified (Craig) DH, theta_i = sign_i * A_i + offset_i with the controller's A_i
-  # (docs/robots.md 1.3 [C], verified against the ros-industrial URDF [V]).
-  # Limits and speeds: KR 210 R2700 extra URDF (1.2 [S]); the KR 120 is faster, so these are
-  # the conservative choice for the speed check.
-  joints:
-    - {name: A1, a: 0,    alpha: 0,   d: 675,  sign: -1, offset: 0,  limits: [-185, 185], max_speed: 123}
-    - {name: A2, a: 350,  alpha: 90,  d: 0,    sign: -1, offset: 0,  limits: [-140, -5],  max_speed: 115}
-    - {name: A3, a: 1150, alpha: 0,   d: 0,    sign: -1, offset: 90, limits: [-120, 155], max_speed: 112}
-    - {name: A4, a: -41,  alpha: 90,  d: 1200, sign: -1, offset: 0,  limits: [-350, 350], max_speed: 179}
-    - {name: A5, a: 0,    alpha: -90, d: 0,    sign: -1, offset: 0,  limits: [-125, 125], max_speed: 172}
-    # z6 points back into the wrist (1.3): the link-6 clamp then lies on the tool.
-    - {name: A6, a: 0,    alpha: -90, d: -215, sign: 1,  offset: 0,  limits: [-350, 350], max_speed: 219}
+  # ROS-Industrial kuka_experimental, expanded by hand (docs/robots.md 4.1, 4.2 [S]). Its base_link
+  # is KUKA's $ROBROOT on the floor, z up, as frame 0 of the DH job; the joints are the
+  # controller's axis values A1 ... A6 (the balancer and piston follow A2 through <mimic>).
+  # Limits and speeds: the URDF's (1.2 [S]); the KR 120 is faster, so they are the conservative
+  # choice for the speed check.
+  urdf: robots/kuka_kr210r2700extra/kr210r2700extra.urdf
+  base: {position: [0, 0, 0], rpy: [0, 0, 0]}
 
-# Contact envelopes, set T of docs/robots.md 1.4 [C]: capsules in DH link frames.
+# Contact: the floor, and every collision mesh of the URDF on its link (named
+# "<link>/collision_0": base_link, link_1 ... link_6, balancer, piston).
 bodies:
   - {name: floor, link: world, plane: {point: [0, 0, 0], normal: [0, 0, 1]}}
-  - {name: base_foot,     link: 0, capsule: {p0: [-300, -215, 190], p1: [-300, 215, 190], radius: 190}}
-  - {name: base_front,    link: 0, capsule: {p0: [150, -215, 190],  p1: [150, 215, 190],  radius: 190}}
-  - {name: carousel,      link: 1, capsule: {p0: [0, 0, -420],      p1: [0, 0, -150],     radius: 300}}
-  - {name: a2_shoulder,   link: 1, capsule: {p0: [350, -120, 0],    p1: [350, 160, 0],    radius: 230}}
-  - {name: a2_gear_hub,   link: 2, capsule: {p0: [0, 0, 330],       p1: [0, 0, 60],       radius: 250}}
-  - {name: upper_arm,     link: 2, capsule: {p0: [200, -20, 290],   p1: [1000, -10, 280], radius: 150}}
-  - {name: elbow_end,     link: 2, capsule: {p0: [1150, 0, 280],    p1: [1150, 0, 220],   radius: 130}}
-  - {name: a3_housing,    link: 3, capsule: {p0: [-20, 0, -120],    p1: [-20, 0, -200],   radius: 160}}
-  - {name: wrist_motors,  link: 3, capsule: {p0: [-50, 300, 30],    p1: [-50, 150, 30],   radius: 150}}
-  - {name: arm_tube,      link: 3, capsule: {p0: [-41, -180, 0],    p1: [-41, -950, 0],   radius: 75}}
-  - {name: wrist_tube,    link: 4, capsule: {p0: [0, 0, -250],      p1: [0, 0, -90],      radius: 120}}
-  - {name: a5_housing,    link: 5, capsule: {p0: [0, 0, 110],       p1: [0, 0, -120],     radius: 110}}
-  - {name: a6_nose,       link: 5, capsule: {p0: [0, -60, 0],       p1: [0, -150, 0],     radius: 95}}
-  - {name: flange,        link: 6, capsule: {p0: [0, 0, 25],        p1: [0, 0, 10],       radius: 70}}
-  - {name: tool_rod,      link: 6, capsule: {p0: [0, 0, 0],         p1: [0, 0, -185],     radius: 20}}
+  - {from_robot: collision}
 
 # Waypoints of docs/robots.md 1.6 [C]: the thesis key poses (table 6.4 [T], KUKA axis
 # values) at t = 37 k / 500 s for their steps k, then a hold to 37 s. Stop interpolation: a
@@ -70,20 +55,16 @@ cables:
     # GJ = EI / (1 + nu) = 0.84 N m^2 with nu = 0.5, the elastomer-jacketed bundle's default.
     model: torsion
     poisson_ratio: 0.5
+    # The clamps of docs/robots.md 1.5 in URDF link frames (4.4: p_U = R_DU^T (p_D - p_DU)).
     attachments:
-      # [T] table 6.3: 100 mm before A3 on the upper arm, pointing back to A2.
-      - {name: upper_arm_clamp, link: 2, position: [1050, 0, 82.2], tangent: [-1, 0, 0]}
-      # docs/robots.md 1.5 [C]: the thesis point (41, -300, 50) lies inside the real forearm
-      # tube and its tangent points across the forearm, so the clamp sits on top of the arm
-      # tube, tangent along the forearm toward the wrist. A first choice of
-      # x = 41 - 160 = -119 is 78 mm *below* the axis-4 line (x3 = -41), 17 mm inside the
-      # slim (set T, r = 75) tube once the 20 mm cable radius counts; x = +79 puts the centreline
-      # 120 mm from the tube axis: the cable lies 25 mm clear of the tube [C].
-      # s = 1.2 m [C]: the straight distance from the upper-arm clamp is 244-322 mm over the key
-      # poses, so the elbow loop has room to bend at 10 d.
-      - {name: forearm_clamp, link: 3, position: [79, -300, 0], tangent: [0, -1, 0], s: 1200}
-      # [T] table 6.3: on the tool, 80 mm in front of the flange face, t = (0, -1/2, -sqrt(3)/2).
-      - {name: tool_clamp, link: 6, position: [30, 27.2, -80], tangent: [0, -0.5, -0.8660254037844386]}
+      # [T] table 6.3: 100 mm before A3 on the upper arm, 82.2 mm to its side, pointing back to A2.
+      - {name: upper_arm_clamp, link: link_2, position: [800, -40, 60], tangent: [-1, 0, 0]}
+      # docs/robots.md 1.5 [C]: on top of the arm tube, 300 mm from A3 along the forearm, tangent
+      # along the forearm toward the wrist; s = 1.2 m leaves the elbow loop room to bend.
+      - {name: forearm_clamp, link: link_3, position: [300, 0, 185], tangent: [1, 0, 0], s: 1200}
+      # [T] table 6.3: on the tool, 80 mm in front of the flange face (x of link_6 points out of
+      # the flange), t = (sqrt(3)/2, -1/2, 0).
+      - {name: tool_clamp, link: link_6, position: [80, 27.2, 30], tangent: [0.8660254037844386, -0.5, 0]}
     contact:
       penalty: 1.0e6         # N/m^2 ([T] epsilon_c = 1e6)
       # The force sets in smoothly over the first 5 mm (a quarter of the radius, the default):

@@ -18,6 +18,7 @@ add_library(wiresim_render STATIC
   osmesa_context.cc
   png_writer.cc
   renderer.cc
+  robot_parts.cc
   tessellate.cc
   text_overlay.cc
   video.cc

@@ -19,6 +19,7 @@
 #include "render/colour_field.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
+#include "render/robot_parts.h"
 #include "render/video.h"
 #include "sim/motion.h"
 #include "sim/step_metrics.h"
@@ -33,6 +34,7 @@ constexpr int kSamplesPerElement = 12;  // tube rings per element: the Hermite c
 // Everything fixed over the sequence: body meshes, the field range, the camera bounds.
 struct SequenceContext {
   std::vector<std::shared_ptr<const RenderMesh>> meshes;  // per job body (null unless a mesh)
+  std::vector<RobotPart> robot;                           // a URDF robot's links
   std::vector<std::vector<double>> node_s;                // per cable: its mesh
   double field_max = 0.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -129,7 +131,7 @@ RenderBody body(const BodySpec& spec, const Eigen::Isometry3d& X_WB,
       break;
   }
   // Grey obstacles, KUKA-ish orange robot links.
-  b.colour = spec.link == kWorldLink ? Colour{0.72f, 0.74f, 0.78f} : Colour{0.93f, 0.47f, 0.09f};
+  b.colour = spec.link == kWorldLink ? Colour{0.72f, 0.74f, 0.78f} : kLinkColour;
   return b;
 }
 
@@ -140,8 +142,10 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
   for (size_t i = 0; i < job.bodies.size(); ++i) {
     const BodySpec& spec = job.bodies[i];
     if (spec.shape == BodyShape::kPlane) continue;  // the ground grid stands in for the floor
+    if (spec.from_robot) continue;                  // the robot's own shapes are drawn below
     scene.bodies.push_back(body(spec, motion.X_WL(spec.link) * spec.X_LB, context.meshes[i]));
   }
+  place_robot_parts(context.robot, motion, scene.bodies);
   double worst = 0.0;
   for (size_t c = 0; c < step.cables.size(); ++c) {
     const CableSpec& spec = job.cables[c];
@@ -190,17 +194,18 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
   context.node_s = std::move(node_s);
   for (const BodySpec& spec : job.bodies) {
     std::shared_ptr<const RenderMesh> mesh;
-    if (spec.shape == BodyShape::kMesh) {
+    if (spec.shape == BodyShape::kMesh && !spec.from_robot) {
       const IndexedMesh m = read_stl(spec.mesh_path);
       auto render_mesh = std::make_shared<RenderMesh>();
       for (const Eigen::Vector3d& v : m.vertices)
-        render_mesh->vertices_B.push_back(spec.mesh_scale * v);
+        render_mesh->vertices_B.push_back(spec.mesh_scale * v.cwiseProduct(spec.mesh_axis_scale));
       for (const Eigen::Vector3i& t : m.triangles)
         render_mesh->triangles.push_back({t[0], t[1], t[2]});
       mesh = render_mesh;
     }
     context.meshes.push_back(mesh);
   }
+  context.robot = robot_parts(job);
   for (const StepResult& step : result.steps) {
     if (step.phase != Phase::kMotion) continue;
     motion.evaluate(step.time_s);
@@ -220,6 +225,12 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
           std::max({spec.radius_m, 0.5 * spec.length_m, spec.half_extents_m.maxCoeff()});
       context.lo = context.lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
       context.hi = context.hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
+    }
+    for (const RobotPart& part : context.robot) {
+      const Eigen::Vector3d p = (motion.X_WL(part.link) * part.X_LG).translation();
+      const Eigen::Vector3d r = Eigen::Vector3d::Constant(part.bounding_radius_m);
+      context.lo = context.lo.cwiseMin(p - r);
+      context.hi = context.hi.cwiseMax(p + r);
     }
   }
   context.field_max = field_range_max(job, context.field_max);

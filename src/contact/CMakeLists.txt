@@ -5,6 +5,7 @@ wiresim_library(wiresim_contact
     capsule.cc
     cylinder.cc
     indexed_mesh.cc
+    inflated_body.cc
     mesh_shapes.cc
     penalty_contact.cc
     plane.cc

@@ -13,6 +13,7 @@ wiresim_library(wiresim_job
     parse_cable.cc
     parse_limits.cc
     parse_robot.cc
+    parse_robot_bodies.cc
     parse_settings.cc
     parse_torsion.cc
     parse_trajectory.cc

@@ -20,6 +20,7 @@
 #include "robot/dh_chain.h"
 #include "robot/kinematics.h"
 #include "robot/trajectory.h"
+#include "robot/urdf_chain.h"
 
 namespace wiresim {
 
@@ -53,8 +54,19 @@ enum class BodyShape { kPlane, kSphere, kCylinder, kCapsule, kBox, kMesh };
 //    +length_m/2, radius_m. (The file gives p0, p1, radius; the loader builds X_LB.)
 //  - box: centred at the origin, half_extents_m along the B axes;
 //  - mesh: the STL file mesh_path (canonical: absolute, symlinks resolved; relative names are
-//    resolved against the job file's folder), vertices multiplied by mesh_scale, then placed by
-//    X_LB. The loader has read it and found usable triangles in it.
+//    resolved against the job file's folder), vertices multiplied component-wise by
+//    mesh_axis_scale (a URDF's <mesh scale="x y z">) and by mesh_scale, then placed by X_LB. The
+//    loader has read it and found usable triangles in it.
+// inflate_m grows the solid by that distance for contact (its surface offset outwards: the
+// Minkowski sum with a ball), e.g. a margin around a link's collision mesh. Bodies made by a
+// `bodies: [{from_robot: collision}]` entry point to it in from_robot (all bodies of one entry
+// share it): they are the robot's own collision geometry, and the pictures draw the robot's
+// visuals instead of them.
+struct RobotBodiesSpec {
+  double inflate_m = 0.0;
+  std::vector<std::string> exclude;  // link names, as given
+};
+
 struct BodySpec {
   std::string name;  // unique in the job
   BodyShape shape = BodyShape::kSphere;
@@ -65,6 +77,9 @@ struct BodySpec {
   Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();
   std::filesystem::path mesh_path;
   double mesh_scale = 1.0;
+  Eigen::Vector3d mesh_axis_scale = Eigen::Vector3d::Ones();
+  double inflate_m = 0.0;
+  std::shared_ptr<const RobotBodiesSpec> from_robot;  // null: a body the job lists itself
   SourceMark mark;
 };
 
@@ -187,6 +202,9 @@ struct UrdfRobotSpec {
   std::string tip_link;             // as given, else inferred (robot/urdf_chain.h)
   std::vector<std::string> joints;  // the driven joints, in the order of the waypoint values
   std::vector<HeldJoint> hold;      // as given, in file order
+  // The same object as RobotSpec::kinematics: the URDF's links with their visual and collision
+  // shapes (for `from_robot` bodies and the pictures). Never null in a loaded Job.
+  std::shared_ptr<const UrdfChain> chain;
 };
 
 // The robot: one description (modified-DH rows or a URDF) and the forward kinematics built

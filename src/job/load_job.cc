@@ -108,6 +108,7 @@ Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesy
   links.known = !links.has_robot || job.robot.has_value();
   links.kinematics = job.robot ? job.robot->kinematics.get() : nullptr;
   links.dh = !job.robot || !job.robot->urdf;
+  links.urdf = job.robot && job.robot->urdf ? job.robot->urdf->chain.get() : nullptr;
 
   ParsedTrajectory trajectory = parse_trajectory(
       ctx, map.get("trajectory"), job.robot ? &*job.robot : nullptr, links.has_robot);

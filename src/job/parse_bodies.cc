@@ -11,54 +11,56 @@
 #include "job/suggest.h"
 
 namespace wiresim::job_detail {
-namespace {
 
-const std::vector<std::string_view> kShapes = {"plane",   "sphere", "cylinder",
-                                               "capsule", "box",    "mesh"};
-
-// Reads the STL file of a mesh body and checks that the contact code can use it as scaled:
-// vertices within bounds and triangles of positive area (TriangleMesh drops the others, and
-// weld_vertices those with two equal corners; some dropped among good ones is a warning).
+// TriangleMesh drops triangles of zero area, and weld_vertices those with two equal corners.
 void check_mesh(Context& ctx, const Value& file_value, const std::string& file,
-                const BodySpec& body) {
+                const BodySpec& body, const std::string& prefix) {
   StlFile stl;
   try {
     stl = read_stl_file(body.mesh_path);
   } catch (const std::exception& e) {
     report(ctx.diag, file_value,
-           fmt::format("cannot use mesh file '{}': {}", excerpt(file), e.what()));
+           prefix + fmt::format("cannot use mesh file '{}': {}", excerpt(file), e.what()));
     return;
   }
   double extent = 0.0;
   for (Eigen::Vector3d& v : stl.mesh.vertices) {
-    v *= body.mesh_scale;
+    v = body.mesh_scale * v.cwiseProduct(body.mesh_axis_scale);
     extent = std::max(extent, v.cwiseAbs().maxCoeff());
   }
   if (!(extent <= bounds::kMaxCoordinate_m)) {
     report(ctx.diag, file_value,
-           fmt::format("mesh file '{}' reaches {} from its origin with scale {:g}, beyond the "
-                       "{} a coordinate may have: is the scale right?",
-                       excerpt(file), ctx.units.format_length(extent),
-                       body.mesh_scale / ctx.units.length,
-                       ctx.units.format_length(bounds::kMaxCoordinate_m)));
+           prefix +
+               fmt::format("mesh file '{}' reaches {} from its origin with scale {:g}, beyond the "
+                           "{} a coordinate may have: is the scale right?",
+                           excerpt(file), ctx.units.format_length(extent),
+                           body.mesh_scale / ctx.units.length * body.mesh_axis_scale.maxCoeff(),
+                           ctx.units.format_length(bounds::kMaxCoordinate_m)));
     return;
   }
   try {
     const TriangleMesh mesh(stl.mesh);
     const std::size_t kept = static_cast<std::size_t>(mesh.triangle_count());
     if (kept < stl.facets) {
-      ctx.diag.warning(file_value.mark(), file_value.path,
-                       fmt::format("{} of the {} triangles of mesh file '{}' have zero area "
-                                   "(degenerate) and are left out of contact",
-                                   stl.facets - kept, stl.facets, excerpt(file)));
+      ctx.diag.warning(
+          file_value.mark(), file_value.path,
+          prefix + fmt::format("{} of the {} triangles of mesh file '{}' have zero area "
+                               "(degenerate) and are left out of contact",
+                               stl.facets - kept, stl.facets, excerpt(file)));
     }
   } catch (const std::invalid_argument&) {
     report(ctx.diag, file_value,
-           fmt::format("mesh file '{}' has no usable triangle: all {} of its triangles have zero "
-                       "area (degenerate)",
-                       excerpt(file), stl.facets));
+           prefix + fmt::format(
+                        "mesh file '{}' has no usable triangle: all {} of its triangles have zero "
+                        "area (degenerate)",
+                        excerpt(file), stl.facets));
   }
 }
+
+namespace {
+
+const std::vector<std::string_view> kShapes = {"plane",   "sphere", "cylinder",
+                                               "capsule", "box",    "mesh"};
 
 // Reads one shape block into body (geometry and X_LB); returns false on any problem.
 bool parse_shape(Context& ctx, const std::string& shape, const Value& value, BodySpec& body) {
@@ -159,7 +161,7 @@ bool parse_shape(Context& ctx, const std::string& shape, const Value& value, Bod
         if (const auto path = ctx.input_file(*v, *file, "mesh file")) {
           body.mesh_path = *path;
           // Read here so a broken file is reported with the job, not mid-run.
-          if (scale_ok) check_mesh(ctx, *v, *file, body);
+          if (scale_ok) check_mesh(ctx, *v, *file, body, "");
         }
       }
     }
@@ -205,8 +207,13 @@ std::optional<std::vector<BodySpec>> parse_bodies(Context& ctx, const Value& val
   std::vector<BodySpec> bodies;
   const std::vector<Value> list = items(ctx.diag, value);
   for (std::size_t i = 0; i < list.size(); ++i) {
-    if (auto body = parse_body(ctx, list[i], i, links, names_out))
+    // (through a const node: a non-const operator[] would add the key to the document)
+    const YAML::Node& node = list[i].node;
+    if (node.IsMap() && node["from_robot"]) {
+      parse_robot_bodies(ctx, list[i], links, bodies, names_out);
+    } else if (auto body = parse_body(ctx, list[i], i, links, names_out)) {
       bodies.push_back(std::move(*body));
+    }
   }
   if (ctx.diag.count() != before) return std::nullopt;
   return bodies;

@@ -173,6 +173,7 @@ std::optional<RobotSpec> parse_urdf_robot(Context& ctx, const MapReader& map,
   urdf.tip_link = chain->link_name(chain->tip_link());
   for (const JointInfo& j : chain->joint_infos()) urdf.joints.push_back(j.name);
   for (const auto& held : request.hold) urdf.hold.push_back(held.first);
+  urdf.chain = chain;
   robot.urdf = std::move(urdf);
   robot.kinematics = std::move(chain);
   return robot;

@@ -42,6 +42,8 @@ struct LinkRange {
   // The robot's kinematics when has_robot and known: its link frames and their names.
   const Kinematics* kinematics = nullptr;
   bool dh = true;  // a DH robot (links 0 = base .. n), for messages
+  // A URDF robot's chain (its links' collision shapes for `from_robot`); null otherwise.
+  const UrdfChain* urdf = nullptr;
 };
 
 // `link: N` (a link frame number: 0 = base, 1..n for a DH robot), `link: NAME` (a link frame's
@@ -116,6 +118,19 @@ void warn_joint_limits(Context& ctx, const Job& job, const WaypointOrigin& origi
 [[nodiscard]] std::optional<std::vector<BodySpec>> parse_bodies(Context& ctx, const Value& value,
                                                                 const LinkRange& links,
                                                                 std::set<std::string>& names_out);
+
+// Reads the STL file of a mesh body (body.mesh_path, scaled as the body says) and checks that
+// the contact code can use it: vertices within bounds and triangles of positive area (some of
+// zero area among good ones is a warning). Problems are reported at value, the message starting
+// with prefix and naming the file as `file`.
+void check_mesh(Context& ctx, const Value& value, const std::string& file, const BodySpec& body,
+                const std::string& prefix);
+
+// A `from_robot` entry of the bodies list (job-format.md, "Bodies from the robot"): a contact
+// body for every collision element of every URDF link not excluded, named
+// "<link>/collision_<k>", appended to bodies (names into names_out). Reports at the entry's keys.
+void parse_robot_bodies(Context& ctx, const Value& value, const LinkRange& links,
+                        std::vector<BodySpec>& bodies, std::set<std::string>& names_out);
 
 // A limits block. base: the limits it overrides (the job's, for a cable); null or `off` clears
 // one. The "10d" form sets min_bend_radius_diameters and clears min_bend_radius_m.

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "contact/box.h"
 #include "contact/capsule.h"
 #include "contact/cylinder.h"
+#include "contact/inflated_body.h"
 #include "contact/plane.h"
 #include "contact/sphere.h"
 #include "contact/stl_reader.h"
@@ -14,7 +16,7 @@
 namespace wiresim {
 namespace {
 
-std::unique_ptr<ContactBody> make_body(const BodySpec& spec) {
+std::unique_ptr<ContactBody> make_shape(const BodySpec& spec) {
   const Eigen::Vector3d half_axis(0.0, 0.0, 0.5 * spec.length_m);
   switch (spec.shape) {
     case BodyShape::kPlane:
@@ -29,11 +31,19 @@ std::unique_ptr<ContactBody> make_body(const BodySpec& spec) {
       return std::make_unique<Box>(spec.half_extents_m);
     case BodyShape::kMesh: {
       IndexedMesh mesh = read_stl(spec.mesh_path);
-      for (Eigen::Vector3d& v : mesh.vertices) v *= spec.mesh_scale;
+      for (Eigen::Vector3d& v : mesh.vertices) {
+        v = spec.mesh_scale * v.cwiseProduct(spec.mesh_axis_scale);
+      }
       return std::make_unique<TriangleMesh>(mesh);
     }
   }
   throw std::logic_error("unknown body shape");
+}
+
+std::unique_ptr<ContactBody> make_body(const BodySpec& spec) {
+  std::unique_ptr<ContactBody> shape = make_shape(spec);
+  if (spec.inflate_m == 0.0) return shape;
+  return std::make_unique<InflatedBody>(std::move(shape), spec.inflate_m);
 }
 
 }  // namespace

@@ -200,7 +200,9 @@ Json body_json(const BodySpec& b, const FileUnits& u) {
     case BodyShape::kMesh:
       key = "mesh";
       shape = Json{{"file", b.mesh_path.string()},
-                   {"scale", written(b.mesh_scale / u.length)},
+                   {"scale", b.mesh_axis_scale == Eigen::Vector3d::Ones()
+                                 ? Json(written(b.mesh_scale / u.length))
+                                 : vec(b.mesh_axis_scale * (b.mesh_scale / u.length))},
                    {"position", rebuilt(b.X_LB.translation(), u.length)},
                    {"rpy", rebuilt(rpy_of(b.X_LB.linear()), u.angle)}};
       break;
@@ -447,7 +449,18 @@ nlohmann::ordered_json job_document(const Job& job) {
     doc["trajectory"] = trajectory_json(job, u);
   }
   Json bodies = Json::array();
-  for (const BodySpec& b : job.bodies) bodies.push_back(body_json(b, u));
+  const RobotBodiesSpec* entry = nullptr;
+  for (const BodySpec& b : job.bodies) {
+    if (!b.from_robot) {
+      bodies.push_back(body_json(b, u));
+    } else if (b.from_robot.get() != entry) {
+      // A `from_robot` entry as written (its bodies follow from the URDF), once for its bodies.
+      entry = b.from_robot.get();
+      bodies.push_back(Json{{"from_robot", "collision"},
+                            {"inflate", length(entry->inflate_m, u)},
+                            {"exclude", entry->exclude}});
+    }
+  }
   doc["bodies"] = bodies;
   Json cables = Json::array();
   for (const CableSpec& c : job.cables) cables.push_back(cable_json(c, u));

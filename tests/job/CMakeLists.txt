@@ -12,6 +12,7 @@ wiresim_test(test_job
     motion_test.cc
     planned_motion_test.cc
     plausibility_test.cc
+    robot_bodies_test.cc
     robot_test.cc
     torsion_test.cc
     twist_limits_test.cc

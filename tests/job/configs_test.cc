@@ -65,8 +65,8 @@ TEST(JobConfigs, DocumentationExampleLoads) {
 }
 
 TEST(JobConfigs, Kr120RobotInSi) {
-  const Job job = load_config("kr120_r2700.yaml");
-  EXPECT_EQ(job.name, "KR 120 R2700 dress pack");
+  const Job job = load_config("kr120_r2700_capsules.yaml");
+  EXPECT_EQ(job.name, "KR 120 R2700 dress pack (capsules)");
   EXPECT_TRUE(job.angles_in_degrees);
   ASSERT_TRUE(job.robot);
   const std::vector<DhJoint>& j = job.robot->dh_joints;
@@ -93,7 +93,7 @@ TEST(JobConfigs, Kr120RobotInSi) {
 }
 
 TEST(JobConfigs, Kr120BodiesTrajectoryAndCable) {
-  const Job job = load_config("kr120_r2700.yaml");
+  const Job job = load_config("kr120_r2700_capsules.yaml");
   ASSERT_EQ(job.bodies.size(), 16u);
   const BodySpec& floor = job.bodies[0];
   EXPECT_EQ(floor.shape, BodyShape::kPlane);
@@ -153,7 +153,7 @@ TEST(JobConfigs, Kr120ReachIsCheckedWithTheRobotAtTheFirstWaypoint) {
   // With the forearm clamp at s = 200 mm the first piece is shorter than the 244.2 mm between
   // the two clamps at step 0, a distance from an independent forward-kinematics script (the
   // docs/robots.md 1.3 table at A = (0, -120, 140, 0, -20, 0) deg).
-  std::ifstream in(source_dir() / "configs" / "kr120_r2700.yaml");
+  std::ifstream in(source_dir() / "configs" / "kr120_r2700_capsules.yaml");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // The script's clamp point was (-119, -300, 0) mm; the job now has it on top of the tube.
   const std::string yaml = test::with(test::with(text, "s: 1200}", "s: 200}"),

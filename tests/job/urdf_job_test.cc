@@ -73,7 +73,7 @@ Deviation compare_jobs(const Job& dh, const Job& urdf,
 // The default job with its DH robot block swapped for the KUKA URDF (bodies and attachments keep
 // their link numbers: the test is about the robot's poses, not where the envelopes sit).
 TEST(JobUrdf, KukaUrdfJobHasTheDefaultDhJobsLinkFramesAtEveryStep) {
-  const std::filesystem::path dh_file = source_dir() / "configs/kr120_r2700.yaml";
+  const std::filesystem::path dh_file = source_dir() / "configs/kr120_r2700_capsules.yaml";
   const std::string text = read_text(dh_file);
   const std::size_t begin = text.find("robot:\n");
   const std::size_t end = text.find("\n# Contact envelopes");

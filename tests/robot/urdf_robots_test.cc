@@ -73,7 +73,7 @@ UrdfChainOptions kuka_options() {
 }
 
 TEST(UrdfRobots, KukaUrdfEqualsTheDefaultJobsDhChain) {
-  const DhChain dh = test::job_dh_chain(kSource / "configs/kr120_r2700.yaml");
+  const DhChain dh = test::job_dh_chain(kSource / "configs/kr120_r2700_capsules.yaml");
   const UrdfChain urdf(
       read_urdf(kSource / "configs/robots/kuka_kr210r2700extra/kr210r2700extra.urdf"),
       kuka_options());
@@ -95,7 +95,7 @@ TEST(UrdfRobots, KukaUrdfEqualsTheDefaultJobsDhChain) {
 TEST(UrdfRobots, KukaDefaultJobClampsInUrdfLinkFrames) {
   // docs/robots.md 4.4: the default job's clamps, converted by p_U = R_DU^T (p_D - p_DU) and
   // t_U = R_DU^T t_D, land on the same world points and directions.
-  const DhChain dh = test::job_dh_chain(kSource / "configs/kr120_r2700.yaml");
+  const DhChain dh = test::job_dh_chain(kSource / "configs/kr120_r2700_capsules.yaml");
   const UrdfChain urdf(
       read_urdf(kSource / "configs/robots/kuka_kr210r2700extra/kr210r2700extra.urdf"),
       kuka_options());

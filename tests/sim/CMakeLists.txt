@@ -6,6 +6,7 @@ wiresim_test(test_sim
     json_writer_test.cc
     output_dir_test.cc
     results_match_test.cc
+    robot_bodies_test.cc
     results_read_test.cc
     run_test.cc
     results_torsion_test.cc

@@ -51,7 +51,7 @@ TEST(ConfigsRun, ThesisRobotB5WrapsWithoutDeepPenetration) {
 
 TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
   // Shortened: the first, fastest segment of the default job (0 -> 2.886 s, A1 at 39 deg/s).
-  Job job = load_job(config("kr120_r2700.yaml"));
+  Job job = load_job(config("kr120_r2700_capsules.yaml"));
   job.trajectory.waypoints.resize(2);
   job.trajectory.step_count = 39;
   const RunResult result = run_job(job);

@@ -98,7 +98,7 @@ void expect_round_trip(const Job& job) {
 }
 
 TEST(JobJson, EveryExampleJobReadsBackToTheSameJob) {
-  for (const char* name : {"kr120_r2700.yaml", "thesis_robot_b5.yaml", "ur10e.yaml",
+  for (const char* name : {"kr120_r2700_capsules.yaml", "thesis_robot_b5.yaml", "ur10e.yaml",
                            "benchmarks/b3_patch.yaml", "benchmarks/b4_helix.yaml"}) {
     SCOPED_TRACE(name);
     expect_round_trip(load_job(config(name)));
@@ -107,7 +107,7 @@ TEST(JobJson, EveryExampleJobReadsBackToTheSameJob) {
 
 // The KR 120 job is written in mm and deg: the numbers of the file come back as written.
 TEST(JobJson, NumbersAreInTheFilesOwnUnits) {
-  const Job job = load_job(config("kr120_r2700.yaml"));
+  const Job job = load_job(config("kr120_r2700_capsules.yaml"));
   const Json doc = job_document(job);
   EXPECT_EQ(doc["units"]["length"], "mm");
   EXPECT_EQ(doc["units"]["angle"], "deg");
