@@ -1,0 +1,112 @@
+// A URDF robot in the pictures: its links' meshes drawn where the link frames put them. The
+// silhouette of the KR QUANTEC's link_2 mesh in one rendered frame: a point deep inside the mesh
+// (found with the contact code's signed distance) shows the link colour, a point half a metre
+// above it the background.
+#include "render/robot_parts.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "contact/stl_reader.h"
+#include "contact/triangle_mesh.h"
+#include "job/load_job.h"
+#include "render/renderer.h"
+#include "sim/motion.h"
+
+namespace wiresim::render {
+namespace {
+
+const std::filesystem::path kSource = WIRESIM_SOURCE_DIR;
+
+TEST(RobotParts, EveryKukaLinkWithAMeshIsDrawnOnce) {
+  const Job job = load_job(kSource / "configs/kr120_r2700.yaml");
+  const std::vector<RobotPart> parts = robot_parts(job);
+  // base_link, link_1 ... link_6, balancer, piston: one visual mesh each; tool0 and base none.
+  ASSERT_EQ(parts.size(), 9u);
+  const Kinematics& k = *job.robot->kinematics;
+  for (const RobotPart& p : parts) {
+    EXPECT_EQ(p.body.kind, BodyKind::kMesh) << k.link_name(p.link);
+    EXPECT_GT(p.bounding_radius_m, 0.05) << k.link_name(p.link);
+  }
+}
+
+// The deepest point of the mesh on a grid in its own frame: inside by the contact code's sign.
+Eigen::Vector3d deepest_point(const std::filesystem::path& stl, double& depth_m) {
+  const TriangleMesh mesh(read_stl(stl));
+  const Aabb box = mesh.bounds_B();
+  depth_m = 0.0;
+  Eigen::Vector3d best = box.center();
+  constexpr int kN = 12;
+  for (int i = 0; i <= kN; ++i) {
+    for (int j = 0; j <= kN; ++j) {
+      for (int l = 0; l <= kN; ++l) {
+        const Eigen::Vector3d p =
+            box.lo + box.extent().cwiseProduct(Eigen::Vector3d(i, j, l) / double(kN));
+        const double d = mesh.project(p).signed_distance;
+        if (d < depth_m) {
+          depth_m = d;
+          best = p;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+TEST(RobotParts, Link2SilhouetteInARenderedFrame) {
+  const Job job = load_job(kSource / "configs/kr120_r2700.yaml");
+  const int link_2 = *job.robot->kinematics->find_link("link_2");
+  std::vector<RobotPart> parts = robot_parts(job);
+  // Only link_2, so that no other link can stand in for it in the picture.
+  parts.erase(std::remove_if(parts.begin(), parts.end(),
+                             [&](const RobotPart& p) { return p.link != link_2; }),
+              parts.end());
+  ASSERT_EQ(parts.size(), 1u);
+  double depth_m = 0.0;
+  const Eigen::Vector3d p_L =
+      deepest_point(kSource / "configs/robots/kuka_kr210r2700extra/collision/link_2.stl", depth_m);
+  ASSERT_LT(depth_m, -0.1);  // the upper arm is a hollow-free casting some 0.3 m thick
+
+  Motion motion(job);
+  motion.evaluate(motion.start_time());
+  const Eigen::Isometry3d X_WL = motion.X_WL(link_2);
+  const Eigen::Vector3d p_W = X_WL * p_L;
+  // Looking at the arm's side (along its y axis, the A2 axis) with its z up in the picture.
+  const Eigen::Vector3d y_W = X_WL.linear().col(1);
+  const Eigen::Vector3d z_W = X_WL.linear().col(2);
+  const Camera camera = Camera::look_at(p_W - 4.0 * y_W, p_W, z_W, 40.0);
+  Scene scene;
+  scene.ground.visible = false;
+  scene.overlay.show_colour_bar = false;
+  place_robot_parts(parts, motion, scene.bodies);
+  RenderOptions options;
+  options.supersample = 1;
+  Renderer renderer(160, 120, options);
+  const Image image = renderer.render(scene, camera);
+
+  const auto pixel = [&](const Eigen::Vector3d& q_W) {
+    const Projection q = camera.project(q_W, image.width, image.height);
+    EXPECT_TRUE(q.in_front);
+    EXPECT_GE(q.x, 0.0);
+    EXPECT_GE(q.y, 0.0);
+    EXPECT_LT(q.x, image.width);
+    EXPECT_LT(q.y, image.height);
+    return image.at(static_cast<int>(q.x), static_cast<int>(q.y));
+  };
+  // Inside the silhouette: the orange link colour, shaded (red well above green above blue).
+  const Rgb8 inside = pixel(p_W);
+  EXPECT_GT(inside.r, 100);
+  EXPECT_GT(inside.r, inside.g + 40);
+  EXPECT_GT(inside.g, inside.b + 20);
+  // Half a metre above the arm's centre, beyond its top face: the background, unshaded.
+  const Rgb8 outside = pixel(p_W + 0.5 * z_W);
+  const auto byte = [](float c) { return static_cast<int>(std::lround(c * 255.0f)); };
+  EXPECT_EQ(outside.r, byte(options.background.r));
+  EXPECT_EQ(outside.g, byte(options.background.g));
+  EXPECT_EQ(outside.b, byte(options.background.b));
+}
+
+}  // namespace
+}  // namespace wiresim::render
