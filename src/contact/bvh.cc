@@ -59,4 +59,21 @@ int Bvh::build(const std::vector<Aabb>& boxes, const std::vector<Eigen::Vector3d
   return index;
 }
 
+bool Bvh::overlaps_leaf(const Aabb& box) const {
+  if (nodes_.empty()) return false;
+  std::array<std::int32_t, kStackSize> stack;
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!node.box.overlaps(box)) continue;
+    if (node.count > 0) return true;
+    const std::int32_t self = static_cast<std::int32_t>(&node - nodes_.data());
+    // At most depth + 1 entries: each level pushes two and pops one.
+    stack[top++] = node.right_or_first;
+    stack[top++] = self + 1;
+  }
+  return false;
+}
+
 }  // namespace wiresim

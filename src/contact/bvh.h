@@ -36,6 +36,10 @@ class Bvh {
   template <typename SquaredDistance>
   [[nodiscard]] BvhHit nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance) const;
 
+  // Whether box overlaps the box of some leaf (the boxes of at most kLeafSize primitives): false
+  // means no primitive's box overlaps it. Never allocates.
+  [[nodiscard]] bool overlaps_leaf(const Aabb& box) const;
+
   [[nodiscard]] const Aabb& bounds() const { return nodes_.front().box; }
   [[nodiscard]] int node_count() const { return static_cast<int>(nodes_.size()); }
   [[nodiscard]] int depth() const { return depth_; }

@@ -47,6 +47,14 @@ class ContactBody {
   // Increment limiting uses it so a Newton step cannot carry the cable through the body.
   [[nodiscard]] virtual double feature_size() const = 0;
 
+  // False only when no point of box_W lies within the solid or on its surface, so that every
+  // query point whose ball of some radius fits in box_W is outside and farther than that radius
+  // from the surface (a broad phase may then skip them). True when in doubt: the default.
+  [[nodiscard]] virtual bool may_touch(const Aabb& box_W) const {
+    (void)box_W;
+    return true;
+  }
+
   // "plane", "sphere", "cylinder", "capsule", "box", "mesh".
   [[nodiscard]] virtual std::string kind() const = 0;
 

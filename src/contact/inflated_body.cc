@@ -32,6 +32,12 @@ Aabb InflatedBody::bounds_W() const {
   return internal::box_to_world(pose(), bounds_B_).inflated(inflate_m_);
 }
 
+bool InflatedBody::may_touch(const Aabb& box_W) const {
+  // A point within the margin of the inner solid lies within the margin of the box's points:
+  // the inner body may touch the box grown by the margin.
+  return inner_->may_touch(internal::box_to_world(pose().inverse(), box_W).inflated(inflate_m_));
+}
+
 double InflatedBody::feature_size() const {
   return inner_->feature_size() + inflate_m_;
 }

@@ -25,6 +25,8 @@ class InflatedBody final : public ContactBody {
   [[nodiscard]] Aabb bounds_W() const override;
   // The inner feature size grown by the margin (every convex feature's radius grows by it).
   [[nodiscard]] double feature_size() const override;
+  // inner's answer for the box shrunk by the margin (in B).
+  [[nodiscard]] bool may_touch(const Aabb& box_W) const override;
   [[nodiscard]] std::string kind() const override { return inner_->kind(); }
 
   [[nodiscard]] const ContactBody& inner() const { return *inner_; }

@@ -84,8 +84,7 @@ void PenaltyContact::update_bounds() {
   for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
 }
 
-bool PenaltyContact::element_overlaps(int e, const ElementVector& q,
-                                      const Aabb& body_bounds) const {
+bool PenaltyContact::element_overlaps(int e, const ElementVector& q, int body) const {
   // A cubic Hermite segment lies in the convex hull of its Bezier control points
   // x1, x1 + l t1 / 3, x2 - l t2 / 3, x2.
   const double third = element_length(e) / 3.0;
@@ -98,7 +97,12 @@ bool PenaltyContact::element_overlaps(int e, const ElementVector& q,
   box.extend(Vec3(x1 + third * t1));
   box.extend(Vec3(x2 - third * t2));
   box.extend(Vec3(x2));
-  return box.inflated(settings_.cable_radius_m).overlaps(body_bounds);
+  // Grown by the radius, the box holds the ball of every Gauss point: a body that cannot touch
+  // it is farther than the radius from all of them (a mesh checks its BVH, elements that reach
+  // into its bounds but not near its surface are common).
+  const Aabb grown = box.inflated(settings_.cable_radius_m);
+  return grown.overlaps(body_bounds_[static_cast<size_t>(body)]) &&
+         bodies_[static_cast<size_t>(body)]->may_touch(grown);
 }
 
 void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
@@ -108,7 +112,7 @@ void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
     if (active_[e] != 0) {
       const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
       for (size_t b = 0; b < nb; ++b) {
-        if (element_overlaps(e, q, body_bounds_[b]))
+        if (element_overlaps(e, q, static_cast<int>(b)))
           candidates_[e * nb + count++] = static_cast<int>(b);
       }
     }
@@ -165,7 +169,7 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
     const double jacobian = 0.5 * element_length(e);
     const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
-      if (!element_overlaps(e, q, body_bounds_[bi])) continue;
+      if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
         const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
                            settings_.cable_radius_m;
@@ -185,7 +189,7 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
     if (active_[e] == 0) continue;
     const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
-      if (!element_overlaps(e, q, body_bounds_[bi])) continue;
+      if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
         const SurfaceProjection proj = bodies_[bi]->project(position(q, basis_[e][g]));
         const double gap = proj.signed_distance - settings_.cable_radius_m;

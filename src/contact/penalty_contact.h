@@ -85,7 +85,7 @@ class PenaltyContact {
   [[nodiscard]] double smallest_feature_size() const;
 
  private:
-  bool element_overlaps(int e, const ElementVector& q, const Aabb& body_bounds) const;
+  bool element_overlaps(int e, const ElementVector& q, int body) const;
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
 
   ContactSettings settings_;

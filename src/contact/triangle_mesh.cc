@@ -183,6 +183,14 @@ SurfaceProjection TriangleMesh::project(const Vector3d& p_W) const {
   return project_detailed(p_W).surface;
 }
 
+bool TriangleMesh::may_touch(const Aabb& box_W) const {
+  if (box_W.empty()) return false;
+  const Aabb box_B = internal::box_to_world(pose().inverse(), box_W);
+  if (bvh_.overlaps_leaf(box_B)) return true;
+  // No surface in the box: it lies wholly inside or wholly outside; its centre tells which.
+  return project(box_W.center()).signed_distance <= 0.0;
+}
+
 Aabb TriangleMesh::bounds_W() const {
   return internal::box_to_world(pose(), bvh_.bounds());
 }

@@ -40,6 +40,10 @@ class TriangleMesh final : public ContactBody {
   [[nodiscard]] MeshProjection project_detailed(const Eigen::Vector3d& p_W) const;
   // The world box around the B-frame bounds (conservative under rotation).
   [[nodiscard]] Aabb bounds_W() const override;
+  // False when box_W (moved into B, conservatively) overlaps no BVH leaf, so that no triangle
+  // crosses it, and its centre is outside: then all of it is outside. Saves the Gauss-point
+  // queries of cable elements near the mesh's bounds but far from its surface.
+  [[nodiscard]] bool may_touch(const Aabb& box_W) const override;
   // Half the smallest extent of the B-frame bounds (like a box's half side); for a flat (open)
   // mesh half the smallest non-zero one, as zero would stall increment limiting.
   [[nodiscard]] double feature_size() const override { return feature_size_; }

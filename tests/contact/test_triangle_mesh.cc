@@ -225,5 +225,27 @@ TEST(TriangleMesh, BoundsKindAndFeatureSize) {
   EXPECT_TRUE(mesh.bounds_W().hi.isApprox(box.bounds_W().hi, 1e-14));
 }
 
+// may_touch lets the broad phase skip cable elements that reach into a mesh's bounds but not
+// near its surface. A 64-facet cylinder of radius 0.5 along z, length 4, posed off the origin
+// (the prism's faces lie within 0.5 (1 - cos(pi/64)) = 0.6 mm of the cylinder).
+TEST(TriangleMesh, MayTouchOnlyBoxesNearOrInsideTheSolid) {
+  TriangleMesh mesh(make_cylinder_mesh({0, 0, -2}, {0, 0, 2}, 0.5, 64));
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(1, 2, 3);
+  mesh.set_pose(X_WB);
+  const auto box = [](const Eigen::Vector3d& centre_B, double half) {
+    const Eigen::Vector3d c = centre_B + Eigen::Vector3d(1, 2, 3);
+    return Aabb{c.array() - half, c.array() + half};
+  };
+  // Outside, in the bounds' corner (0.7 m from the axis, the box's nearest point 0.6 m), away
+  // from every side facet's box: skipped.
+  EXPECT_FALSE(mesh.may_touch(box({0.49, 0.49, 0.0}, 0.01)));
+  // A box across the side surface, and one wholly inside (no facet crosses it): kept.
+  EXPECT_TRUE(mesh.may_touch(box({0.5, 0.0, 0.0}, 0.01)));
+  EXPECT_TRUE(mesh.may_touch(box({0.0, 0.0, 0.0}, 0.1)));
+  // Beyond the bounds entirely.
+  EXPECT_FALSE(mesh.may_touch(box({3.0, 0.0, 0.0}, 0.1)));
+}
+
 }  // namespace
 }  // namespace wiresim
