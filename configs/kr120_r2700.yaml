@@ -73,8 +73,8 @@ cables:
       smoothing: auto
       bodies: all
       curvature_term: true
-      # docs/robots.md 1.4: the link-2 clamp comes within 6-13 mm of the link-3 envelopes at
-      # steps 234-433; ignore contact within one element of a clamp.
+      # The clamps sit 10-15 mm off the meshes (docs/robots.md 4.5); contact is ignored on the
+      # two elements at each clamp.
       ignore_near_attachments: auto
 
 solver:
@@ -84,7 +84,7 @@ solver:
   max_cutbacks: 10
   residual_tolerance: 1.0e-8
   increment_tolerance: 1.0e-6
-  max_increment: auto        # the smallest body's feature size (the 20 mm tool rod)
+  max_increment: auto        # the smallest body's feature size (half the smallest mesh extent)
 
 # Pass/fail limits [C], from the cable makers' rules of docs/robots.md 1.7 where they have numbers.
 limits:
