@@ -149,6 +149,47 @@ TEST(JobConfigs, Kr120BodiesTrajectoryAndCable) {
   EXPECT_EQ(job.render.cameras[1].view, "front");
 }
 
+// The default job: the capsule job's cable and motion on the KR 210 URDF and its meshes.
+TEST(JobConfigs, Kr120OnTheUrdfMeshes) {
+  const Job job = load_config("kr120_r2700.yaml");
+  const Job capsules = load_config("kr120_r2700_capsules.yaml");
+  EXPECT_EQ(job.name, "KR 120 R2700 dress pack");
+  ASSERT_TRUE(job.robot && job.robot->urdf);
+  EXPECT_EQ(job.robot->urdf->joints,
+            (std::vector<std::string>{"joint_a1", "joint_a2", "joint_a3", "joint_a4", "joint_a5",
+                                      "joint_a6"}));
+  // The floor and one body per collision mesh.
+  std::vector<std::string> names;
+  for (const BodySpec& b : job.bodies) names.push_back(b.name);
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "floor", "base_link/collision_0", "link_1/collision_0", "link_2/collision_0",
+                       "link_3/collision_0", "link_4/collision_0", "link_5/collision_0",
+                       "link_6/collision_0", "balancer/collision_0", "piston/collision_0"}));
+  for (std::size_t i = 1; i < job.bodies.size(); ++i) {
+    EXPECT_EQ(job.bodies[i].shape, BodyShape::kMesh) << names[i];
+    EXPECT_EQ(job.bodies[i].link,
+              *job.robot->kinematics->find_link(names[i].substr(0, names[i].find('/'))))
+        << names[i];
+  }
+  EXPECT_EQ(job.trajectory.waypoints.size(), capsules.trajectory.waypoints.size());
+  for (std::size_t k = 0; k < job.trajectory.waypoints.size(); ++k) {
+    EXPECT_EQ(job.trajectory.waypoints[k].q, capsules.trajectory.waypoints[k].q);
+  }
+  const CableSpec& c = job.cables.at(0);
+  const CableSpec& d = capsules.cables.at(0);
+  EXPECT_EQ(c.length_m, d.length_m);
+  EXPECT_EQ(c.radius_m, d.radius_m);
+  EXPECT_EQ(c.weight_per_length_N_m, d.weight_per_length_N_m);
+  ASSERT_EQ(c.attachments.size(), 3u);
+  // docs/robots.md 4.5: the tool clamp as converted in 4.4; the two others moved onto the meshes.
+  const Kinematics& k = *job.robot->kinematics;
+  EXPECT_EQ(k.link_name(c.attachments[2].link), "link_6");
+  EXPECT_LT((c.attachments[2].p_L - Eigen::Vector3d(0.080, 0.0272, 0.030)).norm(), 1e-15);
+  EXPECT_EQ(k.link_name(c.attachments[0].link), "link_2");
+  EXPECT_EQ(k.link_name(c.attachments[1].link), "link_3");
+  EXPECT_DOUBLE_EQ(c.attachments[1].s_m, 1.2);
+}
+
 TEST(JobConfigs, Kr120ReachIsCheckedWithTheRobotAtTheFirstWaypoint) {
   // With the forearm clamp at s = 200 mm the first piece is shorter than the 244.2 mm between
   // the two clamps at step 0, a distance from an independent forward-kinematics script (the

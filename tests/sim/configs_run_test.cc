@@ -9,6 +9,8 @@
 
 #include "job/cable_mesh.h"
 #include "job/load_job.h"
+#include "sim/attachment_clearance.h"
+#include "sim/motion.h"
 #include "sim/run.h"
 #include "sim/step_metrics.h"
 
@@ -52,6 +54,18 @@ TEST(ConfigsRun, ThesisRobotB5WrapsWithoutDeepPenetration) {
 TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
   // Shortened: the first, fastest segment of the default job (0 -> 2.886 s, A1 at 39 deg/s).
   Job job = load_job(config("kr120_r2700_capsules.yaml"));
+  job.trajectory.waypoints.resize(2);
+  job.trajectory.step_count = 39;
+  const RunResult result = run_job(job);
+  ASSERT_TRUE(result.summary.ok) << result.summary.failure;
+  expect_no_deep_penetration(job, result);
+}
+
+// The same segment of the default job on the KR QUANTEC URDF: the cable on the collision meshes.
+TEST(ConfigsRun, Kr120MeshesFastFirstSegmentWithoutDeepPenetration) {
+  Job job = load_job(config("kr120_r2700.yaml"));
+  // docs/robots.md 4.5: no clamp holds its cable inside a mesh at any planned step.
+  EXPECT_TRUE(embedded_attachments(job, Motion(job).plan().times).empty());
   job.trajectory.waypoints.resize(2);
   job.trajectory.step_count = 39;
   const RunResult result = run_job(job);
