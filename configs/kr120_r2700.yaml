@@ -84,7 +84,7 @@ solver:
   max_cutbacks: 10
   residual_tolerance: 1.0e-8
   increment_tolerance: 1.0e-6
-  max_increment: auto        # the smallest body's feature size (half the smallest mesh extent)
+  max_increment: auto        # smallest feature size + cable radius: 11.5 mm (the flange disc) + 20
 
 # Pass/fail limits [C], from the cable makers' rules of docs/robots.md 1.7 where they have numbers.
 limits:

@@ -105,7 +105,7 @@ solver:
   max_cutbacks: 10
   residual_tolerance: 1.0e-8
   increment_tolerance: 1.0e-6
-  max_increment: auto        # the smallest body's feature size (the 20 mm tool rod)
+  max_increment: auto        # smallest feature size + cable radius: 20 mm (the tool rod) + 20
 
 # Pass/fail limits [C], from the cable makers' rules of docs/robots.md 1.7 where they have numbers.
 limits:

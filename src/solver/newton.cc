@@ -156,8 +156,14 @@ double NewtonSolver::weighted_norm(const Eigen::VectorXd& v, const Constraints& 
 double NewtonSolver::limit_increment() {
   double limit = settings_.max_increment_m;
   if (limit < 0.0) {
-    limit = system_.contact() != nullptr ? system_.contact()->smallest_feature_size()
-                                         : std::numeric_limits<double>::infinity();
+    // A Gauss point is in contact within the cable radius of a surface, so the region it must
+    // not jump across is the body grown by the radius: a slab of half thickness h is 2 (h + r)
+    // thick, and a step below h + r cannot carry a point past its middle. (The body's feature
+    // size alone made a 23 mm flange disc hold a 40 mm cable to 11.5 mm steps.)
+    const PenaltyContact* contact = system_.contact();
+    limit = contact != nullptr
+                ? contact->smallest_feature_size() + contact->settings().cable_radius_m
+                : std::numeric_limits<double>::infinity();
   }
   if (!std::isfinite(limit)) return 1.0;
   const CableModel& model = system_.model();

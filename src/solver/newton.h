@@ -27,8 +27,8 @@ struct NewtonSettings {
   // this is scaled down to it, so the cable cannot jump through a body between two iterations.
   // It applies to every update, the displacement-control predictor included (the rest of the
   // prescribed motion is then applied by the next iterations).
-  // kAutomatic (the default) takes the smallest feature size of the contact bodies at each
-  // solve (no limit without contact); +infinity turns limiting off.
+  // kAutomatic (the default) takes the smallest feature size of the contact bodies plus the
+  // cable radius at each solve (no limit without contact); +infinity turns limiting off.
   static constexpr double kAutomatic = -1.0;
   double max_increment_m = kAutomatic;
   // Backtracking (Armijo) on the total energy, for iterations without prescribed increments of a
