@@ -530,7 +530,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   if (key == "max_twist_rate") return angle_unit + "/m";
   if (has({"position", "p0", "p1", "center", "point", "radius", "length", "s", "a", "d",
            "half_extents", "eye", "target", "min_bend_radius", "ignore_near_attachments",
-           "smoothing", "max_increment"},
+           "smoothing", "max_increment", "inflate"},
           key)) {
     return length_unit;
   }

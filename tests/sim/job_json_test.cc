@@ -98,11 +98,23 @@ void expect_round_trip(const Job& job) {
 }
 
 TEST(JobJson, EveryExampleJobReadsBackToTheSameJob) {
-  for (const char* name : {"kr120_r2700_capsules.yaml", "thesis_robot_b5.yaml", "ur10e.yaml",
-                           "benchmarks/b3_patch.yaml", "benchmarks/b4_helix.yaml"}) {
+  for (const char* name : {"kr120_r2700.yaml", "kr120_r2700_capsules.yaml", "thesis_robot_b5.yaml",
+                           "ur10e.yaml", "benchmarks/b3_patch.yaml", "benchmarks/b4_helix.yaml"}) {
     SCOPED_TRACE(name);
     expect_round_trip(load_job(config(name)));
   }
+}
+
+// A from_robot entry is written as the job gives it, once, not as the nine bodies it makes.
+TEST(JobJson, FromRobotEntryAsWritten) {
+  const Job job = load_job(config("kr120_r2700.yaml"));
+  ASSERT_EQ(job.bodies.size(), 10u);
+  const Json doc = job_document(job);
+  ASSERT_EQ(doc["bodies"].size(), 2u);
+  EXPECT_EQ(doc["bodies"][0]["name"], "floor");
+  EXPECT_EQ(doc["bodies"][1],
+            (Json{{"from_robot", "collision"}, {"inflate", 0.0}, {"exclude", Json::array()}}));
+  EXPECT_EQ(job_value_unit(doc, "bodies[1].inflate"), "mm");
 }
 
 // The KR 120 job is written in mm and deg: the numbers of the file come back as written.
