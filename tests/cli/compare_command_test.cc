@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -76,9 +77,18 @@ TEST_F(CompareCommand, IdenticalRunsAreNoChange) {
   const fs::path b = run("b", Rope{});
   const CommandRun r = compare(a, b);
   EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_EQ(r.out,
+  // Two runs' wall times differ; on a loaded machine by enough for compare's information line
+  // about the solve time, which is not a result. Every other line is the verdict.
+  std::string verdict;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("info   solve time: ", 0) == 0) continue;
+    verdict += line + "\n";
+  }
+  EXPECT_EQ(verdict,
             "no change: the inputs are the same and no result moved by more than a "
-            "relative 1e-06\n");
+            "relative 1e-06\n")
+      << r.out;
 }
 
 // The clamp moved 30 mm in a job written in mm: the key path, both values and the unit.
