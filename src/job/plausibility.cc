@@ -20,6 +20,9 @@ std::string pascal(double x) {
 void check_torsion_ratio(Context& ctx, const MapReader& map, const CableSpec& cable) {
   using namespace plausible;
   if (cable.model != CableModelKind::kTorsion) return;
+  // Without E (also the equivalent one of a given EA) or a radius the section has its own report,
+  // and there is no EI to compare with.
+  if (cable.radius_m <= 0.0 || cable.youngs_modulus_Pa <= 0.0) return;
   std::optional<Value> value;
   for (std::string_view key : {"torsional_stiffness", "shear_modulus", "poisson_ratio"}) {
     if (!value) value = map.get(key);
