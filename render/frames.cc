@@ -227,10 +227,14 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
       context.hi = context.hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
     }
     for (const RobotPart& part : context.robot) {
-      const Eigen::Vector3d p = (motion.X_WL(part.link) * part.X_LG).translation();
-      const Eigen::Vector3d r = Eigen::Vector3d::Constant(part.bounding_radius_m);
-      context.lo = context.lo.cwiseMin(p - r);
-      context.hi = context.hi.cwiseMax(p + r);
+      if (part.bounds_G.isEmpty()) continue;
+      const Eigen::Isometry3d X_WG = motion.X_WL(part.link) * part.X_LG;
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d p_W =
+            X_WG * part.bounds_G.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+        context.lo = context.lo.cwiseMin(p_W);
+        context.hi = context.hi.cwiseMax(p_W);
+      }
     }
   }
   context.field_max = field_range_max(job, context.field_max);

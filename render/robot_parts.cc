@@ -56,26 +56,27 @@ RobotPart part_of(int link, const UrdfShape& shape, MeshCache& cache) {
     case UrdfGeometryType::kSphere:
       b.kind = BodyKind::kSphere;
       b.radius_m = g.radius_m;
-      part.bounding_radius_m = g.radius_m;
+      part.bounds_G = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-g.radius_m),
+                                          Eigen::Vector3d::Constant(g.radius_m));
       break;
     case UrdfGeometryType::kCylinder:
       // Both: axis z of G, centred on its origin.
       b.kind = BodyKind::kCylinder;
       b.radius_m = g.radius_m;
       b.length_m = g.length_m;
-      part.bounding_radius_m = std::hypot(g.radius_m, 0.5 * g.length_m);
+      part.bounds_G =
+          Eigen::AlignedBox3d(Eigen::Vector3d(-g.radius_m, -g.radius_m, -0.5 * g.length_m),
+                              Eigen::Vector3d(g.radius_m, g.radius_m, 0.5 * g.length_m));
       break;
     case UrdfGeometryType::kBox:
       b.kind = BodyKind::kBox;
       b.half_extents_m = 0.5 * g.box_size_m;
-      part.bounding_radius_m = b.half_extents_m.norm();
+      part.bounds_G = Eigen::AlignedBox3d(-b.half_extents_m, b.half_extents_m);
       break;
     case UrdfGeometryType::kMesh:
       b.kind = BodyKind::kMesh;
       b.mesh = mesh_of(g, cache);
-      for (const Eigen::Vector3d& v : b.mesh->vertices_B) {
-        part.bounding_radius_m = std::max(part.bounding_radius_m, v.norm());
-      }
+      for (const Eigen::Vector3d& v : b.mesh->vertices_B) part.bounds_G.extend(v);
       break;
   }
   b.colour = kLinkColour;

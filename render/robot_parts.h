@@ -22,7 +22,9 @@ struct RobotPart {
   int link = 0;  // link frame, as Motion::X_WL numbers it
   Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();
   RenderBody body;
-  double bounding_radius_m = 0.0;  // of the shape about G's origin, for camera fitting
+  // The shape's axis-aligned bounds in G, for camera fitting (its 8 corners placed in the world
+  // bound the placed shape far tighter than a sphere about G's origin).
+  Eigen::AlignedBox3d bounds_G;
 };
 
 // The parts of job's robot, link by link in link-frame order, shapes in file order; empty for a

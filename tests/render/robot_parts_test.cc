@@ -28,7 +28,15 @@ TEST(RobotParts, EveryKukaLinkWithAMeshIsDrawnOnce) {
   const Kinematics& k = *job.robot->kinematics;
   for (const RobotPart& p : parts) {
     EXPECT_EQ(p.body.kind, BodyKind::kMesh) << k.link_name(p.link);
-    EXPECT_GT(p.bounding_radius_m, 0.05) << k.link_name(p.link);
+    EXPECT_GT(p.bounds_G.diagonal().norm(), 0.1) << k.link_name(p.link);
+    // The camera's bounds are the mesh's own: every vertex inside, each face of the box touched.
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+    for (const Eigen::Vector3d& v : p.body.mesh->vertices_B) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    EXPECT_EQ(p.bounds_G.min(), lo) << k.link_name(p.link);
+    EXPECT_EQ(p.bounds_G.max(), hi) << k.link_name(p.link);
   }
 }
 
