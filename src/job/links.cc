@@ -9,17 +9,6 @@
 namespace wiresim::job_detail {
 namespace {
 
-// "'base', 'link_1', 'link_2'": the names, the first dozen of a longer list then "… (N links)".
-std::string quoted_list(const std::vector<std::string>& names) {
-  constexpr std::size_t kShown = 12;
-  std::string out;
-  for (std::size_t i = 0; i < names.size() && i < kShown; ++i) {
-    out += fmt::format("{}'{}'", i == 0 ? "" : ", ", excerpt(names[i]));
-  }
-  if (names.size() > kShown) out += fmt::format(", … ({} links)", names.size());
-  return out;
-}
-
 std::optional<int> link_by_name(Context& ctx, const Value& v, const LinkRange& links) {
   const auto name = read_string(ctx.diag, v);
   if (!name) return std::nullopt;
@@ -37,11 +26,21 @@ std::optional<int> link_by_name(Context& ctx, const Value& v, const LinkRange& l
   const std::string suggestion = did_you_mean(*name, candidates);
   report(ctx.diag, v,
          fmt::format("the robot has no link '{}'{}; its links are {}, or 'world'", excerpt(*name),
-                     suggestion, quoted_list(names)));
+                     suggestion, quoted_link_names(names)));
   return std::nullopt;
 }
 
 }  // namespace
+
+std::string quoted_link_names(const std::vector<std::string>& names) {
+  constexpr std::size_t kShown = 12;
+  std::string out;
+  for (std::size_t i = 0; i < names.size() && i < kShown; ++i) {
+    out += fmt::format("{}'{}'", i == 0 ? "" : ", ", excerpt(names[i]));
+  }
+  if (names.size() > kShown) out += fmt::format(", … ({} links)", names.size());
+  return out;
+}
 
 std::optional<int> parse_link(Context& ctx, const std::optional<Value>& value,
                               const LinkRange& links) {

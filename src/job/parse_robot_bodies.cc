@@ -17,17 +17,6 @@
 namespace wiresim::job_detail {
 namespace {
 
-// "'base_link', 'link_1'": the first dozen names of a longer list, then "… (N links)".
-std::string listed(const std::vector<std::string>& names) {
-  constexpr std::size_t kShown = 12;
-  std::string out;
-  for (std::size_t i = 0; i < names.size() && i < kShown; ++i) {
-    out += fmt::format("{}'{}'", i == 0 ? "" : ", ", excerpt(names[i]));
-  }
-  if (names.size() > kShown) out += fmt::format(", … ({} links)", names.size());
-  return out;
-}
-
 // The links not to make bodies for, in the order given; reports names the URDF lacks.
 std::vector<std::string> read_exclude(Context& ctx, const std::optional<Value>& value,
                                       const UrdfChain& chain) {
@@ -39,7 +28,8 @@ std::vector<std::string> read_exclude(Context& ctx, const std::optional<Value>& 
     if (!chain.find_link(*name)) {
       report(ctx.diag, item,
              fmt::format("the robot has no link '{}'{}; its links are {}", excerpt(*name),
-                         did_you_mean(*name, chain.link_names()), listed(chain.link_names())));
+                         did_you_mean(*name, chain.link_names()),
+                         quoted_link_names(chain.link_names())));
       continue;
     }
     if (std::find(out.begin(), out.end(), *name) == out.end()) out.push_back(*name);

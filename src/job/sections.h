@@ -52,6 +52,10 @@ struct LinkRange {
 [[nodiscard]] std::optional<int> parse_link(Context& ctx, const std::optional<Value>& value,
                                             const LinkRange& links);
 
+// "'base', 'link_1', 'link_2'": link names for a message, the first dozen of a longer list then
+// "… (N links)".
+[[nodiscard]] std::string quoted_link_names(const std::vector<std::string>& names);
+
 // The robot block; nullopt (with reports) when it is broken. The description is validated by
 // constructing its Kinematics (a DhChain, or a UrdfChain for `urdf:`), which the spec keeps.
 [[nodiscard]] std::optional<RobotSpec> parse_robot(Context& ctx, const Value& value);
