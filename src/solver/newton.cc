@@ -234,8 +234,6 @@ NewtonSolver::Scales NewtonSolver::scales(const Constraints& constraints) const 
   Scales s;
   s.bending_N = model.section().bending_stiffness_Nm2 / (model.length() * model.length());
   s.dead_load_N = weighted_norm(system_.dead_load(), constraints, true);
-  s.axial_stiffness_N = model.section().axial_stiffness_N;
-  s.bending_stiffness_Nm2 = model.section().bending_stiffness_Nm2;
   return s;
 }
 
@@ -375,10 +373,11 @@ bool NewtonSolver::converged(const Eigen::VectorXd& u, const Constraints& constr
   // higher floor than the axial term alone (at 10 000 elements of a 4 m, 20 mm cable, 5x). Over
   // the nodes the errors add like a random walk. Asking for less would stall at round-off.
   const double h = model.shortest_element_length();
+  const Section& section = model.section();
   const double roundoff_floor =
       kRoundoffUlps * std::numeric_limits<double>::epsilon() * std::sqrt(double(model.nodes())) *
       coordinate_scale(u) *
-      (scales.axial_stiffness_N / h + scales.bending_stiffness_Nm2 / (h * h * h));
+      (section.axial_stiffness_N / h + section.bending_stiffness_Nm2 / (h * h * h));
   const double free_residual = weighted_norm(local_residual_, constraints, true);
   const double relative_residual = free_residual / report.force_scale_N;
   report.relative_residual = relative_residual;

@@ -110,10 +110,8 @@ class NewtonSolver {
  private:
   // Force scales of a step, fixed while it iterates (see NewtonSettings::residual_tolerance).
   struct Scales {
-    double dead_load_N = 0.0;        // weighted_norm() of the free dead-load rows
-    double bending_N = 0.0;          // EI / L^2
-    double axial_stiffness_N = 0.0;  // EA and EI, for the round-off floor of the residual
-    double bending_stiffness_Nm2 = 0.0;
+    double dead_load_N = 0.0;  // weighted_norm() of the free dead-load rows
+    double bending_N = 0.0;    // EI / L^2
   };
 
   // The steps of one solve(), in order. All work in the preallocated members; none allocates.
