@@ -7,6 +7,7 @@ wiresim_library(wiresim_beam
     smallest_rotation.cc
     torsion_element.cc
     twist_rate.cc
+    unit_vector_chain.cc
     untwisted_angle.cc
   DEPS
     Eigen3::Eigen

@@ -12,21 +12,6 @@ using Mat3 = Eigen::Matrix3d;
 
 }  // namespace
 
-UnitVectorChain::UnitVectorChain(const Vec3& t) {
-  const double norm = t.norm();
-  unit = t / norm;
-  jacobian = (Mat3::Identity() - unit * unit.transpose()) / norm;
-  inverse_norm_squared = 1.0 / (norm * norm);
-}
-
-// g contracted with d2a/dt2 for a = t/|t|: (3 (g.a) a a^T - a g^T - g a^T - (g.a) I) / |t|^2.
-Mat3 UnitVectorChain::curvature_term(const Vec3& g) const {
-  const double g_a = g.dot(unit);
-  return (3.0 * g_a * unit * unit.transpose() - unit * g.transpose() - g * unit.transpose() -
-          g_a * Mat3::Identity()) *
-         inverse_norm_squared;
-}
-
 // omega = -N / D with N = a . (p x c) = det[a, p, c] and D = n (n + a . p), p = r', c = r'',
 // n = |p|, in x = (a, p, c):
 //   N_x = (p x c, c x a, a x p),  N_ap = -[c], N_ac = [p], N_pc = -[a], other N_xy = 0;

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "beam/unit_vector_chain.h"
+
 namespace wiresim {
 
 using TwistRateInputs = Eigen::Matrix<double, 9, 1>;  // (t_1, r', r''), world frame
@@ -17,18 +19,6 @@ using TwistRateHessian = Eigen::Matrix<double, 9, 9>;
 double smallest_rotation_twist_rate_derivatives(const TwistRateInputs& inputs,
                                                 TwistRateInputs& gradient,
                                                 TwistRateHessian* hessian);
-
-// a = t / |t| and what the chain rule through it needs: da/dt = jacobian (symmetric), and for a
-// function f(a) with gradient g = f_a, the term g . d2a/dt2 that d2f/dt2 adds to
-// jacobian f_aa jacobian. Requires t nonzero.
-struct UnitVectorChain {
-  explicit UnitVectorChain(const Eigen::Vector3d& t);
-  [[nodiscard]] Eigen::Matrix3d curvature_term(const Eigen::Vector3d& g) const;
-
-  Eigen::Vector3d unit;
-  Eigen::Matrix3d jacobian;
-  double inverse_norm_squared;
-};
 
 // omega_SR = -N / D in the variables x = (a, p = r', c = r''), a = t_1 / |t_1| given as unit_a
 // (node 1's unit tangent, the same at every point of an element), with its second derivative in

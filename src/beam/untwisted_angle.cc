@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "beam/skew.h"
+#include "beam/unit_vector_chain.h"
 
 namespace wiresim {
 namespace {
@@ -20,14 +21,6 @@ SpinTerm spin_term(const Vec3& u, const Vec3& v) {
   const double inv = 1.0 / (1.0 + u.dot(v));
   const Vec3 f = inv * u.cross(v);
   return {f, -inv * skew(v) - inv * f * v.transpose(), inv * skew(u) - inv * f * u.transpose()};
-}
-
-// d2(t / |t|)/dt2 contracted with g: (3 (g.a) a a^T - a g^T - g a^T - (g.a) I) / |t|^2.
-Mat3 normalisation_curvature(const Vec3& g, const Vec3& a, double t_norm) {
-  const double g_a = g.dot(a);
-  return (3.0 * g_a * a * a.transpose() - a * g.transpose() - g * a.transpose() -
-          g_a * Mat3::Identity()) /
-         (t_norm * t_norm);
 }
 
 }  // namespace
@@ -51,15 +44,16 @@ double untwisted_relative_angle_derivatives(const TangentPair& tangents,
   const Vec3 t_1 = tangents.head<3>();
   const Vec3 t_2 = tangents.tail<3>();
   const double beta = untwisted_relative_angle<double>(t_1, t_2, reference_1, reference_2);
-  const double norm_1 = t_1.norm(), norm_2 = t_2.norm();
-  const Vec3 a_1 = t_1 / norm_1, a_2 = t_2 / norm_2;
+  const UnitVectorChain chain_1(t_1), chain_2(t_2);
+  const Vec3& a_1 = chain_1.unit;
+  const Vec3& a_2 = chain_2.unit;
   const SpinTerm node_1 = spin_term(reference_1.tangent_W, a_1);
   const SpinTerm node_2 = spin_term(reference_2.tangent_W, a_2);
   const SpinTerm transport = spin_term(a_1, a_2);
   const Vec3 g_1 = node_1.value + transport.value;
   const Vec3 g_2 = -node_2.value + transport.value;
-  const Mat3 j_1 = (Mat3::Identity() - a_1 * a_1.transpose()) / norm_1;
-  const Mat3 j_2 = (Mat3::Identity() - a_2 * a_2.transpose()) / norm_2;
+  const Mat3& j_1 = chain_1.jacobian;
+  const Mat3& j_2 = chain_2.jacobian;
   gradient << j_1 * g_1, j_2 * g_2;
   if (hessian == nullptr) return beta;
 
@@ -68,10 +62,10 @@ double untwisted_relative_angle_derivatives(const TangentPair& tangents,
   const Mat3 g_21 = transport.d_du;
   const Mat3 g_22 = -node_2.d_dv + transport.d_dv;
   TangentPairHessian h;
-  h.block<3, 3>(0, 0) = j_1 * g_11 * j_1 + normalisation_curvature(g_1, a_1, norm_1);
+  h.block<3, 3>(0, 0) = j_1 * g_11 * j_1 + chain_1.curvature_term(g_1);
   h.block<3, 3>(0, 3) = j_1 * g_12 * j_2;
   h.block<3, 3>(3, 0) = j_2 * g_21 * j_1;
-  h.block<3, 3>(3, 3) = j_2 * g_22 * j_2 + normalisation_curvature(g_2, a_2, norm_2);
+  h.block<3, 3>(3, 3) = j_2 * g_22 * j_2 + chain_2.curvature_term(g_2);
   // Symmetric up to round-off when the formulas are right (the test checks against AutoDiff).
   *hessian = 0.5 * (h + h.transpose());
   return beta;
