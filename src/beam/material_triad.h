@@ -82,10 +82,9 @@ Vector3T<S> normalized(const Vector3T<S>& v) {
 // Because Lambda_SR(a -> b) Rot(a, phi) = Rot(b, phi) Lambda_SR(a -> b), the twist DOFs enter the
 // relative angle additively, so only the tangents need differentiating through this function.
 template <class S>
-S untwisted_relative_angle(const Vector3T<S>& tangent_1, const Vector3T<S>& tangent_2,
-                           const ReferenceTriad& reference_1, const ReferenceTriad& reference_2) {
-  const Vector3T<S> unit_1 = normalized(tangent_1);
-  const Vector3T<S> unit_2 = normalized(tangent_2);
+S untwisted_relative_angle_of_units(const Vector3T<S>& unit_1, const Vector3T<S>& unit_2,
+                                    const ReferenceTriad& reference_1,
+                                    const ReferenceTriad& reference_2) {
   const Vector3T<S> director_1 =
       apply_smallest_rotation(Vector3T<S>(reference_1.tangent_W.cast<S>()), unit_1,
                               Vector3T<S>(reference_1.director_W.cast<S>()));
@@ -93,6 +92,12 @@ S untwisted_relative_angle(const Vector3T<S>& tangent_1, const Vector3T<S>& tang
       apply_smallest_rotation(Vector3T<S>(reference_2.tangent_W.cast<S>()), unit_2,
                               Vector3T<S>(reference_2.director_W.cast<S>()));
   return angle_about(unit_2, apply_smallest_rotation(unit_1, unit_2, director_1), director_2);
+}
+template <class S>
+S untwisted_relative_angle(const Vector3T<S>& tangent_1, const Vector3T<S>& tangent_2,
+                           const ReferenceTriad& reference_1, const ReferenceTriad& reference_2) {
+  return untwisted_relative_angle_of_units(normalized(tangent_1), normalized(tangent_2),
+                                           reference_1, reference_2);
 }
 
 // Twist rate about t_hat, per reference arc length (rad/m), of the SR frame

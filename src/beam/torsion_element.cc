@@ -31,13 +31,13 @@ void require_domain(bool inside, const char* what) {
 }
 
 // alpha_12 in (-pi, pi] and, when gradient_t is not null, d alpha_12 / d(t_1, t_2) (and the
-// Hessian). The twists enter linearly with coefficients -1, +1.
+// Hessian), from the nodal tangents' chains (chain_i of node i's tangent). The twists enter
+// linearly with coefficients -1, +1.
 double relative_twist_angle_of(const ElementVector& q, const ElementReferenceTriads& references,
+                               const UnitVectorChain& chain_1, const UnitVectorChain& chain_2,
                                Vec6* gradient_t, Mat6* hessian_t) {
-  Vec6 x;
-  x << nodal_tangent(q, 0), nodal_tangent(q, 1);
-  const Vec3 unit_1 = x.head<3>().normalized();
-  const Vec3 unit_2 = x.tail<3>().normalized();
+  const Vec3& unit_1 = chain_1.unit;
+  const Vec3& unit_2 = chain_2.unit;
   require_domain(smallest_rotation_defined(references[0].tangent_W, unit_1),
                  "node 1's tangent is antiparallel to its reference tangent");
   require_domain(smallest_rotation_defined(references[1].tangent_W, unit_2),
@@ -45,11 +45,19 @@ double relative_twist_angle_of(const ElementVector& q, const ElementReferenceTri
   require_domain(smallest_rotation_defined(unit_1, unit_2), "the nodal tangents are antiparallel");
   const double beta =
       gradient_t == nullptr
-          ? untwisted_relative_angle<double>(x.head<3>(), x.tail<3>(), references[0], references[1])
-          : untwisted_relative_angle_derivatives(x, references[0], references[1], *gradient_t,
-                                                 hessian_t);
+          ? untwisted_relative_angle_of_units<double>(unit_1, unit_2, references[0], references[1])
+          : untwisted_relative_angle_derivatives(chain_1, chain_2, references[0], references[1],
+                                                 *gradient_t, hessian_t);
   const double twist = q[element_twist_dof(1)] - q[element_twist_dof(0)] + beta;
+  // remainder() costs as much as a tenth of the twist energy's tangent; the angle is nearly
+  // always in range already (and remainder() is the identity there).
+  if (std::abs(twist) <= std::numbers::pi) return twist;
   return std::remainder(twist, 2.0 * std::numbers::pi);
+}
+
+double relative_twist_angle_of(const ElementVector& q, const ElementReferenceTriads& references) {
+  return relative_twist_angle_of(q, references, UnitVectorChain(nodal_tangent(q, 0)),
+                                 UnitVectorChain(nodal_tangent(q, 1)), nullptr, nullptr);
 }
 
 // The inputs (t_1, r', r'') of omega_SR at a point.
@@ -201,7 +209,7 @@ TorsionElement::TorsionElement(const Section& section, double torsional_stiffnes
 
 double TorsionElement::torsion_energy(const ElementVector& q,
                                       const ElementReferenceTriads& references) const {
-  const double alpha_12 = relative_twist_angle_of(q, references, nullptr, nullptr);
+  const double alpha_12 = relative_twist_angle_of(q, references);
   const double l = length();
   double total = 0.0;
   for (int g = 0; g < torsion_rule_.count; ++g) {
@@ -226,8 +234,10 @@ void TorsionElement::internal_force(const ElementVector& q,
   // alpha_12 and its derivatives with respect to q.
   Vec6 beta_gradient;
   Mat6 beta_hessian;
-  const double alpha_12 = relative_twist_angle_of(q, references, &beta_gradient,
-                                                  tangent != nullptr ? &beta_hessian : nullptr);
+  const UnitVectorChain chain(nodal_tangent(q, 0));
+  const double alpha_12 =
+      relative_twist_angle_of(q, references, chain, UnitVectorChain(nodal_tangent(q, 1)),
+                              &beta_gradient, tangent != nullptr ? &beta_hessian : nullptr);
   const double l = length();
   ElementVector alpha_gradient_over_l = ElementVector::Zero();
   alpha_gradient_over_l.segment<3>(element_hermite_dof(1)) = beta_gradient.head<3>() / l;
@@ -244,7 +254,6 @@ void TorsionElement::internal_force(const ElementVector& q,
   //   dalpha^T)/l
   // with beta = kappa_3 / D: two columns per point of one product V W V^T for the element, and
   // the sparse S summed per element (SparseHessianSum).
-  const UnitVectorChain chain(nodal_tangent(q, 0));
   constexpr int kColumns = 2 * kTorsionGaussPoints;
   using ColumnEntries = Eigen::Matrix<double, kColumns, 1>;
   // Stored as rows (one contiguous kColumns-vector per DOF) for the dot products below.
@@ -272,16 +281,22 @@ void TorsionElement::internal_force(const ElementVector& q,
     d_u.head<3>() = chain.jacobian * e.denominator_x.head<3>();
     const ElementVector e_vector = pull_back(basis, d_u);
     const double beta = kappa_3 * e.inverse_denominator;
-    columns_t.row(2 * g) = (k - beta * e_vector).transpose();
-    columns_t.row(2 * g + 1) = e_vector.transpose();
-    column_weights[2 * g] = w;
-    column_weights[2 * g + 1] = -w * beta * beta;
+    // Both of the point's columns at once: they are adjacent in each DOF's row, and writing them
+    // as one pair lets the products below read them back without store-forwarding stalls.
+    Eigen::Matrix<double, 2, kElementDofs> pair;
+    pair.row(0) = (k - beta * e_vector).transpose();
+    pair.row(1) = e_vector.transpose();
+    columns_t.middleRows<2>(2 * g) = pair;
+    column_weights.segment<2>(2 * g) = Eigen::Vector2d(w, -w * beta * beta);
     e_sum += (w * beta) * e_vector;
     sparse.add(g, u.segment<3>(3), u.segment<3>(6), e, w * kappa_3);
     omega_a_sum += (w * kappa_3) * e.gradient_x.head<3>();
     alpha_hessian_factor += w * kappa_3 / l;
   }
   if (tangent == nullptr) return;
+  // The sparse sum's 3x3 blocks first: reading entries that the scalar stores below have just
+  // written, in 16-byte packets, stalls on store forwarding (measured: 50 ns per element).
+  sparse.add_to(chain, *tangent);
   // V W V^T + dalpha e_sum^T + e_sum dalpha^T, symmetric: each lower entry once, mirrored.
   const Eigen::Matrix<double, kColumns, kElementDofs> weighted_t =
       column_weights.asDiagonal() * columns_t;
@@ -294,7 +309,6 @@ void TorsionElement::internal_force(const ElementVector& q,
       if (i != j) (*tangent)(j, i) += entry;
     }
   }
-  sparse.add_to(chain, *tangent);
   const int t1 = element_hermite_dof(1);
   const int t2 = element_hermite_dof(3);
   tangent->block<3, 3>(t1, t1) += chain.curvature_term(omega_a_sum);
@@ -306,7 +320,7 @@ void TorsionElement::internal_force(const ElementVector& q,
 
 double TorsionElement::relative_twist(const ElementVector& q,
                                       const ElementReferenceTriads& references) const {
-  return relative_twist_angle_of(q, references, nullptr, nullptr);
+  return relative_twist_angle_of(q, references);
 }
 
 std::array<Eigen::Matrix3d, kNodesPerElement> TorsionElement::nodal_triads(

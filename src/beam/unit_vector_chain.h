@@ -14,7 +14,8 @@ struct UnitVectorChain {
 
   Eigen::Vector3d unit;
   Eigen::Matrix3d jacobian;
-  double norm;  // |t|
+  double norm;          // |t|
+  double inverse_norm;  // 1 / |t|
 };
 
 }  // namespace wiresim

@@ -11,16 +11,22 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-// f(u, v) = (u x v) / (1 + u.v) and its Jacobians with respect to u and v.
+// f(u, v) = (u x v) / (1 + u.v) with its factor 1 / (1 + u.v). Its Jacobians,
+//   df/du = -([v]x + f v^T) / (1 + u.v),   df/dv = ([u]x - f u^T) / (1 + u.v),
+// enter the Hessian below only projected and symmetrised, which leaves rank-two terms.
 struct SpinTerm {
   Vec3 value;
-  Mat3 d_du, d_dv;
+  double inverse;
 };
 
 SpinTerm spin_term(const Vec3& u, const Vec3& v) {
-  const double inv = 1.0 / (1.0 + u.dot(v));
-  const Vec3 f = inv * u.cross(v);
-  return {f, -inv * skew(v) - inv * f * v.transpose(), inv * skew(u) - inv * f * u.transpose()};
+  const double inverse = 1.0 / (1.0 + u.dot(v));
+  return {inverse * u.cross(v), inverse};
+}
+
+// x y^T + y x^T.
+Mat3 symmetric_outer(const Vec3& x, const Vec3& y) {
+  return x * y.transpose() + y * x.transpose();
 }
 
 }  // namespace
@@ -41,12 +47,19 @@ double untwisted_relative_angle_derivatives(const TangentPair& tangents,
                                             const ReferenceTriad& reference_1,
                                             const ReferenceTriad& reference_2,
                                             TangentPair& gradient, TangentPairHessian* hessian) {
-  const Vec3 t_1 = tangents.head<3>();
-  const Vec3 t_2 = tangents.tail<3>();
-  const double beta = untwisted_relative_angle<double>(t_1, t_2, reference_1, reference_2);
-  const UnitVectorChain chain_1(t_1), chain_2(t_2);
+  return untwisted_relative_angle_derivatives(UnitVectorChain(tangents.head<3>()),
+                                              UnitVectorChain(tangents.tail<3>()), reference_1,
+                                              reference_2, gradient, hessian);
+}
+
+double untwisted_relative_angle_derivatives(const UnitVectorChain& chain_1,
+                                            const UnitVectorChain& chain_2,
+                                            const ReferenceTriad& reference_1,
+                                            const ReferenceTriad& reference_2,
+                                            TangentPair& gradient, TangentPairHessian* hessian) {
   const Vec3& a_1 = chain_1.unit;
   const Vec3& a_2 = chain_2.unit;
+  const double beta = untwisted_relative_angle_of_units<double>(a_1, a_2, reference_1, reference_2);
   const SpinTerm node_1 = spin_term(reference_1.tangent_W, a_1);
   const SpinTerm node_2 = spin_term(reference_2.tangent_W, a_2);
   const SpinTerm transport = spin_term(a_1, a_2);
@@ -57,17 +70,33 @@ double untwisted_relative_angle_derivatives(const TangentPair& tangents,
   gradient << j_1 * g_1, j_2 * g_2;
   if (hessian == nullptr) return beta;
 
-  const Mat3 g_11 = node_1.d_dv + transport.d_du;
-  const Mat3 g_12 = transport.d_dv;
-  const Mat3 g_21 = transport.d_du;
-  const Mat3 g_22 = -node_2.d_dv + transport.d_dv;
-  TangentPairHessian h;
-  h.block<3, 3>(0, 0) = j_1 * g_11 * j_1 + chain_1.curvature_term(g_1);
-  h.block<3, 3>(0, 3) = j_1 * g_12 * j_2;
-  h.block<3, 3>(3, 0) = j_2 * g_21 * j_1;
-  h.block<3, 3>(3, 3) = j_2 * g_22 * j_2 + chain_2.curvature_term(g_2);
-  // Symmetric up to round-off when the formulas are right (the test checks against AutoDiff).
-  *hessian = 0.5 * (h + h.transpose());
+  // dg_i/da_j (G_ij), symmetrised: the Hessian is symmetric up to round-off when the formulas
+  // are right (the test checks against AutoDiff), and with J_i symmetric,
+  // (J_i G_ij J_j + (J_j G_ji J_i)^T) / 2 = J_i (G_ij + G_ji^T) / 2 J_j. The skew parts of the
+  // spin terms' Jacobians cancel on the diagonal blocks; with f_1 = f(r_1, a_1), f_2 = f(r_2,
+  // a_2), f_t = f(a_1, a_2) and their factors i_1, i_2, i_t:
+  //   (G_11 + G_11^T)/2 = -i_1 (f_1 r_1^T + r_1 f_1^T)/2 - i_t (f_t a_2^T + a_2 f_t^T)/2,
+  //   (G_22 + G_22^T)/2 = i_2 (f_2 r_2^T + r_2 f_2^T)/2 - i_t (f_t a_1^T + a_1 f_t^T)/2,
+  //   (G_12 + G_21^T)/2 = i_t ([a_1 + a_2]x - f_t a_1^T - a_2 f_t^T)/2,
+  // and J_1 [a_1 + a_2]x J_2 = ([a_1 + a_2]x - a_1 c^T - c a_2^T) / (|t_1| |t_2|), c = a_1 x a_2
+  // (J_i a_i = 0).
+  const Vec3 j1_f1 = j_1 * node_1.value, j1_r1 = j_1 * reference_1.tangent_W;
+  const Vec3 j2_f2 = j_2 * node_2.value, j2_r2 = j_2 * reference_2.tangent_W;
+  const Vec3 j1_ft = j_1 * transport.value, j2_ft = j_2 * transport.value;
+  const Vec3 j1_a2 = j_1 * a_2, j2_a1 = j_2 * a_1;
+  const double i_1 = node_1.inverse, i_2 = node_2.inverse, i_t = transport.inverse;
+  TangentPairHessian& h = *hessian;
+  h.block<3, 3>(0, 0) = -0.5 * i_1 * symmetric_outer(j1_f1, j1_r1) -
+                        0.5 * i_t * symmetric_outer(j1_ft, j1_a2) + chain_1.curvature_term(g_1);
+  h.block<3, 3>(3, 3) = 0.5 * i_2 * symmetric_outer(j2_f2, j2_r2) -
+                        0.5 * i_t * symmetric_outer(j2_ft, j2_a1) + chain_2.curvature_term(g_2);
+  const Vec3 c = a_1.cross(a_2);
+  const Mat3 projected_skew = (skew(a_1 + a_2) - a_1 * c.transpose() - c * a_2.transpose()) *
+                              (chain_1.inverse_norm * chain_2.inverse_norm);
+  const Mat3 off_diagonal =
+      0.5 * i_t * (projected_skew - j1_ft * j2_a1.transpose() - j1_a2 * j2_ft.transpose());
+  h.block<3, 3>(0, 3) = off_diagonal;
+  h.block<3, 3>(3, 0) = off_diagonal.transpose();
   return beta;
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "beam/material_triad.h"
+#include "beam/unit_vector_chain.h"
 
 namespace wiresim {
 
@@ -17,6 +18,12 @@ using TangentPairHessian = Eigen::Matrix<double, 6, 6>;
 // null. Requires the smallest rotations t_ref_i -> t_hat_i and t_hat_1 -> t_hat_2 defined (not
 // checked).
 double untwisted_relative_angle_derivatives(const TangentPair& tangents,
+                                            const ReferenceTriad& reference_1,
+                                            const ReferenceTriad& reference_2,
+                                            TangentPair& gradient, TangentPairHessian* hessian);
+// The same with the unit tangents and their chain rules already formed (chain_i of t_i).
+double untwisted_relative_angle_derivatives(const UnitVectorChain& chain_1,
+                                            const UnitVectorChain& chain_2,
                                             const ReferenceTriad& reference_1,
                                             const ReferenceTriad& reference_2,
                                             TangentPair& gradient, TangentPairHessian* hessian);
