@@ -61,7 +61,7 @@ double relative_twist_angle_of(const ElementVector& q, const ElementReferenceTri
 }
 
 // The inputs (t_1, r', r'') of omega_SR at a point.
-Vec9 point_inputs(const ElementVector& q, const HermiteBasis& basis) {
+[[gnu::always_inline]] inline Vec9 point_inputs(const ElementVector& q, const HermiteBasis& basis) {
   Vec9 u = Vec9::Zero();
   u.head<3>() = nodal_tangent(q, 0);
   for (int k = 0; k < kHermiteShapes; ++k) {
@@ -73,15 +73,21 @@ Vec9 point_inputs(const ElementVector& q, const HermiteBasis& basis) {
 
 // The inputs (t_1, r', r'') are three 3-blocks X = 0, 1, 2, each a sum over the Hermite
 // coefficients k of E(X, k) q_k with E(0, k) = [k = 1], E(1, k) = d_ds[k], E(2, k) = d2_ds2[k]:
-// d(input X)/dq_k = E(X, k) I. B^T v, for this Jacobian B, blockwise (B is 9x14 and mostly
-// zeros; dense, Eigen's GEMM path cost more than the rest of the element).
-ElementVector pull_back(const HermiteBasis& basis, const Vec9& v) {
+// d(input X)/dq_k = E(X, k) I. B^T v for v = (v_t, v_p, v_c), for this Jacobian B, blockwise (B
+// is 9x14 and mostly zeros; dense, Eigen's GEMM path cost more than the rest of the element);
+// v_c null for v_c = 0. Inlined, with the blocks passed separately: a copy of the 9-vector, read
+// back in 16-byte packets across its 3-blocks, stalled on store forwarding.
+[[gnu::always_inline]] inline ElementVector pull_back(const HermiteBasis& basis, const Vec3& v_t,
+                                                      const Vec3& v_p, const Vec3* v_c) {
   ElementVector out = ElementVector::Zero();
   for (int k = 0; k < kHermiteShapes; ++k) {
-    out.segment<3>(element_hermite_dof(k)) =
-        basis.d_ds[k] * v.segment<3>(3) + basis.d2_ds2[k] * v.segment<3>(6);
+    if (v_c == nullptr) {
+      out.segment<3>(element_hermite_dof(k)) = basis.d_ds[k] * v_p;
+    } else {
+      out.segment<3>(element_hermite_dof(k)) = basis.d_ds[k] * v_p + basis.d2_ds2[k] * *v_c;
+    }
   }
-  out.segment<3>(element_hermite_dof(1)) += v.head<3>();
+  out.segment<3>(element_hermite_dof(1)) += v_t;
   return out;
 }
 
@@ -270,16 +276,18 @@ void TorsionElement::internal_force(const ElementVector& q,
     const TwistRateExpansion e =
         smallest_rotation_twist_rate_expansion(chain.unit, u.segment<3>(3), u.segment<3>(6));
     require_domain(e.one_plus_cos > kSmallestRotationMinOnePlusCos, kPointOutsideDomain);
-    Vec9 omega_u = e.gradient_x;
-    omega_u.head<3>() = chain.jacobian * e.gradient_x.head<3>();
     const double kappa_3 = alpha_12 / l + e.omega;
     const double w = torsion_rule_.weights[g] * 0.5 * l * torsional_stiffness_Nm2_;
-    const ElementVector k = pull_back(basis, omega_u) + alpha_gradient_over_l;
+    const Vec3 omega_c = e.gradient_x.segment<3>(6);
+    const ElementVector k = pull_back(basis, chain.jacobian * e.gradient_x.head<3>(),
+                                      e.gradient_x.segment<3>(3), &omega_c) +
+                            alpha_gradient_over_l;
     residual += w * kappa_3 * k;
     if (tangent == nullptr) continue;
-    Vec9 d_u = e.denominator_x;
-    d_u.head<3>() = chain.jacobian * e.denominator_x.head<3>();
-    const ElementVector e_vector = pull_back(basis, d_u);
+    // Early in the iteration: add_to() reads these back, and stores still in flight stall it.
+    sparse.add(g, u.segment<3>(3), u.segment<3>(6), e, w * kappa_3);
+    const ElementVector e_vector = pull_back(basis, chain.jacobian * e.denominator_x.head<3>(),
+                                             e.denominator_x.segment<3>(3), nullptr);
     const double beta = kappa_3 * e.inverse_denominator;
     // Both of the point's columns at once: they are adjacent in each DOF's row, and writing them
     // as one pair lets the products below read them back without store-forwarding stalls.
@@ -289,7 +297,6 @@ void TorsionElement::internal_force(const ElementVector& q,
     columns_t.middleRows<2>(2 * g) = pair;
     column_weights.segment<2>(2 * g) = Eigen::Vector2d(w, -w * beta * beta);
     e_sum += (w * beta) * e_vector;
-    sparse.add(g, u.segment<3>(3), u.segment<3>(6), e, w * kappa_3);
     omega_a_sum += (w * kappa_3) * e.gradient_x.head<3>();
     alpha_hessian_factor += w * kappa_3 / l;
   }
