@@ -33,8 +33,11 @@ class Bvh {
   // The primitive nearest to p, given squared_distance(i) = squared distance from p to primitive
   // i. Best-first: the nearer child is descended first and a subtree is skipped when the
   // distance to its box is not below the best so far, so a query touches O(log n) leaves.
+  // A start (a primitive already evaluated, e.g. the one found for a nearby point before) bounds
+  // the search from the first box on; it is kept unless a primitive is strictly nearer.
   template <typename SquaredDistance>
-  [[nodiscard]] BvhHit nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance) const;
+  [[nodiscard]] BvhHit nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance,
+                               BvhHit start = {}) const;
 
   // Whether box overlaps the box of some leaf (the boxes of at most kLeafSize primitives): false
   // means no primitive's box overlaps it. Never allocates.
@@ -67,8 +70,9 @@ class Bvh {
 };
 
 template <typename SquaredDistance>
-BvhHit Bvh::nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance) const {
-  BvhHit best;
+BvhHit Bvh::nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance,
+                    BvhHit start) const {
+  BvhHit best = start;
   if (nodes_.empty()) return best;
   struct Entry {
     std::int32_t node;

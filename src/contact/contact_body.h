@@ -37,6 +37,16 @@ class ContactBody {
 
   // Closest surface point to p_W, with the invariants of SurfaceProjection.
   [[nodiscard]] virtual SurfaceProjection project(const Eigen::Vector3d& p_W) const = 0;
+  // project(p_W), warm-started: hint (in and out) is what the call for a nearby point returned
+  // last (-1 for none; any value is safe). A body that searches features (a mesh's triangles)
+  // starts from that one, which prunes most of the search when the point has moved little
+  // between Newton iterations. The result equals project(p_W)'s up to the choice between
+  // equally near features.
+  [[nodiscard]] virtual SurfaceProjection project_near(const Eigen::Vector3d& p_W,
+                                                       int& hint) const {
+    (void)hint;
+    return project(p_W);
+  }
 
   // Axis-aligned bounds of the solid in the world frame at the current pose. Unbounded bodies
   // (a half-space) return a box that is infinite in the unbounded directions.

@@ -22,7 +22,12 @@ InflatedBody::InflatedBody(std::unique_ptr<ContactBody> inner, double inflate_m)
 }
 
 SurfaceProjection InflatedBody::project(const Eigen::Vector3d& p_W) const {
-  SurfaceProjection in_B = inner_->project(internal::to_body(pose(), p_W));
+  int no_hint = -1;
+  return project_near(p_W, no_hint);
+}
+
+SurfaceProjection InflatedBody::project_near(const Eigen::Vector3d& p_W, int& hint) const {
+  SurfaceProjection in_B = inner_->project_near(internal::to_body(pose(), p_W), hint);
   in_B.point_W += inflate_m_ * in_B.normal_W;
   in_B.signed_distance -= inflate_m_;
   return internal::to_world(pose(), in_B);

@@ -22,6 +22,8 @@ class InflatedBody final : public ContactBody {
   InflatedBody(std::unique_ptr<ContactBody> inner, double inflate_m);
 
   [[nodiscard]] SurfaceProjection project(const Eigen::Vector3d& p_W) const override;
+  [[nodiscard]] SurfaceProjection project_near(const Eigen::Vector3d& p_W,
+                                               int& hint) const override;
   [[nodiscard]] Aabb bounds_W() const override;
   // The inner feature size grown by the margin (every convex feature's radius grows by it).
   [[nodiscard]] double feature_size() const override;

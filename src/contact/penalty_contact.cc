@@ -78,6 +78,9 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
   for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
   candidates_.assign(static_cast<size_t>(elements_) * bodies_.size(), 0);
   std::fill(candidate_count_.begin(), candidate_count_.end(), 0);
+  // Kept from step to step (the bodies are the same ones, moved): that is the warm start.
+  const size_t hint_count = static_cast<size_t>(elements_) * bodies_.size() * rule_.count;
+  if (hints_.size() != hint_count) hints_.assign(hint_count, -1);
 }
 
 void PenaltyContact::update_bounds() {
@@ -127,10 +130,11 @@ void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& r
   const double eps = settings_.penalty_N_m2 * penalty_scale_;
   const double radius = settings_.cable_radius_m;
   for (int c = 0; c < candidate_count_[e]; ++c) {
-    const ContactBody& body = *bodies_[candidates_[e * nb + c]];
+    const int body_index = candidates_[e * nb + c];
+    const ContactBody& body = *bodies_[body_index];
     for (int g = 0; g < rule_.count; ++g) {
       const HermiteBasis& b = basis_[e][g];
-      const SurfaceProjection proj = body.project(position(q, b));
+      const SurfaceProjection proj = body.project_near(position(q, b), hint(e, body_index, g));
       const double gap = proj.signed_distance - radius;
       if (gap >= 0.0) continue;
       const double w = rule_.weights[g] * jacobian * eps;
@@ -171,8 +175,11 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
-                           settings_.cable_radius_m;
+        const double gap =
+            bodies_[bi]
+                ->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g))
+                .signed_distance -
+            settings_.cable_radius_m;
         if (gap < 0.0) {
           total += settings_.penalty_N_m2 * penalty_scale_ * rule_.weights[g] * jacobian *
                    penalty_law(gap, settings_.smoothing_m).energy;
@@ -191,7 +198,8 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const SurfaceProjection proj = bodies_[bi]->project(position(q, basis_[e][g]));
+        const SurfaceProjection proj =
+            bodies_[bi]->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g));
         const double gap = proj.signed_distance - settings_.cable_radius_m;
         if (gap >= 0.0) continue;
         ContactSample sample;

@@ -87,6 +87,12 @@ class PenaltyContact {
  private:
   bool element_overlaps(int e, const ElementVector& q, int body) const;
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
+  // The projection hint (ContactBody::project_near) of Gauss point g of element e on body b.
+  [[nodiscard]] int& hint(int e, int b, int g) const {
+    return hints_[(static_cast<size_t>(e) * bodies_.size() + static_cast<size_t>(b)) *
+                      static_cast<size_t>(rule_.count) +
+                  static_cast<size_t>(g)];
+  }
 
   ContactSettings settings_;
   double penalty_scale_ = 1.0;
@@ -99,6 +105,9 @@ class PenaltyContact {
   std::vector<int> candidates_;       // elements_ x bodies_ table
   std::vector<int> candidate_count_;  // per element
   std::vector<char> active_;
+  // Per element, body and Gauss point, the feature its last projection found: a cache that only
+  // speeds up the next one (evaluation is therefore not thread-safe).
+  mutable std::vector<int> hints_;
 };
 
 }  // namespace wiresim

@@ -122,14 +122,19 @@ TriangleMesh::TriangleMesh(const IndexedMesh& mesh_B) : vertices_(mesh_B.vertice
   }
 }
 
-MeshProjection TriangleMesh::project_detailed(const Vector3d& p_W) const {
+MeshProjection TriangleMesh::project_detailed(const Vector3d& p_W, int hint) const {
   const Vector3d p = internal::to_body(pose(), p_W);
   const auto closest = [&](int t) {
     const Triangle& tri = triangles_[t];
     return closest_point_on_triangle(p, vertices_[tri.v[0]], vertices_[tri.v[1]],
                                      vertices_[tri.v[2]]);
   };
-  const BvhHit hit = bvh_.nearest(p, [&](int t) { return (p - closest(t).point).squaredNorm(); });
+  const auto squared_distance = [&](int t) { return (p - closest(t).point).squaredNorm(); };
+  BvhHit start;
+  if (hint >= 0 && hint < static_cast<int>(triangles_.size())) {
+    start = {hint, squared_distance(hint)};
+  }
+  const BvhHit hit = bvh_.nearest(p, squared_distance, start);
   // Only a non-finite p finds nothing; answering with triangle 0 keeps the output defined.
   const int nearest = std::max(hit.primitive, 0);
   const Triangle& tri = triangles_[nearest];
@@ -181,6 +186,12 @@ MeshProjection TriangleMesh::project_detailed(const Vector3d& p_W) const {
 
 SurfaceProjection TriangleMesh::project(const Vector3d& p_W) const {
   return project_detailed(p_W).surface;
+}
+
+SurfaceProjection TriangleMesh::project_near(const Vector3d& p_W, int& hint) const {
+  const MeshProjection hit = project_detailed(p_W, hint);
+  hint = hit.triangle;
+  return hit.surface;
 }
 
 bool TriangleMesh::may_touch(const Aabb& box_W) const {

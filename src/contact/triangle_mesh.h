@@ -37,7 +37,10 @@ class TriangleMesh final : public ContactBody {
   // (edge direction e) or +-(I - n n^T)/|p - x| (vertex), + outside (convex) and - inside
   // (a concave feature). On the surface itself the pseudo-normal is used and the curvature is 0.
   [[nodiscard]] SurfaceProjection project(const Eigen::Vector3d& p_W) const override;
-  [[nodiscard]] MeshProjection project_detailed(const Eigen::Vector3d& p_W) const;
+  // hint: a triangle index to start the search from (ContactBody::project_near), or -1.
+  [[nodiscard]] MeshProjection project_detailed(const Eigen::Vector3d& p_W, int hint = -1) const;
+  [[nodiscard]] SurfaceProjection project_near(const Eigen::Vector3d& p_W,
+                                               int& hint) const override;
   // The world box around the B-frame bounds (conservative under rotation).
   [[nodiscard]] Aabb bounds_W() const override;
   // False when box_W (moved into B, conservatively) overlaps no BVH leaf, so that no triangle
