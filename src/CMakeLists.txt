@@ -1,6 +1,7 @@
 # One library per room. A room links only the rooms below it, so a lower layer can never
-# include a higher one: beam -> contact -> solver -> robot -> job -> sim -> verify -> reports ->
-# render -> cli (reports/ and render/ are top-level folders; tests/layering checks the includes).
+# include a higher one: beam -> contact -> solver -> robot -> job -> sim -> verify -> sweep ->
+# reports -> render -> cli (reports/ and render/ are top-level folders; tests/layering checks the
+# includes).
 function(wiresim_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
@@ -8,7 +9,7 @@ function(wiresim_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-foreach(room beam contact solver robot job sim verify cli)
+foreach(room beam contact solver robot job sim verify sweep cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace wiresim {
 
@@ -49,5 +50,19 @@ struct ValidateOptions {
 };
 
 int run_validate(const ValidateOptions& options);
+
+struct SweepOptions {
+  std::string job_path;
+  std::vector<std::string> vary;  // PATH=VALUES, one per --vary
+  bool zip = false;               // pair the values instead of the grid
+  std::string output_dir;         // empty: out/<job file stem>_sweep/
+  int jobs = 0;                   // variants run at a time; 0: one per core
+  bool no_render = false;
+  bool quiet = false;
+  bool allow_outside = false;
+};
+
+// `wiresim sweep` (cli/command_sweep.cc, docs/sweeps.md).
+int run_sweep(const SweepOptions& options);
 
 }  // namespace wiresim

@@ -79,4 +79,23 @@ std::string verify_help_footer() {
              "  wiresim verify b4 --json\n");
 }
 
+std::string sweep_help_footer() {
+  return "Each variant is a complete job file in DIR/variants/, run as `wiresim run` into\n"
+         "DIR/runs/<id>/ (its output and log.txt); DIR/index.html shows every variant, and a\n"
+         "heat map of the worst margin for two varied keys; sweep.json, sweep.csv and junit.xml\n"
+         "hold the same data (docs/sweeps.md).\n\n"
+         "Exit codes:\n" +
+         code(kExitOk, "every variant ran and passed every limit") +
+         code(kExitLimitViolated,
+              "a variant violated a limit, was invalid or failed; everything is written") +
+         code(kExitBadInput,
+              "bad input: the job or a --vary (the path, what is there); nothing run or written") +
+         code(kExitOutputError,
+              "the output cannot be written (the path and the reason are named)") +
+         example(
+             "  wiresim sweep configs/ur10e_hose.yaml --vary 'cables[0].length=480:520:3' "
+             "--no-render -o out/hose_sweep\n"
+             "  (then open out/hose_sweep/index.html)\n");
+}
+
 }  // namespace wiresim

@@ -13,5 +13,6 @@ std::string validate_help_footer();
 std::string render_help_footer();
 std::string compare_help_footer();
 std::string verify_help_footer();
+std::string sweep_help_footer();
 
 }  // namespace wiresim

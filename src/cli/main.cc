@@ -83,6 +83,29 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("job", validate.job_path, "YAML job file")->required();
   validate_cmd->add_flag("--allow-outside", validate.allow_outside, kAllowOutside);
   validate_cmd->footer(wiresim::validate_help_footer());
+
+  wiresim::SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a job over a grid of values (--vary PATH=VALUES): table, heat map, junit");
+  sweep_cmd->add_option("job", sweep.job_path, "YAML job file")->required();
+  sweep_cmd
+      ->add_option("--vary", sweep.vary,
+                   "PATH=VALUES: a key path as wiresim's messages write it "
+                   "(cables[0].length, cables[0].attachments[name=forearm_clamp].s) and a list "
+                   "(3800,4000,4200) or a range start:stop:count (3600:4400:9); repeat for a grid")
+      ->expected(1)
+      ->take_all()
+      ->required();
+  sweep_cmd->add_flag("--zip", sweep.zip,
+                      "Take the i-th value of every --vary together instead of the grid");
+  sweep_cmd->add_option("-o,--output", sweep.output_dir,
+                        "Output directory (default out/<job file stem>_sweep/); replaced as a "
+                        "whole, only when wiresim wrote it, once every variant has run");
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Variants run at a time (default: one per core)");
+  sweep_cmd->add_flag("--no-render", sweep.no_render, "Do not render the variants' frames");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "No progress output, only the summary");
+  sweep_cmd->add_flag("--allow-outside", sweep.allow_outside, kAllowOutside);
+  sweep_cmd->footer(wiresim::sweep_help_footer());
   app.footer(wiresim::main_help_footer());
 
   try {
@@ -101,6 +124,7 @@ int main(int argc, char** argv) {
     if (validate_cmd->parsed()) return wiresim::run_validate(validate);
     if (render_cmd->parsed()) return wiresim::run_render(render);
     if (compare_cmd->parsed()) return wiresim::run_compare(compare);
+    if (sweep_cmd->parsed()) return wiresim::run_sweep(sweep);
   } catch (const wiresim::UnsafeOutput& e) {
     std::fprintf(stderr, "wiresim: error: %s\n", e.what());
     return wiresim::kExitBadInput;

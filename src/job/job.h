@@ -40,6 +40,15 @@ struct JobDiagnostic {
   std::string message;
 };
 
+// A file the job file names at a key of its own (`robot.urdf`, a mesh body's `file`, the
+// trajectory's `csv`): the key path, the name as written and the canonical path it resolved to.
+// Files that other files name (a URDF's meshes) are not listed.
+struct JobFileReference {
+  std::string key_path;
+  std::string as_written;
+  std::filesystem::path resolved;
+};
+
 // Link index of bodies and attachments fixed in the world rather than on a robot link.
 inline constexpr int kWorldLink = -1;
 
@@ -288,6 +297,9 @@ struct Job {
   // practice (job/plausibility.h), spans stretched over the planned motion, dropped mesh
   // triangles. `wiresim validate` and `wiresim run` print them; they do not change exit codes.
   std::vector<JobDiagnostic> warnings;
+  // Every file the job file names at one of its keys, in the order read (`wiresim sweep`
+  // rewrites them to absolute paths in the variants it writes elsewhere).
+  std::vector<JobFileReference> files;
 };
 
 }  // namespace wiresim

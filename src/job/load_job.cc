@@ -56,6 +56,10 @@ std::optional<std::filesystem::path> Context::input_file(const Value& value,
                        excerpt(canonical.string(), 200)));
     return std::nullopt;
   }
+  // Recorded only where the job writes the name itself (a URDF's meshes are named in the URDF).
+  if (files != nullptr && value.node.IsScalar() && value.node.Scalar() == file) {
+    files->push_back(JobFileReference{value.path, file, canonical});
+  }
   return canonical;
 }
 
@@ -88,7 +92,7 @@ Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesy
   if (!map.is_map()) return job;
 
   Context ctx{diag, parse_units(diag, map.get("units")), canonical_folder(path.parent_path()),
-              options.allow_outside};
+              options.allow_outside, &job.files};
   job.angles_in_degrees = ctx.units.degrees();
   job.lengths_in_mm = ctx.units.length_name == "mm";
   if (const auto v = map.get("name")) {

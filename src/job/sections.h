@@ -25,6 +25,8 @@ struct Context {
   // here, and the files a job names must lie inside it ...
   std::filesystem::path root_dir;
   bool allow_outside = false;  // ... unless this is set (LoadOptions::allow_outside)
+  // Where input_file records the files named at a key of their own (Job::files); may be null.
+  std::vector<JobFileReference>* files = nullptr;
 
   // The canonical path (absolute, symlinks resolved) of the file a job names at value (`what`:
   // "mesh file", "waypoint file"), relative names taken from root_dir. nullopt, reported at

@@ -24,7 +24,7 @@ struct CommandHelp {
 const std::vector<CommandHelp>& commands() {
   static const std::vector<CommandHelp> all = {
       {"run", {0, 1, 2, 3, 4}}, {"validate", {0, 2}},  {"render", {0, 2, 4}},
-      {"compare", {0, 1, 2}},   {"verify", {0, 1, 2}},
+      {"compare", {0, 1, 2}},   {"verify", {0, 1, 2}}, {"sweep", {0, 1, 2, 4}},
   };
   return all;
 }

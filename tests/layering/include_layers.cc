@@ -47,8 +47,8 @@ const std::vector<Room>& rooms() {
   static const std::vector<Room> all = {
       {"src/beam", "beam"},     {"src/contact", "contact"}, {"src/solver", "solver"},
       {"src/robot", "robot"},   {"src/job", "job"},         {"src/sim", "sim"},
-      {"src/verify", "verify"}, {"reports", "reports"},     {"render", "render"},
-      {"src/cli", "cli"},
+      {"src/verify", "verify"}, {"src/sweep", "sweep"},     {"reports", "reports"},
+      {"render", "render"},     {"src/cli", "cli"},
   };
   return all;
 }

@@ -91,7 +91,7 @@ TEST(Layering, NoRoomIncludesAHigherRoom) {
   EXPECT_TRUE(scan.violations.empty())
       << scan.violations.size() << " include(s) against the layering "
       << "(src/beam -> src/contact -> src/solver -> src/robot -> src/job -> src/sim -> "
-      << "src/verify -> reports -> render -> src/cli):\n"
+      << "src/verify -> src/sweep -> reports -> render -> src/cli):\n"
       << report.str();
 }
 

@@ -1,0 +1,35 @@
+// The job file of one sweep variant: the job's YAML tree with the varied values set and every
+// file the job names made absolute, emitted as a complete job (docs/sweeps.md).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "job/job.h"
+#include "sweep/vary.h"
+
+namespace wiresim::sweep {
+
+// The job a sweep varies: its file, its YAML tree and the files it names (Job::files).
+struct BaseJob {
+  std::filesystem::path path;    // as given on the command line
+  std::filesystem::path folder;  // the job file's folder, absolute: file names resolve here
+  YAML::Node tree;
+  std::vector<JobFileReference> files;
+};
+
+// Whether the key (an indexed path) is one at which the job names a file.
+[[nodiscard]] bool is_file_key(const BaseJob& base, const std::string& indexed_path);
+
+// The YAML text of the variant: a copy of the tree with each Vary's key set to the variant's
+// value, and each file name the job writes replaced by the absolute path it resolved to (a
+// varied file name: its absolute path from the job's folder), so the variant runs from any
+// folder. Begins with comment lines naming the variant, the job and the values. Throws
+// KeyPathError should a key no longer resolve (it cannot: the tree is the one checked).
+[[nodiscard]] std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
+                                       const Variant& variant);
+
+}  // namespace wiresim::sweep
