@@ -8,7 +8,7 @@ function(wiresim_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(room beam contact solver robot job sim verify cli render reports layering fuzz)
+foreach(room beam contact solver robot job sim verify sweep cli render reports layering fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

@@ -57,6 +57,8 @@ VaryArgument parse_vary_argument(std::string_view argument) {
       break;
     }
   }
+  // An unclosed '[' hides the '=': the path's own message says what is wrong with it.
+  if (eq == std::string_view::npos) eq = argument.find('=');
   if (eq == std::string_view::npos) {
     throw VaryError(
         fmt::format("--vary '{}': expected PATH=VALUES, e.g. "

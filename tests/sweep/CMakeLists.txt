@@ -1,0 +1,11 @@
+wiresim_test(test_sweep
+  SOURCES
+    key_path_test.cc
+    process_pool_test.cc
+    sweep_result_test.cc
+    variant_job_test.cc
+    vary_test.cc
+  DEPS
+    wiresim_sweep
+    wiresim_job
+)
