@@ -83,7 +83,7 @@ std::string sweep_help_footer() {
   return "Each variant is a complete job file in DIR/variants/, run as `wiresim run` into\n"
          "DIR/runs/<id>/ (its output and log.txt); DIR/index.html shows every variant, and a\n"
          "heat map of the worst margin for two varied keys; sweep.json, sweep.csv and junit.xml\n"
-         "hold the same data (docs/sweeps.md).\n\n"
+         "hold the same data, as docs/sweeps.md describes.\n\n"
          "Exit codes:\n" +
          code(kExitOk, "every variant ran and passed every limit") +
          code(kExitLimitViolated,

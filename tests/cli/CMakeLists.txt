@@ -6,6 +6,7 @@ wiresim_test(test_cli
     bad_input_test.cc
     render_command_test.cc
     run_command_test.cc
+    sweep_command_test.cc
     verify_command_test.cc
   DEPS
     nlohmann_json::nlohmann_json
