@@ -8,6 +8,7 @@ wiresim_test(test_reports
     twist_compare_test.cc
     twist_limits_test.cc
     report_html_test.cc
+    sweep_documents_test.cc
   DEPS
     wiresim_reports
     wiresim_job
