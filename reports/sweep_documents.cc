@@ -93,14 +93,43 @@ std::string values_label(const SweepResult& r, const VariantResult& v) {
   return out;
 }
 
+// The range the heat map's colours span: from the most negative margin (darkest red) through 0
+// (white) to the largest (darkest green), each side at least 1 % wide.
+struct MarginScale {
+  double lowest = -0.01;
+  double highest = 0.01;
+};
+
+MarginScale margin_scale(const SweepResult& r) {
+  MarginScale scale;
+  for (const VariantResult& v : r.variants) {
+    if (!v.worst_margin) continue;
+    scale.lowest = std::min(scale.lowest, *v.worst_margin);
+    scale.highest = std::max(scale.highest, *v.worst_margin);
+  }
+  return scale;
+}
+
+// How strongly a margin is coloured, 0 (white, margin 0) to 1 (the end of its side).
+double margin_strength(double margin, const MarginScale& scale) {
+  return margin < 0.0 ? std::min(1.0, margin / scale.lowest)
+                      : std::min(1.0, margin / scale.highest);
+}
+
 // A colour for a margin: red shades below 0 (violated), green above, grey for none.
-std::string margin_colour(const std::optional<double>& margin) {
+std::string margin_colour(const std::optional<double>& margin, const MarginScale& scale) {
   if (!margin) return "#d0d0d0";
-  const double m = std::clamp(*margin, -1.0, 1.0);
-  const double t = m < 0.0 ? 0.3 + 0.7 * -m : 0.15 + 0.85 * m;
+  const double m = *margin;
+  const double strength = margin_strength(m, scale);
+  const double t = m < 0.0 ? 0.3 + 0.7 * strength : 0.15 + 0.85 * strength;
   const double r = m < 0.0 ? 200.0 : 40.0, g = m < 0.0 ? 40.0 : 160.0, b = m < 0.0 ? 40.0 : 70.0;
   const auto mix = [t](double c) { return static_cast<int>(std::lround(255.0 + (c - 255.0) * t)); };
   return fmt::format("#{:02x}{:02x}{:02x}", mix(r), mix(g), mix(b));
+}
+
+// Dark cells get white text.
+const char* text_colour(const std::optional<double>& margin, const MarginScale& scale) {
+  return margin && margin_strength(*margin, scale) > 0.6 ? "#ffffff" : "#000000";
 }
 
 // Whether every value of the vary is a number (a numeric axis).
@@ -116,6 +145,7 @@ std::string heat_map(const SweepResult& r) {
   const double cell_w = std::clamp(720.0 / static_cast<double>(nx), 44.0, 90.0);
   const double cell_h = 34.0;
   const double left = 130.0, top = 40.0;
+  const MarginScale scale = margin_scale(r);
   const double width = left + cell_w * static_cast<double>(nx) + 150.0;
   const double height = top + cell_h * static_cast<double>(ny) + 70.0;
   std::string svg = fmt::format(
@@ -136,12 +166,13 @@ std::string heat_map(const SweepResult& r) {
           "<a href=\"#{0}\"><rect x=\"{1:.1f}\" y=\"{2:.1f}\" width=\"{3:.1f}\" "
           "height=\"{4:.1f}\" fill=\"{5}\" stroke=\"#ffffff\"><title>{0}: {6}; worst margin {7}"
           "{8}</title></rect>"
-          "<text x=\"{9:.1f}\" y=\"{10:.1f}\" text-anchor=\"middle\" font-size=\"{11}\">{12}"
-          "</text></a>\n",
-          v.id, x, y, cell_w, cell_h, margin_colour(v.worst_margin), xml_escape(values_label(r, v)),
-          percent(v.worst_margin),
+          "<text x=\"{9:.1f}\" y=\"{10:.1f}\" text-anchor=\"middle\" font-size=\"{11}\" "
+          "fill=\"{13}\">{12}</text></a>\n",
+          v.id, x, y, cell_w, cell_h, margin_colour(v.worst_margin, scale),
+          xml_escape(values_label(r, v)), percent(v.worst_margin),
           v.worst_check.empty() ? "" : xml_escape(" (" + v.worst_check + ")"), x + cell_w / 2,
-          y + cell_h / 2 + 4, v.worst_margin ? 12 : 9, xml_escape(label));
+          y + cell_h / 2 + 4, v.worst_margin ? 12 : 9, xml_escape(label),
+          text_colour(v.worst_margin, scale));
     }
   }
   for (std::size_t ix = 0; ix < nx; ++ix) {
@@ -162,14 +193,14 @@ std::string heat_map(const SweepResult& r) {
       "text-anchor=\"middle\">{}</text>\n",
       top + cell_h * static_cast<double>(ny) / 2, top + cell_h * static_cast<double>(ny) / 2,
       xml_escape(vy.path));
-  // The legend: margin -100 % … +100 %.
+  // The legend: the largest margin at the top, 0, the most negative at the bottom.
   const double lx = left + cell_w * static_cast<double>(nx) + 30;
   for (int k = 0; k <= 10; ++k) {
-    const double m = 1.0 - 0.2 * k;
+    const double m = k <= 5 ? scale.highest * (5 - k) / 5.0 : scale.lowest * (k - 5) / 5.0;
     svg += fmt::format(
         "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"18\" height=\"12\" fill=\"{}\"/>"
         "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{:+.0f}%</text>\n",
-        lx, top + 12.0 * k, margin_colour(m), lx + 24, top + 12.0 * k + 10, 100 * m);
+        lx, top + 12.0 * k, margin_colour(m, scale), lx + 24, top + 12.0 * k + 10, 100 * m);
   }
   svg += "</svg>\n";
   return svg;
