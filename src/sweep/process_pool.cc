@@ -2,12 +2,14 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <map>
 
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sched.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -50,6 +52,7 @@ pid_t start(const ProcessTask& task, ProcessOutcome& outcome) {
     outcome.error = fmt::format("cannot create a pipe: {}", std::strerror(errno));
     return -1;
   }
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     outcome.error = fmt::format("cannot start a process: {}", std::strerror(errno));
@@ -60,6 +63,9 @@ pid_t start(const ProcessTask& task, ProcessOutcome& outcome) {
   if (pid == 0) {
     // The child: only async-signal-safe calls until exec.
     ::close(report[0]);
+    // A pool that is killed takes its children with it instead of leaving them running.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);  // it died before prctl
     int step = 0;
     const auto fail = [&](int which) {
       const int err = errno;

@@ -28,8 +28,9 @@ struct ProcessOutcome {
 [[nodiscard]] int available_cores();
 
 // Runs every task, `parallel` at a time (>= 1), in order of the list; standard input is
-// /dev/null. on_done(index, outcome) is called as each one ends, in the order they end.
-// Returns the outcomes in the order of the tasks. One failing task never stops the others.
+// /dev/null, and a child gets SIGTERM should this process die before it. on_done(index, outcome) is
+// called as each one ends, in the order they end. Returns the outcomes in the order of the tasks.
+// One failing task never stops the others.
 std::vector<ProcessOutcome> run_processes(
     const std::vector<ProcessTask>& tasks, int parallel,
     const std::function<void(std::size_t, const ProcessOutcome&)>& on_done = {});
