@@ -195,9 +195,16 @@ int run_sweep(const SweepOptions& options) {
       try {
         (void)parse_job(text, job.path, LoadOptions{options.allow_outside});
       } catch (const JobError& e) {
-        staged.write_file(
-            v.run_dir + "/log.txt",
-            fmt::format("{}\nwiresim: the variant was rejected before its run\n", e.what()));
+        // The lines and columns are the variant file's: name it.
+        std::string log;
+        for (JobDiagnostic d : e.diagnostics()) {
+          if (d.mark.file == job.path.string()) d.mark.file = v.job_file;
+          log += format_diagnostic(d) + "\n";
+        }
+        staged.write_file(v.run_dir + "/log.txt",
+                          log +
+                              "wiresim: the variant was rejected before its run (its file "
+                              "names must lie in the job's folder tree)\n");
         v.process.started = true;
         v.process.exit_code = kExitBadInput;
         run = false;
