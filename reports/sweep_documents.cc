@@ -193,14 +193,27 @@ std::string heat_map(const SweepResult& r) {
       "text-anchor=\"middle\">{}</text>\n",
       top + cell_h * static_cast<double>(ny) / 2, top + cell_h * static_cast<double>(ny) / 2,
       xml_escape(vy.path));
-  // The legend: the largest margin at the top, 0, the most negative at the bottom.
+  // The legend: the largest margin at the top, 0, the most negative at the bottom; a side only
+  // when some variant has a margin on it.
   const double lx = left + cell_w * static_cast<double>(nx) + 30;
-  for (int k = 0; k <= 10; ++k) {
-    const double m = k <= 5 ? scale.highest * (5 - k) / 5.0 : scale.lowest * (k - 5) / 5.0;
+  bool any_positive = false, any_negative = false;
+  for (const VariantResult& v : r.variants) {
+    any_positive = any_positive || (v.worst_margin && *v.worst_margin > 0.0);
+    any_negative = any_negative || (v.worst_margin && *v.worst_margin < 0.0);
+  }
+  std::vector<double> legend;
+  for (int k = any_positive ? 0 : 5; k <= (any_negative ? 10 : 5); ++k) {
+    legend.push_back(k <= 5 ? scale.highest * (5 - k) / 5.0 : scale.lowest * (k - 5) / 5.0);
+  }
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    const double y = top + 12.0 * static_cast<double>(k);
     svg += fmt::format(
         "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"18\" height=\"12\" fill=\"{}\"/>"
-        "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{:+.0f}%</text>\n",
-        lx, top + 12.0 * k, margin_colour(m, scale), lx + 24, top + 12.0 * k + 10, 100 * m);
+        "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"10\">{}%</text>\n",
+        lx, y, margin_colour(legend[k], scale), lx + 24, y + 10,
+        legend[k] == 0.0                  ? std::string("0")
+        : std::abs(100 * legend[k]) >= 10 ? fmt::format("{:+.0f}", 100 * legend[k])
+                                          : fmt::format("{:+.2g}", 100 * legend[k]));
   }
   svg += "</svg>\n";
   return svg;

@@ -152,6 +152,23 @@ TEST(SweepDocuments, IndexShowsAHeatMapForTwoKeys) {
   EXPECT_EQ(count(html, "<a "), count(html, "</a>"));
 }
 
+TEST(SweepDocuments, TheHeatMapsColoursSpanTheSweepsMargins) {
+  SweepResult r = grid();
+  for (VariantResult& v : r.variants) {
+    if (v.worst_margin) v.worst_margin = -10.0 * (1.0 + static_cast<double>(v.id.back() - '0'));
+  }
+  const std::string svg = sweep_margin_svg(r);
+  // Only violations: the legend runs from 0 to the worst margin, -4000 % (v003), in 6 steps.
+  EXPECT_EQ(count(svg, "<rect x="), 4u + 6u);
+  EXPECT_NE(svg.find(">0%</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">-4000%</text>"), std::string::npos) << svg;
+  EXPECT_EQ(svg.find(">+"), std::string::npos);
+  EXPECT_NE(svg.find(">-800%</text>"), std::string::npos);
+  // The worst cell has the darkest red and white text; a milder one is lighter.
+  EXPECT_NE(svg.find("fill=\"#c82828\""), std::string::npos);
+  EXPECT_NE(svg.find("fill=\"#ffffff\">-4000%</text>"), std::string::npos) << svg;
+}
+
 TEST(SweepDocuments, OneKeyGivesACurveAndThreeKeysNoPlot) {
   SweepResult r = grid();
   r.varies.pop_back();
