@@ -1,6 +1,7 @@
 #include "contact/penalty_contact.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -60,6 +61,8 @@ PenaltyContact::PenaltyContact(std::vector<double> node_s_m, const ContactSettin
     throw std::invalid_argument("contact: penalty must be positive");
   if (!(settings.cable_radius_m >= 0.0))
     throw std::invalid_argument("contact: cable radius must be >= 0");
+  if (!(settings.tolerance_m >= 0.0) || !std::isfinite(settings.tolerance_m))
+    throw std::invalid_argument("contact: tolerance must be >= 0 (0 = pure penalty)");
   candidate_count_.assign(static_cast<size_t>(elements_), 0);
   active_.assign(static_cast<size_t>(elements_), 1);
   basis_.resize(static_cast<size_t>(elements_));
@@ -78,6 +81,84 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
   for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
   candidates_.assign(static_cast<size_t>(elements_) * bodies_.size(), 0);
   std::fill(candidate_count_.begin(), candidate_count_.end(), 0);
+  // The same number of bodies (the same bodies at new poses) keeps the multipliers.
+  const size_t points = static_cast<size_t>(elements_) * static_cast<size_t>(rule_.count);
+  if (augmented() && multipliers_.size() != points * bodies_.size()) {
+    multipliers_.assign(points * bodies_.size(), 0.0);
+    saved_multipliers_ = multipliers_;
+    element_multiplier_.assign(static_cast<size_t>(elements_), 0.0);
+  }
+}
+
+void PenaltyContact::update_element_reach() {
+  const size_t nb = bodies_.size();
+  for (int e = 0; e < elements_; ++e) {
+    double largest = 0.0;
+    for (int g = 0; g < rule_.count; ++g) {
+      for (size_t b = 0; b < nb; ++b) largest = std::max(largest, multiplier(e, g, b));
+    }
+    element_multiplier_[static_cast<size_t>(e)] = largest;
+  }
+}
+
+void PenaltyContact::restore_multipliers() {
+  if (multipliers_.empty()) return;
+  multipliers_ = saved_multipliers_;
+  update_element_reach();
+}
+
+void PenaltyContact::clear_multipliers() {
+  std::fill(multipliers_.begin(), multipliers_.end(), 0.0);
+  std::fill(element_multiplier_.begin(), element_multiplier_.end(), 0.0);
+}
+
+double PenaltyContact::largest_multiplier() const {
+  double largest = 0.0;
+  for (const double m : element_multiplier_) largest = std::max(largest, m);
+  return largest;
+}
+
+double PenaltyContact::deepest_penetration(const Eigen::VectorXd& u) const {
+  double deepest = 0.0;
+  for (int e = 0; e < elements_; ++e) {
+    if (active_[e] == 0) continue;
+    const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
+    for (size_t bi = 0; bi < bodies_.size(); ++bi) {
+      if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
+      for (int g = 0; g < rule_.count; ++g) {
+        const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
+                           settings_.cable_radius_m;
+        deepest = std::max(deepest, -gap);
+      }
+    }
+  }
+  return deepest;
+}
+
+bool PenaltyContact::augment(const Eigen::VectorXd& u) {
+  if (!augmented() || penalty_scale_ != 1.0 || multipliers_.empty()) return false;
+  if (deepest_penetration(u) <= settings_.tolerance_m) return false;
+  const double eps = effective_penalty();
+  const size_t nb = bodies_.size();
+  for (int e = 0; e < elements_; ++e) {
+    const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
+    for (size_t bi = 0; bi < nb; ++bi) {
+      // An element out of reach has every point farther than lambda / eps: lambda - eps g < 0.
+      const bool near = active_[e] != 0 && element_overlaps(e, q, static_cast<int>(bi));
+      for (int g = 0; g < rule_.count; ++g) {
+        double& lambda = multipliers_[multiplier_index(e, g, bi)];
+        if (!near) {
+          lambda = 0.0;
+          continue;
+        }
+        const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
+                           settings_.cable_radius_m;
+        lambda = std::max(0.0, lambda - eps * gap);
+      }
+    }
+  }
+  update_element_reach();
+  return true;
 }
 
 void PenaltyContact::update_bounds() {
@@ -98,9 +179,12 @@ bool PenaltyContact::element_overlaps(int e, const ElementVector& q, int body) c
   box.extend(Vec3(x2 - third * t2));
   box.extend(Vec3(x2));
   // Grown by the radius, the box holds the ball of every Gauss point: a body that cannot touch
-  // it is farther than the radius from all of them (a mesh checks its BVH, elements that reach
-  // into its bounds but not near its surface are common).
-  const Aabb grown = box.inflated(settings_.cable_radius_m);
+  // it is farther than the radius (plus the multipliers' reach) from all of them (a mesh checks its
+  // BVH, elements that reach into its bounds but not near its surface are common). With multipliers
+  // a point presses up to lambda / eps outside the surface.
+  const double reach =
+      element_multiplier_.empty() ? 0.0 : element_multiplier_[e] / effective_penalty();
+  const Aabb grown = box.inflated(settings_.cable_radius_m + reach);
   return grown.overlaps(body_bounds_[static_cast<size_t>(body)]) &&
          bodies_[static_cast<size_t>(body)]->may_touch(grown);
 }
@@ -124,14 +208,17 @@ void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& r
                                  ElementMatrix* tangent) const {
   const size_t nb = bodies_.size();
   const double jacobian = 0.5 * element_length(e);
-  const double eps = settings_.penalty_N_m2 * penalty_scale_;
+  const double eps = effective_penalty();
   const double radius = settings_.cable_radius_m;
   for (int c = 0; c < candidate_count_[e]; ++c) {
-    const ContactBody& body = *bodies_[candidates_[e * nb + c]];
+    const int body_index = candidates_[e * nb + c];
+    const ContactBody& body = *bodies_[body_index];
     for (int g = 0; g < rule_.count; ++g) {
       const HermiteBasis& b = basis_[e][g];
       const SurfaceProjection proj = body.project(position(q, b));
-      const double gap = proj.signed_distance - radius;
+      // The multiplier shifts the gap the penalty law sees (ContactSettings::tolerance_m).
+      const double gap =
+          proj.signed_distance - radius - multiplier(e, g, static_cast<size_t>(body_index)) / eps;
       if (gap >= 0.0) continue;
       const double w = rule_.weights[g] * jacobian * eps;
       const Vec3& n = proj.normal_W;
@@ -172,9 +259,9 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
         const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
-                           settings_.cable_radius_m;
+                           settings_.cable_radius_m - multiplier(e, g, bi) / effective_penalty();
         if (gap < 0.0) {
-          total += settings_.penalty_N_m2 * penalty_scale_ * rule_.weights[g] * jacobian *
+          total += effective_penalty() * rule_.weights[g] * jacobian *
                    penalty_law(gap, settings_.smoothing_m).energy;
         }
       }
@@ -193,14 +280,15 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
       for (int g = 0; g < rule_.count; ++g) {
         const SurfaceProjection proj = bodies_[bi]->project(position(q, basis_[e][g]));
         const double gap = proj.signed_distance - settings_.cable_radius_m;
-        if (gap >= 0.0) continue;
+        const double shifted = gap - multiplier(e, g, bi) / effective_penalty();
+        if (shifted >= 0.0) continue;
         ContactSample sample;
         sample.element = e;
         sample.gauss_point = g;
         sample.s_m = node_s_[e] + 0.5 * (1.0 + rule_.points[g]) * element_length(e);
         sample.gap_m = gap;
-        sample.line_force_N_m = -settings_.penalty_N_m2 * penalty_scale_ *
-                                penalty_law(gap, settings_.smoothing_m).slope;
+        sample.line_force_N_m =
+            -effective_penalty() * penalty_law(shifted, settings_.smoothing_m).slope;
         sample.weight_m = 0.5 * element_length(e) * rule_.weights[g];
         sample.body = static_cast<int>(bi);
         sample.point_W = proj.point_W;

@@ -24,15 +24,22 @@ struct ContactSettings {
   // point entering or leaving contact no longer makes Newton jump. Deeper points see the gap
   // shifted by delta / 2.
   double smoothing_m = 0.0;
+  // Augmented Lagrangian (0 = off: pure penalty, the thesis' law). When > 0, every contact Gauss
+  // point carries a multiplier lambda (N/m) and presses with the force of the penalty law at the
+  // shifted gap g - lambda / eps: eps <lambda / eps - g> for the linear law. Uzawa updates
+  // lambda <- <lambda - eps g> (augment()) until the deepest penetration is at most this, m, so
+  // the converged gap no longer depends on the penalty.
+  double tolerance_m = 0.0;
 };
 
-// One contact Gauss point in contact (gap < 0).
+// One contact Gauss point that presses on a body (gap < 0; with the augmented Lagrangian, gap <
+// lambda / eps, so a point may press from just outside the surface).
 struct ContactSample {
   int element = 0;
   int gauss_point = 0;
   double s_m = 0.0;             // reference arc length along the cable
   double gap_m = 0.0;           // (r - x_M) . n - R, negative = penetration
-  double line_force_N_m = 0.0;  // -epsilon_c * gap >= 0, pressing the cable out of the body
+  double line_force_N_m = 0.0;  // >= 0, pressing the cable out of the body
   double weight_m = 0.0;        // the point's share of the arc length: sum weight * line force
                                 // * normal is the total force of the body on the cable, N
   int body = 0;                 // index into the body list
@@ -76,6 +83,21 @@ class PenaltyContact {
   void add_element(int e, const ElementVector& q, ElementVector& residual,
                    ElementMatrix* tangent) const;
 
+  // Augmented Lagrangian (settings().tolerance_m > 0; see ContactSettings::tolerance_m).
+  [[nodiscard]] bool augmented() const { return settings_.tolerance_m > 0.0; }
+  // Deepest penetration (m, >= 0) of the active elements' Gauss points into the bodies at u.
+  [[nodiscard]] double deepest_penetration(const Eigen::VectorXd& u) const;
+  // One Uzawa update at u when augmented, the penalty at full scale and the deepest penetration
+  // above the tolerance: lambda <- <lambda - eps g> at every Gauss point and body; returns whether it
+  // updated. Never allocates. The multipliers stay from step to step (a warm start).
+  bool augment(const Eigen::VectorXd& u);
+  // Multipliers as history data: a step that is cut back restores those of the converged state.
+  void save_multipliers() { saved_multipliers_ = multipliers_; }
+  void restore_multipliers();
+  void clear_multipliers();
+  // Largest multiplier, N/m (0 for pure penalty).
+  [[nodiscard]] double largest_multiplier() const;
+
   // Penalty energy at u, J (does its own broad phase).
   [[nodiscard]] double energy(const Eigen::VectorXd& u) const;
   // Every Gauss point in contact at u, appended to out.
@@ -86,6 +108,18 @@ class PenaltyContact {
 
  private:
   bool element_overlaps(int e, const ElementVector& q, int body) const;
+  // The multiplier of Gauss point g of element e on body b, N/m.
+  [[nodiscard]] size_t multiplier_index(int e, int g, size_t b) const {
+    return (static_cast<size_t>(e) * static_cast<size_t>(rule_.count) + static_cast<size_t>(g)) *
+               bodies_.size() +
+           b;
+  }
+  [[nodiscard]] double multiplier(int e, int g, size_t b) const {
+    return multipliers_.empty() ? 0.0 : multipliers_[multiplier_index(e, g, b)];
+  }
+  [[nodiscard]] double effective_penalty() const { return settings_.penalty_N_m2 * penalty_scale_; }
+  // Per element, the largest multiplier over its points and bodies.
+  void update_element_reach();
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
 
   ContactSettings settings_;
@@ -99,6 +133,11 @@ class PenaltyContact {
   std::vector<int> candidates_;       // elements_ x bodies_ table
   std::vector<int> candidate_count_;  // per element
   std::vector<char> active_;
+  // Augmented Lagrangian: elements_ x points x bodies_ multipliers (N/m), their saved copy, and
+  // per element the largest of them (the broad phase grows the element by it over eps).
+  std::vector<double> multipliers_;
+  std::vector<double> saved_multipliers_;
+  std::vector<double> element_multiplier_;
 };
 
 }  // namespace wiresim

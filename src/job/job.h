@@ -129,6 +129,9 @@ struct PointLoadSpec {
   Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();
 };
 
+// contact.tolerance "auto": this fraction of the cable radius.
+inline constexpr double kDefaultContactTolerance = 0.01;
+
 struct ContactSpec {
   bool enabled = true;
   double penalty_N_m2 = 1.0e6;      // epsilon_c: line force per unit penetration, N/m / m
@@ -137,6 +140,10 @@ struct ContactSpec {
   // Width of the smooth onset of the penalty force, m (ContactSettings::smoothing_m); 0 = the
   // thesis' law (force eps <g>). The loader resolves "auto" to a quarter of the cable radius.
   double smoothing_m = 0.0;
+  // Augmented Lagrangian: the deepest penetration a converged step may keep, m
+  // (ContactSettings::tolerance_m); 0 = `off`, pure penalty. The loader resolves "auto" (the
+  // default) to 1 % of the cable radius.
+  double tolerance_m = 0.0;
   int gauss_points = 0;  // 0 = the beam's rule
   // Gauss points within this arc length of a clamp or pin are ignored: a clamp sitting on a link
   // surface must not fight it (docs/robots.md 1.4). Unset ("auto"): the two elements that

@@ -18,7 +18,7 @@ namespace {
 ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& cc, ContactSpec c) {
   const MapReader map(ctx.diag, value,
                       {"enabled", "penalty", "bodies", "curvature_term", "gauss_points",
-                       "ignore_near_attachments", "smoothing"});
+                       "ignore_near_attachments", "smoothing", "tolerance"});
   if (!map.is_map()) return c;
   if (const auto v = map.get("enabled")) {
     if (const auto b = read_bool(ctx.diag, *v)) c.enabled = *b;
@@ -42,6 +42,15 @@ ContactSpec parse_contact(Context& ctx, const Value& value, const CableContext& 
       report_expected(ctx.diag, *v, "'auto' or a length");
     } else if (const auto d = non_negative_number(ctx.diag, v, ctx.units.coordinate())) {
       c.smoothing_m = *d;
+    }
+  }
+  if (const auto v = map.get("tolerance"); v && !v->is_word("auto")) {
+    if (v->is_word("off")) {
+      c.tolerance_m = 0.0;
+    } else if (!v->is_number()) {
+      report_expected(ctx.diag, *v, "'auto', 'off' or a length");
+    } else if (const auto d = positive_number(ctx.diag, v, ctx.units.coordinate())) {
+      c.tolerance_m = *d;
     }
   }
   if (const auto v = map.get("bodies"); v && !v->is_word("all")) {
@@ -210,6 +219,7 @@ std::optional<CableSpec> parse_cable(Context& ctx, const Value& value, std::size
   }
   // "auto" values are resolved here, once; job.json shows them as the run uses them.
   cable.contact.smoothing_m = 0.25 * cable.radius_m;
+  cable.contact.tolerance_m = kDefaultContactTolerance * cable.radius_m;
   if (const auto v = map.get("contact")) cable.contact = parse_contact(ctx, *v, cc, cable.contact);
   if (const auto v = map.get("loads")) parse_loads(ctx, *v, length, cable);
   if (cable.elements < cable_spans(cable)) {

@@ -64,6 +64,7 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     settings.cable_radius_m = spec.radius_m;
     settings.curvature_term = spec.contact.curvature_term;
     settings.smoothing_m = spec.contact.smoothing_m;
+    settings.tolerance_m = spec.contact.tolerance_m;
     contact_ = std::make_unique<PenaltyContact>(model_->node_arc_lengths(), settings);
     contact_->set_bodies(touched);
     // A clamp sitting on a link's surface must not fight it: no contact next to attachments
@@ -260,6 +261,7 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
   }
   out.iterations = outcome.iterations;
   out.cutbacks = outcome.cutbacks;
+  out.augmentations = outcome.augmentations;
   out.snap_throughs = outcome.snap_throughs;
   out.negative_eigenvalues = outcome.last.negative_eigenvalues;
   return out;

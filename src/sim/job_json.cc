@@ -286,7 +286,8 @@ Json cable_json(const CableSpec& c, const FileUnits& u) {
       {"gauss_points", k.gauss_points > 0 ? k.gauss_points : c.gauss_points},
       {"ignore_near_attachments",
        !k.ignore_near_attachments_m ? Json("auto") : Json(length(*k.ignore_near_attachments_m, u))},
-      {"smoothing", length(k.smoothing_m, u)}};
+      {"smoothing", length(k.smoothing_m, u)},
+      {"tolerance", k.tolerance_m > 0.0 ? Json(length(k.tolerance_m, u)) : Json("off")}};
   out["contact"] = contact;
   Json line = Json::array();
   for (const LineLoadSpec& l : c.line_loads) line.push_back(vec(l.force_per_length_N_m));
@@ -529,9 +530,26 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   if (has({"time", "step_size", "duration"}, key)) return "s";
   if (has({"alpha", "theta", "rpy", "roll", "max_joint_increment", "fov"}, key)) return angle_unit;
   if (key == "max_twist_rate") return angle_unit + "/m";
-  if (has({"position", "p0", "p1", "center", "point", "radius", "length", "s", "a", "d",
-           "half_extents", "eye", "target", "min_bend_radius", "ignore_near_attachments",
-           "smoothing", "max_increment", "inflate"},
+  if (has({"position",
+           "p0",
+           "p1",
+           "center",
+           "point",
+           "radius",
+           "length",
+           "s",
+           "a",
+           "d",
+           "half_extents",
+           "eye",
+           "target",
+           "min_bend_radius",
+           "ignore_near_attachments",
+           "smoothing",
+           "tolerance",
+           "max_increment",
+           "inflate",
+           "min_clearance"},
           key)) {
     return length_unit;
   }

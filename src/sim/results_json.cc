@@ -44,6 +44,7 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
   }
   w.end_array();
   w.key("iterations").value(c.iterations).key("cutbacks").value(c.cutbacks);
+  w.key("augmentations").value(c.augmentations);
   w.key("snap_throughs").value(c.snap_throughs);
   w.key("negative_eigenvalues").value(c.negative_eigenvalues);
   w.end_object();
@@ -77,6 +78,8 @@ std::string results_json(const Job& job, const RunResult& result) {
   w.key("iterations_per_motion_step")
       .value(s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0);
   w.key("cutbacks").value(s.cutbacks).key("unstable_steps").value(s.unstable_steps);
+  w.key("augmentations").value(s.augmentations);
+  w.key("motion_augmentations").value(s.motion_augmentations);
   w.key("snap_throughs").value(s.snap_throughs);
   w.key("motion_snap_throughs").value(s.motion_snap_throughs);
   w.key("solve_seconds").value(s.solve_seconds);
@@ -110,7 +113,8 @@ std::string results_json(const Job& job, const RunResult& result) {
     w.key("index").value(step.index).key("time").value(step.time_s);
     w.key("phase").value(phase_name(step.phase)).key("progress").value(step.phase_progress);
     w.key("joints").value(step.joints).key("iterations").value(step.iterations);
-    w.key("cutbacks").value(step.cutbacks).key("snap_throughs").value(step.snap_throughs);
+    w.key("cutbacks").value(step.cutbacks).key("augmentations").value(step.augmentations);
+    w.key("snap_throughs").value(step.snap_throughs);
     w.key("cables").begin_array();
     for (const CableStepResult& c : step.cables) write_cable_step(w, c);
     w.end_array().end_object();

@@ -254,6 +254,7 @@ class Runner {
       if (outcomes.empty()) cable.negative_eigenvalues = 0;
       step.iterations += cable.iterations;
       step.cutbacks += cable.cutbacks;
+      step.augmentations += cable.augmentations;
       step.snap_throughs += cable.snap_throughs;
       unstable = unstable || cable.negative_eigenvalues > 0;
       step.cables.push_back(std::move(cable));
@@ -272,11 +273,13 @@ class Runner {
     ++s.steps;
     s.newton_iterations += step.iterations;
     s.cutbacks += step.cutbacks;
+    s.augmentations += step.augmentations;
     s.snap_throughs += step.snap_throughs;
     if (unstable) ++s.unstable_steps;
     if (phase == Phase::kMotion && !outcomes.empty()) {
       ++s.motion_steps;
       s.motion_newton_iterations += step.iterations;
+      s.motion_augmentations += step.augmentations;
       s.motion_snap_throughs += step.snap_throughs;
     }
     result_.steps.push_back(std::move(step));

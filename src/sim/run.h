@@ -20,6 +20,10 @@ struct RunSummary {
   int newton_iterations = 0;
   int motion_newton_iterations = 0;
   int cutbacks = 0;
+  // Uzawa updates of the contact multipliers (augmented Lagrangian); their Newton iterations are
+  // in newton_iterations.
+  int augmentations = 0;
+  int motion_augmentations = 0;
   int unstable_steps = 0;  // steps with a negative eigenvalue of the tangent
   // Sub-steps past a limit point, where the cable jumped to another equilibrium. In the motion
   // they are events on the real robot (a loop flipping over); in the init phase they belong to

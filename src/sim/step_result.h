@@ -65,6 +65,7 @@ struct CableStepResult {
   std::vector<SectionSample> sections;      // see kSectionSamplesPerElement
   int iterations = 0;
   int cutbacks = 0;
+  int augmentations = 0;         // Uzawa updates of the contact multipliers (in `iterations`)
   int snap_throughs = 0;         // sub-steps past a limit point (see StepControlSettings)
   int negative_eigenvalues = 0;  // of the free tangent; > 0: unstable equilibrium, -1 unknown
 };
@@ -82,6 +83,7 @@ struct StepResult {
   std::vector<CableStepResult> cables;
   int iterations = 0;  // over all cables
   int cutbacks = 0;
+  int augmentations = 0;
   int snap_throughs = 0;
 };
 

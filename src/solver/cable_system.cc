@@ -73,6 +73,18 @@ void CableSystem::reset_references(Eigen::VectorXd& u) {
   saved_moment_angles_ = moment_angles_;
 }
 
+void CableSystem::save_references() {
+  saved_references_ = references_;
+  saved_moment_angles_ = moment_angles_;
+  if (contact_ != nullptr) contact_->save_multipliers();
+}
+
+void CableSystem::restore_references() {
+  references_ = saved_references_;
+  moment_angles_ = saved_moment_angles_;
+  if (contact_ != nullptr) contact_->restore_multipliers();
+}
+
 void CableSystem::update_references(const Eigen::VectorXd& u) {
   if (!model_.torsion()) return;
   for (int i = 0; i < model_.nodes(); ++i) {

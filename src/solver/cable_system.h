@@ -47,14 +47,9 @@ class CableSystem {
   // Moves every reference triad to the current nodal tangent of u (no allocation). Throws
   // std::domain_error for a tangent that turned antiparallel to its reference since the last call.
   void update_references(const Eigen::VectorXd& u);
-  void save_references() {
-    saved_references_ = references_;
-    saved_moment_angles_ = moment_angles_;
-  }
-  void restore_references() {
-    references_ = saved_references_;
-    moment_angles_ = saved_moment_angles_;
-  }
+  // Also the contact's augmented-Lagrangian multipliers, history data like the triads.
+  void save_references();
+  void restore_references();
   [[nodiscard]] const std::vector<ReferenceTriad>& references() const { return references_; }
   // The physical cross-section triad of node i (columns: unit tangent, directors d1, d2), for the
   // torsion model; the twist-free frame of reset_references for the torsion-free one.

@@ -17,6 +17,8 @@ constexpr int kMaxBacktracks = 8;
 constexpr int kMaxShifts = 12;
 constexpr double kArmijo = 1e-4;
 constexpr double kLineSearchAbove = 1e-4;  // relative residual
+// Uzawa updates of the contact multipliers start once the relative residual is below this.
+constexpr double kAugmentBelow = 1e-2;
 
 // Coordinates carry a relative error of one ulp each; the residual floor allows this many.
 constexpr double kRoundoffUlps = 64.0;
@@ -361,6 +363,24 @@ double NewtonSolver::increment_size() const {
   return increment;
 }
 
+double NewtonSolver::largest_position_move() const {
+  double largest = 0.0;
+  for (int a = 0; a < system_.model().nodes(); ++a) {
+    largest = std::max(largest, step_.segment<3>(position_dof(a)).norm());
+  }
+  return largest;
+}
+
+bool NewtonSolver::wants_augmentation(int iteration, bool converged,
+                                      double relative_residual) const {
+  const PenaltyContact* contact = system_.contact();
+  if (contact == nullptr || !contact->augmented()) return false;
+  // Waiting for full convergence before each update would cost the iterations that converge
+  // the residual a second time; near the solution the gaps are already what they will be.
+  return converged || relative_residual <= kAugmentBelow ||
+         (iteration > 0 && largest_position_move() <= contact->settings().tolerance_m);
+}
+
 bool NewtonSolver::converged(const Eigen::VectorXd& u, const Constraints& constraints,
                              const Scales& scales, int iteration, NewtonReport& report) const {
   const CableModel& model = system_.model();
@@ -450,7 +470,20 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       report.outcome = NewtonOutcome::kNonFinite;
       return report;
     }
-    if (converged(u, constraints, step_scales, iteration, report)) {
+    const bool done = converged(u, constraints, step_scales, iteration, report);
+    // Augmented Lagrangian: once the gaps have settled (converged for the multipliers, or the
+    // last update moved no node by more than the tolerance), update the multipliers (Uzawa) while
+    // the deepest penetration is above the tolerance, and iterate on from here.
+    if (wants_augmentation(iteration, done, report.relative_residual) &&
+        system_.contact()->augment(u)) {
+      ++report.augmentations;
+      if (!assemble_at(u, constraints)) {
+        report.outcome = NewtonOutcome::kOutOfDomain;
+        return report;
+      }
+      continue;
+    }
+    if (done) {
       report.outcome = NewtonOutcome::kConverged;
       break;
     }

@@ -49,9 +49,12 @@ const char* describe(NewtonOutcome outcome);
 
 struct NewtonReport {
   NewtonOutcome outcome = NewtonOutcome::kMaxIterations;
-  int iterations = 0;            // linear solves, predictor included
-  int limited_iterations = 0;    // iterations whose increment was scaled down
-  int line_searches = 0;         // iterations whose update the line search shortened
+  int iterations = 0;          // linear solves, predictor included
+  int limited_iterations = 0;  // iterations whose increment was scaled down
+  int line_searches = 0;       // iterations whose update the line search shortened
+  // Uzawa updates of the contact multipliers (augmented Lagrangian): each one restarts the
+  // iterations from the converged state; `iterations` counts those that follow it too.
+  int augmentations = 0;
   int negative_eigenvalues = 0;  // at the converged state; -1 unknown, 0 stable
   double force_scale_N = 0.0;
   // Relative free residual after each of the first kHistory updates: history[0] after the
@@ -152,6 +155,11 @@ class NewtonSolver {
   // tolerance.
   bool converged(const Eigen::VectorXd& u, const Constraints& constraints, const Scales& scales,
                  int iteration, NewtonReport& report) const;
+  // Largest move of a node's position in step_, m.
+  [[nodiscard]] double largest_position_move() const;
+  // Whether to try an Uzawa update of the contact multipliers after `iteration` (see solve()).
+  [[nodiscard]] bool wants_augmentation(int iteration, bool converged,
+                                        double relative_residual) const;
   // Size of step_: max norm, positions relative to the cable length, tangents and twists absolute.
   [[nodiscard]] double increment_size() const;
   // Negative eigenvalues of the free tangent_ (-1 when singular).

@@ -31,6 +31,7 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
     const int snaps_before = outcome.snap_throughs;
     NewtonReport report = newton_.solve(u, constraints);
     outcome.iterations += report.iterations;
+    outcome.augmentations += report.augmentations;
     outcome.last = report;
     const bool finest = level == settings_.max_cutbacks;
     if (!report.converged() && finest && settings_.snap_iterations > 0 &&
@@ -39,6 +40,7 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
       newton_.restore_history();
       report = newton_.solve(u, constraints, settings_.snap_iterations);
       outcome.iterations += report.iterations;
+      outcome.augmentations += report.augmentations;
       outcome.last = report;
       if (report.converged()) ++outcome.snap_throughs;
     }

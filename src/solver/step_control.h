@@ -36,6 +36,9 @@ struct StepOutcome {
   int iterations = 0;  // Newton iterations over all sub-steps, failed attempts included
   int substeps = 0;    // converged sub-steps
   int cutbacks = 0;
+  // Uzawa updates of the contact multipliers over all sub-steps, failed attempts included (each
+  // one's iterations are in `iterations`).
+  int augmentations = 0;
   int snap_throughs = 0;  // sub-steps that converged only with the snap-through iteration budget
   double reached = 0.0;   // tau of the last converged sub-step
   NewtonReport last;      // the last Newton report (the failing one on failure)

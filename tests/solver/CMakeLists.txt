@@ -1,5 +1,6 @@
 wiresim_test(test_solver
   SOURCES
+    augmented_contact_test.cc
     band_solver_test.cc
     cable_system_test.cc
     long_cable_test.cc
