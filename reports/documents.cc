@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -95,6 +96,66 @@ std::string twist_markdown(const Report& report) {
   return md;
 }
 
+// Per cable with contact bodies, per body over the motion: the smallest clearance, the deepest
+// penetration, the largest total contact force and the largest line force, each with its step.
+// None of them depends on a solver setting once the contact tolerance holds (contact.tolerance).
+std::string contact_markdown(const Report& report) {
+  std::string md;
+  for (size_t i = 0; i < report.job.cables.size() && i < report.metrics.size(); ++i) {
+    const CableMetrics& m = report.metrics[i];
+    if (m.steps.empty() || m.steps.front().clearance_per_body_m.empty()) continue;
+    const ContactSpec& contact = report.job.cables[i].contact;
+    md += fmt::format("\nContact of cable '{}' over the motion ({}):\n\n", m.cable,
+                      contact.tolerance_m > 0.0
+                          ? fmt::format("augmented Lagrangian, penetration held within {:.3g} mm",
+                                        1e3 * contact.tolerance_m)
+                          : std::string("pure penalty: penetration and forces depend on the "
+                                        "penalty"));
+    md +=
+        "| body | min clearance [mm] | step | deepest penetration [mm] | max total force [N] "
+        "| step | max line force [N/m] |\n";
+    md += "|---|---|---|---|---|---|---|\n";
+    for (size_t b = 0; b < m.steps.front().clearance_per_body_m.size(); ++b) {
+      const std::string& body = m.steps.front().clearance_per_body_m[b].first;
+      double clearance = std::numeric_limits<double>::infinity();
+      int clearance_step = -1;
+      double force = 0.0;
+      int force_step = -1;
+      double line = 0.0;
+      for (const CableStepMetrics& s : m.steps) {
+        for (const auto& [name, value] : s.clearance_per_body_m) {
+          if (name == body && value < clearance) {
+            clearance = value;
+            clearance_step = s.step;
+          }
+        }
+        for (const auto& [name, value] : s.contact_force_per_body_N) {
+          if (name == body && value > force) {
+            force = value;
+            force_step = s.step;
+          }
+        }
+        for (const auto& [name, value] : s.max_line_force_per_body_N_m) {
+          if (name == body) line = std::max(line, value);
+        }
+      }
+      const double penetration = std::isfinite(clearance) ? std::max(0.0, -clearance) : 0.0;
+      md +=
+          fmt::format("| {} | {} | {} | {:.3g} | {:.4g} | {} | {:.4g} |\n", body,
+                      std::isfinite(clearance) ? fmt::format("{:.3g}", 1e3 * clearance) : "—",
+                      clearance_step >= 0 ? std::to_string(clearance_step) : "—", 1e3 * penetration,
+                      force, force_step >= 0 ? std::to_string(force_step) : "—", line);
+    }
+    md +=
+        "\nClearance: the smallest distance of the cable's surface to the body, sampled at the "
+        "contact Gauss points of the elements that take part in contact (negative: inside). "
+        "Deepest penetration: the largest negative clearance. Total force: the body's contact "
+        "force on the cable, the integral of the line force along the cable (N). Line force: "
+        "the contact force per metre of cable (N/m), the quantity of `max_contact_force`.\n";
+  }
+  return md;
+}
+
 std::string worst_label(const LimitCheck& c) {
   return c.limit == "max_stress" ? "worst combined (von Mises) stress" : "worst";
 }
@@ -155,6 +216,12 @@ json report_json(const Report& report) {
     for (const CableStepMetrics& s : m.steps) {
       json per_body = json::object();
       for (const auto& [body, force] : s.contact_force_per_body_N) per_body[body] = force;
+      json line_per_body = json::object();
+      for (const auto& [body, force] : s.max_line_force_per_body_N_m) line_per_body[body] = force;
+      json clearance_per_body = json::object();
+      for (const auto& [body, gap] : s.clearance_per_body_m) {
+        clearance_per_body[body] = finite_or_null(gap);
+      }
       envelope.push_back({{"step", s.step},
                           {"time", s.time_s},
                           {"max_stress", s.max_stress_Pa.value},
@@ -173,7 +240,12 @@ json report_json(const Report& report) {
                           {"end_to_end_twist", s.end_to_end_twist_rad},
                           {"iterations", s.iterations},
                           {"cutbacks", s.cutbacks},
-                          {"unstable", s.unstable}});
+                          {"unstable", s.unstable},
+                          {"max_penetration", s.max_penetration.value},
+                          {"min_clearance", finite_or_null(s.min_clearance_m.value)},
+                          {"max_body_force", s.max_body_force_N.value},
+                          {"max_line_force_per_body", line_per_body},
+                          {"clearance_per_body", clearance_per_body}});
     }
     // Where each quantity is worst over the motion: what `wiresim compare` compares.
     json worst = json::object();
@@ -213,6 +285,8 @@ json report_json(const Report& report) {
             {"newton_iterations", s.newton_iterations},
             {"motion_newton_iterations", s.motion_newton_iterations},
             {"cutbacks", s.cutbacks},
+            {"augmentations", s.augmentations},
+            {"motion_augmentations", s.motion_augmentations},
             {"unstable_steps", s.unstable_steps},
             {"snap_throughs", s.snap_throughs},
             {"motion_snap_throughs", s.motion_snap_throughs},
@@ -237,12 +311,15 @@ std::string report_markdown(const Report& report) {
                       cells.margin, cells.step, cells.time, cells.s, c.where, cells.note);
   }
   md += fmt::format(
-      "\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step, "
-      "{} cutbacks, {} unstable steps, {} snap-throughs{}, {:.3f} s solve time.\n",
+      "\nSolver: {} steps ({} motion), {:.2f} Newton iterations per motion step ({} contact "
+      "multiplier updates among them), {} cutbacks, {} unstable steps, {} snap-throughs{}, "
+      "{:.3f} s solve time.\n",
       s.steps, s.motion_steps,
-      s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0, s.cutbacks,
-      s.unstable_steps, s.snap_throughs, motion_snap_through_times(report.result), s.solve_seconds);
+      s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
+      s.motion_augmentations, s.cutbacks, s.unstable_steps, s.snap_throughs,
+      motion_snap_through_times(report.result), s.solve_seconds);
   md += twist_markdown(report);
+  md += contact_markdown(report);
   if (!report.result.embedded_attachments.empty()) {
     md += "\n## Warnings\n\n";
     for (const EmbeddedAttachment& e : report.result.embedded_attachments) {

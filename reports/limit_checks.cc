@@ -45,8 +45,11 @@ LimitCheck check(const CableMetrics& cable, const std::string& name, const std::
     c.s_m = w.s_m;
     c.where = w.where;
     if (minimum) {
-      // Straight everywhere (+infinity): reported as a full margin, as for a zero maximum.
-      c.margin = std::isfinite(c.worst_value) ? (c.worst_value - limit) / limit : 1.0;
+      // Straight everywhere (+infinity): reported as a full margin, as for a zero maximum. A
+      // clearance limit may be 0 or negative: its margin is relative to its size, none for 0.
+      c.margin = !std::isfinite(c.worst_value) ? 1.0
+                 : limit != 0.0                ? (c.worst_value - limit) / std::abs(limit)
+                                               : kNaN;
     } else {
       c.margin = (limit - c.worst_value) / limit;
     }
@@ -144,6 +147,8 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
         not_evaluated(out[k], "the cable's model is torsion-free: it computes no twist");
       }
     }
+    add("min_clearance", "m", l.min_clearance_m, &CableStepMetrics::min_clearance_m);
+    add("max_body_force", "N", l.max_body_force_N, &CableStepMetrics::max_body_force_N);
   }
   return out;
 }

@@ -27,6 +27,7 @@ cables:
     contact:
       penalty: 1.0e6         # epsilon_c
       smoothing: 0           # the thesis penalty law: the patch test is exact for it
+      tolerance: off         # pure penalty: the gap under test is -p / epsilon_c
       gauss_points: 2        # the minimum the patch test needs
       ignore_near_attachments: 0
 

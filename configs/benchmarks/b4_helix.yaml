@@ -129,6 +129,7 @@ cables:
     contact:
       penalty: 371.907803
       smoothing: 0           # the thesis penalty law, for which the helix is exact
+      tolerance: off         # pure penalty: the helix radius carries the prescribed overlap g0
       ignore_near_attachments: 0
 
 trajectory:

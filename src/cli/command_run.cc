@@ -55,6 +55,10 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     fmt::print("  snap-throughs      {} ({} in the motion)\n", s.snap_throughs,
                s.motion_snap_throughs);
   }
+  if (s.augmentations > 0) {
+    fmt::print("  contact updates    {} ({} in the motion; among the Newton iterations)\n",
+               s.augmentations, s.motion_augmentations);
+  }
   fmt::print("  solve wall time    {:.3f} s\n", s.solve_seconds);
   using reports::CableStepMetrics;
   for (size_t i = 0; i < report.metrics.size(); ++i) {
@@ -87,6 +91,19 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     }
     fmt::print("    max clamp force     {:.4g} N at '{}' (step {})\n",
                clamp->max_clamp_force_N.value, clamp->max_clamp_force_N.where, clamp->step);
+    const CableStepMetrics* clearance =
+        reports::worst_step(cable, &CableStepMetrics::min_clearance_m, true);
+    if (clearance != nullptr && std::isfinite(clearance->min_clearance_m.value)) {
+      const CableStepMetrics* body =
+          reports::worst_step(cable, &CableStepMetrics::max_body_force_N, false);
+      fmt::print("    min clearance       {:.4g} mm to '{}' (step {}, s = {:.3f} m)\n",
+                 1e3 * clearance->min_clearance_m.value, clearance->min_clearance_m.where,
+                 clearance->step, clearance->min_clearance_m.s_m);
+      if (body != nullptr && body->max_body_force_N.value > 0.0) {
+        fmt::print("    max body force      {:.4g} N on '{}' (step {})\n",
+                   body->max_body_force_N.value, body->max_body_force_N.where, body->step);
+      }
+    }
     fmt::print("{}", reports::twist_summary(report, i));
   }
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {

@@ -165,7 +165,7 @@ void PenaltyContact::update_bounds() {
   for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
 }
 
-bool PenaltyContact::element_overlaps(int e, const ElementVector& q, int body) const {
+Aabb PenaltyContact::element_hull(int e, const ElementVector& q) const {
   // A cubic Hermite segment lies in the convex hull of its Bezier control points
   // x1, x1 + l t1 / 3, x2 - l t2 / 3, x2.
   const double third = element_length(e) / 3.0;
@@ -178,6 +178,11 @@ bool PenaltyContact::element_overlaps(int e, const ElementVector& q, int body) c
   box.extend(Vec3(x1 + third * t1));
   box.extend(Vec3(x2 - third * t2));
   box.extend(Vec3(x2));
+  return box;
+}
+
+bool PenaltyContact::element_overlaps(int e, const ElementVector& q, int body) const {
+  const Aabb box = element_hull(e, q);
   // Grown by the radius, the box holds the ball of every Gauss point: a body that cannot touch
   // it is farther than the radius (plus the multipliers' reach) from all of them (a mesh checks its
   // BVH, elements that reach into its bounds but not near its surface are common). With multipliers
@@ -294,6 +299,50 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
         sample.point_W = proj.point_W;
         sample.normal_W = proj.normal_W;
         out.push_back(sample);
+      }
+    }
+  }
+}
+
+namespace {
+
+// Distance between two boxes (0 when they overlap); infinite bounds are fine.
+double box_distance(const Aabb& a, const Aabb& b) {
+  const Eigen::Array3d gap =
+      (a.lo.array() - b.hi.array()).max(b.lo.array() - a.hi.array()).max(0.0);
+  return gap.matrix().norm();
+}
+
+}  // namespace
+
+void PenaltyContact::clearances(const Eigen::VectorXd& u, std::vector<double>& gap_m,
+                                std::vector<double>& s_m) const {
+  const size_t nb = bodies_.size();
+  gap_m.assign(nb, std::numeric_limits<double>::infinity());
+  s_m.assign(nb, 0.0);
+  std::vector<std::pair<double, int>> order;  // lower bound of the gap, element
+  order.reserve(static_cast<size_t>(elements_));
+  std::vector<Aabb> hulls(static_cast<size_t>(elements_));
+  for (int e = 0; e < elements_; ++e)
+    hulls[e] = element_hull(e, u.segment<kElementDofs>(element_first_dof(e)));
+  for (size_t bi = 0; bi < nb; ++bi) {
+    const Aabb bounds = bodies_[bi]->bounds_W();
+    order.clear();
+    for (int e = 0; e < elements_; ++e) {
+      if (active_[e] == 0) continue;
+      order.emplace_back(box_distance(hulls[e], bounds) - settings_.cable_radius_m, e);
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [bound, e] : order) {
+      if (bound >= gap_m[bi]) break;
+      const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
+      for (int g = 0; g < rule_.count; ++g) {
+        const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
+                           settings_.cable_radius_m;
+        if (gap < gap_m[bi]) {
+          gap_m[bi] = gap;
+          s_m[bi] = node_s_[e] + 0.5 * (1.0 + rule_.points[g]) * element_length(e);
+        }
       }
     }
   }

@@ -88,8 +88,8 @@ class PenaltyContact {
   // Deepest penetration (m, >= 0) of the active elements' Gauss points into the bodies at u.
   [[nodiscard]] double deepest_penetration(const Eigen::VectorXd& u) const;
   // One Uzawa update at u when augmented, the penalty at full scale and the deepest penetration
-  // above the tolerance: lambda <- <lambda - eps g> at every Gauss point and body; returns whether it
-  // updated. Never allocates. The multipliers stay from step to step (a warm start).
+  // above the tolerance: lambda <- <lambda - eps g> at every Gauss point and body; returns whether
+  // it updated. Never allocates. The multipliers stay from step to step (a warm start).
   bool augment(const Eigen::VectorXd& u);
   // Multipliers as history data: a step that is cut back restores those of the converged state.
   void save_multipliers() { saved_multipliers_ = multipliers_; }
@@ -97,6 +97,13 @@ class PenaltyContact {
   void clear_multipliers();
   // Largest multiplier, N/m (0 for pure penalty).
   [[nodiscard]] double largest_multiplier() const;
+
+  // Clearance at u: per body, the smallest gap (distance of the cable surface, negative inside)
+  // over the active elements' Gauss points, and the arc length where it is; +infinity when the
+  // cable has no active element. Elements whose bounds are farther than the best gap found are
+  // skipped, so a far body costs a few projections.
+  void clearances(const Eigen::VectorXd& u, std::vector<double>& gap_m,
+                  std::vector<double>& s_m) const;
 
   // Penalty energy at u, J (does its own broad phase).
   [[nodiscard]] double energy(const Eigen::VectorXd& u) const;
@@ -108,6 +115,8 @@ class PenaltyContact {
 
  private:
   bool element_overlaps(int e, const ElementVector& q, int body) const;
+  // Bezier hull of element e's centre line (see element_overlaps).
+  [[nodiscard]] Aabb element_hull(int e, const ElementVector& q) const;
   // The multiplier of Gauss point g of element e on body b, N/m.
   [[nodiscard]] size_t multiplier_index(int e, int g, size_t b) const {
     return (static_cast<size_t>(e) * static_cast<size_t>(rule_.count) + static_cast<size_t>(g)) *

@@ -162,6 +162,10 @@ struct LimitsSpec {
   std::optional<double> max_tautness;          // chord length / cable length between attachments
   std::optional<double> max_twist_rate_radpm;  // |d(twist)/ds|, rad/m (the file: angle unit / m)
   std::optional<double> max_torque_Nm;         // |torsional moment|, N m
+  // Smallest distance of the cable's surface to any of its contact bodies, m; may be negative
+  // (a contact of up to that depth is allowed; 0 = touching is allowed, penetration is not).
+  std::optional<double> min_clearance_m;
+  std::optional<double> max_body_force_N;  // total contact force on one body, N
 };
 
 // The cable's rod model: the Kirchhoff rod with torsion (default), or the torsion-free rod of the

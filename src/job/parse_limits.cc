@@ -57,9 +57,10 @@ void read_min_bend_radius(Context& ctx, const Value& v, LimitsSpec& limits) {
 
 LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base) {
   LimitsSpec limits = base;
-  const MapReader map(ctx.diag, value,
-                      {"min_bend_radius", "max_stress", "max_strain", "max_contact_force",
-                       "max_clamp_force", "max_tautness", "max_twist_rate", "max_torque"});
+  const MapReader map(
+      ctx.diag, value,
+      {"min_bend_radius", "max_stress", "max_strain", "max_contact_force", "max_clamp_force",
+       "max_tautness", "max_twist_rate", "max_torque", "min_clearance", "max_body_force"});
   if (!map.is_map()) return limits;
   if (const auto v = map.get("min_bend_radius")) {
     if (clears(*v)) {
@@ -90,6 +91,18 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
   // per metre (as max_contact_force is N/m), so the number does not depend on the length unit.
   positive("max_twist_rate", limits.max_twist_rate_radpm, ctx.units.twist_rate());
   positive("max_torque", limits.max_torque_Nm, bounds::kTorque);
+  // The total contact force a body takes, N (max_contact_force is its largest line force).
+  positive("max_body_force", limits.max_body_force_N, bounds::kClampForce);
+  // A length of either sign in the file's length unit: negative allows contact that deep.
+  if (const auto v = map.get("min_clearance")) {
+    if (clears(*v)) {
+      limits.min_clearance_m.reset();
+    } else if (!v->is_number()) {
+      report_expected(ctx.diag, *v, "a length (negative allows contact), or 'off'");
+    } else if (const auto x = read_quantity(ctx.diag, *v, ctx.units.coordinate())) {
+      limits.min_clearance_m = *x;
+    }
+  }
   return limits;
 }
 

@@ -250,6 +250,14 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
       out.contact.push_back(c);
     }
   }
+  if (contact_) {
+    std::vector<double> gaps;
+    std::vector<double> where;
+    contact_->clearances(u_, gaps, where);
+    for (size_t b = 0; b < gaps.size(); ++b) {
+      out.clearance.push_back({bodies_.body(body_indices_[b]).name(), gaps[b], where[b]});
+    }
+  }
   double twist_rad = 0.0;  // at node e
   for (int e = 0; e < model_->elements(); ++e) {
     for (int k = 0; k < kSectionSamplesPerElement; ++k) {

@@ -243,16 +243,19 @@ Json limits_json(const LimitsSpec& l, const FileUnits& u) {
   } else if (l.min_bend_radius_m) {
     radius = length(*l.min_bend_radius_m, u);
   }
-  return Json{{"min_bend_radius", radius},
-              {"max_stress", optional_number(l.max_stress_Pa)},
-              {"max_strain", optional_number(l.max_strain)},
-              {"max_contact_force", optional_number(l.max_contact_force_N_m)},
-              {"max_clamp_force", optional_number(l.max_clamp_force_N)},
-              {"max_tautness", optional_number(l.max_tautness)},
-              {"max_twist_rate", l.max_twist_rate_radpm
-                                     ? Json(angle(*l.max_twist_rate_radpm, u))  // angle unit / m
-                                     : Json(nullptr)},
-              {"max_torque", optional_number(l.max_torque_Nm)}};
+  return Json{
+      {"min_bend_radius", radius},
+      {"max_stress", optional_number(l.max_stress_Pa)},
+      {"max_strain", optional_number(l.max_strain)},
+      {"max_contact_force", optional_number(l.max_contact_force_N_m)},
+      {"max_clamp_force", optional_number(l.max_clamp_force_N)},
+      {"max_tautness", optional_number(l.max_tautness)},
+      {"max_twist_rate", l.max_twist_rate_radpm
+                             ? Json(angle(*l.max_twist_rate_radpm, u))  // angle unit / m
+                             : Json(nullptr)},
+      {"max_torque", optional_number(l.max_torque_Nm)},
+      {"min_clearance", l.min_clearance_m ? Json(length(*l.min_clearance_m, u)) : Json(nullptr)},
+      {"max_body_force", optional_number(l.max_body_force_N)}};
 }
 
 Json cable_json(const CableSpec& c, const FileUnits& u) {
@@ -560,7 +563,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   if (key == "penalty") return "N/m2";
   if (key == "weight_per_length" || key == "max_contact_force") return "N/m";
   if (key == "line" && parent == "loads") return "N/m";
-  if (key == "force" || key == "max_clamp_force") return "N";
+  if (key == "force" || key == "max_clamp_force" || key == "max_body_force") return "N";
   if (key == "width" || key == "height") return "px";
   return "";
 }

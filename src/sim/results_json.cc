@@ -31,6 +31,12 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
     w.key("normal").value(k.normal_W).end_object();
   }
   w.end_array();
+  w.key("clearance").begin_array();
+  for (const BodyClearance& k : c.clearance) {
+    w.begin_object().key("body").value(k.body).key("clearance").value(k.clearance_m);
+    w.key("s").value(k.s_m).end_object();
+  }
+  w.end_array();
   w.key("sections").begin_array();
   for (const SectionSample& x : c.sections) {
     w.begin_object().key("s").value(x.s_m).key("axial_strain").value(x.axial_strain);

@@ -298,6 +298,10 @@ RunSummary summary(const Reader& r, const json& j, const Loc& loc) {
   if (r.optional(j, "unstable_steps"))
     s.unstable_steps = r.count(r.field(j, loc, "unstable_steps"));
   if (r.optional(j, "snap_throughs")) s.snap_throughs = r.count(r.field(j, loc, "snap_throughs"));
+  if (r.optional(j, "augmentations")) s.augmentations = r.count(r.field(j, loc, "augmentations"));
+  if (r.optional(j, "motion_augmentations")) {
+    s.motion_augmentations = r.count(r.field(j, loc, "motion_augmentations"));
+  }
   if (r.optional(j, "motion_snap_throughs")) {
     s.motion_snap_throughs = r.count(r.field(j, loc, "motion_snap_throughs"));
   }
@@ -402,8 +406,27 @@ CableStepResult cable_step(const Reader& r, const json& j, const Loc& loc,
     q.stress_max_Pa = r.number(r.field(x, at, "stress_max"));
     c.sections.push_back(q);
   }
+  // Added with the augmented Lagrangian: absent in files from before.
+  if (r.optional(j, "clearance")) {
+    const Field clearance = r.field(j, loc, "clearance");
+    r.array(clearance.value, clearance.loc);
+    for (size_t i = 0; i < clearance.value.size(); ++i) {
+      const json& x = clearance.value[i];
+      const Loc at = clearance.loc[i];
+      r.object(x, at);
+      BodyClearance k;
+      k.body = r.name(r.field(x, at, "body"));
+      const Field value = r.field(x, at, "clearance");
+      // null: no element takes part in contact (+infinity)
+      k.clearance_m =
+          value.value.is_null() ? std::numeric_limits<double>::infinity() : r.number(value);
+      k.s_m = r.number(r.field(x, at, "s"));
+      c.clearance.push_back(std::move(k));
+    }
+  }
   c.iterations = r.count(r.field(j, loc, "iterations"));
   c.cutbacks = r.count(r.field(j, loc, "cutbacks"));
+  if (r.optional(j, "augmentations")) c.augmentations = r.count(r.field(j, loc, "augmentations"));
   if (r.optional(j, "snap_throughs")) c.snap_throughs = r.count(r.field(j, loc, "snap_throughs"));
   c.negative_eigenvalues = r.integer(r.field(j, loc, "negative_eigenvalues"), -1, kIntMax);
   return c;
@@ -464,6 +487,7 @@ StepResult step(const Reader& r, const json& j, const Loc& loc, size_t k,
   }
   s.iterations = r.count(r.field(j, loc, "iterations"));
   s.cutbacks = r.count(r.field(j, loc, "cutbacks"));
+  if (r.optional(j, "augmentations")) s.augmentations = r.count(r.field(j, loc, "augmentations"));
   if (r.optional(j, "snap_throughs")) s.snap_throughs = r.count(r.field(j, loc, "snap_throughs"));
   const Field c = r.field(j, loc, "cables");
   r.array(c.value, c.loc, cables.size(), "one per cable in \"cables\"");

@@ -65,12 +65,36 @@ CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& ste
     }
   }
   std::map<std::string, double> per_body;
+  std::map<std::string, double> line_per_body;
   for (const ContactResult& k : c.contact) {
     take_max(m.max_contact_force_N_m, k.line_force_N_m, k.s_m, k.body);
     per_body[k.body] += k.weight_m * k.line_force_N_m;
+    double& line = line_per_body[k.body];
+    line = std::max(line, k.line_force_N_m);
     m.max_penetration_m = std::max(m.max_penetration_m, -k.gap_m);
+    take_max(m.max_penetration, -k.gap_m, k.s_m, k.body);
   }
   m.contact_force_per_body_N.assign(per_body.begin(), per_body.end());
+  m.max_line_force_per_body_N_m.assign(line_per_body.begin(), line_per_body.end());
+  for (const auto& [body, force] : m.contact_force_per_body_N) {
+    double s_of_largest = 0.0;
+    double largest = -1.0;
+    for (const ContactResult& k : c.contact) {
+      if (k.body == body && k.line_force_N_m > largest) {
+        largest = k.line_force_N_m;
+        s_of_largest = k.s_m;
+      }
+    }
+    take_max(m.max_body_force_N, force, s_of_largest, body);
+  }
+  m.min_clearance_m.value = std::numeric_limits<double>::infinity();
+  for (const BodyClearance& k : c.clearance) {
+    m.clearance_per_body_m.emplace_back(k.body, k.clearance_m);
+    if (!std::isnan(m.min_clearance_m.value) &&
+        (k.clearance_m < m.min_clearance_m.value || std::isnan(k.clearance_m))) {
+      m.min_clearance_m = {k.clearance_m, k.s_m, k.body};
+    }
+  }
   for (WorstPoint* section_worst :
        {&m.max_stress_Pa, &m.max_axial_stress_Pa, &m.max_bending_stress_Pa, &m.max_strain,
         &m.min_bend_radius_m, &m.max_shear_stress_Pa, &m.max_twist_rate_radpm, &m.max_torque_Nm}) {

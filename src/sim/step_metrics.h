@@ -43,7 +43,18 @@ struct CableStepMetrics {
   // between its ends, rad (0 with fewer than two attachments).
   double end_to_end_twist_rad = 0.0;
   double max_penetration_m = 0.0;  // max -gap over the contact points, >= 0
-  std::vector<std::pair<std::string, double>> contact_force_per_body_N;  // total, by body
+  // Contact, independent of solver settings once the augmented Lagrangian holds the tolerance:
+  // the deepest penetration (as max_penetration_m, with where: the body), the smallest clearance
+  // of the cable's surface to any body (m, negative inside; +infinity without contact bodies)
+  // and the largest total contact force on one body (N, the integral of the line force).
+  WorstPoint max_penetration;
+  WorstPoint min_clearance_m;
+  WorstPoint max_body_force_N;
+  // Per body: total contact force (the integral of the line force along the cable, N), largest
+  // line force (N/m) and clearance (m), by body name.
+  std::vector<std::pair<std::string, double>> contact_force_per_body_N;
+  std::vector<std::pair<std::string, double>> max_line_force_per_body_N_m;
+  std::vector<std::pair<std::string, double>> clearance_per_body_m;
   int iterations = 0;
   int cutbacks = 0;
   bool unstable = false;

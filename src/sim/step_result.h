@@ -33,6 +33,15 @@ struct ContactResult {
   Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();
 };
 
+// How close the cable came to one of its contact bodies at one step: the smallest gap between
+// the cable's surface and the body over the contact Gauss points of the elements that take part in
+// contact (negative: the surface is inside the body).
+struct BodyClearance {
+  std::string body;
+  double clearance_m = 0.0;
+  double s_m = 0.0;  // where along the cable
+};
+
 // Section quantities at one point along the cable (thesis eq. 6.11, 6.12).
 struct SectionSample {
   double s_m = 0.0;
@@ -62,6 +71,7 @@ struct CableStepResult {
   std::vector<Eigen::Vector3d> tangents_W;  // nodal tangents (length = local stretch)
   std::vector<ReactionResult> reactions;    // one per attachment, in the cable's order
   std::vector<ContactResult> contact;       // Gauss points in contact
+  std::vector<BodyClearance> clearance;     // one per contact body of the cable, in job order
   std::vector<SectionSample> sections;      // see kSectionSamplesPerElement
   int iterations = 0;
   int cutbacks = 0;

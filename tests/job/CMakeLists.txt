@@ -16,6 +16,7 @@ wiresim_test(test_job
     robot_test.cc
     torsion_test.cc
     twist_limits_test.cc
+    contact_tolerance_test.cc
     units_test.cc
     urdf_job_test.cc
     yaml_reader_test.cc

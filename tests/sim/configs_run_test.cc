@@ -35,6 +35,25 @@ void expect_no_deep_penetration(const Job& job, const RunResult& result) {
   }
 }
 
+// Issue 13: with the augmented Lagrangian (contact.tolerance, default 1 % of the radius) every
+// converged step at the full penalty -- each motion step and the end of the mounting -- holds the
+// deepest penetration within the tolerance, whatever the penalty.
+void expect_penetration_within_tolerance(const Job& job, const RunResult& result) {
+  for (const StepResult& step : result.steps) {
+    const bool full_penalty =
+        step.phase == Phase::kMotion || (step.phase == Phase::kInit && step.phase_progress == 1.0);
+    if (!full_penalty) continue;
+    for (size_t c = 0; c < step.cables.size(); ++c) {
+      const CableSpec& cable = job.cables[c];
+      ASSERT_GT(cable.contact.tolerance_m, 0.0);
+      EXPECT_LE(
+          cable_step_metrics(cable, step, step.cables[c], cable_node_s(cable)).max_penetration_m,
+          cable.contact.tolerance_m)
+          << "step " << step.index;
+    }
+  }
+}
+
 TEST(ConfigsRun, ThesisRobotB5WrapsWithoutDeepPenetration) {
   const Job job = load_job(config("thesis_robot_b5.yaml"));
   const RunResult result = run_job(job);
@@ -47,8 +66,19 @@ TEST(ConfigsRun, ThesisRobotB5WrapsWithoutDeepPenetration) {
     if (step.phase == Phase::kMotion && !step.cables[0].contact.empty()) ++steps_in_contact;
   }
   EXPECT_GE(steps_in_contact, job.trajectory.step_count / 2);
-  // Issue #4: at most 4 Newton iterations per motion step (thesis: 9.5).
-  EXPECT_LE(double(result.summary.motion_newton_iterations) / result.summary.motion_steps, 4.0);
+  expect_penetration_within_tolerance(job, result);
+  EXPECT_EQ(job.cables[0].contact.tolerance_m, 0.01 * job.cables[0].radius_m);
+  EXPECT_GT(result.summary.motion_augmentations, 0);
+  // The multiplier updates cost iterations: 4.25 per motion step measured (50 updates), where
+  // the pure penalty below takes 3.79 and sinks 30 % of the radius into the link.
+  EXPECT_LE(double(result.summary.motion_newton_iterations) / result.summary.motion_steps, 4.3);
+  // Issue #4 for the thesis' law: at most 4 Newton iterations per motion step (thesis: 9.5).
+  Job pure = job;
+  pure.cables[0].contact.tolerance_m = 0.0;
+  const RunResult penalty = run_job(pure);
+  ASSERT_TRUE(penalty.summary.ok) << penalty.summary.failure;
+  EXPECT_EQ(penalty.summary.augmentations, 0);
+  EXPECT_LE(double(penalty.summary.motion_newton_iterations) / penalty.summary.motion_steps, 4.0);
 }
 
 TEST(ConfigsRun, Kr120FastFirstSegmentWithoutDeepPenetration) {
@@ -71,6 +101,7 @@ TEST(ConfigsRun, Kr120MeshesFastFirstSegmentWithoutDeepPenetration) {
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
   expect_no_deep_penetration(job, result);
+  expect_penetration_within_tolerance(job, result);
 }
 
 // The UR10e from its URDF (configs/ur10e_urdf.yaml) is the DH job configs/ur10e.yaml on links
