@@ -57,7 +57,7 @@ Cells table_cells(const LimitCheck& c) {
   if (c.status == CheckStatus::kNotEvaluated) {
     cells.note = c.reason;
     if (c.step >= 0) cells.note += " (worst, step, time and s are over the converged steps)";
-  } else {
+  } else if (std::isfinite(c.margin)) {  // a clearance limit of 0 has no relative margin
     cells.margin = fmt::format("{:.1f} %", 100.0 * c.margin);
   }
   return cells;
@@ -190,6 +190,8 @@ std::string describe(const LimitCheck& c) {
     text += fmt::format(" at step {}, t = {:.3f} s, s = {:.3f} m", c.step, c.time_s, c.s_m);
   }
   if (!c.where.empty()) text += fmt::format(" ({})", c.where);
+  // A clearance limit of 0 has no relative margin.
+  if (!std::isfinite(c.margin)) return text;
   return text + fmt::format(", margin {:.1f} %", 100.0 * c.margin);
 }
 

@@ -139,6 +139,70 @@ TEST_F(Limits, LooseBendRadiusPasses) {
   EXPECT_EQ(slurp(out / "junit.xml").find("<failure"), std::string::npos);
 }
 
+// Issue 13: the contact metrics against results.json. The clearance is the smallest of
+// steps[].cables[].clearance, the body force the integral of the line force of the body's contact
+// points; with the default contact.tolerance (1 % of the radius) no point is deeper than that.
+TEST_F(Limits, ContactLimitsAgreeWithResultsJson) {
+  const fs::path job = dir_ / "contact.yaml";
+  std::string text = job_text("0.01");
+  // The ball moved under the sagging rope, so that the rope lies on it.
+  const std::string ball = "center: [0.5, 0, -0.15]";
+  text.replace(text.find(ball), ball.size(), "center: [0.5, 0, -0.45]");
+  const std::string from = "max_clamp_force: 1000}";
+  text.replace(text.find(from), from.size(),
+               "max_clamp_force: 1000, min_clearance: -0.001, max_body_force: 1000}");
+  std::ofstream(job) << text;
+  const fs::path out = dir_ / "contact";
+  ASSERT_EQ(wiresim("run -q " + job.string() + " -o " + out.string()).exit_code, 0);
+  std::ifstream in(out / "results.json");
+  const nlohmann::json results = nlohmann::json::parse(in);
+  const double tolerance = 0.01 * 0.005;
+  double min_clearance = std::numeric_limits<double>::infinity();
+  double max_force = 0.0;
+  int touching = 0;
+  for (const auto& step : results["steps"]) {
+    if (step["phase"] != "motion") continue;
+    const auto& cable = step["cables"][0];
+    ASSERT_EQ(cable["clearance"].size(), 1u);
+    EXPECT_EQ(cable["clearance"][0]["body"], "ball");
+    min_clearance = std::min(min_clearance, cable["clearance"][0]["clearance"].get<double>());
+    double force = 0.0;
+    for (const auto& k : cable["contact"]) {
+      EXPECT_GE(k["gap"].get<double>(), -tolerance) << step["index"];
+      force += k["weight"].get<double>() * k["line_force"].get<double>();
+    }
+    max_force = std::max(max_force, force);
+    if (!cable["contact"].empty()) ++touching;
+  }
+  EXPECT_GT(touching, 0);  // the rope lies on the ball
+  EXPECT_LT(min_clearance, 0.0);
+  EXPECT_GE(min_clearance, -tolerance);
+  std::ifstream rin(out / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(rin);
+  ASSERT_EQ(report["checks"].size(), 4u);
+  EXPECT_EQ(report["checks"][2]["limit"], "min_clearance");
+  EXPECT_EQ(report["checks"][2]["unit"], "m");
+  EXPECT_DOUBLE_EQ(report["checks"][2]["worst_value"].get<double>(), min_clearance);
+  EXPECT_EQ(report["checks"][2]["where"], "ball");
+  EXPECT_EQ(report["checks"][3]["limit"], "max_body_force");
+  EXPECT_EQ(report["checks"][3]["unit"], "N");
+  EXPECT_NEAR(report["checks"][3]["worst_value"].get<double>(), max_force, 1e-12 * max_force);
+  EXPECT_TRUE(report["passed"].get<bool>());
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("Contact of cable 'rope' over the motion (augmented Lagrangian"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| ball |"), std::string::npos) << md;
+  // Below the deepest penetration: a clearance limit of 0 fails.
+  std::string strict = text;
+  strict.replace(strict.find("min_clearance: -0.001"), 21, "min_clearance: 0");
+  std::ofstream(dir_ / "strict.yaml") << strict;
+  const CommandRun r =
+      wiresim("run -q " + (dir_ / "strict.yaml").string() + " -o " + (dir_ / "strict").string());
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("FAIL cable 'rope' min_clearance"), std::string::npos) << r.out;
+}
+
 // A run that stopped in the motion: a limit already violated stays failed, one that held over
 // the converged steps is not evaluated (the rest of the motion is unknown), with where it stopped
 // and the worst value of the converged part as information.
