@@ -138,6 +138,9 @@ struct PointLoadSpec {
   Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();
 };
 
+// contact.tolerance "auto": this fraction of the cable radius.
+inline constexpr double kDefaultContactTolerance = 0.01;
+
 struct ContactSpec {
   bool enabled = true;
   double penalty_N_m2 = 1.0e6;      // epsilon_c: line force per unit penetration, N/m / m
@@ -146,6 +149,10 @@ struct ContactSpec {
   // Width of the smooth onset of the penalty force, m (ContactSettings::smoothing_m); 0 = the
   // thesis' law (force eps <g>). The loader resolves "auto" to a quarter of the cable radius.
   double smoothing_m = 0.0;
+  // Augmented Lagrangian: the deepest penetration a converged step may keep, m
+  // (ContactSettings::tolerance_m); 0 = `off`, pure penalty. The loader resolves "auto" (the
+  // default) to 1 % of the cable radius.
+  double tolerance_m = 0.0;
   int gauss_points = 0;  // 0 = the beam's rule
   // Gauss points within this arc length of a clamp or pin are ignored: a clamp sitting on a link
   // surface must not fight it (docs/robots.md 1.4). Unset ("auto"): the two elements that
@@ -164,6 +171,10 @@ struct LimitsSpec {
   std::optional<double> max_tautness;          // chord length / cable length between attachments
   std::optional<double> max_twist_rate_radpm;  // |d(twist)/ds|, rad/m (the file: angle unit / m)
   std::optional<double> max_torque_Nm;         // |torsional moment|, N m
+  // Smallest distance of the cable's surface to any of its contact bodies, m; may be negative
+  // (a contact of up to that depth is allowed; 0 = touching is allowed, penetration is not).
+  std::optional<double> min_clearance_m;
+  std::optional<double> max_body_force_N;  // total contact force on one body, N
 };
 
 // The cable's rod model: the Kirchhoff rod with torsion (default), or the torsion-free rod of the

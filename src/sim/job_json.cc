@@ -243,16 +243,19 @@ Json limits_json(const LimitsSpec& l, const FileUnits& u) {
   } else if (l.min_bend_radius_m) {
     radius = length(*l.min_bend_radius_m, u);
   }
-  return Json{{"min_bend_radius", radius},
-              {"max_stress", optional_number(l.max_stress_Pa)},
-              {"max_strain", optional_number(l.max_strain)},
-              {"max_contact_force", optional_number(l.max_contact_force_N_m)},
-              {"max_clamp_force", optional_number(l.max_clamp_force_N)},
-              {"max_tautness", optional_number(l.max_tautness)},
-              {"max_twist_rate", l.max_twist_rate_radpm
-                                     ? Json(angle(*l.max_twist_rate_radpm, u))  // angle unit / m
-                                     : Json(nullptr)},
-              {"max_torque", optional_number(l.max_torque_Nm)}};
+  return Json{
+      {"min_bend_radius", radius},
+      {"max_stress", optional_number(l.max_stress_Pa)},
+      {"max_strain", optional_number(l.max_strain)},
+      {"max_contact_force", optional_number(l.max_contact_force_N_m)},
+      {"max_clamp_force", optional_number(l.max_clamp_force_N)},
+      {"max_tautness", optional_number(l.max_tautness)},
+      {"max_twist_rate", l.max_twist_rate_radpm
+                             ? Json(angle(*l.max_twist_rate_radpm, u))  // angle unit / m
+                             : Json(nullptr)},
+      {"max_torque", optional_number(l.max_torque_Nm)},
+      {"min_clearance", l.min_clearance_m ? Json(length(*l.min_clearance_m, u)) : Json(nullptr)},
+      {"max_body_force", optional_number(l.max_body_force_N)}};
 }
 
 Json cable_json(const CableSpec& c, const FileUnits& u) {
@@ -286,7 +289,8 @@ Json cable_json(const CableSpec& c, const FileUnits& u) {
       {"gauss_points", k.gauss_points > 0 ? k.gauss_points : c.gauss_points},
       {"ignore_near_attachments",
        !k.ignore_near_attachments_m ? Json("auto") : Json(length(*k.ignore_near_attachments_m, u))},
-      {"smoothing", length(k.smoothing_m, u)}};
+      {"smoothing", length(k.smoothing_m, u)},
+      {"tolerance", k.tolerance_m > 0.0 ? Json(length(k.tolerance_m, u)) : Json("off")}};
   out["contact"] = contact;
   Json line = Json::array();
   for (const LineLoadSpec& l : c.line_loads) line.push_back(vec(l.force_per_length_N_m));
@@ -529,9 +533,26 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   if (has({"time", "step_size", "duration"}, key)) return "s";
   if (has({"alpha", "theta", "rpy", "roll", "max_joint_increment", "fov"}, key)) return angle_unit;
   if (key == "max_twist_rate") return angle_unit + "/m";
-  if (has({"position", "p0", "p1", "center", "point", "radius", "length", "s", "a", "d",
-           "half_extents", "eye", "target", "min_bend_radius", "ignore_near_attachments",
-           "smoothing", "max_increment", "inflate"},
+  if (has({"position",
+           "p0",
+           "p1",
+           "center",
+           "point",
+           "radius",
+           "length",
+           "s",
+           "a",
+           "d",
+           "half_extents",
+           "eye",
+           "target",
+           "min_bend_radius",
+           "ignore_near_attachments",
+           "smoothing",
+           "tolerance",
+           "max_increment",
+           "inflate",
+           "min_clearance"},
           key)) {
     return length_unit;
   }
@@ -542,7 +563,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
   if (key == "penalty") return "N/m2";
   if (key == "weight_per_length" || key == "max_contact_force") return "N/m";
   if (key == "line" && parent == "loads") return "N/m";
-  if (key == "force" || key == "max_clamp_force") return "N";
+  if (key == "force" || key == "max_clamp_force" || key == "max_body_force") return "N";
   if (key == "width" || key == "height") return "px";
   return "";
 }
