@@ -89,6 +89,7 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
   if (augmented() && multipliers_.size() != points * bodies_.size()) {
     multipliers_.assign(points * bodies_.size(), 0.0);
     saved_multipliers_ = multipliers_;
+    assembled_gaps_.assign(points * bodies_.size(), 0.0);
     element_multiplier_.assign(static_cast<size_t>(elements_), 0.0);
   }
 }
@@ -141,8 +142,35 @@ double PenaltyContact::deepest_penetration(const Eigen::VectorXd& u) const {
   return deepest;
 }
 
+bool PenaltyContact::assembled_at(const Eigen::VectorXd& u) const {
+  return assembled_elements_ == elements_ && assembled_state_.size() == u.size() &&
+         (assembled_state_.array() == u.array()).all();
+}
+
 bool PenaltyContact::augment(const Eigen::VectorXd& u) {
   if (!augmented() || penalty_scale_ != 1.0 || multipliers_.empty()) return false;
+  // Right after an assembly at u (Newton's case) its gaps are known: no projection is repeated.
+  if (assembled_at(u)) {
+    if (assembled_deepest_ <= settings_.tolerance_m) return false;
+    const double eps = effective_penalty();
+    const size_t nb = bodies_.size();
+    for (int e = 0; e < elements_; ++e) {
+      // The candidates are in body order: walk them beside the bodies; a body out of reach has
+      // every point farther than lambda / eps, lambda - eps g < 0.
+      int c = 0;
+      for (size_t b = 0; b < nb; ++b) {
+        const bool near =
+            c < candidate_count_[e] && static_cast<size_t>(candidates_[e * nb + c]) == b;
+        if (near) ++c;
+        for (int g = 0; g < rule_.count; ++g) {
+          const size_t i = multiplier_index(e, g, b);
+          multipliers_[i] = near ? std::max(0.0, multipliers_[i] - eps * assembled_gaps_[i]) : 0.0;
+        }
+      }
+    }
+    update_element_reach();
+    return true;
+  }
   if (deepest_penetration(u) <= settings_.tolerance_m) return false;
   const double eps = effective_penalty();
   const size_t nb = bodies_.size();
@@ -205,6 +233,9 @@ bool PenaltyContact::element_overlaps(int e, const ElementVector& q, int body) c
 
 void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
   const size_t nb = bodies_.size();
+  assembled_state_ = u;  // the same size every time: no allocation after the first
+  assembled_elements_ = 0;
+  assembled_deepest_ = 0.0;
   for (int e = 0; e < elements_; ++e) {
     int count = 0;
     if (active_[e] != 0) {
@@ -224,6 +255,7 @@ void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& r
   const double jacobian = 0.5 * element_length(e);
   const double eps = effective_penalty();
   const double radius = settings_.cable_radius_m;
+  ++assembled_elements_;
   for (int c = 0; c < candidate_count_[e]; ++c) {
     const int body_index = candidates_[e * nb + c];
     const ContactBody& body = *bodies_[body_index];
@@ -233,6 +265,11 @@ void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& r
       // The multiplier shifts the gap the penalty law sees (ContactSettings::tolerance_m).
       const double gap =
           proj.signed_distance - radius - multiplier(e, g, static_cast<size_t>(body_index)) / eps;
+      if (!assembled_gaps_.empty()) {
+        const double true_gap = proj.signed_distance - radius;
+        assembled_gaps_[multiplier_index(e, g, static_cast<size_t>(body_index))] = true_gap;
+        assembled_deepest_ = std::max(assembled_deepest_, -true_gap);
+      }
       if (gap >= 0.0) continue;
       const double w = rule_.weights[g] * jacobian * eps;
       const Vec3& n = proj.normal_W;
@@ -350,8 +387,11 @@ void PenaltyContact::clearances(const Eigen::VectorXd& u, std::vector<double>& g
       if (bound >= gap_m[bi]) break;
       const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap = bodies_[bi]->project(position(q, basis_[e][g])).signed_distance -
-                           settings_.cable_radius_m;
+        const double gap =
+            bodies_[bi]
+                ->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g))
+                .signed_distance -
+            settings_.cable_radius_m;
         if (gap < gap_m[bi]) {
           gap_m[bi] = gap;
           s_m[bi] = node_s_[e] + 0.5 * (1.0 + rule_.points[g]) * element_length(e);

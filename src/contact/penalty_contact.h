@@ -129,6 +129,8 @@ class PenaltyContact {
   [[nodiscard]] double effective_penalty() const { return settings_.penalty_N_m2 * penalty_scale_; }
   // Per element, the largest multiplier over its points and bodies.
   void update_element_reach();
+  // Whether the last begin_assembly() was at u and every element was added since.
+  [[nodiscard]] bool assembled_at(const Eigen::VectorXd& u) const;
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
   // The projection hint (ContactBody::project_near) of Gauss point g of element e on body b.
   [[nodiscard]] int& hint(int e, int b, int g) const {
@@ -156,6 +158,12 @@ class PenaltyContact {
   std::vector<double> multipliers_;
   std::vector<double> saved_multipliers_;
   std::vector<double> element_multiplier_;
+  // The last assembly: its state, how many elements were added, the true gap (without the
+  // multiplier's shift) of every candidate point, as multipliers_, and the deepest penetration.
+  Eigen::VectorXd assembled_state_;
+  mutable int assembled_elements_ = 0;
+  mutable std::vector<double> assembled_gaps_;
+  mutable double assembled_deepest_ = 0.0;
 };
 
 }  // namespace wiresim
