@@ -122,6 +122,15 @@ double PenaltyContact::largest_multiplier() const {
   return largest;
 }
 
+SurfaceProjection PenaltyContact::project_point(int e, const ElementVector& q, size_t b,
+                                                int g) const {
+  return bodies_[b]->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(b), g));
+}
+
+double PenaltyContact::surface_gap(int e, const ElementVector& q, size_t b, int g) const {
+  return project_point(e, q, b, g).signed_distance - settings_.cable_radius_m;
+}
+
 double PenaltyContact::deepest_penetration(const Eigen::VectorXd& u) const {
   double deepest = 0.0;
   for (int e = 0; e < elements_; ++e) {
@@ -130,11 +139,7 @@ double PenaltyContact::deepest_penetration(const Eigen::VectorXd& u) const {
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap =
-            bodies_[bi]
-                ->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g))
-                .signed_distance -
-            settings_.cable_radius_m;
+        const double gap = surface_gap(e, q, bi, g);
         deepest = std::max(deepest, -gap);
       }
     }
@@ -185,11 +190,7 @@ bool PenaltyContact::augment(const Eigen::VectorXd& u) {
           lambda = 0.0;
           continue;
         }
-        const double gap =
-            bodies_[bi]
-                ->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g))
-                .signed_distance -
-            settings_.cable_radius_m;
+        const double gap = surface_gap(e, q, bi, g);
         lambda = std::max(0.0, lambda - eps * gap);
       }
     }
@@ -258,10 +259,9 @@ void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& r
   ++assembled_elements_;
   for (int c = 0; c < candidate_count_[e]; ++c) {
     const int body_index = candidates_[e * nb + c];
-    const ContactBody& body = *bodies_[body_index];
     for (int g = 0; g < rule_.count; ++g) {
       const HermiteBasis& b = basis_[e][g];
-      const SurfaceProjection proj = body.project_near(position(q, b), hint(e, body_index, g));
+      const SurfaceProjection proj = project_point(e, q, static_cast<size_t>(body_index), g);
       // The multiplier shifts the gap the penalty law sees (ContactSettings::tolerance_m).
       const double gap =
           proj.signed_distance - radius - multiplier(e, g, static_cast<size_t>(body_index)) / eps;
@@ -309,11 +309,7 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap =
-            bodies_[bi]
-                ->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g))
-                .signed_distance -
-            settings_.cable_radius_m - multiplier(e, g, bi) / effective_penalty();
+        const double gap = surface_gap(e, q, bi, g) - multiplier(e, g, bi) / effective_penalty();
         if (gap < 0.0) {
           total += effective_penalty() * rule_.weights[g] * jacobian *
                    penalty_law(gap, settings_.smoothing_m).energy;
@@ -332,8 +328,7 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const SurfaceProjection proj =
-            bodies_[bi]->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g));
+        const SurfaceProjection proj = project_point(e, q, bi, g);
         const double gap = proj.signed_distance - settings_.cable_radius_m;
         const double shifted = gap - multiplier(e, g, bi) / effective_penalty();
         if (shifted >= 0.0) continue;
@@ -387,11 +382,7 @@ void PenaltyContact::clearances(const Eigen::VectorXd& u, std::vector<double>& g
       if (bound >= gap_m[bi]) break;
       const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap =
-            bodies_[bi]
-                ->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(bi), g))
-                .signed_distance -
-            settings_.cable_radius_m;
+        const double gap = surface_gap(e, q, bi, g);
         if (gap < gap_m[bi]) {
           gap_m[bi] = gap;
           s_m[bi] = node_s_[e] + 0.5 * (1.0 + rule_.points[g]) * element_length(e);

@@ -132,6 +132,11 @@ class PenaltyContact {
   // Whether the last begin_assembly() was at u and every element was added since.
   [[nodiscard]] bool assembled_at(const Eigen::VectorXd& u) const;
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
+  // Gauss point g of element e (element state q) projected on body b, warm-started by its hint,
+  // and the gap of the cable's surface there (distance minus the radius, negative inside).
+  [[nodiscard]] SurfaceProjection project_point(int e, const ElementVector& q, size_t b,
+                                                int g) const;
+  [[nodiscard]] double surface_gap(int e, const ElementVector& q, size_t b, int g) const;
   // The projection hint (ContactBody::project_near) of Gauss point g of element e on body b.
   [[nodiscard]] int& hint(int e, int b, int g) const {
     return hints_[(static_cast<size_t>(e) * bodies_.size() + static_cast<size_t>(b)) *
