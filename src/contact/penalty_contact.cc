@@ -152,46 +152,42 @@ bool PenaltyContact::assembled_at(const Eigen::VectorXd& u) const {
          (assembled_state_.array() == u.array()).all();
 }
 
-bool PenaltyContact::augment(const Eigen::VectorXd& u) {
-  if (!augmented() || penalty_scale_ != 1.0 || multipliers_.empty()) return false;
-  // Right after an assembly at u (Newton's case) its gaps are known: no projection is repeated.
-  if (assembled_at(u)) {
-    if (assembled_deepest_ <= settings_.tolerance_m) return false;
-    const double eps = effective_penalty();
-    const size_t nb = bodies_.size();
-    for (int e = 0; e < elements_; ++e) {
-      // The candidates are in body order: walk them beside the bodies; a body out of reach has
-      // every point farther than lambda / eps, lambda - eps g < 0.
-      int c = 0;
-      for (size_t b = 0; b < nb; ++b) {
-        const bool near =
-            c < candidate_count_[e] && static_cast<size_t>(candidates_[e * nb + c]) == b;
-        if (near) ++c;
-        for (int g = 0; g < rule_.count; ++g) {
-          const size_t i = multiplier_index(e, g, b);
-          multipliers_[i] = near ? std::max(0.0, multipliers_[i] - eps * assembled_gaps_[i]) : 0.0;
-        }
-      }
-    }
-    update_element_reach();
-    return true;
-  }
-  if (deepest_penetration(u) <= settings_.tolerance_m) return false;
-  const double eps = effective_penalty();
+void PenaltyContact::record_gap(int e, int g, size_t b, double gap) const {
+  assembled_gaps_[multiplier_index(e, g, b)] = gap;
+  assembled_deepest_ = std::max(assembled_deepest_, -gap);
+}
+
+void PenaltyContact::record_gaps(const Eigen::VectorXd& u) {
+  begin_assembly(u);
   const size_t nb = bodies_.size();
   for (int e = 0; e < elements_; ++e) {
     const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
-    for (size_t bi = 0; bi < nb; ++bi) {
-      // An element out of reach has every point farther than lambda / eps: lambda - eps g < 0.
-      const bool near = active_[e] != 0 && element_overlaps(e, q, static_cast<int>(bi));
+    for (int c = 0; c < candidate_count_[e]; ++c) {
+      const auto b = static_cast<size_t>(candidates_[e * nb + c]);
+      for (int g = 0; g < rule_.count; ++g) record_gap(e, g, b, surface_gap(e, q, b, g));
+    }
+  }
+  assembled_elements_ = elements_;
+}
+
+bool PenaltyContact::augment(const Eigen::VectorXd& u) {
+  if (!augmented() || penalty_scale_ != 1.0 || multipliers_.empty()) return false;
+  // Right after an assembly at u (Newton's case) its gaps are known: no projection is repeated.
+  if (!assembled_at(u)) record_gaps(u);
+  if (assembled_deepest_ <= settings_.tolerance_m) return false;
+  const double eps = effective_penalty();
+  const size_t nb = bodies_.size();
+  for (int e = 0; e < elements_; ++e) {
+    // The candidates are in body order: walk them beside the bodies; a body out of reach has
+    // every point farther than lambda / eps, lambda - eps g < 0.
+    int c = 0;
+    for (size_t b = 0; b < nb; ++b) {
+      const bool near =
+          c < candidate_count_[e] && static_cast<size_t>(candidates_[e * nb + c]) == b;
+      if (near) ++c;
       for (int g = 0; g < rule_.count; ++g) {
-        double& lambda = multipliers_[multiplier_index(e, g, bi)];
-        if (!near) {
-          lambda = 0.0;
-          continue;
-        }
-        const double gap = surface_gap(e, q, bi, g);
-        lambda = std::max(0.0, lambda - eps * gap);
+        const size_t i = multiplier_index(e, g, b);
+        multipliers_[i] = near ? std::max(0.0, multipliers_[i] - eps * assembled_gaps_[i]) : 0.0;
       }
     }
   }
@@ -266,9 +262,7 @@ void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& r
       const double gap =
           proj.signed_distance - radius - multiplier(e, g, static_cast<size_t>(body_index)) / eps;
       if (!assembled_gaps_.empty()) {
-        const double true_gap = proj.signed_distance - radius;
-        assembled_gaps_[multiplier_index(e, g, static_cast<size_t>(body_index))] = true_gap;
-        assembled_deepest_ = std::max(assembled_deepest_, -true_gap);
+        record_gap(e, g, static_cast<size_t>(body_index), proj.signed_distance - radius);
       }
       if (gap >= 0.0) continue;
       const double w = rule_.weights[g] * jacobian * eps;

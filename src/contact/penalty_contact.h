@@ -131,6 +131,9 @@ class PenaltyContact {
   void update_element_reach();
   // Whether the last begin_assembly() was at u and every element was added since.
   [[nodiscard]] bool assembled_at(const Eigen::VectorXd& u) const;
+  // The true gap of a candidate point into the assembly's record, and the whole record at u.
+  void record_gap(int e, int g, size_t b, double gap) const;
+  void record_gaps(const Eigen::VectorXd& u);
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
   // Gauss point g of element e (element state q) projected on body b, warm-started by its hint,
   // and the gap of the cable's surface there (distance minus the radius, negative inside).
