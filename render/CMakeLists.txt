@@ -1,6 +1,6 @@
 # wiresim_render: headless frames (OSMesa + cairo + libpng). The renderer proper reads only its
-# own plain scene types; frames.cc translates a job and its results (src/sim) into scenes. It
-# never depends on the solver.
+# own plain scene types; frames.cc translates a run's results (src/sim: results.json as read, the
+# world recorded with them) into scenes. It never reads a job, its motion or its STL files.
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
@@ -18,10 +18,11 @@ add_library(wiresim_render STATIC
   osmesa_context.cc
   png_writer.cc
   renderer.cc
-  robot_parts.cc
   tessellate.cc
   text_overlay.cc
   video.cc
+  vtk_export.cc
+  world_parts.cc
 )
 target_include_directories(wiresim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wiresim_render

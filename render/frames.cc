@@ -13,15 +13,13 @@
 #include <fmt/format.h>
 
 #include "beam/hermite.h"
-#include "contact/stl_reader.h"
 #include "job/cable_mesh.h"
 #include "render/camera.h"
 #include "render/colour_field.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
-#include "render/robot_parts.h"
 #include "render/video.h"
-#include "sim/motion.h"
+#include "render/world_parts.h"
 #include "sim/step_metrics.h"
 
 namespace wiresim::render {
@@ -31,11 +29,13 @@ namespace fs = std::filesystem;
 
 constexpr int kSamplesPerElement = 12;  // tube rings per element: the Hermite curve looks smooth
 
-// Everything fixed over the sequence: body meshes, the field range, the camera bounds.
+// Everything fixed over the sequence: the world's geometry, the field range, the camera bounds.
+// job: the job as the results tell it (sim/results_json.h results_job), for the colour scales.
 struct SequenceContext {
-  std::vector<std::shared_ptr<const RenderMesh>> meshes;  // per job body (null unless a mesh)
-  std::vector<RobotPart> robot;                           // a URDF robot's links
-  std::vector<std::vector<double>> node_s;                // per cable: its mesh
+  Job job;
+  const WorldRecord* world = nullptr;
+  std::vector<WorldPart> parts;
+  std::vector<std::vector<double>> node_s;  // per cable: its mesh
   double field_max = 0.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
@@ -101,51 +101,10 @@ RenderCable tube(const Job& job, const CableSpec& spec, const std::vector<double
   return cable;
 }
 
-RenderBody body(const BodySpec& spec, const Eigen::Isometry3d& X_WB,
-                const std::shared_ptr<const RenderMesh>& mesh) {
-  RenderBody b;
-  b.X_WB = X_WB;
-  b.radius_m = spec.radius_m;
-  b.length_m = spec.length_m;
-  b.half_extents_m = spec.half_extents_m;
-  switch (spec.shape) {
-    case BodyShape::kPlane:
-      b.kind = BodyKind::kPlane;
-      b.plane_half_size_m = 1.5;
-      break;
-    case BodyShape::kSphere:
-      b.kind = BodyKind::kSphere;
-      break;
-    case BodyShape::kCylinder:
-      b.kind = BodyKind::kCylinder;
-      break;
-    case BodyShape::kCapsule:
-      b.kind = BodyKind::kCapsule;
-      break;
-    case BodyShape::kBox:
-      b.kind = BodyKind::kBox;
-      break;
-    case BodyShape::kMesh:
-      b.kind = BodyKind::kMesh;
-      b.mesh = mesh;
-      break;
-  }
-  // Grey obstacles, KUKA-ish orange robot links.
-  b.colour = spec.link == kWorldLink ? Colour{0.72f, 0.74f, 0.78f} : kLinkColour;
-  return b;
-}
-
-Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
-               const SequenceContext& context) {
+Scene scene_at(const StepResult& step, const SequenceContext& context) {
+  const Job& job = context.job;
   Scene scene;
-  motion.evaluate(step.time_s);
-  for (size_t i = 0; i < job.bodies.size(); ++i) {
-    const BodySpec& spec = job.bodies[i];
-    if (spec.shape == BodyShape::kPlane) continue;  // the ground grid stands in for the floor
-    if (spec.from_robot) continue;                  // the robot's own shapes are drawn below
-    scene.bodies.push_back(body(spec, motion.X_WL(spec.link) * spec.X_LB, context.meshes[i]));
-  }
-  place_robot_parts(context.robot, motion, scene.bodies);
+  place_world_parts(*context.world, context.parts, step, scene.bodies);
   double worst = 0.0;
   for (size_t c = 0; c < step.cables.size(); ++c) {
     const CableSpec& spec = job.cables[c];
@@ -161,10 +120,9 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
           {result.nodes_W[node], result.tangents_W[node].normalized(), 1.6 * spec.radius_m});
     }
   }
-  if (job.render.show_frames && job.robot) {
-    for (int link = 0; link < motion.num_links(); ++link) {
-      scene.frames.push_back({motion.X_WL(link), 0.15});
-    }
+  if (job.render.show_frames) {
+    for (const RecordedPose& X_WL : step.link_poses)
+      scene.frames.push_back({X_WL.isometry(), 0.15});
   }
   scene.ground.visible = true;
   scene.ground.height_m = context.lo.z() < 0.0 ? context.lo.z() : 0.0;
@@ -187,28 +145,16 @@ Scene scene_at(const Job& job, const StepResult& step, Motion& motion,
   return scene;
 }
 
-// node_s: the cables' meshes (job/cable_mesh.h), checked against the results.
-SequenceContext sequence_context(const Job& job, const RunResult& result, Motion& motion,
-                                 std::vector<std::vector<double>> node_s) {
+// The context of results, whose steps fit their cable records and world (checked before).
+SequenceContext sequence_context(const ResultsFile& results) {
   SequenceContext context;
-  context.node_s = std::move(node_s);
-  for (const BodySpec& spec : job.bodies) {
-    std::shared_ptr<const RenderMesh> mesh;
-    if (spec.shape == BodyShape::kMesh && !spec.from_robot) {
-      const IndexedMesh m = read_stl(spec.mesh_path);
-      auto render_mesh = std::make_shared<RenderMesh>();
-      for (const Eigen::Vector3d& v : m.vertices)
-        render_mesh->vertices_B.push_back(spec.mesh_scale * v.cwiseProduct(spec.mesh_axis_scale));
-      for (const Eigen::Vector3i& t : m.triangles)
-        render_mesh->triangles.push_back({t[0], t[1], t[2]});
-      mesh = render_mesh;
-    }
-    context.meshes.push_back(mesh);
-  }
-  context.robot = robot_parts(job);
-  for (const StepResult& step : result.steps) {
+  context.job = results_job(results);
+  const Job& job = context.job;
+  context.world = &results.run.world;
+  context.parts = world_parts(results.run.world);
+  for (const ResultsCable& cable : results.cables) context.node_s.push_back(cable.node_s_m);
+  for (const StepResult& step : results.run.steps) {
     if (step.phase != Phase::kMotion) continue;
-    motion.evaluate(step.time_s);
     for (size_t c = 0; c < step.cables.size(); ++c) {
       for (const Eigen::Vector3d& p : step.cables[c].nodes_W) {
         context.lo = context.lo.cwiseMin(p);
@@ -218,20 +164,12 @@ SequenceContext sequence_context(const Job& job, const RunResult& result, Motion
         context.field_max = std::max(context.field_max, v);
       }
     }
-    for (const BodySpec& spec : job.bodies) {
-      if (spec.shape == BodyShape::kPlane) continue;
-      const Eigen::Vector3d p = (motion.X_WL(spec.link) * spec.X_LB).translation();
-      const double r =
-          std::max({spec.radius_m, 0.5 * spec.length_m, spec.half_extents_m.maxCoeff()});
-      context.lo = context.lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
-      context.hi = context.hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
-    }
-    for (const RobotPart& part : context.robot) {
-      if (part.bounds_G.isEmpty()) continue;
-      const Eigen::Isometry3d X_WG = motion.X_WL(part.link) * part.X_LG;
+    for (const WorldPart& part : context.parts) {
+      if (part.bounds_B.isEmpty()) continue;
+      const Eigen::Isometry3d X_WB = body_pose(results.run.world.bodies[part.body], step);
       for (int corner = 0; corner < 8; ++corner) {
         const Eigen::Vector3d p_W =
-            X_WG * part.bounds_G.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+            X_WB * part.bounds_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
         context.lo = context.lo.cwiseMin(p_W);
         context.hi = context.hi.cwiseMax(p_W);
       }
@@ -249,24 +187,36 @@ Camera make_camera(const CameraSpec& spec, const SequenceContext& context, doubl
   return Camera::fit(context.lo, context.hi, view.value_or(View::kIso), aspect, spec.fov_deg);
 }
 
-// The frames index the results by the job's meshes (node_s per cable): every step must have
-// one result per cable with a node and tangent per mesh node, the section samples of that mesh
-// and contact points on its elements. `wiresim render` checks its file and the job against each
-// other before (sim/results_match.h); this keeps any other caller from reading past an array.
-void check_results_fit_meshes(const Job& job, const RunResult& result,
-                              const std::vector<std::vector<double>>& node_s) {
-  for (const StepResult& step : result.steps) {
+// The frames index the steps by the cable records (node_s per cable) and the world: every step
+// must have one result per cable with a node and tangent per mesh node, the section samples of
+// that mesh and contact points on its elements, and a pose per moving body and link.
+// read_results() checks a file so; this keeps any other caller from reading past an array.
+void check_results_fit(const ResultsFile& results) {
+  const WorldRecord& world = results.run.world;
+  for (const WorldBody& b : world.bodies) {
+    if (b.shape == WorldShape::kMesh &&
+        (b.mesh < 0 || static_cast<size_t>(b.mesh) >= world.meshes.size())) {
+      throw std::invalid_argument("render_frames: body '" + b.name + "' names no mesh");
+    }
+  }
+  for (const StepResult& step : results.run.steps) {
     const auto fail = [&](const std::string& what) {
       throw std::invalid_argument(fmt::format(
           "render_frames: step {}: {}: the results do not belong to this job", step.index, what));
     };
-    if (step.cables.size() != job.cables.size()) {
-      fail(fmt::format("{} cable(s), the job has {}", step.cables.size(), job.cables.size()));
+    if (step.cables.size() != results.cables.size()) {
+      fail(fmt::format("{} cable(s), the job has {}", step.cables.size(), results.cables.size()));
+    }
+    if (step.body_poses.size() != static_cast<size_t>(world.moving_bodies) ||
+        step.link_poses.size() != world.link_names.size()) {
+      fail(fmt::format("{} body and {} link poses, the world has {} moving bodies and {} links",
+                       step.body_poses.size(), step.link_poses.size(), world.moving_bodies,
+                       world.link_names.size()));
     }
     for (size_t c = 0; c < step.cables.size(); ++c) {
       const CableStepResult& cable = step.cables[c];
-      const size_t nodes = node_s[c].size();
-      const std::string name = job.cables[c].name;
+      const size_t nodes = results.cables[c].node_s_m.size();
+      const std::string name = results.cables[c].name;
       if (cable.nodes_W.size() != nodes || cable.tangents_W.size() != nodes) {
         fail(fmt::format("cable '{}' has {} nodes and {} tangents, its mesh {} nodes", name,
                          cable.nodes_W.size(), cable.tangents_W.size(), nodes));
@@ -288,11 +238,12 @@ void check_results_fit_meshes(const Job& job, const RunResult& result,
 
 }  // namespace
 
-std::vector<std::pair<std::string, int>> contact_sheet_steps(const Job& job,
-                                                             const RunResult& result) {
+std::vector<std::pair<std::string, int>> contact_sheet_steps(const ResultsFile& results) {
   std::vector<std::pair<std::string, int>> keys;
+  const Job job = results_job(results);
+  const RunResult& result = results.run;
   std::vector<std::vector<double>> node_s;
-  for (const CableSpec& cable : job.cables) node_s.push_back(cable_node_s(cable));
+  for (const ResultsCable& cable : results.cables) node_s.push_back(cable.node_s_m);
   int first = -1;
   int last = -1;
   int stress = -1;
@@ -333,20 +284,18 @@ std::vector<std::pair<std::string, int>> contact_sheet_steps(const Job& job,
   return keys;
 }
 
-FramesSummary render_frames(const Job& job, const RunResult& result, const fs::path& dir,
+FramesSummary render_frames(const ResultsFile& results, const fs::path& dir,
                             const FramesOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FramesSummary summary;
-  std::vector<std::vector<double>> node_s;
-  for (const CableSpec& cable : job.cables) node_s.push_back(cable_node_s(cable));
-  check_results_fit_meshes(job, result, node_s);
+  const RunResult& result = results.run;
+  check_results_fit(results);
   const bool any_motion =
       std::any_of(result.steps.begin(), result.steps.end(),
                   [](const StepResult& s) { return s.phase == Phase::kMotion; });
   if (!any_motion) return summary;  // a run that failed before the motion has nothing to show
-  Motion motion(job);
-  const SequenceContext context = sequence_context(job, result, motion, std::move(node_s));
-  const RenderSpec& spec = job.render;
+  const SequenceContext context = sequence_context(results);
+  const RenderSpec& spec = results.render;
   std::vector<CameraSpec> cameras = spec.cameras;
   if (cameras.empty()) cameras.push_back(CameraSpec{});
   RenderOptions render_options;
@@ -370,8 +319,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
         if (!wanted) continue;
         const StepResult& step = result.steps[motion_steps[k]];
         const std::string name = fmt::format("frames/{}_{:05d}.png", view, step.index);
-        pool.submit(renderer.render(scene_at(job, step, motion, context), camera),
-                    (dir / name).string());
+        pool.submit(renderer.render(scene_at(step, context), camera), (dir / name).string());
         summary.files.push_back(name);
         video_frames[view].push_back({dir / name, step.time_s});
         ++summary.frames;
@@ -381,7 +329,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
   }
 
   // Contact sheet: the key steps at half size in a grid of 3 columns, labelled.
-  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(job, result);
+  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(results);
   if (!keys.empty()) {
     const int tile_w = std::max(spec.width / 2, 16);
     const int tile_h = std::max(spec.height / 2, 16);
@@ -394,7 +342,7 @@ FramesSummary render_frames(const Job& job, const RunResult& result, const fs::p
     Renderer small(tile_w, tile_h, render_options);
     const Camera camera = make_camera(cameras.front(), context, aspect);
     for (size_t i = 0; i < keys.size(); ++i) {
-      Scene scene = scene_at(job, result.steps[keys[i].second], motion, context);
+      Scene scene = scene_at(result.steps[keys[i].second], context);
       scene.overlay.lines.insert(scene.overlay.lines.begin(), keys[i].first);
       scene.overlay.lines.resize(std::min<size_t>(scene.overlay.lines.size(), 3));
       const Image tile = small.render(scene, camera);

@@ -1,6 +1,7 @@
 // A run's results as pictures: one PNG per rendered step and view, and a contact sheet of the
-// steps that matter (first, last, and each quantity's worst). Reads the job and the results
-// (sim/step_result.h) only, never the solver.
+// steps that matter (first, last, and each quantity's worst). Reads the results only
+// (sim/results_json.h: as read from results.json, or as the run made them), never the job, its
+// motion, its STL files or the solver.
 #pragma once
 
 #include <filesystem>
@@ -8,8 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "job/job.h"
-#include "sim/run.h"
+#include "sim/results_json.h"
 
 namespace wiresim::render {
 
@@ -24,22 +24,24 @@ struct FramesSummary {
   std::vector<std::string> warnings;  // optional outputs that could not be written (videos)
 };
 
-// Writes <dir>/frames/<view>_<step:05d>.png for every job.render.every-th motion step (the last
-// one always) and every camera of job.render, and <dir>/contact_sheet.png. The colour range of
-// the field is fixed over the whole sequence, and so is the camera, so frames compare. With ffmpeg
-// on PATH also <dir>/<view>.mp4, playing the motion in real time (render/video.h). Throws
-// std::runtime_error when OpenGL (OSMesa), the font or a file is not available, and
-// std::invalid_argument, before drawing anything, when the results do not fit the job's cable
-// meshes (results of another job: check files with sim/results_match.h first).
-FramesSummary render_frames(const Job& job, const RunResult& result,
-                            const std::filesystem::path& dir, const FramesOptions& options = {});
+// Writes <dir>/frames/<view>_<step:05d>.png for every render.every-th motion step (the last one
+// always) and every camera of results.render, and <dir>/contact_sheet.png. The bodies are those
+// of results.run.world at each step's recorded poses (none in results of before version 2). The
+// colour range of the field is fixed over the whole sequence, and so is the camera, so frames
+// compare. With ffmpeg on PATH also <dir>/<view>.mp4, playing the motion in real time
+// (render/video.h). Throws std::runtime_error when OpenGL (OSMesa), the font or a file is not
+// available, and std::invalid_argument, before drawing anything, when the steps do not fit the
+// cable records (node, section and contact counts) or the world (pose counts), which read_results()
+// checks.
+FramesSummary render_frames(const ResultsFile& results, const std::filesystem::path& dir,
+                            const FramesOptions& options = {});
 
 // The steps the contact sheet shows, labelled, as indices into result.steps: the first and last
 // motion step and the motion step where each quantity is worst (stress, bend radius, contact
 // force, clamp force); a quantity no step has (no contact, a cable straight throughout) is left
 // out. Empty without motion steps.
 // The values are the simulation's per-step metrics (sim/step_metrics.h), as in the report.
-[[nodiscard]] std::vector<std::pair<std::string, int>> contact_sheet_steps(const Job& job,
-                                                                           const RunResult& result);
+[[nodiscard]] std::vector<std::pair<std::string, int>> contact_sheet_steps(
+    const ResultsFile& results);
 
 }  // namespace wiresim::render

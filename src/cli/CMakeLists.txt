@@ -1,5 +1,6 @@
 add_executable(wiresim
   command_compare.cc
+  command_export.cc
   command_render.cc
   command_validate.cc
   command_run.cc
@@ -8,6 +9,7 @@ add_executable(wiresim
   help.cc
   main.cc
   progress.cc
+  run_results.cc
 )
 target_include_directories(wiresim PRIVATE ${WIRESIM_SOURCE_ROOT})
 target_compile_definitions(wiresim PRIVATE WIRESIM_VERSION="${PROJECT_VERSION}")

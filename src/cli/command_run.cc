@@ -19,6 +19,7 @@
 #include "cli/progress.h"
 #include "job/load_job.h"
 #include "render/frames.h"
+#include "render/vtk_export.h"
 #include "reports/documents.h"
 #include "reports/twist_summary.h"
 #include "sim/attachment_clearance.h"
@@ -26,6 +27,7 @@
 #include "sim/motion.h"
 #include "sim/output_dir.h"
 #include "sim/output_error.h"
+#include "sim/record_world.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
 
@@ -166,15 +168,30 @@ int run_run(const RunOptions& options) {
     return kExitSolverFailure;
   }
 
+  // The world the pictures draw goes with the results (meshes copied into DIR/meshes/), so that
+  // they render without the job. The job's meshes were read before the solve: a failure here is
+  // a file that changed since.
+  try {
+    record_world(job, result);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "wiresim: error: {}\n", e.what());
+    return kExitBadInput;
+  }
   staged.write_file("results.json", results_json(job, result));
+  for (const WorldMesh& mesh : result.world.meshes) {
+    staged.write_file(mesh.file, world_mesh_stl(mesh));
+  }
   staged.write_file("job.json", job_json(job));
   staged.write_file("steps.csv", steps_csv(job, result));
   std::string render_line;
+  // What the frames and exports draw: the results as `wiresim render` reads them back.
+  const bool draws = !options.no_render && (job.render.enabled || job.render.vtk);
+  const ResultsFile drawn = draws ? results_file(job, result) : ResultsFile{};
   if (!options.no_render && job.render.enabled) {
     // The results stand on their own: a rendering problem (no OpenGL, no font) is reported but
     // does not cost the user the solve.
     try {
-      const render::FramesSummary frames = render::render_frames(job, result, staged.path());
+      const render::FramesSummary frames = render::render_frames(drawn, staged.path());
       render_line =
           fmt::format("  frames             {} in {:.2f} s ({:.1f} frames/s)\n", frames.frames,
                       frames.seconds, frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
@@ -189,6 +206,10 @@ int run_run(const RunOptions& options) {
     } catch (const std::exception& e) {
       render_line = fmt::format("  frames             none: {}\n", e.what());
     }
+  }
+  if (!options.no_render && job.render.vtk) {  // ParaView files, render/vtk_export.h
+    const render::VtkSummary vtk = render::write_vtk(drawn, staged.path());
+    render_line += fmt::format("  vtk                {} steps in vtk/wiresim.pvd\n", vtk.steps);
   }
   const reports::Report report = reports::make_report(job, result);
   std::string key_frames;

@@ -35,6 +35,14 @@ struct RenderOptions {
 
 int run_render(const RenderOptions& options);
 
+struct ExportOptions {
+  std::string results_dir;
+  bool vtk = false;
+  bool allow_outside = false;
+};
+
+int run_export(const ExportOptions& options);
+
 struct CompareOptions {
   std::string old_dir;
   std::string new_dir;

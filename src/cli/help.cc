@@ -63,6 +63,13 @@ std::string render_help_footer() {
          example("  wiresim render out/kr120_r2700\n");
 }
 
+std::string export_help_footer() {
+  return "Exit codes:\n" + code(kExitOk, "the files of DIR/vtk/ were written") +
+         code(kExitBadInput, "DIR/results.json cannot be read, or no format was named") +
+         code(kExitOutputError, "the files cannot be written (the path and the reason are named)") +
+         example("  wiresim export out/kr120_r2700 --vtk\n");
+}
+
 std::string compare_help_footer() {
   return "Exit codes:\n" + code(kExitOk, "nothing got worse beyond the tolerance") +
          code(kExitLimitViolated, "a result got worse beyond the tolerance") +

@@ -11,6 +11,7 @@ std::string main_help_footer();
 std::string run_help_footer();
 std::string validate_help_footer();
 std::string render_help_footer();
+std::string export_help_footer();
 std::string compare_help_footer();
 std::string verify_help_footer();
 std::string sweep_help_footer();

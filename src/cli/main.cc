@@ -50,6 +50,16 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--allow-outside", render.allow_outside, kAllowOutside);
   render_cmd->footer(wiresim::render_help_footer());
 
+  wiresim::ExportOptions export_options;
+  CLI::App* export_cmd =
+      app.add_subcommand("export", "Write a finished run's results for other tools (--vtk)");
+  export_cmd->add_option("dir", export_options.results_dir, "Output directory of `wiresim run`")
+      ->required();
+  export_cmd->add_flag("--vtk", export_options.vtk,
+                       "ParaView files: DIR/vtk/wiresim.pvd and a .vtp per step");
+  export_cmd->add_flag("--allow-outside", export_options.allow_outside, kAllowOutside);
+  export_cmd->footer(wiresim::export_help_footer());
+
   wiresim::CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand(
       "compare", "What moved between two runs of a job (exit 1 when something got worse)");
@@ -123,6 +133,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return wiresim::run_run(run);
     if (validate_cmd->parsed()) return wiresim::run_validate(validate);
     if (render_cmd->parsed()) return wiresim::run_render(render);
+    if (export_cmd->parsed()) return wiresim::run_export(export_options);
     if (compare_cmd->parsed()) return wiresim::run_compare(compare);
     if (sweep_cmd->parsed()) return wiresim::run_sweep(sweep);
   } catch (const wiresim::UnsafeOutput& e) {

@@ -288,6 +288,7 @@ struct RenderSpec {
   ColourField field = ColourField::kStress;
   std::vector<CameraSpec> cameras;  // default: one iso camera
   bool show_frames = false;
+  bool vtk = false;  // also write the ParaView files (DIR/vtk/, render/vtk_export.h)
 };
 
 struct Job {

@@ -11,12 +11,14 @@ wiresim_library(wiresim_sim
     output_dir.cc
     output_error.cc
     output_marker.cc
+    record_world.cc
     results_json.cc
     results_match.cc
     results_read.cc
     run.cc
     step_finiteness.cc
     step_metrics.cc
+    world_record.cc
   DEPS
     wiresim_job
     wiresim_solver

@@ -1,5 +1,8 @@
 #include "sim/results_json.h"
 
+#include <optional>
+#include <string>
+
 #include <fmt/format.h>
 
 #include "job/cable_mesh.h"
@@ -56,7 +59,112 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
   w.end_object();
 }
 
+void write_pose(JsonWriter& w, const RecordedPose& pose) {
+  w.begin_array();
+  for (int i = 0; i < 4; ++i) w.value(pose.q_wxyz[i]);
+  for (int i = 0; i < 3; ++i) w.value(pose.p_W[i]);
+  w.end_array();
+}
+
+void write_optional(JsonWriter& w, const char* key, const std::optional<double>& x) {
+  w.key(key);
+  if (x) {
+    w.value(*x);
+  } else {
+    w.null();
+  }
+}
+
+void write_limits(JsonWriter& w, const LimitsSpec& l) {
+  w.begin_object();
+  write_optional(w, "min_bend_radius", l.min_bend_radius_m);
+  write_optional(w, "max_stress", l.max_stress_Pa);
+  write_optional(w, "max_strain", l.max_strain);
+  write_optional(w, "max_contact_force", l.max_contact_force_N_m);
+  write_optional(w, "max_clamp_force", l.max_clamp_force_N);
+  write_optional(w, "max_tautness", l.max_tautness);
+  write_optional(w, "max_twist_rate", l.max_twist_rate_radpm);
+  write_optional(w, "max_torque", l.max_torque_Nm);
+  write_optional(w, "min_clearance", l.min_clearance_m);
+  write_optional(w, "max_body_force", l.max_body_force_N);
+  w.end_object();
+}
+
+void write_render(JsonWriter& w, const RenderSpec& r) {
+  w.begin_object().key("width").value(r.width).key("height").value(r.height);
+  w.key("every").value(r.every).key("supersample").value(r.supersample);
+  w.key("field").value(colour_field_name(r.field)).key("show_frames").value(r.show_frames);
+  w.key("vtk").value(r.vtk).key("cameras").begin_array();
+  for (const CameraSpec& c : r.cameras) {
+    w.begin_object().key("view").value(c.view).key("up").value(c.up_W).key("fov").value(c.fov_deg);
+    if (c.eye_W) w.key("eye").value(*c.eye_W);
+    if (c.target_W) w.key("target").value(*c.target_W);
+    w.end_object();
+  }
+  w.end_array().end_object();
+}
+
+void write_world(JsonWriter& w, const WorldRecord& world) {
+  w.begin_object().key("meshes").begin_array();
+  for (const WorldMesh& m : world.meshes) {
+    w.begin_object().key("file").value(m.file);
+    w.key("vertices").value(static_cast<int>(m.mesh->vertices.size()));
+    w.key("triangles").value(static_cast<int>(m.mesh->triangles.size())).end_object();
+  }
+  w.end_array().key("links").begin_array();
+  for (const std::string& name : world.link_names) w.value(name);
+  w.end_array().key("bodies").begin_array();
+  for (const WorldBody& b : world.bodies) {
+    w.line_break().begin_object().key("name").value(b.name);
+    w.key("shape").value(world_shape_name(b.shape));
+    switch (b.shape) {
+      case WorldShape::kSphere:
+        w.key("radius").value(b.radius_m);
+        break;
+      case WorldShape::kCylinder:
+      case WorldShape::kCapsule:
+        w.key("radius").value(b.radius_m).key("length").value(b.length_m);
+        break;
+      case WorldShape::kBox:
+        w.key("half_extents").value(b.half_extents_m);
+        break;
+      case WorldShape::kMesh:
+        w.key("mesh").value(b.mesh);
+        break;
+      case WorldShape::kPlane:
+        break;
+    }
+    w.key("colour").begin_array();
+    for (float c : b.colour) w.value(static_cast<double>(c));
+    w.end_array().key("link").value(b.link);
+    if (b.moving >= 0) {
+      w.key("moving").value(b.moving);
+    } else {
+      w.key("pose");
+      write_pose(w, b.X_WB);
+    }
+    w.end_object();
+  }
+  w.end_array().end_object();
+}
+
 }  // namespace
+
+const char* colour_field_name(ColourField field) {
+  switch (field) {
+    case ColourField::kStress:
+      return "stress";
+    case ColourField::kBendUtilisation:
+      return "bend_utilisation";
+    case ColourField::kAxialStrain:
+      return "axial_strain";
+    case ColourField::kContactForce:
+      return "contact_force";
+    case ColourField::kTwist:
+      return "twist";
+  }
+  return "stress";
+}
 
 const char* attachment_kind_name(AttachmentKind kind) {
   switch (kind) {
@@ -96,6 +204,9 @@ std::string results_json(const Job& job, const RunResult& result) {
     w.begin_object().key("name").value(c.name).key("radius").value(c.radius_m);
     w.key("length").value(c.length_m).key("elements").value(c.elements);
     w.key("node_s").value(cable_node_s(c));
+    w.key("model").value(c.model == CableModelKind::kTorsion ? "torsion" : "torsion_free");
+    w.key("limits");
+    write_limits(w, c.limits);
     w.key("attachments").begin_array();
     for (const AttachmentSpec& a : c.attachments) {
       w.begin_object().key("name").value(a.name).key("s").value(a.s_m).key("link").value(a.link);
@@ -106,6 +217,12 @@ std::string results_json(const Job& job, const RunResult& result) {
     w.end_array().end_object();
   }
   w.end_array().line_break();
+  w.key("render");
+  write_render(w, job.render);
+  w.line_break();
+  w.key("world");
+  write_world(w, result.world);
+  w.line_break();
   w.key("embedded_attachments").begin_array();
   for (const EmbeddedAttachment& e : result.embedded_attachments) {
     w.begin_object().key("cable").value(e.cable).key("attachment").value(e.attachment);
@@ -121,6 +238,11 @@ std::string results_json(const Job& job, const RunResult& result) {
     w.key("joints").value(step.joints).key("iterations").value(step.iterations);
     w.key("cutbacks").value(step.cutbacks).key("augmentations").value(step.augmentations);
     w.key("snap_throughs").value(step.snap_throughs);
+    w.key("bodies").begin_array();
+    for (const RecordedPose& pose : step.body_poses) write_pose(w, pose);
+    w.end_array().key("links").begin_array();
+    for (const RecordedPose& pose : step.link_poses) write_pose(w, pose);
+    w.end_array();
     w.key("cables").begin_array();
     for (const CableStepResult& c : step.cables) write_cable_step(w, c);
     w.end_array().end_object();
@@ -128,6 +250,59 @@ std::string results_json(const Job& job, const RunResult& result) {
   w.line_break().end_array().line_break();
   w.end_object();
   return w.take() + "\n";
+}
+
+ResultsFile results_file(const Job& job, RunResult run) {
+  ResultsFile out;
+  out.job_name = job.name;
+  out.job_path = job.path;
+  out.angles_in_degrees = job.angles_in_degrees;
+  out.render = job.render;
+  for (const CableSpec& c : job.cables) {
+    ResultsCable r;
+    r.name = c.name;
+    r.radius_m = c.radius_m;
+    r.length_m = c.length_m;
+    r.elements = c.elements;
+    r.node_s_m = cable_node_s(c);
+    for (const AttachmentSpec& a : c.attachments) {
+      r.attachments.push_back({a.name, a.s_m, a.link, a.tangent_L.has_value(), a.kind});
+    }
+    r.model = c.model;
+    r.limits = c.limits;
+    r.limits.min_bend_radius_diameters.reset();  // not in the file
+    out.cables.push_back(std::move(r));
+  }
+  out.run = std::move(run);
+  return out;
+}
+
+Job results_job(const ResultsFile& results) {
+  Job job;
+  job.path = results.job_path;
+  job.name = results.job_name;
+  job.angles_in_degrees = results.angles_in_degrees;
+  job.render = results.render;
+  for (const ResultsCable& r : results.cables) {
+    CableSpec c;
+    c.name = r.name;
+    c.length_m = r.length_m;
+    c.elements = r.elements;
+    c.radius_m = r.radius_m;
+    c.model = r.model;
+    c.limits = r.limits;
+    for (const ResultsAttachment& a : r.attachments) {
+      AttachmentSpec spec;
+      spec.name = a.name;
+      spec.kind = a.kind;
+      spec.link = a.link;
+      spec.s_m = a.s_m;
+      if (a.clamp) spec.tangent_L = Eigen::Vector3d::UnitX();  // held; its direction is not kept
+      c.attachments.push_back(std::move(spec));
+    }
+    job.cables.push_back(std::move(c));
+  }
+  return job;
 }
 
 std::string steps_csv(const Job& job, const RunResult& result) {

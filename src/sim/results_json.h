@@ -13,7 +13,14 @@
 
 namespace wiresim {
 
-inline constexpr const char* kResultsSchema = "wiresim.results/1";
+// Version 2 added what the pictures need without the job: "render", "world", the cables' "model"
+// and "limits", and per step "bodies" and "links" (docs/results-format.md). Version 1 is still
+// read; rendering its results needs their job.
+inline constexpr const char* kResultsSchema = "wiresim.results/2";
+inline constexpr const char* kResultsSchemaV1 = "wiresim.results/1";
+
+// "stress", "bend_utilisation", "axial_strain", "contact_force", "twist" (render.field).
+[[nodiscard]] const char* colour_field_name(ColourField field);
 
 // "clamp", "pin", "swivel": the attachment's "type" in results.json.
 [[nodiscard]] const char* attachment_kind_name(AttachmentKind kind);
@@ -60,6 +67,9 @@ struct ResultsCable {
   int elements = 0;
   std::vector<double> node_s_m;  // elements + 1, 0 ... length, increasing
   std::vector<ResultsAttachment> attachments;
+  // Version 2 (version 1: the defaults, unknown).
+  CableModelKind model = CableModelKind::kTorsion;
+  LimitsSpec limits;  // SI; min_bend_radius_diameters is not kept
 };
 
 struct ResultsFile {
@@ -68,7 +78,9 @@ struct ResultsFile {
   std::filesystem::path job_path;  // as the run was given it
   bool angles_in_degrees = true;
   std::vector<ResultsCable> cables;
-  RunResult run;
+  RunResult run;  // run.world and the steps' poses: version 2 only
+  int version = 2;
+  RenderSpec render;  // version 2: the job's render settings as the run had them
 };
 
 // Larger files are refused before they are read: the parsed document takes several times the
@@ -85,6 +97,17 @@ inline constexpr int kMaxResultsGaussPoints = 12;
 // reactions per cable record and step), indices within range, step order and phases. Throws
 // ResultsError on the first problem found; never returns a partially valid result.
 [[nodiscard]] ResultsFile read_results(const std::filesystem::path& path);
+
+// The results of job's run as read_results() reads them back from results_json(job, run) and its
+// meshes (run.world recorded with sim/record_world.h): `wiresim run` draws its frames from this,
+// so they equal those `wiresim render` draws from the files. path is empty.
+[[nodiscard]] ResultsFile results_file(const Job& job, RunResult run);
+
+// The job as far as its results tell it, for what the renderer and the metrics read of a job:
+// name, angle unit, render settings and the cables (name, length, elements, radius, model,
+// attachments with their arc lengths, limits). No bodies, robot, trajectory or loads: cable
+// meshes come from the results' node_s, never from cable_node_s() of this job.
+[[nodiscard]] Job results_job(const ResultsFile& results);
 
 // One row per step: index, time, phase, iterations, cutbacks, then per cable the worst values of
 // the step (max stress, min bend radius, max axial strain, max contact line force, max clamp

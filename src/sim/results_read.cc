@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -14,6 +15,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "contact/stl_reader.h"
 #include "sim/results_json.h"
 
 namespace wiresim {
@@ -530,15 +532,230 @@ std::vector<EmbeddedAttachment> embedded(const Reader& r, const json& j, const L
   return out;
 }
 
+RecordedPose pose(const Reader& r, const json& j, const Loc& loc) {
+  r.array(j, loc, 7, "a unit quaternion w, x, y, z and a position x, y, z");
+  RecordedPose p;
+  for (size_t i = 0; i < 4; ++i) p.q_wxyz[static_cast<int>(i)] = r.number(j[i], loc[i]);
+  for (size_t i = 0; i < 3; ++i) p.p_W[static_cast<int>(i)] = r.number(j[4 + i], loc[4 + i]);
+  const double norm = p.q_wxyz.norm();
+  if (!(std::abs(norm - 1.0) <= 1e-9)) {
+    r.fail(loc, fmt::format("the quaternion's length is {}, not 1", norm));
+  }
+  return p;
+}
+
+std::optional<double> optional_number(const Reader& r, const json& j, const Loc& loc,
+                                      std::string_view key) {
+  const Field f = r.field(j, loc, key);
+  if (f.value.is_null()) return std::nullopt;
+  return r.number(f);
+}
+
+void cable_v2(const Reader& r, const json& j, const Loc& loc, ResultsCable& c) {
+  const Field model = r.field(j, loc, "model");
+  const std::string name = r.text(model);
+  if (name == "torsion") {
+    c.model = CableModelKind::kTorsion;
+  } else if (name == "torsion_free") {
+    c.model = CableModelKind::kTorsionFree;
+  } else {
+    r.fail(model.loc, "expected \"torsion\" or \"torsion_free\", found " + found(model.value));
+  }
+  const Field limits = r.field(j, loc, "limits");
+  r.object(limits.value, limits.loc);
+  LimitsSpec& l = c.limits;
+  const json& v = limits.value;
+  const Loc& at = limits.loc;
+  l.min_bend_radius_m = optional_number(r, v, at, "min_bend_radius");
+  l.max_stress_Pa = optional_number(r, v, at, "max_stress");
+  l.max_strain = optional_number(r, v, at, "max_strain");
+  l.max_contact_force_N_m = optional_number(r, v, at, "max_contact_force");
+  l.max_clamp_force_N = optional_number(r, v, at, "max_clamp_force");
+  l.max_tautness = optional_number(r, v, at, "max_tautness");
+  l.max_twist_rate_radpm = optional_number(r, v, at, "max_twist_rate");
+  l.max_torque_Nm = optional_number(r, v, at, "max_torque");
+  l.min_clearance_m = optional_number(r, v, at, "min_clearance");
+  l.max_body_force_N = optional_number(r, v, at, "max_body_force");
+}
+
+RenderSpec render_settings(const Reader& r, const json& j, const Loc& loc) {
+  r.object(j, loc);
+  RenderSpec s;
+  // The job format's bounds (job/parse_settings.cc): a frame buffer is sized from these.
+  s.width = r.integer(r.field(j, loc, "width"), 16, 8192);
+  s.height = r.integer(r.field(j, loc, "height"), 16, 8192);
+  s.every = r.integer(r.field(j, loc, "every"), 1, kIntMax);
+  s.supersample = r.integer(r.field(j, loc, "supersample"), 1, 4);
+  const Field field = r.field(j, loc, "field");
+  const std::string f = r.text(field);
+  bool known = false;
+  for (ColourField c :
+       {ColourField::kStress, ColourField::kBendUtilisation, ColourField::kAxialStrain,
+        ColourField::kContactForce, ColourField::kTwist}) {
+    if (f == colour_field_name(c)) {
+      s.field = c;
+      known = true;
+    }
+  }
+  if (!known)
+    r.fail(field.loc,
+           "expected a colour field (stress, bend_utilisation, axial_strain, "
+           "contact_force or twist), found " +
+               found(field.value));
+  s.show_frames = r.boolean(r.field(j, loc, "show_frames"));
+  s.vtk = r.boolean(r.field(j, loc, "vtk"));
+  const Field cameras = r.field(j, loc, "cameras");
+  r.array(cameras.value, cameras.loc);
+  for (size_t i = 0; i < cameras.value.size(); ++i) {
+    const json& c = cameras.value[i];
+    const Loc at = cameras.loc[i];
+    r.object(c, at);
+    CameraSpec camera;
+    camera.view = r.name(r.field(c, at, "view"));
+    camera.up_W = r.vec3(r.field(c, at, "up"));
+    camera.fov_deg =
+        r.number(r.field(c, at, "fov"), 0.1, 170.0, "an angle from 0.1 to 170 degrees");
+    if (r.optional(c, "eye")) camera.eye_W = r.vec3(r.field(c, at, "eye"));
+    if (r.optional(c, "target")) camera.target_W = r.vec3(r.field(c, at, "target"));
+    s.cameras.push_back(std::move(camera));
+  }
+  return s;
+}
+
+WorldShape world_shape(const Reader& r, const Field& f) {
+  const std::string name = r.text(f);
+  for (WorldShape shape : {WorldShape::kPlane, WorldShape::kSphere, WorldShape::kCylinder,
+                           WorldShape::kCapsule, WorldShape::kBox, WorldShape::kMesh}) {
+    if (name == world_shape_name(shape)) return shape;
+  }
+  r.fail(f.loc, "expected plane, sphere, cylinder, capsule, box or mesh, found " + found(f.value));
+}
+
+// A mesh file of the output directory: a plain relative path below it (never outside it).
+fs::path mesh_file(const Reader& r, const Field& f, const fs::path& dir) {
+  const std::string name = r.name(f);
+  const fs::path relative(name);
+  bool inside = relative.is_relative() && !relative.has_root_name();
+  for (const fs::path& part : relative) inside = inside && part != ".." && part != ".";
+  if (!inside) {
+    r.fail(f.loc, "expected a path inside the output directory (relative, without ..), found " +
+                      found(f.value));
+  }
+  return dir / relative;
+}
+
+WorldRecord world_record(const Reader& r, const json& j, const Loc& loc, const fs::path& dir) {
+  r.object(j, loc);
+  WorldRecord world;
+  const Field meshes = r.field(j, loc, "meshes");
+  r.array(meshes.value, meshes.loc);
+  for (size_t i = 0; i < meshes.value.size(); ++i) {
+    const json& m = meshes.value[i];
+    const Loc at = meshes.loc[i];
+    r.object(m, at);
+    WorldMesh mesh;
+    const Field file = r.field(m, at, "file");
+    mesh.file = r.name(file);
+    const fs::path path = mesh_file(r, file, dir);
+    const int vertices = r.count(r.field(m, at, "vertices"));
+    const int triangles = r.count(r.field(m, at, "triangles"));
+    try {
+      mesh.mesh = std::make_shared<const IndexedMesh>(read_stl(path));
+    } catch (const std::exception& e) {
+      r.fail(file.loc, std::string("the mesh cannot be read: ") + e.what());
+    }
+    if (mesh.mesh->vertices.size() != static_cast<size_t>(vertices) ||
+        mesh.mesh->triangles.size() != static_cast<size_t>(triangles)) {
+      r.fail(at,
+             fmt::format("{} holds {} vertices and {} triangles, the results say {} and {} (was "
+                         "it replaced after the run?)",
+                         path.string(), mesh.mesh->vertices.size(), mesh.mesh->triangles.size(),
+                         vertices, triangles));
+    }
+    world.meshes.push_back(std::move(mesh));
+  }
+  const Field links = r.field(j, loc, "links");
+  r.array(links.value, links.loc);
+  for (size_t i = 0; i < links.value.size(); ++i) {
+    world.link_names.push_back(r.name(Field{links.value[i], links.loc[i]}));
+  }
+  const Field bodies = r.field(j, loc, "bodies");
+  r.array(bodies.value, bodies.loc);
+  for (size_t i = 0; i < bodies.value.size(); ++i) {
+    const json& b = bodies.value[i];
+    const Loc at = bodies.loc[i];
+    r.object(b, at);
+    WorldBody body;
+    body.name = r.name(r.field(b, at, "name"));
+    body.shape = world_shape(r, r.field(b, at, "shape"));
+    switch (body.shape) {
+      case WorldShape::kSphere:
+        body.radius_m = r.positive(r.field(b, at, "radius"), "a radius");
+        break;
+      case WorldShape::kCylinder:
+      case WorldShape::kCapsule:
+        body.radius_m = r.positive(r.field(b, at, "radius"), "a radius");
+        body.length_m = r.non_negative(r.field(b, at, "length"), "a length");
+        break;
+      case WorldShape::kBox: {
+        const Field h = r.field(b, at, "half_extents");
+        body.half_extents_m = r.vec3(h);
+        if (!(body.half_extents_m.minCoeff() > 0.0)) r.fail(h.loc, "expected half extents > 0");
+        break;
+      }
+      case WorldShape::kMesh:
+        body.mesh = r.integer(r.field(b, at, "mesh"), 0,
+                              static_cast<std::int64_t>(world.meshes.size()) - 1);
+        break;
+      case WorldShape::kPlane:
+        break;
+    }
+    const Field colour = r.field(b, at, "colour");
+    r.array(colour.value, colour.loc, 3, "red, green, blue");
+    for (size_t c = 0; c < 3; ++c) {
+      body.colour[c] = static_cast<float>(
+          r.number(Field{colour.value[c], colour.loc[c]}, 0.0, 1.0, "a colour component 0 to 1"));
+    }
+    body.link = r.integer(r.field(b, at, "link"), kWorldLink,
+                          static_cast<std::int64_t>(world.link_names.size()) - 1);
+    if (r.optional(b, "moving")) {
+      const Field moving = r.field(b, at, "moving");
+      body.moving = r.integer(moving, world.moving_bodies, world.moving_bodies);
+      ++world.moving_bodies;
+    } else {
+      const Field p = r.field(b, at, "pose");
+      body.X_WB = pose(r, p.value, p.loc);
+    }
+    world.bodies.push_back(std::move(body));
+  }
+  return world;
+}
+
+void step_poses(const Reader& r, const json& j, const Loc& loc, const WorldRecord& world,
+                StepResult& s) {
+  const Field bodies = r.field(j, loc, "bodies");
+  r.array(bodies.value, bodies.loc, static_cast<size_t>(world.moving_bodies),
+          "one per moving body of \"world\"");
+  for (size_t i = 0; i < bodies.value.size(); ++i) {
+    s.body_poses.push_back(pose(r, bodies.value[i], bodies.loc[i]));
+  }
+  const Field links = r.field(j, loc, "links");
+  r.array(links.value, links.loc, world.link_names.size(), "one per link of \"world\"");
+  for (size_t i = 0; i < links.value.size(); ++i) {
+    s.link_poses.push_back(pose(r, links.value[i], links.loc[i]));
+  }
+}
+
 // Checks the schema name; a later version of the format is told apart from another file.
-void check_schema(const Reader& r, const Field& f) {
+int check_schema(const Reader& r, const Field& f) {
   const std::string schema = r.text(f);
-  if (schema == kResultsSchema) return;
+  if (schema == kResultsSchema) return 2;
+  if (schema == kResultsSchemaV1) return 1;
   const std::string_view family = "wiresim.results/";
   if (schema.starts_with(family)) {
     r.fail(f.loc, fmt::format("version {} of the results format is not supported: this wiresim "
-                              "reads {}",
-                              schema.substr(family.size()), kResultsSchema));
+                              "reads {} and {}",
+                              schema.substr(family.size()), kResultsSchemaV1, kResultsSchema));
   }
   r.fail(f.loc, fmt::format("expected \"{}\", found {}: not a wiresim results file", kResultsSchema,
                             found(f.value)));
@@ -648,7 +865,7 @@ ResultsFile read_results(const fs::path& path) {
   r.object(doc, root);
   ResultsFile out;
   out.path = path;
-  check_schema(r, r.field(doc, root, "schema"));
+  out.version = check_schema(r, r.field(doc, root, "schema"));
   const Field job = r.field(doc, root, "job");
   r.object(job.value, job.loc);
   out.job_name = r.text(r.field(job.value, job.loc, "name"));
@@ -667,12 +884,19 @@ ResultsFile read_results(const fs::path& path) {
   if (cables.value.empty()) r.fail(cables.loc, "expected at least one cable");
   for (size_t i = 0; i < cables.value.size(); ++i) {
     ResultsCable c = cable_record(r, cables.value[i], cables.loc[i]);
+    if (out.version >= 2) cable_v2(r, cables.value[i], cables.loc[i], c);
     for (const ResultsCable& other : out.cables) {
       if (other.name == c.name) {
         r.fail(cables.loc[i]["name"], fmt::format("\"{}\" names two cables", c.name));
       }
     }
     out.cables.push_back(std::move(c));
+  }
+  if (out.version >= 2) {
+    const Field render = r.field(doc, root, "render");
+    out.render = render_settings(r, render.value, render.loc);
+    const Field world = r.field(doc, root, "world");
+    out.run.world = world_record(r, world.value, world.loc, path.parent_path());
   }
   if (const json* e = r.optional(doc, "embedded_attachments")) {
     out.run.embedded_attachments = embedded(r, *e, root["embedded_attachments"], out.cables);
@@ -687,6 +911,7 @@ ResultsFile read_results(const fs::path& path) {
     const StepResult* previous = k > 0 ? &out.run.steps.back() : nullptr;
     StepResult s =
         step(r, steps.value[k], steps.loc[k], k, out.cables, previous, previous_motion_time_s);
+    if (out.version >= 2) step_poses(r, steps.value[k], steps.loc[k], out.run.world, s);
     if (s.phase == Phase::kMotion) {
       ++motion_steps;
       previous_motion_time_s = s.time_s;

@@ -9,6 +9,7 @@
 #include "job/job.h"
 #include "sim/attachment_clearance.h"
 #include "sim/step_result.h"
+#include "sim/world_record.h"
 
 namespace wiresim {
 
@@ -38,6 +39,9 @@ struct RunResult {
   std::vector<StepResult> steps;
   // Found before the solve: clamps that hold their cable inside a body at some motion step.
   std::vector<EmbeddedAttachment> embedded_attachments;
+  // What the pictures draw besides the cables (sim/record_world.h fills it after the solve;
+  // run_job leaves it empty).
+  WorldRecord world;
 };
 
 // Called after every converged step with the step and the number of steps planned in all.

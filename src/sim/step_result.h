@@ -6,11 +6,25 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace wiresim {
 
 enum class Phase { kInit, kWeight, kMotion };
 const char* phase_name(Phase phase);  // "init", "weight", "motion"
+
+// A rigid pose X_WB as results.json stores it: the unit quaternion (w, x, y, z) of R_WB and the
+// translation p_WoBo_W. Kept in this form, not as the matrix, so that a pose read back from the
+// file gives bit for bit the matrix the run drew with (sim/world_record.h).
+struct RecordedPose {
+  Eigen::Vector4d q_wxyz = Eigen::Vector4d(1.0, 0.0, 0.0, 0.0);
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+
+  // The isometry; the same bits for the same seven numbers.
+  [[nodiscard]] Eigen::Isometry3d isometry() const;
+  // X's rotation as a normalised quaternion with w >= 0, and its translation.
+  [[nodiscard]] static RecordedPose of(const Eigen::Isometry3d& X);
+};
 
 struct ReactionResult {
   std::string attachment;
@@ -91,6 +105,10 @@ struct StepResult {
   double phase_progress = 0.0;  // init: attachment path parameter, weight: load factor, motion: 1
   std::vector<double> joints;   // in the job's unit (deg or rad; m for prismatic)
   std::vector<CableStepResult> cables;
+  // The world at this step (sim/world_record.h; empty in results of before wiresim.results/2):
+  // X_WB of every body of RunResult::world that moves, in its order, and X_WL of every robot link.
+  std::vector<RecordedPose> body_poses;
+  std::vector<RecordedPose> link_poses;
   int iterations = 0;  // over all cables
   int cutbacks = 0;
   int augmentations = 0;

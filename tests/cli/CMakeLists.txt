@@ -5,6 +5,7 @@ wiresim_test(test_cli
     compare_command_test.cc
     bad_input_test.cc
     render_command_test.cc
+    render_without_job_test.cc
     run_command_test.cc
     sweep_command_test.cc
     verify_command_test.cc

@@ -1,5 +1,7 @@
-// `wiresim render DIR` on results files it did not write, or whose job was edited after the
-// run: each is refused with exit 2, a message naming the place, no crash and nothing written.
+// `wiresim render DIR` on results files it did not write, or (results of before
+// wiresim.results/2, which need their job) whose job was edited after the run: each is refused
+// with exit 2, a message naming the place, no crash and nothing written. And results of now,
+// which render on their own: the same frames after the job and its STL file are gone.
 // (CI runs these under ASan and UBSan, where a read past an array is a failure of its own.)
 #include <filesystem>
 #include <fstream>
@@ -47,6 +49,23 @@ class RenderCommand : public testing::Test {
     std::ofstream(out_ / "results.json", std::ios::binary) << text;
   }
   void write_results(const json& j) const { write_results(j.dump()); }
+  // j as a wiresim.results/1 file (no world, render settings, cable limits or poses): rendering
+  // it needs the job.
+  [[nodiscard]] static json as_version_1(json j) {
+    j["schema"] = "wiresim.results/1";
+    j.erase("render");
+    j.erase("world");
+    for (json& c : j["cables"]) {
+      c.erase("model");
+      c.erase("limits");
+    }
+    for (json& step : j["steps"]) {
+      step.erase("bodies");
+      step.erase("links");
+    }
+    return j;
+  }
+  void make_version_1() const { write_results(as_version_1(results())); }
 
   // Renders and expects exit 2 with `message` in the output, the output directory untouched.
   void expect_refused(const std::string& message) const {
@@ -93,7 +112,7 @@ TEST_F(RenderCommand, StepsWithoutNodes) {
 
 TEST_F(RenderCommand, MoreCablesThanTheJob) {
   // A consistent file with a third cable: only the job can tell it is not this run's.
-  json j = results();
+  json j = as_version_1(results());
   json spare = j["cables"][1];
   spare["name"] = "spare";
   j["cables"].push_back(spare);
@@ -103,7 +122,7 @@ TEST_F(RenderCommand, MoreCablesThanTheJob) {
 }
 
 TEST_F(RenderCommand, FewerCablesThanTheJob) {
-  json j = results();
+  json j = as_version_1(results());
   j["cables"].erase(1);
   for (json& step : j["steps"]) step["cables"].erase(1);
   write_results(j);
@@ -119,12 +138,14 @@ TEST_F(RenderCommand, MoreCablesInAStepThanInTheFile) {
 }
 
 TEST_F(RenderCommand, JobEditedAfterTheRunElements) {
+  make_version_1();
   std::ofstream(job_) << replaced(kTwoCableJob, "    elements: 10\n", "    elements: 14\n");
   expect_refused(at("cables[1].elements") + "10 elements of cable 'tether' in the results, 14 in " +
                  "the job: the job " + job_.string() + " no longer matches these results");
 }
 
 TEST_F(RenderCommand, JobEditedAfterTheRunACableAdded) {
+  make_version_1();
   const std::string job = kTwoCableJob;
   const size_t tether = job.find("  - name: tether");
   const std::string tether_text = job.substr(tether, job.find("solver:") - tether);
@@ -134,6 +155,7 @@ TEST_F(RenderCommand, JobEditedAfterTheRunACableAdded) {
 }
 
 TEST_F(RenderCommand, JobEditedAfterTheRunTrajectory) {
+  make_version_1();
   std::ofstream(job_) << replaced(kTwoCableJob, "joints: [45, 200]", "joints: [30, 200]");
   expect_refused(at("steps[9].joints[0]") + "joint 1 at t = 0.25 s is");
 }

@@ -60,7 +60,7 @@ TEST_F(RunCommand, SuccessWritesResultsAndCsv) {
   EXPECT_NE(r.out.find("solve wall time"), std::string::npos);
   std::ifstream in(out / "results.json");
   const nlohmann::json results = nlohmann::json::parse(in);
-  EXPECT_EQ(results["schema"], "wiresim.results/1");
+  EXPECT_EQ(results["schema"], "wiresim.results/2");
   EXPECT_EQ(results["summary"]["status"], "ok");
   EXPECT_EQ(results["cables"][0]["name"], "rope");
   EXPECT_EQ(results["steps"].back()["cables"][0]["nodes"].size(), 17u);

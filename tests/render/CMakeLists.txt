@@ -6,7 +6,14 @@ wiresim_test(test_render
     frames_test.cc
     png_writer_test.cc
     renderer_test.cc
-    robot_parts_test.cc
     tessellate_test.cc
     text_overlay_test.cc
+    vtk_export_test.cc
+    world_parts_test.cc
   DEPS wiresim_render wiresim_job)
+
+# The ParaView export read back by VTK itself: Debian's interpreter, since python3-vtk9 is a
+# Debian package (scripts/setup --tests installs it).
+add_test(NAME vtk_export_loads_in_vtk
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py $<TARGET_FILE:wiresim>
+          ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)

@@ -15,6 +15,7 @@
 
 #include "job/load_job.h"
 #include "render/video.h"
+#include "sim/results_json.h"
 #include "sim/run.h"
 #include "support/run_command.h"
 
@@ -59,7 +60,7 @@ TEST_F(Frames, EveryNthMotionStepAndTheLastOne) {
   const Job job = parse_job(kSwingJob, "swing.yaml");
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
-  const FramesSummary summary = render_frames(job, result, dir_);
+  const FramesSummary summary = render_frames(results_file(job, result), dir_);
   // 13 motion states (t0 and 12 steps): every 2nd gives 0, 2, ..., 12 = 7 frames.
   EXPECT_EQ(summary.frames, 7);
   std::vector<int> motion;
@@ -82,7 +83,7 @@ TEST_F(Frames, VideoPlaysTheMotionInRealTime) {
   const Job job = parse_job(kSwingJob, "swing.yaml");
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
-  const FramesSummary summary = render_frames(job, result, dir_);
+  const FramesSummary summary = render_frames(results_file(job, result), dir_);
   EXPECT_TRUE(summary.warnings.empty()) << summary.warnings.front();
   ASSERT_NE(std::find(summary.files.begin(), summary.files.end(), "iso.mp4"), summary.files.end());
   const test_support::CommandRun probe = test_support::run_command(
@@ -127,7 +128,8 @@ render: {width: 48, height: 32, supersample: 1}
                             "rod.yaml");
   const RunResult result = run_job(job);
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
-  const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(job, result);
+  const std::vector<std::pair<std::string, int>> keys =
+      contact_sheet_steps(results_file(job, result));
   std::vector<std::string> labels;
   for (const auto& [label, step] : keys) {
     labels.push_back(label);
@@ -136,12 +138,13 @@ render: {width: 48, height: 32, supersample: 1}
   }
   EXPECT_EQ(labels,
             (std::vector<std::string>{"first step", "last step", "max stress", "max clamp force"}));
-  EXPECT_EQ(render_frames(job, result, dir_).frames, 3);
+  EXPECT_EQ(render_frames(results_file(job, result), dir_).frames, 3);
   EXPECT_TRUE(fs::exists(dir_ / "contact_sheet.png"));
   // The swinging rope bends and has every tile but contact.
   const RunResult swing = run_job(parse_job(kSwingJob, "swing.yaml"));
   labels.clear();
-  for (const auto& [label, step] : contact_sheet_steps(parse_job(kSwingJob, "swing.yaml"), swing))
+  for (const auto& [label, step] :
+       contact_sheet_steps(results_file(parse_job(kSwingJob, "swing.yaml"), swing)))
     labels.push_back(label);
   EXPECT_EQ(labels, (std::vector<std::string>{"first step", "last step", "max stress",
                                               "min bend radius", "max clamp force"}));
@@ -154,15 +157,15 @@ TEST_F(Frames, ResultsOfAnotherMeshAreRefused) {
   ASSERT_TRUE(result.summary.ok) << result.summary.failure;
   RunResult fewer_nodes = result;
   fewer_nodes.steps.back().cables[0].nodes_W.pop_back();
-  EXPECT_THROW(render_frames(job, fewer_nodes, dir_), std::invalid_argument);
+  EXPECT_THROW(render_frames(results_file(job, fewer_nodes), dir_), std::invalid_argument);
   RunResult far_contact = result;
   far_contact.steps.back().cables[0].contact.push_back(ContactResult{});
   far_contact.steps.back().cables[0].contact.back().element = 6;
-  EXPECT_THROW(render_frames(job, far_contact, dir_), std::invalid_argument);
+  EXPECT_THROW(render_frames(results_file(job, far_contact), dir_), std::invalid_argument);
   RunResult two_cables = result;
   two_cables.steps.back().cables.push_back(two_cables.steps.back().cables[0]);
   try {
-    render_frames(job, two_cables, dir_);
+    render_frames(results_file(job, two_cables), dir_);
     ADD_FAILURE() << "rendered two cables of a one-cable job";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(

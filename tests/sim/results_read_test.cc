@@ -206,8 +206,8 @@ TEST_F(ReadResults, TheSchemaAndItsVersion) {
   expect_error([](json& j) { j.erase("schema"); }, "schema", "is missing");
   expect_error([](json& j) { j["schema"] = "wiresim.report/1"; }, "schema",
                "not a wiresim results file");
-  expect_error([](json& j) { j["schema"] = "wiresim.results/2"; }, "schema",
-               "version 2 of the results format is not supported");
+  expect_error([](json& j) { j["schema"] = "wiresim.results/3"; }, "schema",
+               "version 3 of the results format is not supported");
   expect_error([](json& j) { j["job"]["angle_unit"] = "grad"; }, "job.angle_unit",
                "expected \"deg\" or \"rad\", found \"grad\"");
   expect_error([](json& j) { j["job"].erase("path"); }, "job.path", "is missing");

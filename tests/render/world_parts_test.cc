@@ -1,8 +1,8 @@
-// A URDF robot in the pictures: its links' meshes drawn where the link frames put them. The
-// silhouette of the KR QUANTEC's link_2 mesh in one rendered frame: a point deep inside the mesh
-// (found with the contact code's signed distance) shows the link colour, a point half a metre
-// above it the background.
-#include "render/robot_parts.h"
+// A URDF robot in the pictures: its links' meshes, recorded with the results (sim/world_record.h),
+// drawn where the recorded link poses put them. The silhouette of the KR QUANTEC's link_2 mesh in
+// one rendered frame: a point deep inside the mesh (found with the contact code's signed distance)
+// shows the link colour, a point half a metre above it the background.
+#include "render/world_parts.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -14,29 +14,43 @@
 #include "job/load_job.h"
 #include "render/renderer.h"
 #include "sim/motion.h"
+#include "sim/record_world.h"
 
 namespace wiresim::render {
 namespace {
 
 const std::filesystem::path kSource = WIRESIM_SOURCE_DIR;
 
-TEST(RobotParts, EveryKukaLinkWithAMeshIsDrawnOnce) {
+// The job's world recorded for one step at the start of its motion.
+RunResult one_step(const Job& job) {
+  RunResult run;
+  run.steps.emplace_back();
+  run.steps.back().time_s = Motion(job).start_time();
+  record_world(job, run);
+  return run;
+}
+
+TEST(WorldParts, EveryKukaLinkWithAMeshIsDrawnOnce) {
   const Job job = load_job(kSource / "configs/kr120_r2700.yaml");
-  const std::vector<RobotPart> parts = robot_parts(job);
+  const RunResult run = one_step(job);
+  const std::vector<WorldPart> parts = world_parts(run.world);
   // base_link, link_1 ... link_6, balancer, piston: one visual mesh each; tool0 and base none.
+  // (The job's own bodies are the floor, a plane the ground grid stands in for, and the robot's
+  // collision meshes, drawn as its visual ones.)
   ASSERT_EQ(parts.size(), 9u);
   const Kinematics& k = *job.robot->kinematics;
-  for (const RobotPart& p : parts) {
-    EXPECT_EQ(p.body.kind, BodyKind::kMesh) << k.link_name(p.link);
-    EXPECT_GT(p.bounds_G.diagonal().norm(), 0.1) << k.link_name(p.link);
+  for (const WorldPart& p : parts) {
+    const WorldBody& body = run.world.bodies[p.body];
+    EXPECT_EQ(p.render.kind, BodyKind::kMesh) << k.link_name(body.link);
+    EXPECT_GT(p.bounds_B.diagonal().norm(), 0.1) << k.link_name(body.link);
     // The camera's bounds are the mesh's own: every vertex inside, each face of the box touched.
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
-    for (const Eigen::Vector3d& v : p.body.mesh->vertices_B) {
+    for (const Eigen::Vector3d& v : p.render.mesh->vertices_B) {
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
-    EXPECT_EQ(p.bounds_G.min(), lo) << k.link_name(p.link);
-    EXPECT_EQ(p.bounds_G.max(), hi) << k.link_name(p.link);
+    EXPECT_EQ(p.bounds_B.min(), lo) << k.link_name(body.link);
+    EXPECT_EQ(p.bounds_B.max(), hi) << k.link_name(body.link);
   }
 }
 
@@ -63,14 +77,16 @@ Eigen::Vector3d deepest_point(const std::filesystem::path& stl, double& depth_m)
   return best;
 }
 
-TEST(RobotParts, Link2SilhouetteInARenderedFrame) {
+TEST(WorldParts, Link2SilhouetteInARenderedFrame) {
   const Job job = load_job(kSource / "configs/kr120_r2700.yaml");
   const int link_2 = *job.robot->kinematics->find_link("link_2");
-  std::vector<RobotPart> parts = robot_parts(job);
+  const RunResult run = one_step(job);
+  std::vector<WorldPart> parts = world_parts(run.world);
   // Only link_2, so that no other link can stand in for it in the picture.
-  parts.erase(std::remove_if(parts.begin(), parts.end(),
-                             [&](const RobotPart& p) { return p.link != link_2; }),
-              parts.end());
+  parts.erase(
+      std::remove_if(parts.begin(), parts.end(),
+                     [&](const WorldPart& p) { return run.world.bodies[p.body].link != link_2; }),
+      parts.end());
   ASSERT_EQ(parts.size(), 1u);
   double depth_m = 0.0;
   const Eigen::Vector3d p_L =
@@ -88,7 +104,7 @@ TEST(RobotParts, Link2SilhouetteInARenderedFrame) {
   Scene scene;
   scene.ground.visible = false;
   scene.overlay.show_colour_bar = false;
-  place_robot_parts(parts, motion, scene.bodies);
+  place_world_parts(run.world, parts, run.steps.front(), scene.bodies);
   RenderOptions options;
   options.supersample = 1;
   Renderer renderer(160, 120, options);

@@ -1,0 +1,44 @@
+#include "cli/run_results.h"
+
+#include <exception>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "cli/exit_codes.h"
+#include "job/load_job.h"
+#include "sim/record_world.h"
+#include "sim/results_match.h"
+
+namespace wiresim {
+
+int read_run_results(const std::filesystem::path& dir, bool allow_outside, ResultsFile& results) {
+  try {
+    // Everything is checked before anything is drawn: the file and its meshes on their own; an
+    // old file also against the job it names (which may have been edited since the run).
+    results = read_results(dir / "results.json");
+    if (results.version >= 2) return kExitOk;
+    Job job;
+    try {
+      job = load_job(results.job_path, LoadOptions{allow_outside});
+    } catch (const JobError& e) {
+      fmt::print(stderr,
+                 "{}\nwiresim: {} is {}, which holds no body poses: rendering it needs its job {}, "
+                 "which cannot be read (run the job again to write results that render on their "
+                 "own)\n",
+                 e.what(), (dir / "results.json").string(), kResultsSchemaV1,
+                 results.job_path.string());
+      return kExitBadInput;
+    }
+    check_results_match_job(results, job);
+    RunResult run = std::move(results.run);
+    record_world(job, run);
+    results = results_file(job, std::move(run));
+  } catch (const std::exception& e) {  // ResultsError: the file, the place in it and why
+    fmt::print(stderr, "wiresim: error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace wiresim

@@ -1,0 +1,18 @@
+// The results of a finished run, for the commands that draw or export them (`render`, `export`).
+#pragma once
+
+#include <filesystem>
+
+#include "sim/results_json.h"
+
+namespace wiresim {
+
+// Reads dir/results.json and its meshes, checked completely. Results of before
+// wiresim.results/2 hold no world: their job is read (allow_outside as `run` takes it), checked
+// to still match and its world recorded. Returns kExitOk with results filled, or kExitBadInput
+// after printing to standard error why (the file and place, or that an old file's job cannot
+// be read).
+[[nodiscard]] int read_run_results(const std::filesystem::path& dir, bool allow_outside,
+                                   ResultsFile& results);
+
+}  // namespace wiresim
