@@ -25,6 +25,7 @@ const std::vector<CommandHelp>& commands() {
   static const std::vector<CommandHelp> all = {
       {"run", {0, 1, 2, 3, 4}}, {"validate", {0, 2}},  {"render", {0, 2, 4}},
       {"compare", {0, 1, 2}},   {"verify", {0, 1, 2}}, {"sweep", {0, 1, 2, 4}},
+      {"export", {0, 2, 4}},
   };
   return all;
 }
@@ -116,6 +117,7 @@ TEST(Help, ValidateAndVerifyExamplesRun) {
 TEST(Help, DocumentedBadInputCodes) {
   EXPECT_EQ(wiresim("validate /nonexistent/job.yaml").exit_code, 2);
   EXPECT_EQ(wiresim("render /nonexistent/run").exit_code, 2);
+  EXPECT_EQ(wiresim("export /nonexistent/run --vtk").exit_code, 2);
   EXPECT_EQ(wiresim("compare /nonexistent/a /nonexistent/b").exit_code, 2);
   EXPECT_EQ(wiresim("run").exit_code, 2);  // the job argument is required
 }

@@ -12,6 +12,7 @@ wiresim_test(test_sim
     free_end_test.cc
     results_torsion_test.cc
     step_finiteness_test.cc
+    world_record_test.cc
   DEPS
     wiresim_sim
     wiresim_job
