@@ -6,6 +6,7 @@ wiresim_test(test_render
     frames_test.cc
     png_writer_test.cc
     renderer_test.cc
+    results_only_test.cc
     tessellate_test.cc
     text_overlay_test.cc
     vtk_export_test.cc
