@@ -1,6 +1,7 @@
 // The product's speed against the thesis (6.2.3, example 2: 9.9 Newton iterations per motion
 // step and 83.3 s for the KR 120 job on a 2.2 GHz i7 of 2011): the whole solve of the default
-// job, and one rendered and PNG-encoded 1280x720 frame of it.
+// job, one rendered and PNG-encoded 1280x720 frame of it, and its results.json written (the world
+// recorded with it included).
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -9,6 +10,8 @@
 #include "render/camera.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
+#include "sim/record_world.h"
+#include "sim/results_json.h"
 #include "sim/run.h"
 
 namespace wiresim {
@@ -63,8 +66,24 @@ void BM_RenderAndEncodeFrame(benchmark::State& state) {
       benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Recording the world (poses per step, meshes read once) and serialising results.json: the cost
+// the run adds after the solve for results that render on their own.
+void BM_DefaultJobResultsJson(benchmark::State& state) {
+  const Job job = load_job(kDefaultJob);
+  RunResult result = run_job(job);
+  size_t bytes = 0;
+  for (auto _ : state) {
+    record_world(job, result);
+    const std::string text = results_json(job, result);
+    bytes = text.size();
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+
 BENCHMARK(BM_DefaultJobSolve)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_RenderAndEncodeFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DefaultJobResultsJson)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 }  // namespace
 }  // namespace wiresim
