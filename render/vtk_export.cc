@@ -1,6 +1,7 @@
 #include "render/vtk_export.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -34,14 +35,52 @@ void data_array(std::string& out, const char* type, const char* name, int compon
   out += "\n        </DataArray>\n";
 }
 
+// VTK's "binary" format: base64 of a UInt32 byte count and the values, little-endian.
+template <typename T>
+std::string base64_block(const std::vector<T>& values) {
+  static_assert(sizeof(T) == 4);
+  std::vector<unsigned char> raw;
+  raw.reserve(4 + 4 * values.size());
+  const auto put = [&raw](std::uint32_t x) {
+    for (int i = 0; i < 4; ++i) raw.push_back(static_cast<unsigned char>((x >> (8 * i)) & 0xffu));
+  };
+  put(static_cast<std::uint32_t>(4 * values.size()));
+  for (const T& v : values) put(std::bit_cast<std::uint32_t>(v));
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve(4 * ((raw.size() + 2) / 3));
+  for (size_t i = 0; i < raw.size(); i += 3) {
+    const size_t n = std::min<size_t>(3, raw.size() - i);
+    std::uint32_t group = std::uint32_t{raw[i]} << 16;
+    if (n > 1) group |= std::uint32_t{raw[i + 1]} << 8;
+    if (n > 2) group |= raw[i + 2];
+    out += kDigits[(group >> 18) & 63];
+    out += kDigits[(group >> 12) & 63];
+    out += n > 1 ? kDigits[(group >> 6) & 63] : '=';
+    out += n > 2 ? kDigits[group & 63] : '=';
+  }
+  return out;
+}
+
+// The bodies' arrays, large (meshes of thousands of triangles at every step), in binary.
+template <typename T>
+void binary_array(std::string& out, const char* type, const char* name, int components,
+                  const std::vector<T>& values) {
+  out += fmt::format("        <DataArray type=\"{}\" Name=\"{}\"", type, name);
+  if (components > 1) out += fmt::format(" NumberOfComponents=\"{}\"", components);
+  out += " format=\"binary\">\n          " + base64_block(values) + "\n        </DataArray>\n";
+}
+
 struct PolyData {
   size_t points = 0;
   std::vector<std::pair<std::string, std::vector<double>>> point_data;
   std::string cell_data_name;
   std::vector<std::int32_t> cell_data;
   std::vector<double> points_W;  // x, y, z per point (cables)
-  std::vector<float> points_f;   // or as floats (bodies)
+  std::vector<float> points_f;   // or as floats (binary: the bodies)
   const char* cells = "Lines";   // or "Polys"
+  bool binary = false;           // cell data, points and cells in VTK's base64 binary format
   std::vector<std::int32_t> connectivity;
   std::vector<std::int32_t> offsets;
 };
@@ -63,16 +102,23 @@ std::string document(const PolyData& p) {
     data_array(out, "Float64", name.c_str(), 1, values);
   }
   out += "      </PointData>\n      <CellData Scalars=\"" + p.cell_data_name + "\">\n";
-  data_array(out, "Int32", p.cell_data_name.c_str(), 1, p.cell_data);
+  const auto ints = [&](const char* name, const std::vector<std::int32_t>& values) {
+    if (p.binary) {
+      binary_array(out, "Int32", name, 1, values);
+    } else {
+      data_array(out, "Int32", name, 1, values);
+    }
+  };
+  ints(p.cell_data_name.c_str(), p.cell_data);
   out += "      </CellData>\n      <Points>\n";
-  if (p.points_f.empty()) {
-    data_array(out, "Float64", "Points", 3, p.points_W);
+  if (p.binary) {
+    binary_array(out, "Float32", "Points", 3, p.points_f);
   } else {
-    data_array(out, "Float32", "Points", 3, p.points_f);
+    data_array(out, "Float64", "Points", 3, p.points_W);
   }
   out += fmt::format("      </Points>\n      <{}>\n", p.cells);
-  data_array(out, "Int32", "connectivity", 1, p.connectivity);
-  data_array(out, "Int32", "offsets", 1, p.offsets);
+  ints("connectivity", p.connectivity);
+  ints("offsets", p.offsets);
   out += fmt::format("      </{}>\n    </Piece>\n  </PolyData>\n</VTKFile>\n", p.cells);
   return out;
 }
@@ -235,6 +281,7 @@ std::string bodies_vtp(const ResultsFile& results, const StepResult& step, bool 
   const WorldRecord& world = results.run.world;
   PolyData p;
   p.cells = "Polys";
+  p.binary = true;
   p.cell_data_name = "body";
   std::vector<Eigen::Vector3d> points_B;
   std::vector<std::int32_t> triangles;

@@ -30,9 +30,10 @@ namespace wiresim::render {
 [[nodiscard]] std::string cables_vtp(const ResultsFile& results, const StepResult& step);
 
 // The bodies of results.run.world as triangles in the world frame, a VTK XML PolyData document
-// (ASCII): those that move, at step's poses (moving = true), or those fixed to the world (moving
-// = false; step is then unused). Primitives are tessellated, meshes as stored; planes are left
-// out. Cell data: body (index into world.bodies).
+// (its arrays in VTK's base64 binary format, float points: meshes are large and stored as
+// floats anyway): those that move, at step's poses (moving = true), or those fixed to the world
+// (moving = false; step is then unused). Primitives are tessellated, meshes as stored; planes are
+// left out. Cell data: body (index into world.bodies).
 [[nodiscard]] std::string bodies_vtp(const ResultsFile& results, const StepResult& step,
                                      bool moving);
 

@@ -4,7 +4,9 @@
 // read a run's files.)
 #include "render/vtk_export.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -15,15 +17,54 @@
 namespace wiresim::render {
 namespace {
 
-// The numbers of the DataArray named `name` (the first one, in document order).
+// VTK's binary format: base64 of a UInt32 byte count, then the 4-byte values (little-endian).
+std::vector<std::uint32_t> decode_binary(const std::string& text) {
+  const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::vector<unsigned char> bytes;
+  std::uint32_t group = 0;
+  int bits = 0;
+  for (const char c : text) {
+    const size_t d = digits.find(c);
+    if (d == std::string::npos) continue;  // blanks and the '=' padding
+    group = (group << 6) | static_cast<std::uint32_t>(d);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      bytes.push_back(static_cast<unsigned char>((group >> bits) & 0xffu));
+    }
+  }
+  std::vector<std::uint32_t> words;
+  for (size_t i = 0; i + 3 < bytes.size(); i += 4) {
+    words.push_back(std::uint32_t{bytes[i]} | std::uint32_t{bytes[i + 1]} << 8 |
+                    std::uint32_t{bytes[i + 2]} << 16 | std::uint32_t{bytes[i + 3]} << 24);
+  }
+  EXPECT_FALSE(words.empty());
+  if (!words.empty()) {
+    EXPECT_EQ(words.front(), 4 * (words.size() - 1)) << "the byte count";
+  }
+  return words;
+}
+
+// The numbers of the DataArray named `name` (the first one, in document order), ASCII or binary.
 std::vector<double> data_array(const std::string& doc, const std::string& name) {
   const std::string open = "Name=\"" + name + "\"";
   const size_t at = doc.find(open);
   if (at == std::string::npos) return {};
+  const size_t tag = doc.rfind('<', at);
   const size_t begin = doc.find('>', at) + 1;
   const size_t end = doc.find("</DataArray>", begin);
-  std::istringstream in(doc.substr(begin, end - begin));
+  const std::string head = doc.substr(tag, begin - tag);
   std::vector<double> out;
+  if (head.find("format=\"binary\"") != std::string::npos) {
+    const bool floats = head.find("type=\"Float32\"") != std::string::npos;
+    const std::vector<std::uint32_t> words = decode_binary(doc.substr(begin, end - begin));
+    for (size_t i = 1; i < words.size(); ++i) {
+      out.push_back(floats ? static_cast<double>(std::bit_cast<float>(words[i]))
+                           : static_cast<double>(std::bit_cast<std::int32_t>(words[i])));
+    }
+    return out;
+  }
+  std::istringstream in(doc.substr(begin, end - begin));
   for (double x = 0.0; in >> x;) out.push_back(x);
   return out;
 }
@@ -152,6 +193,7 @@ TEST(VtkExport, BodiesArePosedPerStep) {
   for (int k = 1; k <= 3; ++k) {
     const std::string doc = bodies_vtp(r, r.run.steps[k], true);
     EXPECT_EQ(attribute(doc, "NumberOfPolys"), 12);
+    EXPECT_NE(doc.find("format=\"binary\""), std::string::npos);
     EXPECT_EQ(data_array(doc, "body"), std::vector<double>(12, 0.0));  // the box only
     const std::vector<double> p = data_array(doc, "Points");
     ASSERT_EQ(p.size() % 3, 0u);
