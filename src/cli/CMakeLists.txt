@@ -1,5 +1,6 @@
 add_executable(wiresim
   command_compare.cc
+  command_optimize.cc
   command_render.cc
   command_validate.cc
   command_run.cc

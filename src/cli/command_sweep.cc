@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -21,7 +22,11 @@
 #include "reports/sweep_documents.h"
 #include "sim/output_dir.h"
 #include "sim/output_error.h"
+#include "sim/job_json.h"
+#include "sweep/fanout.h"
+#include "sweep/merge.h"
 #include "sweep/process_pool.h"
+#include "sweep/sweep_input.h"
 #include "sweep/sweep_result.h"
 #include "sweep/variant_job.h"
 #include "sweep/vary.h"
@@ -81,10 +86,53 @@ int bad_input(const std::vector<std::string>& problems) {
   return kExitBadInput;
 }
 
+// The document files of a sweep and its summary on standard output: the same for a local
+// sweep and a merged one. Returns the exit code.
+int write_and_report(StagedDirectory& staged, const sweep::SweepResult& result,
+                     const fs::path& dir, const char* what) {
+  staged.write_file("sweep.json", reports::sweep_json(result).dump(
+                                      1, ' ', false, nlohmann::json::error_handler_t::replace) +
+                                      "\n");
+  staged.write_file("sweep.csv", reports::sweep_csv(result));
+  staged.write_file("junit.xml", reports::sweep_junit_xml(result));
+  staged.write_file("index.html", reports::sweep_index_html(result));
+  staged.commit();
+
+  fmt::print("{}: {} of {} ({})\n", result.job_name, what, result.job_file,
+             result.zip ? "values pairwise" : "grid");
+  for (const sweep::VariantResult& v : result.variants) {
+    fmt::print("  {}  {}  {}\n", v.id, values_text(result.varies, v), result_text(v));
+  }
+  const sweep::VerdictCounts counts = sweep::count_verdicts(result);
+  fmt::print("  variants           {}\n", sweep::describe(counts));
+  fmt::print("  wall time          {:.1f} s ({} at a time)\n", result.seconds, result.parallel);
+  fmt::print("  results            {} (open index.html)\n", dir.string());
+  if (counts.passed != static_cast<int>(result.variants.size())) {
+    fmt::print(stderr, "wiresim: not every variant passed (see {})\n",
+               (dir / "index.html").string());
+    return kExitLimitViolated;
+  }
+  return kExitOk;
+}
+
+StagingOptions sweep_staging(const fs::path& job_path) {
+  StagingOptions staging;
+  staging.protected_dirs.push_back(
+      {fs::absolute(job_path).parent_path(), "the folder of the job file"});
+  return staging;
+}
+
+int emit_sweep(const SweepOptions& options, const sweep::SweepInput& input,
+               const std::vector<sweep::Variant>& variants, const fs::path& dir);
+
 }  // namespace
 
 int run_sweep(const SweepOptions& options) {
   std::vector<std::string> problems;
+  if (options.job_path.empty()) {
+    problems.push_back("wiresim sweep: give the job file, e.g. wiresim sweep JOB.yaml --vary ...");
+    return bad_input(problems);
+  }
   if (options.vary.empty()) {
     problems.push_back(
         "wiresim sweep: give at least one --vary PATH=VALUES, e.g. --vary "
@@ -96,6 +144,12 @@ int run_sweep(const SweepOptions& options) {
                     "(0 or none: one per core)",
                     options.jobs));
   }
+  if (!options.emit.empty() && options.emit != "github" && options.emit != "gitlab" &&
+      options.emit != "slurm") {
+    problems.push_back(fmt::format("--emit {}: unknown; give github (a GitHub Actions matrix), "
+                                   "gitlab (a GitLab parallel:matrix) or slurm (a job array)",
+                                   options.emit));
+  }
   std::vector<sweep::VaryArgument> arguments;
   for (const std::string& text : options.vary) {
     try {
@@ -104,40 +158,12 @@ int run_sweep(const SweepOptions& options) {
       problems.push_back(e.what());
     }
   }
-  // The job itself, with every check `run` makes: a job that is bad for every variant is bad
-  // input, not a sweep of failures.
-  Job job;
-  try {
-    job = load_job(options.job_path, LoadOptions{options.allow_outside});
-  } catch (const JobError& e) {
-    problems.push_back(e.what());
-    return bad_input(problems);
-  }
-  if (!problems.empty()) return bad_input(problems);
-
-  sweep::BaseJob base;
-  base.path = options.job_path;
-  base.folder = fs::absolute(job.path).parent_path();
-  base.files = job.files;
-  try {
-    // load_job read and guarded this file (size, depth, aliases) a moment ago.
-    base.tree = YAML::Load(read_regular_file(options.job_path, std::size_t{64} << 20));
-  } catch (const std::exception& e) {
-    problems.push_back(
-        fmt::format("{}: cannot read the job file again: {}", options.job_path, e.what()));
-    return bad_input(problems);
-  }
-  std::vector<sweep::Vary> varies;
-  for (const sweep::VaryArgument& argument : arguments) {
-    try {
-      varies.push_back(sweep::check_vary(base.tree, argument, options.job_path));
-    } catch (const sweep::KeyPathError& e) {
-      problems.push_back(format_diagnostic(JobDiagnostic{e.where(), e.what()}));
-    } catch (const sweep::VaryError& e) {
-      problems.push_back(e.what());
-    }
-  }
-  if (!problems.empty()) return bad_input(problems);
+  const std::optional<sweep::SweepInput> input =
+      sweep::load_sweep_input(options.job_path, arguments, options.allow_outside, problems);
+  if (!input) return bad_input(problems);
+  const Job& job = input->job;
+  const sweep::BaseJob& base = input->base;
+  const std::vector<sweep::Vary>& varies = input->varies;
   std::vector<sweep::Variant> variants;
   try {
     variants = sweep::make_variants(varies, options.zip);
@@ -145,8 +171,10 @@ int run_sweep(const SweepOptions& options) {
     problems.push_back(e.what());
     return bad_input(problems);
   }
-  bool file_key_varied = false;
-  for (const sweep::Vary& v : varies) file_key_varied |= sweep::is_file_key(base, v.indexed_path);
+  const bool file_key_varied = input->file_key_varied;
+  const fs::path dir =
+      options.output_dir.empty() ? default_output(options.job_path) : fs::path(options.output_dir);
+  if (!options.emit.empty()) return emit_sweep(options, *input, variants, dir);
 
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -155,12 +183,7 @@ int run_sweep(const SweepOptions& options) {
                ec.message());
     return kExitOutputError;
   }
-  const fs::path dir =
-      options.output_dir.empty() ? default_output(options.job_path) : fs::path(options.output_dir);
-  StagingOptions staging;
-  staging.protected_dirs.push_back(
-      {fs::absolute(job.path).parent_path(), "the folder of the job file"});
-  StagedDirectory staged(dir, staging);
+  StagedDirectory staged(dir, sweep_staging(job.path));
   if (staged.restored_interrupted()) {
     fmt::print(stderr,
                "wiresim: note: {} is the previous output again (a sweep was killed while it "
@@ -192,15 +215,9 @@ int run_sweep(const SweepOptions& options) {
     bool run = true;
     if (file_key_varied) {
       // A varied file name must follow the job folder's rule like the job's own names.
-      try {
-        (void)parse_job(text, job.path, LoadOptions{options.allow_outside});
-      } catch (const JobError& e) {
-        // The lines and columns are the variant file's: name it.
-        std::string log;
-        for (JobDiagnostic d : e.diagnostics()) {
-          if (d.mark.file == job.path.string()) d.mark.file = v.job_file;
-          log += format_diagnostic(d) + "\n";
-        }
+      const std::string log =
+          sweep::check_variant(*input, text, v.job_file, options.allow_outside).diagnostics;
+      if (!log.empty()) {
         staged.write_file(v.run_dir + "/log.txt",
                           log +
                               "wiresim: the variant was rejected before its run (its file "
@@ -258,29 +275,190 @@ int run_sweep(const SweepOptions& options) {
     sweep::read_run(staged.path() / v.run_dir, v);
   }
 
-  staged.write_file("sweep.json", reports::sweep_json(result).dump(
-                                      1, ' ', false, nlohmann::json::error_handler_t::replace) +
-                                      "\n");
-  staged.write_file("sweep.csv", reports::sweep_csv(result));
-  staged.write_file("junit.xml", reports::sweep_junit_xml(result));
-  staged.write_file("index.html", reports::sweep_index_html(result));
+  return write_and_report(staged, result, dir, "sweep");
+}
+
+namespace {
+
+fs::path executable_path() {
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "wiresim";
+  return exe;
+}
+
+// `--emit`: the variants validated and written with the plan and the file of the CI system or
+// Slurm, nothing run. 0 every variant valid, 1 some invalid (left out of the jobs, in the plan),
+// 2 bad input.
+int emit_sweep(const SweepOptions& options, const sweep::SweepInput& input,
+               const std::vector<sweep::Variant>& variants, const fs::path& dir) {
+  sweep::SweepPlan plan;
+  plan.job_name = input.job.name;
+  plan.job_file = options.job_path;
+  plan.zip = options.zip;
+  plan.no_render = options.no_render;
+  plan.varies = input.varies;
+  // The variant files name the job's files relative to their own folder: the runners check out
+  // the project at a path of their own.
+  const fs::path final_dir = fs::weakly_canonical(fs::absolute(dir));
+  const fs::path variants_dir = final_dir / "variants";
+  std::vector<std::string> texts;
+  for (const sweep::Variant& variant : variants) {
+    sweep::PlanVariant pv;
+    pv.id = variant.id;
+    pv.values = variant.values;
+    const std::string file = "variants/" + variant.id + ".yaml";
+    // Checked as the sweep checks it (absolute file names, the job folder's rule), and its
+    // validated job's fingerprint, by which `sweep merge` knows its run.
+    const sweep::VariantCheck check = sweep::check_variant(
+        input, sweep::variant_yaml(input.base, input.varies, variant), file,
+        options.allow_outside);
+    if (check.job) {
+      pv.fingerprint = sweep::job_fingerprint(job_document(*check.job));
+    } else {
+      pv.valid = false;
+      pv.diagnostics = check.diagnostics;
+    }
+    texts.push_back(sweep::variant_yaml(input.base, input.varies, variant, variants_dir));
+    plan.variants.push_back(std::move(pv));
+  }
+  sweep::seal_plan(plan);
+  std::string emitted_name, emitted;
+  try {
+    if (options.emit == "github") {
+      emitted_name = "github-matrix.json";
+      emitted = sweep::github_matrix(plan);
+    } else if (options.emit == "gitlab") {
+      emitted_name = "gitlab-ci.yml";
+      emitted = sweep::gitlab_include(plan, dir.lexically_normal().generic_string());
+    } else {
+      emitted_name = "sweep.sbatch";
+      emitted = sweep::slurm_script(plan, final_dir, executable_path());
+    }
+  } catch (const sweep::PlanError& e) {
+    return bad_input({e.what()});
+  }
+
+  StagedDirectory staged(dir, sweep_staging(input.job.path));
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    staged.write_file("variants/" + variants[i].id + ".yaml", texts[i]);
+  }
+  staged.write_file("plan.json", sweep::plan_json(plan).dump(1) + "\n");
+  staged.write_file("run-variant.sh", sweep::run_variant_script(plan));
+  std::error_code ec;
+  fs::permissions(staged.path() / "run-variant.sh",
+                  fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add, ec);
+  staged.write_file(emitted_name, emitted);
+  fs::create_directories(staged.path() / "runs", ec);  // where the runs (and Slurm's logs) go
+  if (ec) throw OutputError(staged.path() / "runs", "create the folder", ec.message());
   staged.commit();
 
-  fmt::print("{}: sweep of {} ({})\n", job.name, options.job_path,
-             options.zip ? "values pairwise" : "grid");
-  for (const sweep::VariantResult& v : result.variants) {
-    fmt::print("  {}  {}  {}\n", v.id, values_text(varies, v), result_text(v));
+  const std::vector<std::string> ids = sweep::runnable_ids(plan);
+  const std::size_t invalid = plan.variants.size() - ids.size();
+  fmt::print("{}: sweep of {} ({}) emitted for {}, nothing run\n", plan.job_name, plan.job_file,
+             options.zip ? "values pairwise" : "grid", options.emit);
+  for (const sweep::PlanVariant& v : plan.variants) {
+    fmt::print("  {}  {}  {}\n", v.id, sweep::values_label(plan, v),
+               v.valid ? "valid" : "INVALID: " + v.diagnostics.substr(0, v.diagnostics.find('\n')));
   }
-  const sweep::VerdictCounts counts = sweep::count_verdicts(result);
-  fmt::print("  variants           {}\n", sweep::describe(counts));
-  fmt::print("  wall time          {:.1f} s ({} at a time)\n", result.seconds, result.parallel);
-  fmt::print("  results            {} (open index.html)\n", dir.string());
-  if (counts.passed != static_cast<int>(result.variants.size())) {
-    fmt::print(stderr, "wiresim: not every variant passed (see {})\n",
-               (dir / "index.html").string());
+  fmt::print("  variants           {} to run{}\n", ids.size(),
+             invalid > 0 ? fmt::format(", {} invalid (left out; merge shows them)", invalid) : "");
+  fmt::print("  {:<18} {}\n", options.emit == "github"   ? "matrix"
+                              : options.emit == "gitlab" ? "gitlab include"
+                                                         : "sbatch script",
+             (dir / emitted_name).string());
+  fmt::print("  run one            sh {} ID\n", (dir / "run-variant.sh").string());
+  fmt::print("  then               wiresim sweep merge {} RUN_DIRS...\n", dir.string());
+  if (invalid > 0) {
+    fmt::print(stderr, "wiresim: {} variant(s) are invalid (see {})\n", invalid,
+               (dir / "plan.json").string());
     return kExitLimitViolated;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int run_sweep_merge(const SweepMergeOptions& options) {
+  const auto reject = [](const std::vector<std::string>& problems) {
+    for (const std::string& p : problems) fmt::print(stderr, "{}\n", p);
+    fmt::print(stderr, "wiresim: the merge was rejected; nothing was written\n");
+    return kExitBadInput;
+  };
+  const fs::path dir(options.dir);
+  sweep::SweepPlan plan;
+  try {
+    plan = sweep::read_plan(dir / "plan.json");
+  } catch (const sweep::PlanError& e) {
+    return reject({e.what()});
+  }
+  std::vector<std::string> problems;
+  if (options.run_dirs.empty()) {
+    problems.push_back(fmt::format("wiresim sweep merge: give the run directories, e.g. {}/runs/v*",
+                                   dir.string()));
+  }
+  std::vector<fs::path> run_dirs(options.run_dirs.begin(), options.run_dirs.end());
+  const std::vector<sweep::MergedRun> runs = sweep::identify_runs(plan, dir, run_dirs, problems);
+  for (const sweep::PlanVariant& v : plan.variants) {
+    if (!fs::is_regular_file(dir / "variants" / (v.id + ".yaml"))) {
+      problems.push_back(fmt::format("{}: missing; {} is not complete as `wiresim sweep --emit` "
+                                     "wrote it",
+                                     (dir / "variants" / (v.id + ".yaml")).string(), dir.string()));
+    }
+  }
+  if (!problems.empty()) return reject(problems);
+
+  const fs::path out = options.output_dir.empty() ? dir : fs::path(options.output_dir);
+  StagedDirectory staged(out, StagingOptions{});
+  // The emitted files, then the runs under runs/<id>/ as a local sweep has them.
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name == "runs" || name == "sweep.json" || name == "sweep.csv" || name == "junit.xml" ||
+        name == "index.html" || name == kOutputMarkerName || e.is_symlink()) {
+      continue;
+    }
+    if (e.is_directory()) {
+      sweep::copy_tree(e.path(), staged.path() / name);
+    } else if (e.is_regular_file()) {
+      std::error_code ec;
+      fs::copy_file(e.path(), staged.path() / name, ec);
+      if (ec) throw OutputError(staged.path() / name, "copy", ec.message());
+    }
+  }
+  sweep::SweepResult result;
+  result.job_name = plan.job_name;
+  result.job_file = plan.job_file;
+  result.zip = plan.zip;
+  result.varies = plan.varies;
+  result.parallel = static_cast<int>(runs.size());
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < plan.variants.size(); ++i) {
+    const sweep::PlanVariant& pv = plan.variants[i];
+    sweep::VariantResult v;
+    v.id = pv.id;
+    v.values = pv.values;
+    v.job_file = "variants/" + pv.id + ".yaml";
+    v.run_dir = "runs/" + pv.id;
+    if (!pv.valid) {
+      staged.write_file(v.run_dir + "/log.txt",
+                        pv.diagnostics + "wiresim: the variant was rejected when the sweep was "
+                                         "emitted; it was not run\n");
+      v.process.started = true;
+      v.process.exit_code = kExitBadInput;
+    } else if (next < runs.size() && runs[next].variant == i) {
+      sweep::copy_tree(runs[next].dir, staged.path() / v.run_dir);
+      v.process = runs[next].process;
+      result.seconds += v.process.seconds;
+      ++next;
+    } else {
+      v.process.error = "not run: no run directory of it was given to `wiresim sweep merge`";
+    }
+    v.verdict = sweep::verdict_of(v.process);
+    sweep::read_run(staged.path() / v.run_dir, v);
+    result.variants.push_back(std::move(v));
+  }
+  return write_and_report(staged, result, out, "merged sweep");
 }
 
 }  // namespace wiresim

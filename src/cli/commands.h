@@ -60,9 +60,36 @@ struct SweepOptions {
   bool no_render = false;
   bool quiet = false;
   bool allow_outside = false;
+  std::string emit;  // "github", "gitlab", "slurm": write the jobs for elsewhere, run nothing
 };
 
 // `wiresim sweep` (cli/command_sweep.cc, docs/sweeps.md).
 int run_sweep(const SweepOptions& options);
+
+struct SweepMergeOptions {
+  std::string dir;                    // written by `wiresim sweep --emit`
+  std::vector<std::string> run_dirs;  // the runs gathered from the machines
+  std::string output_dir;             // empty: dir itself
+};
+
+// `wiresim sweep merge DIR RUN_DIRS…`: the documents of a local sweep from runs made elsewhere.
+int run_sweep_merge(const SweepMergeOptions& options);
+
+struct OptimizeOptions {
+  std::string job_path;
+  std::vector<std::string> vary;  // PATH=MIN:MAX
+  std::string objective;          // "worst_margin" or "length"
+  std::string subject_to = "all_limits";
+  std::string output_dir;         // empty: out/<job file stem>_optimize/
+  int jobs = 0;                   // runs at a time (the first points of a search)
+  double tolerance = 0.0;         // 0: 1 mm for a length, else (MAX - MIN) / 1000
+  int max_runs = 0;               // 0: the method's default
+  bool no_render = false;
+  bool quiet = false;
+  bool allow_outside = false;
+};
+
+// `wiresim optimize` (cli/command_optimize.cc, docs/sweeps.md).
+int run_optimize(const OptimizeOptions& options);
 
 }  // namespace wiresim

@@ -14,5 +14,7 @@ std::string render_help_footer();
 std::string compare_help_footer();
 std::string verify_help_footer();
 std::string sweep_help_footer();
+std::string sweep_merge_help_footer();
+std::string optimize_help_footer();
 
 }  // namespace wiresim

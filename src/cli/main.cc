@@ -87,15 +87,15 @@ int main(int argc, char** argv) {
   wiresim::SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "Run a job over a grid of values (--vary PATH=VALUES): table, heat map, junit");
-  sweep_cmd->add_option("job", sweep.job_path, "YAML job file")->required();
+  // Not required by CLI11: `wiresim sweep merge …` has neither (run_sweep names what is missing).
+  sweep_cmd->add_option("job", sweep.job_path, "YAML job file");
   sweep_cmd
       ->add_option("--vary", sweep.vary,
                    "PATH=VALUES: a key path as wiresim's messages write it "
                    "(cables[0].length, cables[0].attachments[name=forearm_clamp].s) and a list "
                    "(3800,4000,4200) or a range start:stop:count (3600:4400:9); repeat for a grid")
       ->expected(1)
-      ->take_all()
-      ->required();
+      ->take_all();
   sweep_cmd->add_flag("--zip", sweep.zip,
                       "Take the i-th value of every --vary together instead of the grid");
   sweep_cmd->add_option("-o,--output", sweep.output_dir,
@@ -105,7 +105,53 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--no-render", sweep.no_render, "Do not render the variants' frames");
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "No progress output, only the summary");
   sweep_cmd->add_flag("--allow-outside", sweep.allow_outside, kAllowOutside);
+  sweep_cmd->add_option("--emit", sweep.emit,
+                        "github|gitlab|slurm: write the validated variants, run-variant.sh and a "
+                        "GitHub Actions matrix, a GitLab parallel:matrix include or a Slurm job "
+                        "array into DIR; nothing is run here (then `wiresim sweep merge`)");
   sweep_cmd->footer(wiresim::sweep_help_footer());
+
+  wiresim::SweepMergeOptions merge;
+  CLI::App* merge_cmd = sweep_cmd->add_subcommand(
+      "merge", "Build a sweep's index from runs made elsewhere (after sweep --emit)");
+  merge_cmd->add_option("dir", merge.dir, "The folder `wiresim sweep --emit` wrote")->required();
+  merge_cmd->add_option("run_dirs", merge.run_dirs,
+                        "The variants' run directories, gathered from the machines (any names)");
+  merge_cmd->add_option("-o,--output", merge.output_dir,
+                        "Output directory (default DIR itself); replaced as a whole, only when "
+                        "wiresim wrote it");
+  merge_cmd->footer(wiresim::sweep_merge_help_footer());
+
+  wiresim::OptimizeOptions optimize;
+  CLI::App* optimize_cmd = app.add_subcommand(
+      "optimize", "Search values of a job (--vary PATH=MIN:MAX) for the best passing variant");
+  optimize_cmd->add_option("job", optimize.job_path, "YAML job file")->required();
+  optimize_cmd
+      ->add_option("--vary", optimize.vary,
+                   "PATH=MIN:MAX: a number of the job (key path as for sweep) and its range; "
+                   "1 to 4 of them")
+      ->expected(1)
+      ->take_all();
+  optimize_cmd->add_option(
+      "--objective", optimize.objective,
+      "worst_margin (the largest worst margin) or length (the smallest value of the first --vary "
+      "that passes)");
+  optimize_cmd->add_option("--subject-to", optimize.subject_to,
+                           "all_limits: a best variant passes every limit")
+      ->default_val("all_limits");
+  optimize_cmd->add_option("--tolerance", optimize.tolerance,
+                           "How close the search gets, in the job's units of the first --vary "
+                           "(default 1 mm for a length, else (MAX-MIN)/1000)");
+  optimize_cmd->add_option("--max-runs", optimize.max_runs,
+                           "The most runs (default 40; a bisection needs about log2(range/tol)+2)");
+  optimize_cmd->add_option("-o,--output", optimize.output_dir,
+                           "Output directory (default out/<job file stem>_optimize/)");
+  optimize_cmd->add_option("-j,--jobs", optimize.jobs,
+                           "Runs at a time where a search has several to make (default: cores)");
+  optimize_cmd->add_flag("--no-render", optimize.no_render, "Do not render the runs' frames");
+  optimize_cmd->add_flag("-q,--quiet", optimize.quiet, "No progress output, only the summary");
+  optimize_cmd->add_flag("--allow-outside", optimize.allow_outside, kAllowOutside);
+  optimize_cmd->footer(wiresim::optimize_help_footer());
   app.footer(wiresim::main_help_footer());
 
   try {
@@ -124,7 +170,9 @@ int main(int argc, char** argv) {
     if (validate_cmd->parsed()) return wiresim::run_validate(validate);
     if (render_cmd->parsed()) return wiresim::run_render(render);
     if (compare_cmd->parsed()) return wiresim::run_compare(compare);
+    if (merge_cmd->parsed()) return wiresim::run_sweep_merge(merge);
     if (sweep_cmd->parsed()) return wiresim::run_sweep(sweep);
+    if (optimize_cmd->parsed()) return wiresim::run_optimize(optimize);
   } catch (const wiresim::UnsafeOutput& e) {
     std::fprintf(stderr, "wiresim: error: %s\n", e.what());
     return wiresim::kExitBadInput;

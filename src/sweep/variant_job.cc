@@ -33,11 +33,15 @@ bool is_file_key(const BaseJob& base, const std::string& indexed_path) {
 }
 
 std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
-                         const Variant& variant) {
+                         const Variant& variant, const std::filesystem::path& relative_to) {
   const YAML::Node tree = YAML::Clone(base.tree);
   const std::string file = base.path.string();
+  const auto written = [&](const std::filesystem::path& absolute) {
+    return relative_to.empty() ? absolute.string()
+                               : absolute.lexically_relative(relative_to).string();
+  };
   for (const JobFileReference& f : base.files) {
-    set_scalar(node_at(tree, f.key_path, file), f.resolved.string());
+    set_scalar(node_at(tree, f.key_path, file), written(f.resolved));
   }
   std::string header =
       fmt::format("# wiresim sweep: variant {} of {}\n", variant.id, comment_text(file));
@@ -46,14 +50,17 @@ std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
     if (is_file_key(base, varies[i].indexed_path)) {
       std::filesystem::path p(value);
       if (p.is_relative()) p = base.folder / p;
-      value = p.lexically_normal().string();
+      value = written(p.lexically_normal());
     }
     set_scalar(node_at(tree, varies[i].indexed_path, file), value);
     header += fmt::format("#   {} = {} (job: {})\n", varies[i].indexed_path,
                           comment_text(variant.values[i]), comment_text(varies[i].job_value));
   }
-  if (!base.files.empty()) {
+  if (!base.files.empty() && relative_to.empty()) {
     header += fmt::format("# File names are absolute, resolved from the job's folder {}\n",
+                          comment_text(base.folder.string()));
+  } else if (!base.files.empty()) {
+    header += fmt::format("# File names are relative to this file's folder (the job's folder: {})\n",
                           comment_text(base.folder.string()));
   }
   YAML::Emitter out;

@@ -29,7 +29,11 @@ struct BaseJob {
 // varied file name: its absolute path from the job's folder), so the variant runs from any
 // folder. Begins with comment lines naming the variant, the job and the values. Throws
 // KeyPathError should a key no longer resolve (it cannot: the tree is the one checked).
+// With `relative_to` (an absolute folder: where the variant file will lie), the file names are
+// written relative to it instead, so that the variant runs wherever that folder and the job's
+// folder lie the same way to each other (a CI checkout at another path: `sweep --emit`).
 [[nodiscard]] std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
-                                       const Variant& variant);
+                                       const Variant& variant,
+                                       const std::filesystem::path& relative_to = {});
 
 }  // namespace wiresim::sweep

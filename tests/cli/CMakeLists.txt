@@ -7,9 +7,12 @@ wiresim_test(test_cli
     render_command_test.cc
     run_command_test.cc
     sweep_command_test.cc
+    sweep_fanout_test.cc
+    optimize_command_test.cc
     verify_command_test.cc
   DEPS
     nlohmann_json::nlohmann_json
+    yaml-cpp
 )
 add_dependencies(test_cli wiresim)
 target_compile_definitions(test_cli PRIVATE WIRESIM_EXE="$<TARGET_FILE:wiresim>")

@@ -25,6 +25,7 @@ const std::vector<CommandHelp>& commands() {
   static const std::vector<CommandHelp> all = {
       {"run", {0, 1, 2, 3, 4}}, {"validate", {0, 2}},  {"render", {0, 2, 4}},
       {"compare", {0, 1, 2}},   {"verify", {0, 1, 2}}, {"sweep", {0, 1, 2, 4}},
+      {"optimize", {0, 1, 2, 4}},
   };
   return all;
 }
@@ -99,6 +100,18 @@ TEST(Help, EachCommandListsItsExitCodesAndAnExample) {
     }
     expect_no_outside_reference(r.out, std::string(c.command) + " --help");
   }
+}
+
+// `sweep merge` is a command of `sweep`: its help like the others'.
+TEST(Help, SweepMergeListsItsExitCodesAndAnExample) {
+  const CommandRun r = wiresim("sweep merge --help");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  for (int code = 0; code <= 4; ++code) EXPECT_EQ(lists_exit_code(r.out, code), code != 3) << code;
+  const std::vector<std::string> lines = examples(r.out);
+  ASSERT_EQ(lines.size(), 1u) << r.out;
+  EXPECT_EQ(lines[0].rfind("wiresim sweep merge ", 0), 0u) << lines[0];
+  EXPECT_NE(wiresim("sweep --help").out.find("--emit"), std::string::npos);
+  EXPECT_NE(wiresim("--help").out.find("wiresim optimize"), std::string::npos);
 }
 
 // The examples that need no earlier run work as printed, from the root of the source tree.

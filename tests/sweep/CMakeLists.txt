@@ -1,7 +1,9 @@
 wiresim_test(test_sweep
   SOURCES
+    fanout_test.cc
     key_path_test.cc
     process_pool_test.cc
+    search_test.cc
     sweep_result_test.cc
     variant_job_test.cc
     vary_test.cc
