@@ -67,7 +67,10 @@ class Optimizer {
  public:
   Optimizer(const OptimizeOptions& options, const sweep::SweepInput& input,
             std::vector<Range> ranges, StagedDirectory& staged, fs::path exe)
-      : options_(options), input_(input), ranges_(std::move(ranges)), staged_(staged),
+      : options_(options),
+        input_(input),
+        ranges_(std::move(ranges)),
+        staged_(staged),
         exe_(std::move(exe)) {}
 
   // Runs the points not run before (a point is its values as written: the same text is the
@@ -95,9 +98,8 @@ class Optimizer {
       e.result.values = values;
       e.result.job_file = "variants/" + e.id + ".yaml";
       e.result.run_dir = "runs/" + e.id;
-      staged_.write_file(e.result.job_file,
-                         sweep::variant_yaml(input_.base, input_.varies,
-                                             sweep::Variant{e.id, values}));
+      staged_.write_file(e.result.job_file, sweep::variant_yaml(input_.base, input_.varies,
+                                                                sweep::Variant{e.id, values}));
       sweep::ProcessTask task;
       task.argv = {exe_.string(), "run", e.result.job_file, "-o", e.result.run_dir, "-q"};
       if (options_.no_render) task.argv.push_back("--no-render");
@@ -192,8 +194,8 @@ nlohmann::json evaluation_json(const sweep::SweepInput& input, const Evaluation&
           {"passed", e.passed},
           {"worst_margin", optional_json(e.result.worst_margin)},
           {"worst_check", e.result.worst_check},
-          {"objective", std::isfinite(e.objective) ? nlohmann::json(e.objective)
-                                                   : nlohmann::json(nullptr)},
+          {"objective",
+           std::isfinite(e.objective) ? nlohmann::json(e.objective) : nlohmann::json(nullptr)},
           {"seconds", e.result.process.seconds},
           {"message", e.passed ? "" : e.result.message}};
 }
@@ -210,10 +212,10 @@ std::string csv_field(const std::string& text) {
 int run_optimize(const OptimizeOptions& options) {
   std::vector<std::string> problems;
   if (options.vary.empty() || options.vary.size() > kMaxVariables) {
-    problems.push_back(fmt::format(
-        "wiresim optimize: give 1 to {} --vary PATH=MIN:MAX (got {}), e.g. --vary "
-        "cables[0].length=3800:4400",
-        kMaxVariables, options.vary.size()));
+    problems.push_back(
+        fmt::format("wiresim optimize: give 1 to {} --vary PATH=MIN:MAX (got {}), e.g. --vary "
+                    "cables[0].length=3800:4400",
+                    kMaxVariables, options.vary.size()));
   }
   if (options.objective != "worst_margin" && options.objective != "length") {
     problems.push_back(fmt::format(
@@ -222,14 +224,16 @@ int run_optimize(const OptimizeOptions& options) {
         options.objective));
   }
   if (options.subject_to != "all_limits") {
-    problems.push_back(fmt::format("--subject-to '{}': unknown; the one constraint is all_limits "
-                                   "(every limit of the job passes)",
-                                   options.subject_to));
+    problems.push_back(
+        fmt::format("--subject-to '{}': unknown; the one constraint is all_limits "
+                    "(every limit of the job passes)",
+                    options.subject_to));
   }
   if (!std::isfinite(options.tolerance) || options.tolerance < 0.0) {
-    problems.push_back(fmt::format("--tolerance {}: must be a finite number > 0 (0 or none: the "
-                                   "default)",
-                                   options.tolerance));
+    problems.push_back(
+        fmt::format("--tolerance {}: must be a finite number > 0 (0 or none: the "
+                    "default)",
+                    options.tolerance));
   }
   if (options.jobs < 0 || options.max_runs < 0) {
     problems.push_back("-j and --max-runs must be >= 1 (0 or none: the default)");
@@ -275,7 +279,8 @@ int run_optimize(const OptimizeOptions& options) {
     const SourceMark where{options.job_path, m.is_null() ? 0 : m.line + 1,
                            m.is_null() ? 0 : m.column + 1, v.indexed_path};
     const auto fail = [&](const std::string& why) {
-      problems.push_back(format_diagnostic(JobDiagnostic{where, fmt::format("--vary {}: {}", v.path, why)}));
+      problems.push_back(
+          format_diagnostic(JobDiagnostic{where, fmt::format("--vary {}: {}", v.path, why)}));
     };
     if (v.type != sweep::ScalarType::kNumber) {
       fail(fmt::format("optimize varies a number, but {} is {}", v.indexed_path,
@@ -299,9 +304,10 @@ int run_optimize(const OptimizeOptions& options) {
       r.tolerance = (r.max - r.min) / 1000.0;
     }
     if (r.tolerance >= r.max - r.min) {
-      fail(fmt::format("the tolerance {} is not smaller than the range {}:{}; give a wider range "
-                       "or --tolerance",
-                       number_text(r.tolerance), number_text(r.min), number_text(r.max)));
+      fail(
+          fmt::format("the tolerance {} is not smaller than the range {}:{}; give a wider range "
+                      "or --tolerance",
+                      number_text(r.tolerance), number_text(r.min), number_text(r.max)));
       continue;
     }
     ranges.push_back(r);
@@ -309,7 +315,7 @@ int run_optimize(const OptimizeOptions& options) {
   if (!problems.empty()) return bad_input(problems);
 
   const std::size_t n = ranges.size();
-  const char* method = n > 1 ? "nelder_mead"
+  const char* method = n > 1                           ? "nelder_mead"
                        : options.objective == "length" ? "bisection"
                                                        : "golden_section";
   const int max_runs = options.max_runs > 0 ? options.max_runs : (n > 1 ? 80 : 40);
@@ -320,18 +326,18 @@ int run_optimize(const OptimizeOptions& options) {
                ec.message());
     return kExitOutputError;
   }
-  const fs::path dir = options.output_dir.empty()
-                           ? fs::path("out") / (fs::path(options.job_path).stem().string() +
-                                                "_optimize")
-                           : fs::path(options.output_dir);
+  const fs::path dir =
+      options.output_dir.empty()
+          ? fs::path("out") / (fs::path(options.job_path).stem().string() + "_optimize")
+          : fs::path(options.output_dir);
   StagingOptions staging;
   staging.protected_dirs.push_back(
       {fs::absolute(input->job.path).parent_path(), "the folder of the job file"});
   StagedDirectory staged(dir, staging);
   Optimizer opt(options, *input, ranges, staged, exe);
   if (!options.quiet) {
-    fmt::print(stderr, "optimize: {} of {} by {}, at most {} runs, output {}\n",
-               options.objective, options.job_path, method, max_runs, dir.string());
+    fmt::print(stderr, "optimize: {} of {} by {}, at most {} runs, output {}\n", options.objective,
+               options.job_path, method, max_runs, dir.string());
   }
   const auto t0 = std::chrono::steady_clock::now();
   bool converged = false;
@@ -432,21 +438,21 @@ int run_optimize(const OptimizeOptions& options) {
                        csv_field(e.result.worst_check),
                        std::isfinite(e.objective) ? fmt::format("{:.17g}", e.objective) : "");
   }
-  nlohmann::json doc = {{"schema", "wiresim.optimize/1"},
-                        {"job", input->job.name},
-                        {"job_file", options.job_path},
-                        {"objective", options.objective},
-                        {"subject_to", options.subject_to},
-                        {"method", method},
-                        {"max_runs", max_runs},
-                        {"varied", varied},
-                        {"runs", history.size()},
-                        {"converged", converged},
-                        {"passed", passed},
-                        {"wall_seconds", seconds},
-                        {"best", best ? evaluation_json(*input, history[*best])
-                                      : nlohmann::json(nullptr)},
-                        {"history", runs}};
+  nlohmann::json doc = {
+      {"schema", "wiresim.optimize/1"},
+      {"job", input->job.name},
+      {"job_file", options.job_path},
+      {"objective", options.objective},
+      {"subject_to", options.subject_to},
+      {"method", method},
+      {"max_runs", max_runs},
+      {"varied", varied},
+      {"runs", history.size()},
+      {"converged", converged},
+      {"passed", passed},
+      {"wall_seconds", seconds},
+      {"best", best ? evaluation_json(*input, history[*best]) : nlohmann::json(nullptr)},
+      {"history", runs}};
   staged.write_file("optimize.json",
                     doc.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   staged.write_file("optimize.csv", csv);

@@ -20,9 +20,9 @@
 #include "contact/untrusted_file.h"
 #include "job/load_job.h"
 #include "reports/sweep_documents.h"
+#include "sim/job_json.h"
 #include "sim/output_dir.h"
 #include "sim/output_error.h"
-#include "sim/job_json.h"
 #include "sweep/fanout.h"
 #include "sweep/merge.h"
 #include "sweep/process_pool.h"
@@ -88,8 +88,8 @@ int bad_input(const std::vector<std::string>& problems) {
 
 // The document files of a sweep and its summary on standard output: the same for a local
 // sweep and a merged one. Returns the exit code.
-int write_and_report(StagedDirectory& staged, const sweep::SweepResult& result,
-                     const fs::path& dir, const char* what) {
+int write_and_report(StagedDirectory& staged, const sweep::SweepResult& result, const fs::path& dir,
+                     const char* what) {
   staged.write_file("sweep.json", reports::sweep_json(result).dump(
                                       1, ' ', false, nlohmann::json::error_handler_t::replace) +
                                       "\n");
@@ -146,9 +146,10 @@ int run_sweep(const SweepOptions& options) {
   }
   if (!options.emit.empty() && options.emit != "github" && options.emit != "gitlab" &&
       options.emit != "slurm") {
-    problems.push_back(fmt::format("--emit {}: unknown; give github (a GitHub Actions matrix), "
-                                   "gitlab (a GitLab parallel:matrix) or slurm (a job array)",
-                                   options.emit));
+    problems.push_back(
+        fmt::format("--emit {}: unknown; give github (a GitHub Actions matrix), "
+                    "gitlab (a GitLab parallel:matrix) or slurm (a job array)",
+                    options.emit));
   }
   std::vector<sweep::VaryArgument> arguments;
   for (const std::string& text : options.vary) {
@@ -311,8 +312,7 @@ int emit_sweep(const SweepOptions& options, const sweep::SweepInput& input,
     // Checked as the sweep checks it (absolute file names, the job folder's rule), and its
     // validated job's fingerprint, by which `sweep merge` knows its run.
     const sweep::VariantCheck check = sweep::check_variant(
-        input, sweep::variant_yaml(input.base, input.varies, variant), file,
-        options.allow_outside);
+        input, sweep::variant_yaml(input.base, input.varies, variant), file, options.allow_outside);
     if (check.job) {
       pv.fingerprint = sweep::job_fingerprint(job_document(*check.job));
     } else {
@@ -364,9 +364,10 @@ int emit_sweep(const SweepOptions& options, const sweep::SweepInput& input,
   }
   fmt::print("  variants           {} to run{}\n", ids.size(),
              invalid > 0 ? fmt::format(", {} invalid (left out; merge shows them)", invalid) : "");
-  fmt::print("  {:<18} {}\n", options.emit == "github"   ? "matrix"
-                              : options.emit == "gitlab" ? "gitlab include"
-                                                         : "sbatch script",
+  fmt::print("  {:<18} {}\n",
+             options.emit == "github"   ? "matrix"
+             : options.emit == "gitlab" ? "gitlab include"
+                                        : "sbatch script",
              (dir / emitted_name).string());
   fmt::print("  run one            sh {} ID\n", (dir / "run-variant.sh").string());
   fmt::print("  then               wiresim sweep merge {} RUN_DIRS...\n", dir.string());
@@ -402,9 +403,10 @@ int run_sweep_merge(const SweepMergeOptions& options) {
   const std::vector<sweep::MergedRun> runs = sweep::identify_runs(plan, dir, run_dirs, problems);
   for (const sweep::PlanVariant& v : plan.variants) {
     if (!fs::is_regular_file(dir / "variants" / (v.id + ".yaml"))) {
-      problems.push_back(fmt::format("{}: missing; {} is not complete as `wiresim sweep --emit` "
-                                     "wrote it",
-                                     (dir / "variants" / (v.id + ".yaml")).string(), dir.string()));
+      problems.push_back(
+          fmt::format("{}: missing; {} is not complete as `wiresim sweep --emit` "
+                      "wrote it",
+                      (dir / "variants" / (v.id + ".yaml")).string(), dir.string()));
     }
   }
   if (!problems.empty()) return reject(problems);
@@ -442,8 +444,9 @@ int run_sweep_merge(const SweepMergeOptions& options) {
     v.run_dir = "runs/" + pv.id;
     if (!pv.valid) {
       staged.write_file(v.run_dir + "/log.txt",
-                        pv.diagnostics + "wiresim: the variant was rejected when the sweep was "
-                                         "emitted; it was not run\n");
+                        pv.diagnostics +
+                            "wiresim: the variant was rejected when the sweep was "
+                            "emitted; it was not run\n");
       v.process.started = true;
       v.process.exit_code = kExitBadInput;
     } else if (next < runs.size() && runs[next].variant == i) {

@@ -80,10 +80,10 @@ struct OptimizeOptions {
   std::vector<std::string> vary;  // PATH=MIN:MAX
   std::string objective;          // "worst_margin" or "length"
   std::string subject_to = "all_limits";
-  std::string output_dir;         // empty: out/<job file stem>_optimize/
-  int jobs = 0;                   // runs at a time (the first points of a search)
-  double tolerance = 0.0;         // 0: 1 mm for a length, else (MAX - MIN) / 1000
-  int max_runs = 0;               // 0: the method's default
+  std::string output_dir;  // empty: out/<job file stem>_optimize/
+  int jobs = 0;            // runs at a time (the first points of a search)
+  double tolerance = 0.0;  // 0: 1 mm for a length, else (MAX - MIN) / 1000
+  int max_runs = 0;        // 0: the method's default
   bool no_render = false;
   bool quiet = false;
   bool allow_outside = false;

@@ -113,7 +113,8 @@ std::string sweep_merge_help_footer() {
   return "Each RUN_DIR is identified by its variant.json (written by run-variant.sh) or, for a\n"
          "plain `wiresim run` of a variant file, by its job.json; a folder that matches no\n"
          "variant, or a second run of one, is an error. The runs are copied into DIR/runs/<id>/\n"
-         "and DIR gets index.html, sweep.json, sweep.csv and junit.xml as a local sweep has them.\n\n"
+         "and DIR gets index.html, sweep.json, sweep.csv and junit.xml as a local sweep has "
+         "them.\n\n"
          "Exit codes:\n" +
          code(kExitOk, "every variant ran and passed every limit") +
          code(kExitLimitViolated,

@@ -136,8 +136,9 @@ int main(int argc, char** argv) {
       "--objective", optimize.objective,
       "worst_margin (the largest worst margin) or length (the smallest value of the first --vary "
       "that passes)");
-  optimize_cmd->add_option("--subject-to", optimize.subject_to,
-                           "all_limits: a best variant passes every limit")
+  optimize_cmd
+      ->add_option("--subject-to", optimize.subject_to,
+                   "all_limits: a best variant passes every limit")
       ->default_val("all_limits");
   optimize_cmd->add_option("--tolerance", optimize.tolerance,
                            "How close the search gets, in the job's units of the first --vary "

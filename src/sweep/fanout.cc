@@ -64,8 +64,8 @@ nlohmann::json plan_body(const SweepPlan& plan) {
                         {"diagnostics", v.diagnostics},
                         {"fingerprint", v.fingerprint}});
   }
-  return {{"schema", kPlanSchema},   {"job", plan.job_name},
-          {"job_file", plan.job_file}, {"mode", plan.zip ? "zip" : "grid"},
+  return {{"schema", kPlanSchema},       {"job", plan.job_name},
+          {"job_file", plan.job_file},   {"mode", plan.zip ? "zip" : "grid"},
           {"no_render", plan.no_render}, {"varied", varied},
           {"variants", variants}};
 }
@@ -88,7 +88,9 @@ std::string job_fingerprint(const nlohmann::json& document) {
   return fnv1a64(normalised_job_document(document).dump());
 }
 
-void seal_plan(SweepPlan& plan) { plan.id = fnv1a64(plan_body(plan).dump()); }
+void seal_plan(SweepPlan& plan) {
+  plan.id = fnv1a64(plan_body(plan).dump());
+}
 
 nlohmann::json plan_json(const SweepPlan& plan) {
   nlohmann::json j = plan_body(plan);
@@ -147,9 +149,10 @@ SweepPlan read_plan(const fs::path& plan_file) {
   const std::string written = plan.id;
   seal_plan(plan);
   if (plan.id != written) {
-    throw PlanError(fmt::format("{}: the plan was changed after `wiresim sweep --emit` wrote it "
-                                "(its id {} does not match its contents, {})",
-                                plan_file.string(), written, plan.id));
+    throw PlanError(
+        fmt::format("{}: the plan was changed after `wiresim sweep --emit` wrote it "
+                    "(its id {} does not match its contents, {})",
+                    plan_file.string(), written, plan.id));
   }
   return plan;
 }
@@ -174,7 +177,8 @@ std::string shell_quote(const std::string& word) {
   bool safe = !word.empty();
   for (const char c : word) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '/' || c == '.' || c == '_' || c == '-' || c == '+' || c == ':' || c == '=';
+                    c == '/' || c == '.' || c == '_' || c == '-' || c == '+' || c == ':' ||
+                    c == '=';
     safe = safe && ok;
   }
   if (safe) return word;

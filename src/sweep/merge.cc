@@ -42,7 +42,8 @@ bool same_value(const nlohmann::json& in_run, const Vary& vary, const std::strin
     const std::optional<double> x = parse_number(value);
     return x && *x == in_run.get<double>();
   }
-  if (in_run.is_boolean()) return is_bool_word(value) && (value[0] == 't' || value[0] == 'T') == in_run.get<bool>();
+  if (in_run.is_boolean())
+    return is_bool_word(value) && (value[0] == 't' || value[0] == 'T') == in_run.get<bool>();
   (void)vary;
   return in_run.is_string() && in_run.get<std::string>() == value;
 }
@@ -55,9 +56,10 @@ ProcessOutcome outcome_from_report(const fs::path& dir) {
   std::string error;
   const std::optional<nlohmann::json> report = read_json(dir / "report.json", error);
   if (!report || !report->is_object()) {
-    p.error = error.empty() ? fmt::format("{} has no report.json and no variant.json: how its run "
-                                          "ended is unknown",
-                                          dir.string())
+    p.error = error.empty() ? fmt::format(
+                                  "{} has no report.json and no variant.json: how its run "
+                                  "ended is unknown",
+                                  dir.string())
                             : error;
     return p;
   }
@@ -192,9 +194,10 @@ std::vector<MergedRun> identify_runs(const SweepPlan& plan, const fs::path& plan
   for (const fs::path& dir : run_dirs) {
     const std::string name = dir.string();
     if (!fs::is_directory(dir)) {
-      problems.push_back(fmt::format("{}: not a folder (give the run directories, e.g. "
-                                     "DIR/runs/v*)",
-                                     name));
+      problems.push_back(
+          fmt::format("{}: not a folder (give the run directories, e.g. "
+                      "DIR/runs/v*)",
+                      name));
       continue;
     }
     std::string error;
@@ -232,9 +235,10 @@ std::vector<MergedRun> identify_runs(const SweepPlan& plan, const fs::path& plan
       }
       const auto it = by_id.find(id);
       if (it == by_id.end()) {
-        problems.push_back(fmt::format("{}: its variant.json names variant '{}', which this sweep "
-                                       "does not have",
-                                       name, id));
+        problems.push_back(
+            fmt::format("{}: its variant.json names variant '{}', which this sweep "
+                        "does not have",
+                        name, id));
         continue;
       }
       if (job && fingerprint != plan.variants[it->second].fingerprint) {
@@ -290,18 +294,19 @@ std::vector<MergedRun> identify_runs(const SweepPlan& plan, const fs::path& plan
               "variant's (it differs at {}): a run of another job or of another version of it",
               same.front(), where);
         }
-        problems.push_back(fmt::format(
-            "{}: its job.json matches no variant of this sweep: it has {}{}", name,
-            has.empty() ? "no varied key" : has, why));
+        problems.push_back(
+            fmt::format("{}: its job.json matches no variant of this sweep: it has {}{}", name,
+                        has.empty() ? "no varied key" : has, why));
         continue;
       }
       run.process = outcome_from_report(dir);
     }
     const auto [at, fresh] = taken.emplace(*found, dir);
     if (!fresh) {
-      problems.push_back(fmt::format("{} and {} are both runs of variant {}; give each variant "
-                                     "once",
-                                     at->second.string(), name, plan.variants[*found].id));
+      problems.push_back(
+          fmt::format("{} and {} are both runs of variant {}; give each variant "
+                      "once",
+                      at->second.string(), name, plan.variants[*found].id));
       continue;
     }
     run.variant = *found;

@@ -41,7 +41,7 @@ void copy_tree(const std::filesystem::path& from, const std::filesystem::path& t
 
 // The key paths (keys in sorted order) at which two documents differ, at most `limit` of them;
 // empty when equal.
-[[nodiscard]] std::vector<std::string> differences(const nlohmann::json& a,
-                                                   const nlohmann::json& b, std::size_t limit);
+[[nodiscard]] std::vector<std::string> differences(const nlohmann::json& a, const nlohmann::json& b,
+                                                   std::size_t limit);
 
 }  // namespace wiresim::sweep

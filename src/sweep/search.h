@@ -16,9 +16,9 @@ using BatchFunction = std::function<std::vector<double>(const std::vector<Point>
 using BatchTest = std::function<std::vector<bool>(const std::vector<double>&)>;
 
 struct BisectionResult {
-  bool found = false;     // some value passed
-  double best = 0.0;      // the smallest value seen to pass
-  double below = 0.0;     // the largest value seen to fail below best (== lo end when none)
+  bool found = false;  // some value passed
+  double best = 0.0;   // the smallest value seen to pass
+  double below = 0.0;  // the largest value seen to fail below best (== lo end when none)
   int evaluations = 0;
   bool converged = false;  // best - below <= tolerance (or lo itself passed)
 };

@@ -18,7 +18,8 @@ struct SweepInput {
   Job job;
   BaseJob base;
   std::vector<Vary> varies;
-  bool file_key_varied = false;  // a --vary sets a file name (each variant is checked before it runs)
+  bool file_key_varied =
+      false;  // a --vary sets a file name (each variant is checked before it runs)
 };
 
 // Loads job_path (allow_outside as for `run`) and checks each argument with check_vary. Appends

@@ -60,8 +60,9 @@ std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
     header += fmt::format("# File names are absolute, resolved from the job's folder {}\n",
                           comment_text(base.folder.string()));
   } else if (!base.files.empty()) {
-    header += fmt::format("# File names are relative to this file's folder (the job's folder: {})\n",
-                          comment_text(base.folder.string()));
+    header +=
+        fmt::format("# File names are relative to this file's folder (the job's folder: {})\n",
+                    comment_text(base.folder.string()));
   }
   YAML::Emitter out;
   out << tree;

@@ -23,8 +23,8 @@ struct CommandHelp {
 
 const std::vector<CommandHelp>& commands() {
   static const std::vector<CommandHelp> all = {
-      {"run", {0, 1, 2, 3, 4}}, {"validate", {0, 2}},  {"render", {0, 2, 4}},
-      {"compare", {0, 1, 2}},   {"verify", {0, 1, 2}}, {"sweep", {0, 1, 2, 4}},
+      {"run", {0, 1, 2, 3, 4}},   {"validate", {0, 2}},  {"render", {0, 2, 4}},
+      {"compare", {0, 1, 2}},     {"verify", {0, 1, 2}}, {"sweep", {0, 1, 2, 4}},
       {"optimize", {0, 1, 2, 4}},
   };
   return all;

@@ -95,18 +95,18 @@ TEST_F(OptimizeCommand, FindsTheShortestPassingLengthToAMillimetreInFifteenRuns)
   // Brute force: 15 lengths 20 mm apart, then every millimetre of the interval where the
   // verdict changes.
   const fs::path coarse = dir_ / "coarse";
-  const CommandRun c = wiresim("sweep " + job_.string() +
-                               " --vary 'cables[0].length=1.02:1.3:15' --no-render -q -j 2 -o " +
-                               coarse.string());
+  const CommandRun c =
+      wiresim("sweep " + job_.string() +
+              " --vary 'cables[0].length=1.02:1.3:15' --no-render -q -j 2 -o " + coarse.string());
   ASSERT_EQ(c.exit_code, 1) << c.out;  // the short ones fail
   const std::optional<double> coarse_best = shortest_passing(read_json(coarse / "sweep.json"));
   ASSERT_TRUE(coarse_best);
   ASSERT_GT(*coarse_best, 1.02);
   const fs::path fine = dir_ / "fine";
-  const CommandRun f = wiresim(
-      "sweep " + job_.string() + " --vary 'cables[0].length=" +
-      std::to_string(*coarse_best - 0.02) + ":" + std::to_string(*coarse_best) +
-      ":21' --no-render -q -j 2 -o " + fine.string());
+  const CommandRun f =
+      wiresim("sweep " + job_.string() +
+              " --vary 'cables[0].length=" + std::to_string(*coarse_best - 0.02) + ":" +
+              std::to_string(*coarse_best) + ":21' --no-render -q -j 2 -o " + fine.string());
   ASSERT_EQ(f.exit_code, 1) << f.out;
   const std::optional<double> fine_best = shortest_passing(read_json(fine / "sweep.json"));
   ASSERT_TRUE(fine_best);
@@ -176,8 +176,8 @@ TEST_F(OptimizeCommand, BadInputExitsTwoNamesThePathAndRunsNothing) {
   };
   for (const BadOptimize& c : cases) {
     const fs::path out = dir_ / "bad";
-    const CommandRun r = wiresim("optimize " + job_.string() + " " + c.args + " -q -o " +
-                                 out.string());
+    const CommandRun r =
+        wiresim("optimize " + job_.string() + " " + c.args + " -q -o " + out.string());
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.out;
     EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << "\n" << r.out;
     EXPECT_NE(r.out.find("nothing was run or written"), std::string::npos) << r.out;

@@ -170,9 +170,9 @@ TEST_F(SweepFanout, SlurmArrayRunsEveryVariantAndTheMergeEqualsTheLocalSweep) {
   ASSERT_EQ(ids.size(), static_cast<size_t>(last + 1));
   // Every task, as Slurm runs it, then its output copied to a folder of its own.
   for (int k = 0; k <= last; ++k) {
-    const CommandRun task = run_command("SLURM_ARRAY_TASK_ID=" + std::to_string(k) +
-                                        " WIRESIM=" + WIRESIM_EXE + " bash " + script.string() +
-                                        " 2>&1");
+    const CommandRun task =
+        run_command("SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " WIRESIM=" + WIRESIM_EXE +
+                    " bash " + script.string() + " 2>&1");
     EXPECT_EQ(task.exit_code, k % 2 == 0 ? 1 : 0) << task.out;  // the 7 N limit fails
     fs::create_directories(dir_ / ("node" + std::to_string(k)));
     fs::copy(out / "runs" / ids[k], dir_ / ("node" + std::to_string(k)) / "result",
@@ -180,7 +180,8 @@ TEST_F(SweepFanout, SlurmArrayRunsEveryVariantAndTheMergeEqualsTheLocalSweep) {
   }
   EXPECT_NE(run_command("bash " + script.string() + " 2>&1").exit_code, 0);  // not a task
   std::string gathered;
-  for (int k = last; k >= 0; --k) gathered += " " + (dir_ / ("node" + std::to_string(k)) / "result").string();
+  for (int k = last; k >= 0; --k)
+    gathered += " " + (dir_ / ("node" + std::to_string(k)) / "result").string();
   const CommandRun merged =
       wiresim("sweep merge " + out.string() + gathered + " -o " + (dir_ / "merged").string());
   EXPECT_EQ(merged.exit_code, 1) << merged.out;
@@ -189,8 +190,8 @@ TEST_F(SweepFanout, SlurmArrayRunsEveryVariantAndTheMergeEqualsTheLocalSweep) {
   EXPECT_EQ(comparable(read_json(dir_ / "merged" / "sweep.json"), false),
             comparable(read_json(dir_ / "local" / "sweep.json"), false));
   EXPECT_EQ(read_text(dir_ / "merged" / "sweep.csv"), read_text(dir_ / "local" / "sweep.csv"));
-  for (const char* file : {"index.html", "junit.xml", "runs/v002/report.html",
-                           "variants/v002.yaml", "plan.json"}) {
+  for (const char* file :
+       {"index.html", "junit.xml", "runs/v002/report.html", "variants/v002.yaml", "plan.json"}) {
     EXPECT_TRUE(fs::exists(dir_ / "merged" / file)) << file;
   }
   // The same heat map and table (the documents differ only in the wall time they print).
@@ -228,10 +229,10 @@ TEST_F(SweepFanout, MergeKnowsPlainRunsAndRejectsForeignOnes) {
   std::ofstream(dir_ / "job" / "other.yaml") << other;
   (void)wiresim("run -q --no-render " + (dir_ / "job" / "other.yaml").string() + " -o " +
                 (dir_ / "bad" / "other").string());
-  const std::string args = out.string() + " " + (dir_ / "bad" / "job").string() + " " +
-                           (dir_ / "bad" / "empty").string() + " " +
-                           (dir_ / "bad" / "other").string() + " " + (dir_ / "plain" / "xv000").string() +
-                           " " + (dir_ / "plain" / "xv000").string();
+  const std::string args =
+      out.string() + " " + (dir_ / "bad" / "job").string() + " " +
+      (dir_ / "bad" / "empty").string() + " " + (dir_ / "bad" / "other").string() + " " +
+      (dir_ / "plain" / "xv000").string() + " " + (dir_ / "plain" / "xv000").string();
   const CommandRun bad = wiresim("sweep merge " + args + " -o " + (dir_ / "m").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.out;
   for (const char* piece :
@@ -240,8 +241,8 @@ TEST_F(SweepFanout, MergeKnowsPlainRunsAndRejectsForeignOnes) {
         "empty: holds neither job.json nor variant.json",
         "its varied keys are those of v000, but the rest of its job is not that variant's (it "
         "differs at ",
-        "cables[0].radius",
-        "are both runs of variant v000", "the merge was rejected; nothing was written"}) {
+        "cables[0].radius", "are both runs of variant v000",
+        "the merge was rejected; nothing was written"}) {
     EXPECT_NE(bad.out.find(piece), std::string::npos) << piece << "\n" << bad.out;
   }
   EXPECT_FALSE(fs::exists(dir_ / "m"));

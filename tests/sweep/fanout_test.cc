@@ -93,8 +93,8 @@ int github_matrix_jobs(const nlohmann::json& m) {
     combinations *= static_cast<int>(it->size());
   }
   // With no other key every include entry is a job of its own.
-  const int jobs = has_keys ? combinations
-                            : static_cast<int>(m.contains("include") ? m["include"].size() : 0);
+  const int jobs =
+      has_keys ? combinations : static_cast<int>(m.contains("include") ? m["include"].size() : 0);
   return jobs >= 1 && jobs <= 256 ? jobs : -1;
 }
 

@@ -30,8 +30,8 @@ double rosenbrock(const Point& x) {
 
 TEST(NelderMead, FindsTheMinimumOfRosenbrocksFunction) {
   int count = 0;
-  const auto r = wiresim::sweep::nelder_mead(batch(rosenbrock, &count), {-1.2, 1.0}, {0.5, 0.5},
-                                             {1e-9, 2000});
+  const auto r =
+      wiresim::sweep::nelder_mead(batch(rosenbrock, &count), {-1.2, 1.0}, {0.5, 0.5}, {1e-9, 2000});
   EXPECT_TRUE(r.converged);
   EXPECT_NEAR(r.x[0], 1.0, 1e-6);
   EXPECT_NEAR(r.x[1], 1.0, 1e-6);
@@ -51,8 +51,8 @@ double bowl(const Point& x) {
 
 TEST(NelderMead, FindsTheMinimumOfAQuadraticInFourVariables) {
   int count = 0;
-  const auto r = wiresim::sweep::nelder_mead(batch(bowl, &count), Point(4, 0.5), Point(4, 0.25),
-                                             {1e-7, 3000});
+  const auto r =
+      wiresim::sweep::nelder_mead(batch(bowl, &count), Point(4, 0.5), Point(4, 0.25), {1e-7, 3000});
   EXPECT_TRUE(r.converged);
   const double c[4] = {0.1, -0.2, 0.3, 0.7};
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.x[i], c[i], 1e-5) << i;
@@ -61,10 +61,10 @@ TEST(NelderMead, FindsTheMinimumOfAQuadraticInFourVariables) {
 // The same answers, the same points: two searches agree exactly.
 TEST(NelderMead, IsDeterministic) {
   int a = 0, b = 0;
-  const auto r1 = wiresim::sweep::nelder_mead(batch(rosenbrock, &a), {0.0, 0.0}, {0.3, 0.3},
-                                              {1e-6, 300});
-  const auto r2 = wiresim::sweep::nelder_mead(batch(rosenbrock, &b), {0.0, 0.0}, {0.3, 0.3},
-                                              {1e-6, 300});
+  const auto r1 =
+      wiresim::sweep::nelder_mead(batch(rosenbrock, &a), {0.0, 0.0}, {0.3, 0.3}, {1e-6, 300});
+  const auto r2 =
+      wiresim::sweep::nelder_mead(batch(rosenbrock, &b), {0.0, 0.0}, {0.3, 0.3}, {1e-6, 300});
   EXPECT_EQ(r1.x, r2.x);
   EXPECT_EQ(a, b);
 }
@@ -85,7 +85,9 @@ TEST(NelderMead, StaysInsideWhereOutsideIsInfinite) {
   EXPECT_NEAR(r.x[1], 0.0, 1e-4);
 }
 
-double parabola(const Point& x) { return (x[0] - 0.3) * (x[0] - 0.3); }
+double parabola(const Point& x) {
+  return (x[0] - 0.3) * (x[0] - 0.3);
+}
 
 TEST(GoldenSection, BracketsTheMinimumOfAParabola) {
   int count = 0;
