@@ -89,7 +89,7 @@ int bad_input(const std::vector<std::string>& problems) {
 // The document files of a sweep and its summary on standard output: the same for a local
 // sweep and a merged one. Returns the exit code.
 int write_and_report(StagedDirectory& staged, const sweep::SweepResult& result, const fs::path& dir,
-                     const char* what) {
+                     const char* what, bool merged) {
   staged.write_file("sweep.json", reports::sweep_json(result).dump(
                                       1, ' ', false, nlohmann::json::error_handler_t::replace) +
                                       "\n");
@@ -105,7 +105,12 @@ int write_and_report(StagedDirectory& staged, const sweep::SweepResult& result, 
   }
   const sweep::VerdictCounts counts = sweep::count_verdicts(result);
   fmt::print("  variants           {}\n", sweep::describe(counts));
-  fmt::print("  wall time          {:.1f} s ({} at a time)\n", result.seconds, result.parallel);
+  if (merged) {
+    fmt::print("  run time           {:.1f} s in all, {} run(s) merged\n", result.seconds,
+               result.parallel);
+  } else {
+    fmt::print("  wall time          {:.1f} s ({} at a time)\n", result.seconds, result.parallel);
+  }
   fmt::print("  results            {} (open index.html)\n", dir.string());
   if (counts.passed != static_cast<int>(result.variants.size())) {
     fmt::print(stderr, "wiresim: not every variant passed (see {})\n",
@@ -276,7 +281,7 @@ int run_sweep(const SweepOptions& options) {
     sweep::read_run(staged.path() / v.run_dir, v);
   }
 
-  return write_and_report(staged, result, dir, "sweep");
+  return write_and_report(staged, result, dir, "sweep", false);
 }
 
 namespace {
@@ -461,7 +466,7 @@ int run_sweep_merge(const SweepMergeOptions& options) {
     sweep::read_run(staged.path() / v.run_dir, v);
     result.variants.push_back(std::move(v));
   }
-  return write_and_report(staged, result, out, "merged sweep");
+  return write_and_report(staged, result, out, "merged sweep", true);
 }
 
 }  // namespace wiresim
