@@ -44,12 +44,6 @@ int bad_input(const std::vector<std::string>& problems) {
   return kExitBadInput;
 }
 
-// "1.5" with 12 significant digits, as the sweep writes its range values.
-std::string number_text(double x) {
-  std::string s = fmt::format("{:.12g}", x);
-  return s == "-0" ? "0" : s;
-}
-
 struct Range {
   double min = 0.0, max = 0.0, tolerance = 0.0;
   std::string unit;  // of the job's value: "m", "mm", … or ""
@@ -83,7 +77,7 @@ class Optimizer {
       std::vector<std::string> values;
       std::string key;
       for (double xi : x) {
-        values.push_back(number_text(xi));
+        values.push_back(sweep::format_number(xi));
         key += values.back() + ";";
       }
       const auto known = index_.find(key);
@@ -100,15 +94,9 @@ class Optimizer {
       e.result.run_dir = "runs/" + e.id;
       staged_.write_file(e.result.job_file, sweep::variant_yaml(input_.base, input_.varies,
                                                                 sweep::Variant{e.id, values}));
-      sweep::ProcessTask task;
-      task.argv = {exe_.string(), "run", e.result.job_file, "-o", e.result.run_dir, "-q"};
-      if (options_.no_render) task.argv.push_back("--no-render");
-      if (options_.allow_outside || !input_.job.files.empty()) {
-        task.argv.push_back("--allow-outside");  // the variants name the job's files absolutely
-      }
-      task.cwd = fs::absolute(staged_.path());
-      task.log = task.cwd / "runs" / ("." + e.id + ".log");
-      tasks.push_back(std::move(task));
+      // The variants name the job's files absolutely, outside their folder.
+      tasks.push_back(sweep::variant_task(exe_, staged_.path(), e.id, options_.no_render,
+                                          options_.allow_outside || !input_.job.files.empty()));
       index_[key] = history_.size();
       fresh.push_back(history_.size());
       out.push_back(history_.size());
@@ -124,9 +112,7 @@ class Optimizer {
       Evaluation& e = history_[fresh[t]];
       e.result.process = outcomes[t];
       const fs::path run_dir = staged_.path() / e.result.run_dir;
-      fs::create_directories(run_dir, ec);
-      if (ec) throw OutputError(run_dir, "create the folder", ec.message());
-      fs::rename(tasks[t].log, run_dir / "log.txt", ec);
+      sweep::keep_variant_log(tasks[t], run_dir);
       e.result.verdict = sweep::verdict_of(e.result.process);
       sweep::read_run(run_dir, e.result);
       e.passed = e.result.verdict == Verdict::kPassed;
@@ -258,7 +244,7 @@ int run_optimize(const OptimizeOptions& options) {
             a.path.text, v, a.path.text));
         continue;
       }
-      a.values_text = number_text(*lo) + "," + number_text(*hi);
+      a.values_text = sweep::format_number(*lo) + "," + sweep::format_number(*hi);
       arguments.push_back(std::move(a));
       bounds.emplace_back(*lo, *hi);
     } catch (const std::exception& e) {
@@ -292,7 +278,8 @@ int run_optimize(const OptimizeOptions& options) {
     r.max = bounds[i].second;
     if (!(r.min < r.max)) {
       fail(fmt::format("the range {}:{} is empty: MIN must be less than MAX ({} is {} in the job)",
-                       number_text(r.min), number_text(r.max), v.indexed_path, v.job_value));
+                       sweep::format_number(r.min), sweep::format_number(r.max), v.indexed_path,
+                       v.job_value));
       continue;
     }
     r.unit = job_value_unit(document, v.indexed_path);
@@ -307,7 +294,8 @@ int run_optimize(const OptimizeOptions& options) {
       fail(
           fmt::format("the tolerance {} is not smaller than the range {}:{}; give a wider range "
                       "or --tolerance",
-                      number_text(r.tolerance), number_text(r.min), number_text(r.max)));
+                      sweep::format_number(r.tolerance), sweep::format_number(r.min),
+                      sweep::format_number(r.max)));
       continue;
     }
     ranges.push_back(r);
@@ -354,8 +342,8 @@ int run_optimize(const OptimizeOptions& options) {
         ranges[0].min, ranges[0].max, ranges[0].tolerance, max_runs);
     converged = b.converged;
     if (b.found && b.best > ranges[0].min) {
-      bracket = fmt::format("passes at {}, fails at {} (apart {})", number_text(b.best),
-                            number_text(b.below), number_text(b.best - b.below));
+      bracket = fmt::format("passes at {}, fails at {} (apart {})", sweep::format_number(b.best),
+                            sweep::format_number(b.below), sweep::format_number(b.best - b.below));
     } else if (b.found) {
       bracket = "passes at MIN already";
     } else {
@@ -474,8 +462,9 @@ int run_optimize(const OptimizeOptions& options) {
                    : fmt::format(" ({})", sweep::verdict_name(e.result.verdict)));
   }
   fmt::print("  runs               {} in {:.1f} s{}\n", history.size(), seconds,
-             converged ? fmt::format(" (converged to {})", number_text(ranges[0].tolerance))
-                       : " (stopped at --max-runs before the tolerance)");
+             converged
+                 ? fmt::format(" (converged to {})", sweep::format_number(ranges[0].tolerance))
+                 : " (stopped at --max-runs before the tolerance)");
   if (!bracket.empty()) fmt::print("  search             {}\n", bracket);
   if (best) {
     const Evaluation& b = history[*best];

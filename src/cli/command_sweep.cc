@@ -234,14 +234,8 @@ int run_sweep(const SweepOptions& options) {
       }
     }
     if (run) {
-      sweep::ProcessTask task;
-      task.argv = {exe.string(), "run", v.job_file, "-o", v.run_dir, "-q"};
-      if (options.no_render) task.argv.push_back("--no-render");
-      if (allow_outside) task.argv.push_back("--allow-outside");
-      task.cwd = fs::absolute(staged.path());
-      // Beside the run's folder, which the run creates and replaces as a whole.
-      task.log = task.cwd / "runs" / ("." + variant.id + ".log");
-      tasks.push_back(std::move(task));
+      tasks.push_back(
+          sweep::variant_task(exe, staged.path(), variant.id, options.no_render, allow_outside));
       task_variant.push_back(result.variants.size());
     }
     result.variants.push_back(std::move(v));
@@ -268,13 +262,7 @@ int run_sweep(const SweepOptions& options) {
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     sweep::VariantResult& v = result.variants[task_variant[t]];
     v.process = outcomes[t];
-    // The log goes into the run's folder (created when the run wrote none: an invalid job).
-    const fs::path run_dir = staged.path() / v.run_dir;
-    fs::create_directories(run_dir, ec);
-    if (ec) throw OutputError(run_dir, "create the folder", ec.message());
-    fs::rename(tasks[t].log, run_dir / "log.txt", ec);
-    if (ec && fs::exists(tasks[t].log))
-      throw OutputError(run_dir / "log.txt", "write", ec.message());
+    sweep::keep_variant_log(tasks[t], staged.path() / v.run_dir);
   }
   for (sweep::VariantResult& v : result.variants) {
     v.verdict = sweep::verdict_of(v.process);

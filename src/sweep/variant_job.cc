@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/output_error.h"
+
 namespace wiresim::sweep {
 namespace {
 
@@ -67,6 +69,27 @@ std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
   YAML::Emitter out;
   out << tree;
   return header + out.c_str() + "\n";
+}
+
+ProcessTask variant_task(const std::filesystem::path& exe, const std::filesystem::path& folder,
+                         const std::string& id, bool no_render, bool allow_outside) {
+  ProcessTask task;
+  task.argv = {exe.string(), "run", "variants/" + id + ".yaml", "-o", "runs/" + id, "-q"};
+  if (no_render) task.argv.push_back("--no-render");
+  if (allow_outside) task.argv.push_back("--allow-outside");
+  task.cwd = std::filesystem::absolute(folder);
+  task.log = task.cwd / "runs" / ("." + id + ".log");
+  return task;
+}
+
+void keep_variant_log(const ProcessTask& task, const std::filesystem::path& run_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(run_dir, ec);
+  if (ec) throw OutputError(run_dir, "create the folder", ec.message());
+  std::filesystem::rename(task.log, run_dir / "log.txt", ec);
+  if (ec && std::filesystem::exists(task.log)) {
+    throw OutputError(run_dir / "log.txt", "write", ec.message());
+  }
 }
 
 }  // namespace wiresim::sweep

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "job/job.h"
+#include "sweep/process_pool.h"
 #include "sweep/vary.h"
 
 namespace wiresim::sweep {
@@ -35,5 +36,17 @@ struct BaseJob {
 [[nodiscard]] std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
                                        const Variant& variant,
                                        const std::filesystem::path& relative_to = {});
+
+// The process that runs a variant written to `folder`/variants/<id>.yaml:
+// `exe run variants/<id>.yaml -o runs/<id> -q [--no-render] [--allow-outside]` in `folder`,
+// its standard output and error in runs/.<id>.log (beside the run's folder, which the run
+// creates and replaces as a whole).
+[[nodiscard]] ProcessTask variant_task(const std::filesystem::path& exe,
+                                       const std::filesystem::path& folder, const std::string& id,
+                                       bool no_render, bool allow_outside);
+
+// After the task ended: its log moved to runs/<id>/log.txt, the folder created when the run
+// wrote none (an invalid job). Throws OutputError.
+void keep_variant_log(const ProcessTask& task, const std::filesystem::path& run_dir);
 
 }  // namespace wiresim::sweep

@@ -36,14 +36,13 @@ std::string ordinal(std::size_t i) {
   return fmt::format("{}{}", n, suffix);
 }
 
-// A number written with 12 significant digits, so that 3.6 + 0.1 k reads 3.7, not 3.70000000001.
+}  // namespace
+
 std::string format_number(double x) {
   std::string s = fmt::format("{:.12g}", x);
   if (s == "-0") s = "0";
   return s;
 }
-
-}  // namespace
 
 VaryArgument parse_vary_argument(std::string_view argument) {
   // The first '=' outside brackets ends the path.

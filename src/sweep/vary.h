@@ -39,6 +39,10 @@ struct VaryArgument {
 [[nodiscard]] std::vector<std::string> parse_values(std::string_view values_text,
                                                     const std::string& path_text);
 
+// A number written with 12 significant digits, as range values are, so that 3.6 + 0.1 k reads
+// 3.7, not 3.7000000000000002.
+[[nodiscard]] std::string format_number(double x);
+
 // Whether the text is a range (two ':' and no ',').
 [[nodiscard]] bool is_range(std::string_view values_text);
 
