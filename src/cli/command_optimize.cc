@@ -464,7 +464,10 @@ int run_optimize(const OptimizeOptions& options) {
   fmt::print("  runs               {} in {:.1f} s{}\n", history.size(), seconds,
              converged
                  ? fmt::format(" (converged to {})", sweep::format_number(ranges[0].tolerance))
-                 : " (stopped at --max-runs before the tolerance)");
+                 : fmt::format(" (stopped after {} points of the search, --max-runs, before the "
+                               "tolerance; points outside the ranges and repeats are "
+                               "not run)",
+                               max_runs));
   if (!bracket.empty()) fmt::print("  search             {}\n", bracket);
   if (best) {
     const Evaluation& b = history[*best];
