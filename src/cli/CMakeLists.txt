@@ -1,6 +1,7 @@
 add_executable(wiresim
   command_compare.cc
   command_export.cc
+  command_optimize.cc
   command_render.cc
   command_validate.cc
   command_run.cc

@@ -15,5 +15,7 @@ std::string export_help_footer();
 std::string compare_help_footer();
 std::string verify_help_footer();
 std::string sweep_help_footer();
+std::string sweep_merge_help_footer();
+std::string optimize_help_footer();
 
 }  // namespace wiresim

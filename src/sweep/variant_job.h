@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "job/job.h"
+#include "sweep/process_pool.h"
 #include "sweep/vary.h"
 
 namespace wiresim::sweep {
@@ -29,7 +30,23 @@ struct BaseJob {
 // varied file name: its absolute path from the job's folder), so the variant runs from any
 // folder. Begins with comment lines naming the variant, the job and the values. Throws
 // KeyPathError should a key no longer resolve (it cannot: the tree is the one checked).
+// With `relative_to` (an absolute folder: where the variant file will lie), the file names are
+// written relative to it instead, so that the variant runs wherever that folder and the job's
+// folder lie the same way to each other (a CI checkout at another path: `sweep --emit`).
 [[nodiscard]] std::string variant_yaml(const BaseJob& base, const std::vector<Vary>& varies,
-                                       const Variant& variant);
+                                       const Variant& variant,
+                                       const std::filesystem::path& relative_to = {});
+
+// The process that runs a variant written to `folder`/variants/<id>.yaml:
+// `exe run variants/<id>.yaml -o runs/<id> -q [--no-render] [--allow-outside]` in `folder`,
+// its standard output and error in runs/.<id>.log (beside the run's folder, which the run
+// creates and replaces as a whole).
+[[nodiscard]] ProcessTask variant_task(const std::filesystem::path& exe,
+                                       const std::filesystem::path& folder, const std::string& id,
+                                       bool no_render, bool allow_outside);
+
+// After the task ended: its log moved to runs/<id>/log.txt, the folder created when the run
+// wrote none (an invalid job). Throws OutputError.
+void keep_variant_log(const ProcessTask& task, const std::filesystem::path& run_dir);
 
 }  // namespace wiresim::sweep
