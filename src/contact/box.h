@@ -21,6 +21,7 @@ class Box final : public ContactBody {
   [[nodiscard]] Aabb bounds_W() const override;
   // Half of the smallest side.
   [[nodiscard]] double feature_size() const override { return half_extents_.minCoeff(); }
+  [[nodiscard]] bool distance_is_lipschitz() const override { return true; }
   [[nodiscard]] std::string kind() const override { return "box"; }
 
   [[nodiscard]] const Eigen::Vector3d& half_extents() const { return half_extents_; }

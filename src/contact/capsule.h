@@ -20,6 +20,7 @@ class Capsule final : public ContactBody {
   [[nodiscard]] SurfaceProjection project(const Eigen::Vector3d& p_W) const override;
   [[nodiscard]] Aabb bounds_W() const override;
   [[nodiscard]] double feature_size() const override { return radius_; }
+  [[nodiscard]] bool distance_is_lipschitz() const override { return true; }
   [[nodiscard]] std::string kind() const override { return "capsule"; }
 
   [[nodiscard]] const Eigen::Vector3d& p0_B() const { return p_BP0_; }

@@ -65,6 +65,11 @@ class ContactBody {
     return true;
   }
 
+  // Whether signed_distance is the signed distance of a closed solid, and so 1-Lipschitz in the
+  // query point: a point that was d away and has moved by m (in the body's frame) is at least
+  // d - m away. Contact then skips the projection of points that cannot have come near. False
+  // when in doubt (an open mesh, whose sign can flip away from its surface): the default.
+  [[nodiscard]] virtual bool distance_is_lipschitz() const { return false; }
   // "plane", "sphere", "cylinder", "capsule", "box", "mesh".
   [[nodiscard]] virtual std::string kind() const = 0;
 

@@ -23,6 +23,7 @@ class Cylinder final : public ContactBody {
   [[nodiscard]] Aabb bounds_W() const override;
   // min(radius, length / 2): the thinner of the two dimensions the cable can be pushed through.
   [[nodiscard]] double feature_size() const override;
+  [[nodiscard]] bool distance_is_lipschitz() const override { return true; }
   [[nodiscard]] std::string kind() const override { return "cylinder"; }
 
   [[nodiscard]] const Eigen::Vector3d& p0_B() const { return p_BP0_; }

@@ -29,6 +29,9 @@ class InflatedBody final : public ContactBody {
   [[nodiscard]] double feature_size() const override;
   // inner's answer for the box shrunk by the margin (in B).
   [[nodiscard]] bool may_touch(const Aabb& box_W) const override;
+  [[nodiscard]] bool distance_is_lipschitz() const override {
+    return inner_->distance_is_lipschitz();
+  }
   [[nodiscard]] std::string kind() const override { return inner_->kind(); }
 
   [[nodiscard]] const ContactBody& inner() const { return *inner_; }

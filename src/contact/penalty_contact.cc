@@ -76,7 +76,10 @@ PenaltyContact::PenaltyContact(std::vector<double> node_s_m, const ContactSettin
 }
 
 void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
+  const bool same_bodies = bodies == bodies_;
   bodies_ = bodies;
+  lipschitz_.resize(bodies_.size());
+  for (size_t b = 0; b < bodies_.size(); ++b) lipschitz_[b] = bodies_[b]->distance_is_lipschitz();
   body_bounds_.resize(bodies_.size());
   for (size_t b = 0; b < bodies_.size(); ++b) body_bounds_[b] = bodies_[b]->bounds_W();
   candidates_.assign(static_cast<size_t>(elements_) * bodies_.size(), 0);
@@ -84,6 +87,8 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
   // Kept from step to step (the bodies are the same ones, moved): that is the warm start.
   const size_t hint_count = static_cast<size_t>(elements_) * bodies_.size() * rule_.count;
   if (hints_.size() != hint_count) hints_.assign(hint_count, -1);
+  // A memo is only valid for the body it was taken on.
+  if (!same_bodies || memos_.size() != hint_count) memos_.assign(hint_count, ProjectionMemo{});
   // The same number of bodies (the same bodies at new poses) keeps the multipliers.
   const size_t points = static_cast<size_t>(elements_) * static_cast<size_t>(rule_.count);
   if (augmented() && multipliers_.size() != points * bodies_.size()) {
@@ -92,6 +97,11 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
     assembled_gaps_.assign(points * bodies_.size(), 0.0);
     element_multiplier_.assign(static_cast<size_t>(elements_), 0.0);
   }
+}
+
+void PenaltyContact::forget_projections() {
+  std::fill(hints_.begin(), hints_.end(), -1);
+  std::fill(memos_.begin(), memos_.end(), ProjectionMemo{});
 }
 
 void PenaltyContact::update_element_reach() {
@@ -122,13 +132,34 @@ double PenaltyContact::largest_multiplier() const {
   return largest;
 }
 
-SurfaceProjection PenaltyContact::project_point(int e, const ElementVector& q, size_t b,
-                                                int g) const {
-  return bodies_[b]->project_near(position(q, basis_[e][g]), hint(e, static_cast<int>(b), g));
+Vec3 PenaltyContact::gauss_point_W(int e, const ElementVector& q, int g) const {
+  return position(q, basis_[e][g]);
+}
+
+SurfaceProjection PenaltyContact::project_point(int e, size_t b, int g, const Vec3& p_W) const {
+  const size_t i = point_index(e, b, g);
+  const SurfaceProjection projection = bodies_[b]->project_near(p_W, hints_[i]);
+  if (lipschitz_[b] != 0) memos_[i] = {to_body(b, p_W), projection.signed_distance};
+  return projection;
+}
+
+double PenaltyContact::distance_lower_bound(int e, size_t b, int g, const Vec3& p_W) const {
+  const ProjectionMemo& memo = memos_[point_index(e, b, g)];
+  if (memo.signed_distance_m == -std::numeric_limits<double>::infinity())
+    return memo.signed_distance_m;
+  return memo.signed_distance_m - (to_body(b, p_W) - memo.p_B).norm();
 }
 
 double PenaltyContact::surface_gap(int e, const ElementVector& q, size_t b, int g) const {
-  return project_point(e, q, b, g).signed_distance - settings_.cable_radius_m;
+  return project_point(e, b, g, gauss_point_W(e, q, g)).signed_distance - settings_.cable_radius_m;
+}
+
+double PenaltyContact::surface_gap_within(int e, const ElementVector& q, size_t b, int g,
+                                          double reach) const {
+  const Vec3 p_W = gauss_point_W(e, q, g);
+  const double bound = distance_lower_bound(e, b, g, p_W) - settings_.cable_radius_m;
+  if (bound > reach) return bound;
+  return project_point(e, b, g, p_W).signed_distance - settings_.cable_radius_m;
 }
 
 double PenaltyContact::deepest_penetration(const Eigen::VectorXd& u) const {
@@ -139,7 +170,7 @@ double PenaltyContact::deepest_penetration(const Eigen::VectorXd& u) const {
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap = surface_gap(e, q, bi, g);
+        const double gap = surface_gap_within(e, q, bi, g, 0.0);
         deepest = std::max(deepest, -gap);
       }
     }
@@ -164,7 +195,11 @@ void PenaltyContact::record_gaps(const Eigen::VectorXd& u) {
     const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
     for (int c = 0; c < candidate_count_[e]; ++c) {
       const auto b = static_cast<size_t>(candidates_[e * nb + c]);
-      for (int g = 0; g < rule_.count; ++g) record_gap(e, g, b, surface_gap(e, q, b, g));
+      // A point beyond its multiplier's reach keeps none (augment()): a bound is as good.
+      for (int g = 0; g < rule_.count; ++g) {
+        record_gap(e, g, b,
+                   surface_gap_within(e, q, b, g, multiplier(e, g, b) / effective_penalty()));
+      }
     }
   }
   assembled_elements_ = elements_;
@@ -224,8 +259,15 @@ bool PenaltyContact::element_overlaps(int e, const ElementVector& q, int body) c
   const double reach =
       element_multiplier_.empty() ? 0.0 : element_multiplier_[e] / effective_penalty();
   const Aabb grown = box.inflated(settings_.cable_radius_m + reach);
-  return grown.overlaps(body_bounds_[static_cast<size_t>(body)]) &&
-         bodies_[static_cast<size_t>(body)]->may_touch(grown);
+  if (!grown.overlaps(body_bounds_[static_cast<size_t>(body)])) return false;
+  // Only Gauss points touch: when the memos show that none of them can have come within reach,
+  // the body's own (dearer) test is not needed.
+  bool all_beyond = true;
+  for (int g = 0; g < rule_.count && all_beyond; ++g) {
+    all_beyond = distance_lower_bound(e, static_cast<size_t>(body), g, gauss_point_W(e, q, g)) >
+                 settings_.cable_radius_m + reach;
+  }
+  return !all_beyond && bodies_[static_cast<size_t>(body)]->may_touch(grown);
 }
 
 void PenaltyContact::begin_assembly(const Eigen::VectorXd& u) {
@@ -257,13 +299,18 @@ void PenaltyContact::add_element(int e, const ElementVector& q, ElementVector& r
     const int body_index = candidates_[e * nb + c];
     for (int g = 0; g < rule_.count; ++g) {
       const HermiteBasis& b = basis_[e][g];
-      const SurfaceProjection proj = project_point(e, q, static_cast<size_t>(body_index), g);
+      const auto body = static_cast<size_t>(body_index);
       // The multiplier shifts the gap the penalty law sees (ContactSettings::tolerance_m).
-      const double gap =
-          proj.signed_distance - radius - multiplier(e, g, static_cast<size_t>(body_index)) / eps;
-      if (!assembled_gaps_.empty()) {
-        record_gap(e, g, static_cast<size_t>(body_index), proj.signed_distance - radius);
+      const double shift = multiplier(e, g, body) / eps;
+      const Vec3 p_W = position(q, b);
+      const double bound = distance_lower_bound(e, body, g, p_W) - radius;
+      if (bound > shift) {  // cannot press: no force, and a bound serves augment() as the gap
+        if (!assembled_gaps_.empty()) record_gap(e, g, body, bound);
+        continue;
       }
+      const SurfaceProjection proj = project_point(e, body, g, p_W);
+      const double gap = proj.signed_distance - radius - shift;
+      if (!assembled_gaps_.empty()) record_gap(e, g, body, proj.signed_distance - radius);
       if (gap >= 0.0) continue;
       const double w = rule_.weights[g] * jacobian * eps;
       const Vec3& n = proj.normal_W;
@@ -303,7 +350,8 @@ double PenaltyContact::energy(const Eigen::VectorXd& u) const {
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap = surface_gap(e, q, bi, g) - multiplier(e, g, bi) / effective_penalty();
+        const double shift = multiplier(e, g, bi) / effective_penalty();
+        const double gap = surface_gap_within(e, q, bi, g, shift) - shift;
         if (gap < 0.0) {
           total += effective_penalty() * rule_.weights[g] * jacobian *
                    penalty_law(gap, settings_.smoothing_m).energy;
@@ -322,9 +370,12 @@ void PenaltyContact::collect_samples(const Eigen::VectorXd& u,
     for (size_t bi = 0; bi < bodies_.size(); ++bi) {
       if (!element_overlaps(e, q, static_cast<int>(bi))) continue;
       for (int g = 0; g < rule_.count; ++g) {
-        const SurfaceProjection proj = project_point(e, q, bi, g);
+        const Vec3 p_W = gauss_point_W(e, q, g);
+        const double shift = multiplier(e, g, bi) / effective_penalty();
+        if (distance_lower_bound(e, bi, g, p_W) - settings_.cable_radius_m > shift) continue;
+        const SurfaceProjection proj = project_point(e, bi, g, p_W);
         const double gap = proj.signed_distance - settings_.cable_radius_m;
-        const double shifted = gap - multiplier(e, g, bi) / effective_penalty();
+        const double shifted = gap - shift;
         if (shifted >= 0.0) continue;
         ContactSample sample;
         sample.element = e;
@@ -376,7 +427,7 @@ void PenaltyContact::clearances(const Eigen::VectorXd& u, std::vector<double>& g
       if (bound >= gap_m[bi]) break;
       const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap = surface_gap(e, q, bi, g);
+        const double gap = surface_gap_within(e, q, bi, g, gap_m[bi]);
         if (gap < gap_m[bi]) {
           gap_m[bi] = gap;
           s_m[bi] = node_s_[e] + 0.5 * (1.0 + rule_.points[g]) * element_length(e);

@@ -1,9 +1,11 @@
 // Penalty contact of a cable's Gauss points with rigid bodies (GPTAS, thesis ch. 5).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "beam/beam_element.h"
 #include "beam/gauss_legendre.h"
@@ -73,6 +75,10 @@ class PenaltyContact {
   void set_penalty_scale(double scale) { penalty_scale_ = scale; }
   [[nodiscard]] double penalty_scale() const { return penalty_scale_; }
 
+  // Forgets where every Gauss point was last projected (hints and memos, caches that only make
+  // projections cheaper): results never depend on them.
+  void forget_projections();
+
   // Elements excluded from contact, e.g. next to a clamp that sits on a body's surface.
   void set_element_active(int element, bool active) { active_[element] = active ? 1 : 0; }
 
@@ -135,17 +141,37 @@ class PenaltyContact {
   void record_gap(int e, int g, size_t b, double gap) const;
   void record_gaps(const Eigen::VectorXd& u);
   [[nodiscard]] double element_length(int e) const { return node_s_[e + 1] - node_s_[e]; }
-  // Gauss point g of element e (element state q) projected on body b, warm-started by its hint,
-  // and the gap of the cable's surface there (distance minus the radius, negative inside).
-  [[nodiscard]] SurfaceProjection project_point(int e, const ElementVector& q, size_t b,
-                                                int g) const;
+  // Gauss point g of element e (element state q), in W.
+  [[nodiscard]] Vec3 gauss_point_W(int e, const ElementVector& q, int g) const;
+  // That point, p_W, projected on body b, warm-started by its hint; leaves its memo.
+  [[nodiscard]] SurfaceProjection project_point(int e, size_t b, int g, const Vec3& p_W) const;
+  // The gap of the cable's surface at Gauss point g (distance minus the radius, negative inside).
   [[nodiscard]] double surface_gap(int e, const ElementVector& q, size_t b, int g) const;
-  // The projection hint (ContactBody::project_near) of Gauss point g of element e on body b.
-  [[nodiscard]] int& hint(int e, int b, int g) const {
-    return hints_[(static_cast<size_t>(e) * bodies_.size() + static_cast<size_t>(b)) *
-                      static_cast<size_t>(rule_.count) +
-                  static_cast<size_t>(g)];
+  // The gap when it may be at most `reach`; otherwise a lower bound of it above `reach`, from the
+  // point's memo, without projecting (a point that cannot press, or cannot be the nearest).
+  [[nodiscard]] double surface_gap_within(int e, const ElementVector& q, size_t b, int g,
+                                          double reach) const;
+  // A lower bound of the signed distance of p_W (Gauss point g of element e) to body b, from
+  // where the point was last projected (ContactBody::distance_is_lipschitz); -infinity if none.
+  [[nodiscard]] double distance_lower_bound(int e, size_t b, int g, const Vec3& p_W) const;
+  // Index of Gauss point g of element e on body b in hints_ and memos_.
+  [[nodiscard]] size_t point_index(int e, size_t b, int g) const {
+    return (static_cast<size_t>(e) * bodies_.size() + b) * static_cast<size_t>(rule_.count) +
+           static_cast<size_t>(g);
   }
+  [[nodiscard]] Vec3 to_body(size_t b, const Vec3& p_W) const {
+    const Eigen::Isometry3d& X_WB = bodies_[b]->pose();
+    return X_WB.linear().transpose() * (p_W - X_WB.translation());
+  }
+
+  // Where a Gauss point was, in the body's frame B, when it was last projected on the body, and
+  // its signed distance there. The distance of a Lipschitz body changes by at most the distance
+  // moved, which bounds it without projecting: most points of a candidate element are far from
+  // the surface, and between Newton iterations they move little.
+  struct ProjectionMemo {
+    Vec3 p_B = Vec3::Zero();
+    double signed_distance_m = -std::numeric_limits<double>::infinity();  // none yet
+  };
 
   ContactSettings settings_;
   double penalty_scale_ = 1.0;
@@ -161,6 +187,9 @@ class PenaltyContact {
   // Per element, body and Gauss point, the feature its last projection found: a cache that only
   // speeds up the next one (evaluation is therefore not thread-safe).
   mutable std::vector<int> hints_;
+  // Per element, body and Gauss point, as hints_ (only for Lipschitz bodies; a cache as well).
+  mutable std::vector<ProjectionMemo> memos_;
+  std::vector<char> lipschitz_;  // per body, its distance_is_lipschitz()
   // Augmented Lagrangian: elements_ x points x bodies_ multipliers (N/m), their saved copy, and
   // per element the largest of them (the broad phase grows the element by it over eps).
   std::vector<double> multipliers_;

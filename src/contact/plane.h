@@ -20,6 +20,7 @@ class Plane final : public ContactBody {
   [[nodiscard]] Aabb bounds_W() const override;
   // +infinity: a flat face never limits the increment.
   [[nodiscard]] double feature_size() const override;
+  [[nodiscard]] bool distance_is_lipschitz() const override { return true; }
   [[nodiscard]] std::string kind() const override { return "plane"; }
 
   [[nodiscard]] const Eigen::Vector3d& normal_B() const { return n_B_; }

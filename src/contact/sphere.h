@@ -19,6 +19,7 @@ class Sphere final : public ContactBody {
   [[nodiscard]] SurfaceProjection project(const Eigen::Vector3d& p_W) const override;
   [[nodiscard]] Aabb bounds_W() const override;
   [[nodiscard]] double feature_size() const override { return radius_; }
+  [[nodiscard]] bool distance_is_lipschitz() const override { return true; }
   [[nodiscard]] std::string kind() const override { return "sphere"; }
 
   [[nodiscard]] const Eigen::Vector3d& center_B() const { return p_BC_; }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -87,7 +88,7 @@ TriangleMesh::TriangleMesh(const IndexedMesh& mesh_B) : vertices_(mesh_B.vertice
 
   // Pseudo-normals: edges weight their faces equally (each by the angle pi), vertices by the
   // incident angle, which makes the sign test exact for closed manifold meshes.
-  std::unordered_map<std::uint64_t, Vector3d> edge_sums;
+  std::unordered_map<std::uint64_t, std::pair<Vector3d, int>> edge_sums;  // normals, faces
   edge_sums.reserve(3 * triangles_.size());
   std::vector<Vector3d> vertex_sums(vertices_.size(), Vector3d::Zero());
   for (const Triangle& tri : triangles_) {
@@ -95,8 +96,9 @@ TriangleMesh::TriangleMesh(const IndexedMesh& mesh_B) : vertices_(mesh_B.vertice
       const int i = tri.v[k];
       const int j = tri.v[(k + 1) % 3];
       const int l = tri.v[(k + 2) % 3];
-      auto [it, inserted] = edge_sums.try_emplace(edge_key(i, j), Vector3d::Zero());
-      it->second += tri.normal;
+      auto [it, inserted] = edge_sums.try_emplace(edge_key(i, j), Vector3d::Zero(), 0);
+      it->second.first += tri.normal;
+      ++it->second.second;
       vertex_sums[i] += corner_angle(vertices_[i], vertices_[j], vertices_[l]) * tri.normal;
     }
   }
@@ -107,9 +109,11 @@ TriangleMesh::TriangleMesh(const IndexedMesh& mesh_B) : vertices_(mesh_B.vertice
   for (Triangle& tri : triangles_) {
     for (int k = 0; k < 3; ++k) {
       tri.edge_normal[k] =
-          normalized_or(edge_sums.at(edge_key(tri.v[k], tri.v[(k + 1) % 3])), tri.normal);
+          normalized_or(edge_sums.at(edge_key(tri.v[k], tri.v[(k + 1) % 3])).first, tri.normal);
     }
   }
+  closed_ = std::all_of(edge_sums.begin(), edge_sums.end(),
+                        [](const auto& edge) { return edge.second.second == 2; });
 
   bvh_ = Bvh(boxes);
   const Vector3d extent = bvh_.bounds().extent();

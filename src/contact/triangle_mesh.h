@@ -50,6 +50,9 @@ class TriangleMesh final : public ContactBody {
   // Half the smallest extent of the B-frame bounds (like a box's half side); for a flat (open)
   // mesh half the smallest non-zero one, as zero would stall increment limiting.
   [[nodiscard]] double feature_size() const override { return feature_size_; }
+  // True when the mesh is closed (every edge shared by exactly two of its triangles): then the
+  // pseudo-normal sign makes signed_distance the true signed distance of the solid.
+  [[nodiscard]] bool distance_is_lipschitz() const override { return closed_; }
   [[nodiscard]] std::string kind() const override { return "mesh"; }
 
   [[nodiscard]] int vertex_count() const { return static_cast<int>(vertices_.size()); }
@@ -71,6 +74,7 @@ class TriangleMesh final : public ContactBody {
   Bvh bvh_;
   int dropped_triangles_ = 0;
   double feature_size_ = 0.0;
+  bool closed_ = false;
   double on_surface_tolerance_ = 0.0;  // below this |p - x| the direction p - x is noise
 };
 

@@ -201,5 +201,55 @@ TEST(PenaltyContact, BroadPhaseSkipsFarBodiesAndSamplesCarryTheForce) {
   EXPECT_GT(force.z(), 0.0);  // the sphere pushes the cable up, out of it
 }
 
+// The memos (where each Gauss point was last projected) skip projections, never change a result:
+// along a path that carries the cable from 20 cm above a mesh to 4 cm into it while the mesh
+// slides and turns, with Uzawa updates on the way, the contact object that carries its history
+// assembles, augments and measures exactly as a copy of it that has forgotten every projection.
+TEST(PenaltyContact, ProjectionMemosNeverChangeAResult) {
+  TriangleMesh moving(make_cylinder_mesh(Vec3(0.0, -0.5, 0.0), Vec3(0.0, 0.5, 0.0), 0.3, 12));
+  ASSERT_TRUE(moving.distance_is_lipschitz());
+  const Sphere far(Vec3(0.0, 0.0, 3.0), 0.2);
+  ContactSettings settings;
+  settings.penalty_N_m2 = 1e5;
+  settings.cable_radius_m = kCableRadius;
+  settings.tolerance_m = 1e-4;  // the multipliers' reach enters the skipping test
+  PenaltyContact carried(kElements, kLength / kElements, settings);
+  carried.set_bodies({&moving, &far});
+  int updates = 0;
+  for (int k = 0; k <= 40; ++k) {
+    moving.set_pose(Eigen::Translation3d(0.002 * k, 0.0, 0.0) *
+                    Eigen::AngleAxisd(0.01 * k, Vec3::UnitY()));
+    carried.update_bounds();
+    const Eigen::VectorXd u = cable_state(0.3 + kCableRadius + 0.2 - 0.006 * k, 11);
+    PenaltyContact forgetful = carried;
+    forgetful.forget_projections();
+    const Assembled a = assemble(carried, u);
+    const Assembled b = assemble(forgetful, u);
+    ASSERT_EQ(a.residual, b.residual) << "state " << k;
+    ASSERT_EQ(a.tangent, b.tangent) << "state " << k;
+    EXPECT_EQ(carried.energy(u), forgetful.energy(u));
+    EXPECT_EQ(carried.deepest_penetration(u), forgetful.deepest_penetration(u));
+    std::vector<double> gap_a, s_a, gap_b, s_b;
+    carried.clearances(u, gap_a, s_a);
+    forgetful.clearances(u, gap_b, s_b);
+    EXPECT_EQ(gap_a, gap_b);
+    EXPECT_EQ(s_a, s_b);
+    std::vector<ContactSample> samples_a, samples_b;
+    carried.collect_samples(u, samples_a);
+    forgetful.collect_samples(u, samples_b);
+    ASSERT_EQ(samples_a.size(), samples_b.size());
+    for (size_t i = 0; i < samples_a.size(); ++i)
+      EXPECT_EQ(samples_a[i].line_force_N_m, samples_b[i].line_force_N_m);
+    const bool updated = carried.augment(u);
+    EXPECT_EQ(updated, forgetful.augment(u));
+    EXPECT_EQ(carried.largest_multiplier(), forgetful.largest_multiplier());
+    if (updated) {
+      ++updates;
+      EXPECT_EQ(assemble(carried, u).residual, assemble(forgetful, u).residual);
+    }
+  }
+  EXPECT_GT(updates, 3);  // the path reached the multipliers
+}
+
 }  // namespace
 }  // namespace wiresim

@@ -214,6 +214,29 @@ TEST(TriangleMesh, SingleTriangleIsFiniteAndHasAUsableFeatureSize) {
   testing::expect_invariants(at_vertex, Vector3d::Zero());
 }
 
+TEST(TriangleMesh, OnlyAClosedMeshHasALipschitzSignedDistance) {
+  const TriangleMesh box(make_box_mesh(kHalf));
+  const TriangleMesh star(star_prism(5));
+  EXPECT_TRUE(box.distance_is_lipschitz());
+  EXPECT_TRUE(star.distance_is_lipschitz());
+  IndexedMesh open = make_box_mesh(kHalf);
+  open.triangles.pop_back();  // a hole: the sign flips off the surface, across the hole's rim
+  EXPECT_FALSE(TriangleMesh(open).distance_is_lipschitz());
+  EXPECT_FALSE(TriangleMesh(IndexedMesh{{Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitY()},
+                                        {Vector3i(0, 1, 2)}})
+                   .distance_is_lipschitz());
+  // What the flag promises, on the star (reflex edges included): |d(p) - d(q)| <= |p - q|.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  std::uniform_real_distribution<double> step(-0.05, 0.05);
+  for (int k = 0; k < 2000; ++k) {
+    const Vector3d p(coordinate(rng), coordinate(rng), 0.5 + coordinate(rng));
+    const Vector3d q = p + Vector3d(step(rng), step(rng), step(rng));
+    EXPECT_LE(std::abs(star.project(p).signed_distance - star.project(q).signed_distance),
+              (p - q).norm() * (1.0 + 1e-12) + 1e-15);
+  }
+}
+
 TEST(TriangleMesh, BoundsKindAndFeatureSize) {
   TriangleMesh mesh(make_box_mesh(kHalf));
   EXPECT_EQ(mesh.kind(), "mesh");
