@@ -89,6 +89,7 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
   if (hints_.size() != hint_count) hints_.assign(hint_count, -1);
   // A memo is only valid for the body it was taken on.
   if (!same_bodies || memos_.size() != hint_count) memos_.assign(hint_count, ProjectionMemo{});
+  if (!same_bodies) nearest_point_.assign(bodies_.size(), {-1, 0});
   // The same number of bodies (the same bodies at new poses) keeps the multipliers.
   const size_t points = static_cast<size_t>(elements_) * static_cast<size_t>(rule_.count);
   if (augmented() && multipliers_.size() != points * bodies_.size()) {
@@ -102,6 +103,7 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
 void PenaltyContact::forget_projections() {
   std::fill(hints_.begin(), hints_.end(), -1);
   std::fill(memos_.begin(), memos_.end(), ProjectionMemo{});
+  std::fill(nearest_point_.begin(), nearest_point_.end(), std::pair<int, int>{-1, 0});
 }
 
 void PenaltyContact::update_element_reach() {
@@ -415,22 +417,38 @@ void PenaltyContact::clearances(const Eigen::VectorXd& u, std::vector<double>& g
   std::vector<Aabb> hulls(static_cast<size_t>(elements_));
   for (int e = 0; e < elements_; ++e)
     hulls[e] = element_hull(e, u.segment<kElementDofs>(element_first_dof(e)));
+  nearest_point_.resize(nb, {-1, 0});
   for (size_t bi = 0; bi < nb; ++bi) {
     const Aabb bounds = bodies_[bi]->bounds_W();
+    // The gap of the point nearest at the last call bounds the minimum from the start, so the
+    // memos skip nearly every other point. Only points that cannot be the minimum are skipped:
+    // the result, and which of equally near points it names, stay those of the plain search.
+    double limit = std::numeric_limits<double>::infinity();
+    const auto [e0, g0] = nearest_point_[bi];
+    if (e0 >= 0 && e0 < elements_ && active_[e0] != 0)
+      limit = surface_gap(e0, u.segment<kElementDofs>(element_first_dof(e0)), bi, g0);
     order.clear();
     for (int e = 0; e < elements_; ++e) {
       if (active_[e] == 0) continue;
-      order.emplace_back(box_distance(hulls[e], bounds) - settings_.cable_radius_m, e);
+      // Apart from the body's bounds, the box distance bounds the gap from below; within them a
+      // point may lie deep inside the solid, which nothing bounds.
+      const double apart_m = box_distance(hulls[e], bounds);
+      order.emplace_back(apart_m > 0.0 ? apart_m - settings_.cable_radius_m
+                                       : -std::numeric_limits<double>::infinity(),
+                         e);
     }
     std::sort(order.begin(), order.end());
     for (const auto& [bound, e] : order) {
       if (bound >= gap_m[bi]) break;
       const ElementVector q = u.segment<kElementDofs>(element_first_dof(e));
       for (int g = 0; g < rule_.count; ++g) {
-        const double gap = surface_gap_within(e, q, bi, g, gap_m[bi]);
+        const double reach = std::min(gap_m[bi], limit);
+        const double gap = surface_gap_within(e, q, bi, g, reach);
+        if (gap > reach) continue;  // perhaps only a bound: in any case not the minimum
         if (gap < gap_m[bi]) {
           gap_m[bi] = gap;
           s_m[bi] = node_s_[e] + 0.5 * (1.0 + rule_.points[g]) * element_length(e);
+          nearest_point_[bi] = {e, g};
         }
       }
     }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -75,8 +76,9 @@ class PenaltyContact {
   void set_penalty_scale(double scale) { penalty_scale_ = scale; }
   [[nodiscard]] double penalty_scale() const { return penalty_scale_; }
 
-  // Forgets where every Gauss point was last projected (hints and memos, caches that only make
-  // projections cheaper): results never depend on them.
+  // Forgets where every Gauss point was last projected and which was nearest to each body (hints,
+  // memos and the clearances' start: caches that only make projections fewer or cheaper):
+  // results never depend on them.
   void forget_projections();
 
   // Elements excluded from contact, e.g. next to a clamp that sits on a body's surface.
@@ -190,6 +192,8 @@ class PenaltyContact {
   // Per element, body and Gauss point, as hints_ (only for Lipschitz bodies; a cache as well).
   mutable std::vector<ProjectionMemo> memos_;
   std::vector<char> lipschitz_;  // per body, its distance_is_lipschitz()
+  // Per body, the Gauss point (element, point) nearest to it at the last clearances() call.
+  mutable std::vector<std::pair<int, int>> nearest_point_;
   // Augmented Lagrangian: elements_ x points x bodies_ multipliers (N/m), their saved copy, and
   // per element the largest of them (the broad phase grows the element by it over eps).
   std::vector<double> multipliers_;

@@ -251,5 +251,34 @@ TEST(PenaltyContact, ProjectionMemosNeverChangeAResult) {
   EXPECT_GT(updates, 3);  // the path reached the multipliers
 }
 
+// A cable run deep into a solid: the clearance is the deepest point's gap, not that of the first
+// element found inside (within the body's bounds no box distance bounds the gap from below).
+TEST(PenaltyContact, ClearanceFindsTheDeepestPointInsideABody) {
+  const Box block(Vec3(0.6, 0.6, 0.6));
+  ContactSettings settings;
+  settings.penalty_N_m2 = 1e5;
+  settings.cable_radius_m = kCableRadius;
+  PenaltyContact contact(kElements, kLength / kElements, settings);
+  contact.set_bodies({&block});
+  // From just under the top face at x = -0.5 down to the centre at x = +0.5.
+  Eigen::VectorXd u = cable_state(0.0, 2);
+  for (int i = 0; i <= kElements; ++i) {
+    u[position_dof(i) + 2] = 0.55 - 0.55 * i / kElements;
+    u.segment<3>(tangent_dof(i)) = Vec3(1.0, 0.0, -0.55).normalized() * 1.14;
+  }
+  std::vector<double> gap_m, s_m;
+  contact.clearances(u, gap_m, s_m);
+  std::vector<ContactSample> samples;  // every Gauss point is inside: all of them press
+  contact.collect_samples(u, samples);
+  ASSERT_EQ(samples.size(), static_cast<size_t>(kElements * settings.gauss_points));
+  const auto deepest = std::min_element(
+      samples.begin(), samples.end(),
+      [](const ContactSample& a, const ContactSample& b) { return a.gap_m < b.gap_m; });
+  EXPECT_EQ(gap_m[0], deepest->gap_m);
+  EXPECT_EQ(s_m[0], deepest->s_m);
+  // The first element reaches 0.2 m deep, the cable 0.41 m, near its middle.
+  EXPECT_LT(gap_m[0], -0.4);
+}
+
 }  // namespace
 }  // namespace wiresim
