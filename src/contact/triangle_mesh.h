@@ -51,7 +51,9 @@ class TriangleMesh final : public ContactBody {
   // mesh half the smallest non-zero one, as zero would stall increment limiting.
   [[nodiscard]] double feature_size() const override { return feature_size_; }
   // True when the mesh is closed (every edge shared by exactly two of its triangles): then the
-  // pseudo-normal sign makes signed_distance the true signed distance of the solid.
+  // pseudo-normal sign makes signed_distance the true signed distance of the solid. A closed mesh
+  // whose shells overlap is not one solid and has no consistent sign inside the overlap; the
+  // collision meshes of robot descriptions are single watertight shells or disjoint ones.
   [[nodiscard]] bool distance_is_lipschitz() const override { return closed_; }
   [[nodiscard]] std::string kind() const override { return "mesh"; }
 
