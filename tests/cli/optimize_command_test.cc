@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "support/rope_job.h"
 #include "support/run_command.h"
 
 namespace {
@@ -26,21 +27,7 @@ using wiresim::test_support::wiresim;
 // A rope hung between two points 1 m apart: the shorter it is, the harder it pulls on its
 // clamps, so the 8 N limit on the clamp force passes from some length on (between 1.12 and
 // 1.14 m). One run takes about 0.15 s.
-const char* kRope = R"(name: rope
-cables:
-  - name: rope
-    length: 1.2
-    radius: 0.005
-    axial_stiffness: 1.0e7
-    bending_stiffness: 1.0e-4
-    weight_per_length: 10
-    elements: 16
-    attachments:
-      - {name: a, position: [0, 0, 0]}
-      - {name: b, position: [1, 0, 0]}
-solver: {init_steps: 10, weight_steps: 10}
-limits: {max_clamp_force: 8}
-)";
+const std::string kRope = wiresim::test_support::rope_job(8);
 
 nlohmann::json read_json(const fs::path& path) {
   std::ifstream in(path);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "support/rope_job.h"
 #include "support/run_command.h"
 
 namespace {
@@ -24,23 +25,10 @@ using wiresim::test_support::wiresim;
 
 // A rope between two points over a box read from an STL file named relative to the job: it
 // runs in a fraction of a second, and its clamp force decides the limit.
-const char* kRope = R"(name: rope on a block
-bodies:
-  - {name: block, mesh: {file: meshes/block.stl, position: [0.5, 0, -0.5]}}
-cables:
-  - name: rope
-    length: 1.2
-    radius: 0.005
-    axial_stiffness: 1.0e7
-    bending_stiffness: 1.0e-4
-    weight_per_length: 10
-    elements: 16
-    attachments:
-      - {name: a, position: [0, 0, 0]}
-      - {name: b, position: [1, 0, 0]}
-solver: {init_steps: 10, weight_steps: 10}
-limits: {max_clamp_force: 10}
-)";
+const std::string kRope = wiresim::test_support::rope_job(
+    10,
+    "name: rope on a block\nbodies:\n"
+    "  - {name: block, mesh: {file: meshes/block.stl, position: [0.5, 0, -0.5]}}\n");
 
 // A closed cube of half-width 0.1 m, ASCII STL.
 std::string cube_stl() {

@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include "support/rope_job.h"
 #include "support/run_command.h"
 
 namespace {
@@ -26,21 +27,7 @@ using wiresim::test_support::wiresim;
 
 // A rope between two points: a run takes a fraction of a second, and the limit on its clamp
 // force passes or fails with the length and the limit.
-const char* kRope = R"(name: rope
-cables:
-  - name: rope
-    length: 1.2
-    radius: 0.005
-    axial_stiffness: 1.0e7
-    bending_stiffness: 1.0e-4
-    weight_per_length: 10
-    elements: 16
-    attachments:
-      - {name: a, position: [0, 0, 0]}
-      - {name: b, position: [1, 0, 0]}
-solver: {init_steps: 10, weight_steps: 10}
-limits: {max_clamp_force: 10}
-)";
+const std::string kRope = wiresim::test_support::rope_job(10);
 
 const char* kVary = "--vary 'cables[0].length=1.1,1.3' --vary 'limits.max_clamp_force=7,10'";
 

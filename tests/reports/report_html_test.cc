@@ -12,6 +12,7 @@
 #include <png.h>
 #include <unistd.h>
 
+#include "support/rope_job.h"
 #include "support/run_command.h"
 
 namespace {
@@ -101,21 +102,7 @@ TEST(SweepIndexHtml, OpensInHeadlessChromiumAndShowsTheHeatMap) {
   const fs::path dir = fs::temp_directory_path() / ("wiresim_index_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "job.yaml") << R"(name: rope
-cables:
-  - name: rope
-    length: 1.2
-    radius: 0.005
-    axial_stiffness: 1.0e7
-    bending_stiffness: 1.0e-4
-    weight_per_length: 10
-    elements: 16
-    attachments:
-      - {name: a, position: [0, 0, 0]}
-      - {name: b, position: [1, 0, 0]}
-solver: {init_steps: 10, weight_steps: 10}
-limits: {max_clamp_force: 10}
-)";
+  std::ofstream(dir / "job.yaml") << wiresim::test_support::rope_job(10);
   int code = 0;
   const std::string out =
       run(std::string(WIRESIM_EXE) + " sweep -q --no-render -j 2 " + (dir / "job.yaml").string() +
