@@ -24,12 +24,7 @@ int run_export(const ExportOptions& options) {
   if (const int code = read_run_results(dir, options.allow_outside, results); code != kExitOk) {
     return code;
   }
-  StagingOptions staging_options;
-  staging_options.replace_empty = false;
-  staging_options.must_exist = true;
-  staging_options.protected_dirs.push_back(
-      {std::filesystem::absolute(results.job_path).parent_path(), "the folder of the job file"});
-  StagedDirectory staged(dir, staging_options);
+  StagedDirectory staged(dir, rewrite_staging(results));
   const render::VtkSummary vtk = render::write_vtk(results, staged.path());
   staged.carry_over_previous();
   staged.commit();

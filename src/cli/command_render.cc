@@ -25,14 +25,8 @@ int run_render(const RenderOptions& options) {
   if (const int code = read_run_results(dir, options.allow_outside, results); code != kExitOk) {
     return code;
   }
-  // Frames go to a staging copy of DIR (StagedDirectory: the same checks, cleanup and atomic
-  // replacement as `wiresim run`); what was not re-rendered is carried over from the old DIR.
-  StagingOptions staging_options;
-  staging_options.replace_empty = false;
-  staging_options.must_exist = true;
-  staging_options.protected_dirs.push_back(
-      {std::filesystem::absolute(results.job_path).parent_path(), "the folder of the job file"});
-  StagedDirectory staged(dir, staging_options);
+  // Frames go to a staging copy of DIR; what was not re-rendered is carried over from the old DIR.
+  StagedDirectory staged(dir, rewrite_staging(results));
   const render::FramesSummary frames = render::render_frames(results, staged.path());
   staged.carry_over_previous();
   staged.commit();

@@ -12,6 +12,15 @@
 
 namespace wiresim {
 
+StagingOptions rewrite_staging(const ResultsFile& results) {
+  StagingOptions options;
+  options.replace_empty = false;
+  options.must_exist = true;
+  options.protected_dirs.push_back(
+      {std::filesystem::absolute(results.job_path).parent_path(), "the folder of the job file"});
+  return options;
+}
+
 int read_run_results(const std::filesystem::path& dir, bool allow_outside, ResultsFile& results) {
   try {
     // Everything is checked before anything is drawn: the file and its meshes on their own; an

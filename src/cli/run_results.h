@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "sim/output_dir.h"
 #include "sim/results_json.h"
 
 namespace wiresim {
@@ -14,5 +15,10 @@ namespace wiresim {
 // be read).
 [[nodiscard]] int read_run_results(const std::filesystem::path& dir, bool allow_outside,
                                    ResultsFile& results);
+
+// How `render` and `export` stage their rewrite of a run's DIR (StagedDirectory: the same checks,
+// cleanup and atomic replacement as `wiresim run`): DIR must exist, and the folder of the run's
+// job file is never replaced. Afterwards carry_over_previous() keeps what was not rewritten.
+[[nodiscard]] StagingOptions rewrite_staging(const ResultsFile& results);
 
 }  // namespace wiresim

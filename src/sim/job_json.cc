@@ -318,22 +318,6 @@ Json solver_json(const SolverSpec& s, const FileUnits& u) {
                                                          : Json(length(*s.max_increment_m, u))}};
 }
 
-const char* field_name(ColourField f) {
-  switch (f) {
-    case ColourField::kStress:
-      return "stress";
-    case ColourField::kBendUtilisation:
-      return "bend_utilisation";
-    case ColourField::kAxialStrain:
-      return "axial_strain";
-    case ColourField::kContactForce:
-      return "contact_force";
-    case ColourField::kTwist:
-      return "twist";
-  }
-  return "stress";
-}
-
 Json render_json(const RenderSpec& r, const FileUnits& u) {
   Json views = Json::array();
   const CameraSpec* user = nullptr;
@@ -349,7 +333,7 @@ Json render_json(const RenderSpec& r, const FileUnits& u) {
            {"height", r.height},
            {"every", r.every},
            {"supersample", r.supersample},
-           {"field", field_name(r.field)},
+           {"field", colour_field_name(r.field)},
            {"views", views}};
   if (user != nullptr && user->eye_W && user->target_W) {
     out["camera"] = Json{{"eye", vec(*user->eye_W, u.length)},
