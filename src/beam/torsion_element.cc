@@ -342,6 +342,7 @@ std::array<Eigen::Matrix3d, kNodesPerElement> TorsionElement::nodal_triads(
 
 double TorsionElement::twist_from_start(const ElementVector& q,
                                         const ElementReferenceTriads& references, double xi) const {
+  if (xi == -1.0) return 0.0;  // the first node itself (every section sample of an element)
   static const GaussRule rule = gauss_legendre(6);
   const double half_span = 0.5 * (xi + 1.0);  // d(xi) / d(eta) on eta in [-1, 1]
   const double l = length();
