@@ -144,7 +144,7 @@ std::string heat_map(const SweepResult& r) {
   const std::size_t nx = vx.values.size(), ny = vy.values.size();
   const double cell_w = std::clamp(720.0 / static_cast<double>(nx), 44.0, 90.0);
   const double cell_h = 34.0;
-  const double left = 130.0, top = 40.0;
+  const double left = 130.0, top = 58.0;
   const MarginScale scale = margin_scale(r);
   const double width = left + cell_w * static_cast<double>(nx) + 150.0;
   const double height = top + cell_h * static_cast<double>(ny) + 70.0;
@@ -188,11 +188,10 @@ std::string heat_map(const SweepResult& r) {
                        top + cell_h * (static_cast<double>(ny - 1 - iy) + 0.5) + 4,
                        xml_escape(vy.values[iy]));
   }
-  svg += fmt::format(
-      "<text x=\"12\" y=\"{:.1f}\" transform=\"rotate(-90 12 {:.1f})\" "
-      "text-anchor=\"middle\">{}</text>\n",
-      top + cell_h * static_cast<double>(ny) / 2, top + cell_h * static_cast<double>(ny) / 2,
-      xml_escape(vy.path));
+  // Above the grid rather than turned along the y axis: a key path is often longer than the
+  // grid is high.
+  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">&#8593; {}</text>\n", left, top - 8,
+                     xml_escape(vy.path));
   // The legend: the largest margin at the top, 0, the most negative at the bottom; a side only
   // when some variant has a margin on it.
   const double lx = left + cell_w * static_cast<double>(nx) + 30;
