@@ -8,12 +8,29 @@ pkg_check_modules(WIRESIM_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(WIRESIM_CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(WIRESIM_FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
+# The viewer's page template and vendored three.js (render/viewer/), compiled in as byte arrays.
+set(WIRESIM_VIEWER_ASSETS
+  page=${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.html
+  three=${CMAKE_CURRENT_SOURCE_DIR}/viewer/three/three.viewer.min.js
+  license=${CMAKE_CURRENT_SOURCE_DIR}/viewer/three/LICENSE)
+set(WIRESIM_VIEWER_ASSET_FILES ${WIRESIM_VIEWER_ASSETS})
+list(TRANSFORM WIRESIM_VIEWER_ASSET_FILES REPLACE "^[a-z]+=" "")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${WIRESIM_VIEWER_ASSETS}"
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
+  DEPENDS ${WIRESIM_VIEWER_ASSET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
+  COMMENT "Embedding the viewer's page and three.js"
+  VERBATIM)
+
 add_library(wiresim_render STATIC
   camera.cc
   colormap.cc
   colour_field.cc
   frames.cc
   framebuffer.cc
+  gltf_writer.cc
   lighting.cc
   osmesa_context.cc
   png_writer.cc
@@ -21,11 +38,13 @@ add_library(wiresim_render STATIC
   tessellate.cc
   text_overlay.cc
   video.cc
+  viewer.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
   vtk_export.cc
   world_parts.cc
 )
 target_include_directories(wiresim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wiresim_render
-  PUBLIC Eigen3::Eigen wiresim_sim fmt::fmt
+  PUBLIC Eigen3::Eigen wiresim_sim wiresim_reports fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::WIRESIM_OSMESA PkgConfig::WIRESIM_CAIRO PkgConfig::WIRESIM_FREETYPE
           PNG::PNG Threads::Threads)

@@ -1,10 +1,10 @@
-// `wiresim render DIR`: re-renders the frames of a finished run from DIR/results.json and the
-// meshes stored next to it; the job, its motion and its STL files are not read (results of
-// before wiresim.results/2 hold no body poses: for those the job is read and must still match).
-// DIR is replaced as a whole, atomically, like `wiresim run` replaces it. Exit 0 ok, 2 results
-// unreadable (docs/results-format.md, "Validation"), an old file's job unreadable or no longer
-// matching, or DIR not a wiresim output (or the working directory or a parent, a symbolic link),
-// 4 the output cannot be written (path and reason named).
+// `wiresim render DIR`: re-renders the frames and viewer.html of a finished run from
+// DIR/results.json and the meshes stored next to it; the job, its motion and its STL files are not
+// read (results of before wiresim.results/2 hold no body poses: for those the job is read and must
+// still match). DIR is replaced as a whole, atomically, like `wiresim run` replaces it. Exit 0 ok,
+// 2 results unreadable (docs/results-format.md, "Validation"), an old file's job unreadable or no
+// longer matching, or DIR not a wiresim output (or the working directory or a parent, a symbolic
+// link), 4 the output cannot be written (path and reason named).
 #include <filesystem>
 #include <string>
 
@@ -34,10 +34,12 @@ int run_render(const RenderOptions& options) {
       {std::filesystem::absolute(results.job_path).parent_path(), "the folder of the job file"});
   StagedDirectory staged(dir, staging_options);
   const render::FramesSummary frames = render::render_frames(results, staged.path());
+  const std::string viewer = results.render.viewer ? write_viewer_line(results, staged.path()) : "";
   staged.carry_over_previous();
   staged.commit();
   fmt::print("rendered {} frames in {:.2f} s ({:.1f} frames/s)\n", frames.frames, frames.seconds,
              frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
+  fmt::print("{}", viewer);
   return kExitOk;
 }
 

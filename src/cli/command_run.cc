@@ -17,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/progress.h"
+#include "cli/run_results.h"
 #include "job/load_job.h"
 #include "render/frames.h"
 #include "render/vtk_export.h"
@@ -206,6 +207,9 @@ int run_run(const RunOptions& options) {
     } catch (const std::exception& e) {
       render_line = fmt::format("  frames             none: {}\n", e.what());
     }
+  }
+  if (!options.no_render && job.render.enabled && job.render.viewer) {
+    render_line += write_viewer_line(drawn, staged.path());
   }
   if (!options.no_render && job.render.vtk) {  // ParaView files, render/vtk_export.h
     const render::VtkSummary vtk = render::write_vtk(drawn, staged.path());

@@ -1,5 +1,6 @@
 #include "cli/run_results.h"
 
+#include <chrono>
 #include <exception>
 #include <utility>
 
@@ -7,6 +8,7 @@
 
 #include "cli/exit_codes.h"
 #include "job/load_job.h"
+#include "render/viewer.h"
 #include "sim/record_world.h"
 #include "sim/results_match.h"
 
@@ -39,6 +41,16 @@ int read_run_results(const std::filesystem::path& dir, bool allow_outside, Resul
     return kExitBadInput;
   }
   return kExitOk;
+}
+
+std::string write_viewer_line(const ResultsFile& results, const std::filesystem::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  const render::ViewerSummary viewer = render::write_viewer(results, dir);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (viewer.steps == 0) return {};
+  return fmt::format("  viewer             viewer.html, {} steps, {:.1f} MB in {:.2f} s\n",
+                     viewer.steps, static_cast<double>(viewer.bytes) / 1e6, seconds);
 }
 
 }  // namespace wiresim

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "sim/results_json.h"
 
@@ -14,5 +15,10 @@ namespace wiresim {
 // be read).
 [[nodiscard]] int read_run_results(const std::filesystem::path& dir, bool allow_outside,
                                    ResultsFile& results);
+
+// Writes dir/viewer.html (render/viewer.h) and returns the summary's line for it:
+// "  viewer             viewer.html, N steps, X MB in T s\n" (nothing for a run without motion).
+[[nodiscard]] std::string write_viewer_line(const ResultsFile& results,
+                                            const std::filesystem::path& dir);
 
 }  // namespace wiresim

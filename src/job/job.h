@@ -288,7 +288,8 @@ struct RenderSpec {
   ColourField field = ColourField::kStress;
   std::vector<CameraSpec> cameras;  // default: one iso camera
   bool show_frames = false;
-  bool vtk = false;  // also write the ParaView files (DIR/vtk/, render/vtk_export.h)
+  bool vtk = false;    // also write the ParaView files (DIR/vtk/, render/vtk_export.h)
+  bool viewer = true;  // with enabled: the interactive viewer DIR/viewer.html (render/viewer.h)
 };
 
 struct Job {

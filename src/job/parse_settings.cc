@@ -88,7 +88,7 @@ RenderSpec parse_render(Context& ctx, const Value& value) {
   RenderSpec r;
   const MapReader map(ctx.diag, value,
                       {"enabled", "width", "height", "every", "supersample", "field", "views",
-                       "camera", "show_frames", "vtk"});
+                       "camera", "show_frames", "vtk", "viewer"});
   if (!map.is_map()) return r;
   if (const auto v = map.get("enabled")) {
     if (const auto b = read_bool(ctx.diag, *v)) r.enabled = *b;
@@ -98,6 +98,9 @@ RenderSpec parse_render(Context& ctx, const Value& value) {
   }
   if (const auto v = map.get("vtk")) {
     if (const auto b = read_bool(ctx.diag, *v)) r.vtk = *b;
+  }
+  if (const auto v = map.get("viewer")) {
+    if (const auto b = read_bool(ctx.diag, *v)) r.viewer = *b;
   }
   if (const auto n = int_in_range(ctx.diag, map.get("width"), 16, 8192)) r.width = *n;
   if (const auto n = int_in_range(ctx.diag, map.get("height"), 16, 8192)) r.height = *n;

@@ -359,6 +359,7 @@ Json render_json(const RenderSpec& r, const FileUnits& u) {
   }
   out["show_frames"] = r.show_frames;
   out["vtk"] = r.vtk;
+  out["viewer"] = r.viewer;
   return out;
 }
 

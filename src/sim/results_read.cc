@@ -604,6 +604,8 @@ RenderSpec render_settings(const Reader& r, const json& j, const Loc& loc) {
                found(field.value));
   s.show_frames = r.boolean(r.field(j, loc, "show_frames"));
   s.vtk = r.boolean(r.field(j, loc, "vtk"));
+  // Absent in files from before the viewer: true, the default.
+  if (r.optional(j, "viewer")) s.viewer = r.boolean(r.field(j, loc, "viewer"));
   const Field cameras = r.field(j, loc, "cameras");
   r.array(cameras.value, cameras.loc);
   for (size_t i = 0; i < cameras.value.size(); ++i) {
