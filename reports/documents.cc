@@ -375,7 +375,7 @@ Baseline make_baseline(const std::filesystem::path& baseline_dir,
 }
 
 std::string report_html(const Report& report, const std::string& key_frame_png,
-                        const Baseline* baseline) {
+                        const Baseline* baseline, bool viewer) {
   const bool passed = all_passed(report.checks) && report.result.summary.ok;
   const std::string counts = describe(count_checks(report.checks));
   std::string html = fmt::format(
@@ -396,6 +396,11 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
   }
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     html += fmt::format("<p class='warn'>Warning: {}</p>\n", xml_escape(describe(e)));
+  }
+  if (viewer) {
+    html +=
+        "<p><a href='viewer.html'>The run in 3-D</a> (viewer.html: orbit, time slider, "
+        "fields, the worst point of each violated limit; click the cable for its values)</p>\n";
   }
   html +=
       "<h2>Limits</h2>\n<table><tr><th>result</th><th>cable</th><th>limit</th><th>worst</th>"

@@ -50,8 +50,9 @@ struct Baseline {
 [[nodiscard]] std::string junit_xml(const Report& report);
 // key_frame_png: PNG bytes to embed (the contact sheet), may be empty. baseline: a reference run
 // (`wiresim run --baseline DIR`): its changes as a section, its curves dashed in the plots.
+// viewer: viewer.html was written beside the report (render/viewer.h), which it then links.
 [[nodiscard]] std::string report_html(const Report& report, const std::string& key_frame_png,
-                                      const Baseline* baseline = nullptr);
+                                      const Baseline* baseline = nullptr, bool viewer = false);
 
 // One line per check for the terminal, e.g.
 // "FAIL cable 'x' min_bend_radius: 0.062 m < 0.4 m at step 576, t = 28.56 s, s = 2.31 m".

@@ -208,9 +208,8 @@ int run_run(const RunOptions& options) {
       render_line = fmt::format("  frames             none: {}\n", e.what());
     }
   }
-  if (!options.no_render && job.render.enabled && job.render.viewer) {
-    render_line += write_viewer_line(drawn, staged.path());
-  }
+  const bool viewer = !options.no_render && job.render.enabled && job.render.viewer;
+  if (viewer) render_line += write_viewer_line(drawn, staged.path());
   if (!options.no_render && job.render.vtk) {  // ParaView files, render/vtk_export.h
     const render::VtkSummary vtk = render::write_vtk(drawn, staged.path());
     render_line += fmt::format("  vtk                {} steps in vtk/wiresim.pvd\n", vtk.steps);
@@ -234,8 +233,10 @@ int run_run(const RunOptions& options) {
                  baseline->error);
     }
   }
-  staged.write_file("report.html",
-                    reports::report_html(report, key_frames, baseline ? &*baseline : nullptr));
+  staged.write_file(
+      "report.html",
+      reports::report_html(report, key_frames, baseline ? &*baseline : nullptr,
+                           viewer && std::filesystem::exists(staged.path() / "viewer.html")));
   staged.commit();
   print_summary(report, dir);
   fmt::print("{}", render_line);

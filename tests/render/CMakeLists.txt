@@ -18,3 +18,9 @@ wiresim_test(test_render
 add_test(NAME vtk_export_loads_in_vtk
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py $<TARGET_FILE:wiresim>
           ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)
+
+# viewer.html in headless Chromium from a file:// URL (SwiftShader WebGL): pixels, the time
+# slider and a click on the cable against results.json (scripts/setup --tests installs chromium).
+add_test(NAME viewer_opens_in_chromium
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py $<TARGET_FILE:wiresim>
+          ${CMAKE_CURRENT_BINARY_DIR}/viewer_check)
