@@ -6,9 +6,12 @@
 // attributes, and the worst point of each violated limit. Written from the results alone.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/results_json.h"
 

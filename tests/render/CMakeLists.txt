@@ -4,11 +4,13 @@ wiresim_test(test_render
     colormap_test.cc
     colour_field_test.cc
     frames_test.cc
+    gltf_writer_test.cc
     png_writer_test.cc
     renderer_test.cc
     results_only_test.cc
     tessellate_test.cc
     text_overlay_test.cc
+    viewer_test.cc
     vtk_export_test.cc
     world_parts_test.cc
   DEPS wiresim_render wiresim_job)
