@@ -1,6 +1,8 @@
 # wiresim_render: headless frames (OSMesa + cairo + libpng). The renderer proper reads only its
 # own plain scene types; frames.cc translates a run's results (src/sim: results.json as read, the
 # world recorded with them) into scenes. It never reads a job, its motion or its STL files.
+# viewer.cc writes the interactive viewer.html (three.js and a glTF binary of the run, from
+# gltf_writer.cc), with the limit checks of reports/ for its markers.
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)

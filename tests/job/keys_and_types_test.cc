@@ -127,6 +127,14 @@ TEST(JobTypes, BooleansAreTrueOrFalseOnly) {
   expect_single_error(yaml, 9, 19, "render.enabled", "expected true or false, got a string 'yes'");
 }
 
+TEST(JobTypes, RenderViewerIsABooleanOnByDefault) {
+  EXPECT_TRUE(parse_job(std::string(test::kWorldJob), "good.yaml").render.viewer);
+  EXPECT_FALSE(parse_job(std::string(test::kWorldJob) + "render: {viewer: false}\n", "good.yaml")
+                   .render.viewer);
+  expect_single_error(std::string(test::kWorldJob) + "render: {viewer: yes}\n", 9, 18,
+                      "render.viewer", "expected true or false, got a string 'yes'");
+}
+
 TEST(JobTypes, BadUnitsValueSuggests) {
   const std::string yaml = "units: {angle: degs}\n" + std::string(test::kWorldJob);
   expect_single_error(yaml, 1, 16, "units.angle",

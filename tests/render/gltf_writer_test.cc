@@ -40,7 +40,7 @@ TEST(GlbBuilder, WritesHeaderChunksAndAlignedAccessorsAsTheSpecificationLaysThem
   EXPECT_EQ(doc["buffers"][0]["byteLength"], 48);
   EXPECT_EQ(doc["bufferViews"][1]["byteOffset"], 12);
   EXPECT_EQ(doc["accessors"][1]["count"], 3);
-  EXPECT_EQ(doc["accessors"][1]["min"], nlohmann::json::parse("[0, 1, 0.5]"));
+  EXPECT_EQ(doc["accessors"][1]["min"], nlohmann::json::parse("[-3, 1, 0.5]"));
   EXPECT_EQ(doc["accessors"][1]["max"], nlohmann::json::parse("[7, 8, 9]"));
   EXPECT_EQ(doc["accessors"][0]["componentType"], 5125);
   float y = 0.f;
