@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <string_view>
@@ -282,6 +283,8 @@ std::string page_with(const ResultsFile& results, const std::string& glb) {
 }  // namespace
 
 std::vector<ViewerMarker> viewer_markers(const ResultsFile& results) {
+  // reports::compute_metrics() with the results' own node_s: results_job() has no mesh to
+  // derive them from (sim/results_json.h).
   const Job job = results_job(results);
   std::vector<reports::CableMetrics> metrics(results.cables.size());
   for (size_t c = 0; c < results.cables.size(); ++c) metrics[c].cable = results.cables[c].name;
@@ -396,9 +399,10 @@ std::string viewer_glb(const ResultsFile& results, const std::vector<int>& steps
       doc["nodes"].push_back({{"name", doc["meshes"][mesh.get<size_t>()]["name"]}, {"mesh", mesh}});
     }
   }
-  doc["nodes"].push_back({{"name", "world (z up)"},
-                          {"rotation", {-M_SQRT1_2, 0.0, 0.0, M_SQRT1_2}},
-                          {"children", root_children}});
+  doc["nodes"].push_back(
+      {{"name", "world (z up)"},
+       {"rotation", {-std::numbers::sqrt2 / 2, 0.0, 0.0, std::numbers::sqrt2 / 2}},
+       {"children", root_children}});
   doc["scenes"] = {{{"nodes", {doc["nodes"].size() - 1}}}};
   Json cables = Json::array();
   for (const ResultsCable& c : results.cables) {
