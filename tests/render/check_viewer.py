@@ -9,6 +9,7 @@ hose with a bend limit it violates), then checks:
 - Chromium (SwiftShader WebGL) prints no console message and the page reports no error;
 - the WebGL canvas shows more than 1000 pixels of the run's world (bodies, cable) beyond the
   floor grid, and moving the time slider to another step changes more than 100 of them;
+- switching the colour field from stress to bend utilisation recolours more than 100 pixels;
 - a click where a section sample of the hose is drawn picks the hose, and the s and values the
   page shows there are results.json's for that s at that step (within 1e-6 relative): von Mises
   stress, curvature, axial strain, twist rate and bend utilisation (limit / bend radius).
@@ -160,7 +161,7 @@ def main():
     if m is None or not m.group(1):
         fail("the page wrote no test outcome:\n" + chromium.stdout[-2000:])
     test = json.loads(html.unescape(m.group(1)))
-    print("page: %s" % json.dumps({k: test[k] for k in ("steps", "first", "step", "changed")}))
+    print("page: %s" % json.dumps({k: test[k] for k in ("steps", "first", "step", "changed", "field")}))
     if test["errors"]:
         fail("page errors: %r" % test["errors"])
     if test["first"]["pixels"] <= 1000 or test["step"]["pixels"] <= 1000:
@@ -186,6 +187,8 @@ def main():
     bend_limit = results["cables"][0]["limits"]["min_bend_radius"]
     want = 0.0 if at["bend_radius"] is None else bend_limit / at["bend_radius"]
     check_rel("bend_utilisation", hit["values"]["bend_utilisation"], want)
+    if test["field"]["key"] != "bend_utilisation" or test["field"]["changed"] <= 100:
+        fail("switching from stress to the next field changed too little: %r" % test["field"])
     if "%.4f m" % at["s"] not in test["probe"]["shown"]:
         fail("the page does not show s = %.4f m: %r" % (at["s"], test["probe"]["shown"]))
     # From the results alone.
