@@ -161,7 +161,8 @@ def main():
     if m is None or not m.group(1):
         fail("the page wrote no test outcome:\n" + chromium.stdout[-2000:])
     test = json.loads(html.unescape(m.group(1)))
-    print("page: %s" % json.dumps({k: test[k] for k in ("steps", "first", "step", "changed", "field")}))
+    keys = ("steps", "first", "step", "changed", "field")
+    print("page: %s" % json.dumps({k: test[k] for k in keys}))
     if test["errors"]:
         fail("page errors: %r" % test["errors"])
     if test["first"]["pixels"] <= 1000 or test["step"]["pixels"] <= 1000:
