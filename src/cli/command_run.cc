@@ -17,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/progress.h"
+#include "cli/run_results.h"
 #include "job/load_job.h"
 #include "render/frames.h"
 #include "render/vtk_export.h"
@@ -207,6 +208,8 @@ int run_run(const RunOptions& options) {
       render_line = fmt::format("  frames             none: {}\n", e.what());
     }
   }
+  const bool viewer = !options.no_render && job.render.enabled && job.render.viewer;
+  if (viewer) render_line += write_viewer_line(drawn, staged.path());
   if (!options.no_render && job.render.vtk) {  // ParaView files, render/vtk_export.h
     const render::VtkSummary vtk = render::write_vtk(drawn, staged.path());
     render_line += fmt::format("  vtk                {} steps in vtk/wiresim.pvd\n", vtk.steps);
@@ -230,8 +233,10 @@ int run_run(const RunOptions& options) {
                  baseline->error);
     }
   }
-  staged.write_file("report.html",
-                    reports::report_html(report, key_frames, baseline ? &*baseline : nullptr));
+  staged.write_file(
+      "report.html",
+      reports::report_html(report, key_frames, baseline ? &*baseline : nullptr,
+                           viewer && std::filesystem::exists(staged.path() / "viewer.html")));
   staged.commit();
   print_summary(report, dir);
   fmt::print("{}", render_line);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "sim/output_dir.h"
 #include "sim/results_json.h"
@@ -20,5 +21,10 @@ namespace wiresim {
 // cleanup and atomic replacement as `wiresim run`): DIR must exist, and the folder of the run's
 // job file is never replaced. Afterwards carry_over_previous() keeps what was not rewritten.
 [[nodiscard]] StagingOptions rewrite_staging(const ResultsFile& results);
+
+// Writes dir/viewer.html (render/viewer.h) and returns the summary's line for it:
+// "  viewer             viewer.html, N steps, X MB in T s\n" (nothing for a run without motion).
+[[nodiscard]] std::string write_viewer_line(const ResultsFile& results,
+                                            const std::filesystem::path& dir);
 
 }  // namespace wiresim

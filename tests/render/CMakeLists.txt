@@ -4,11 +4,13 @@ wiresim_test(test_render
     colormap_test.cc
     colour_field_test.cc
     frames_test.cc
+    gltf_writer_test.cc
     png_writer_test.cc
     renderer_test.cc
     results_only_test.cc
     tessellate_test.cc
     text_overlay_test.cc
+    viewer_test.cc
     vtk_export_test.cc
     world_parts_test.cc
   DEPS wiresim_render wiresim_job)
@@ -18,3 +20,9 @@ wiresim_test(test_render
 add_test(NAME vtk_export_loads_in_vtk
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py $<TARGET_FILE:wiresim>
           ${CMAKE_CURRENT_BINARY_DIR}/vtk_check)
+
+# viewer.html in headless Chromium from a file:// URL (SwiftShader WebGL): pixels, the time
+# slider and a click on the cable against results.json (scripts/setup --tests installs chromium).
+add_test(NAME viewer_opens_in_chromium
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py $<TARGET_FILE:wiresim>
+          ${CMAKE_CURRENT_BINARY_DIR}/viewer_check)
