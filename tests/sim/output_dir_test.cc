@@ -365,7 +365,9 @@ void kill_during_commits(const fs::path& root, bool exchange) {
     first.commit();
   }
   bool killed_with_leftovers = false;
-  for (int k = 0; k < 20; ++k) {
+  // 20 kills at growing delays, and more while none has yet caught a staging folder on disk (a
+  // loaded machine can deschedule the child so that every kill lands between its folders).
+  for (int k = 0; k < 20 || (!killed_with_leftovers && k < 400); ++k) {
     ChildProcess guard(fork());
     const pid_t child = guard.pid;
     if (child == 0) {
@@ -384,12 +386,12 @@ void kill_during_commits(const fs::path& root, bool exchange) {
       ASSERT_EQ(waitpid(child, &status, WNOHANG), 0) << "the committing child stopped";
       std::this_thread::sleep_for(std::chrono::microseconds(100));
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(200 * k));
+    std::this_thread::sleep_for(std::chrono::microseconds(200 * (k % 20)));
     kill(child, SIGKILL);
     waitpid(child, &status, 0);
     guard.pid = -1;
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the child failed itself";
-    SCOPED_TRACE("killed " + std::to_string(200 * k) + " us after a commit was seen");
+    SCOPED_TRACE("killed " + std::to_string(200 * (k % 20)) + " us after a commit was seen");
     if (fs::exists(final_dir)) {
       expect_complete(final_dir);
     } else {
