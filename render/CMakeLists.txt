@@ -9,11 +9,13 @@ pkg_check_modules(WIRESIM_CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(WIRESIM_FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 add_library(wiresim_render STATIC
+  annotations.cc
   camera.cc
   colormap.cc
   colour_field.cc
   frames.cc
   framebuffer.cc
+  framing.cc
   lighting.cc
   osmesa_context.cc
   png_writer.cc
@@ -26,6 +28,6 @@ add_library(wiresim_render STATIC
 )
 target_include_directories(wiresim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wiresim_render
-  PUBLIC Eigen3::Eigen wiresim_sim fmt::fmt
+  PUBLIC Eigen3::Eigen wiresim_sim wiresim_reports fmt::fmt
   PRIVATE PkgConfig::WIRESIM_OSMESA PkgConfig::WIRESIM_CAIRO PkgConfig::WIRESIM_FREETYPE
           PNG::PNG Threads::Threads)

@@ -29,6 +29,7 @@ ViewDirections directions(View view) {
     case View::kTop:
       return {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()};
     case View::kIso:
+    case View::kCloseUp:
       break;
   }
   return {Eigen::Vector3d(1.0, -1.0, 1.0).normalized(), Eigen::Vector3d::UnitZ()};
@@ -47,6 +48,7 @@ std::optional<View> parse_view(std::string_view name) {
   if (name == "front") return View::kFront;
   if (name == "side") return View::kSide;
   if (name == "top") return View::kTop;
+  if (name == "close_up") return View::kCloseUp;
   return std::nullopt;
 }
 
@@ -60,6 +62,8 @@ std::string_view view_name(View view) {
       return "side";
     case View::kTop:
       return "top";
+    case View::kCloseUp:
+      return "close_up";
   }
   return "iso";
 }

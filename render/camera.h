@@ -11,10 +11,11 @@
 namespace wiresim::render {
 
 // Named views of a z-up world. front looks along +y (x right), side along -x (y right), top down
-// along -z (x right, y up in the picture), iso from the (+x, -y, +z) octant.
-enum class View { kIso, kFront, kSide, kTop };
+// along -z (x right, y up in the picture), iso from the (+x, -y, +z) octant. close_up looks as
+// iso does, at a box about the worst point of a run (render/frames.h).
+enum class View { kIso, kFront, kSide, kTop, kCloseUp };
 
-// "iso", "front", "side", "top" -> View; anything else -> nullopt.
+// "iso", "front", "side", "top", "close_up" -> View; anything else -> nullopt.
 [[nodiscard]] std::optional<View> parse_view(std::string_view name);
 [[nodiscard]] std::string_view view_name(View view);
 

@@ -53,6 +53,11 @@ Colour field_colour(double value, double lo, double hi) {
   return viridis((value - lo) / (hi - lo));
 }
 
+Colour field_colour(double value, double lo, double hi, double limit) {
+  if (value > limit) return kOverLimitColour;
+  return field_colour(value, lo, std::min(hi, limit));
+}
+
 std::vector<double> nice_ticks(double lo, double hi, int max_ticks) {
   if (!(hi > lo) || max_ticks < 2) return {lo, hi};
   const double raw = (hi - lo) / (max_ticks - 1);

@@ -62,6 +62,51 @@ std::string field_label(const Job& job) {
   return "";
 }
 
+std::optional<double> field_limit(const Job& job, const CableSpec& cable) {
+  const LimitsSpec& l = cable.limits;
+  switch (job.render.field) {
+    case ColourField::kStress:
+      if (l.max_stress_Pa) return *l.max_stress_Pa * 1e-6;
+      return std::nullopt;
+    case ColourField::kBendUtilisation:
+      if (l.min_bend_radius_m) return 1.0;
+      return std::nullopt;
+    case ColourField::kAxialStrain:
+      if (l.max_strain) return *l.max_strain * 100.0;
+      return std::nullopt;
+    case ColourField::kContactForce:
+      return l.max_contact_force_N_m;
+    case ColourField::kTwist: {
+      if (!l.max_twist_rate_radpm) return std::nullopt;
+      const FieldScale scale = field_scale(job, cable);
+      return scale.max_twist_rate_radpm ? 1.0 : *l.max_twist_rate_radpm * scale.per_rad;
+    }
+  }
+  return std::nullopt;
+}
+
+bool colours_by_utilisation(const Job& job) {
+  return !job.cables.empty() &&
+         std::all_of(job.cables.begin(), job.cables.end(),
+                     [&](const CableSpec& c) { return field_limit(job, c).has_value(); });
+}
+
+std::string utilisation_label(const Job& job) {
+  switch (job.render.field) {
+    case ColourField::kStress:
+      return "stress / max_stress [-]";
+    case ColourField::kBendUtilisation:
+      return "bend utilisation rho_min/rho [-]";
+    case ColourField::kAxialStrain:
+      return "|axial strain| / max_strain [-]";
+    case ColourField::kContactForce:
+      return "contact line force / max_contact_force [-]";
+    case ColourField::kTwist:
+      return "twist utilisation |kappa_3|/max [-]";
+  }
+  return "";
+}
+
 double field_range_max(const Job& job, double largest) {
   if (job.render.field == ColourField::kTwist && twist_relative_to_limit(job)) {
     return std::max(largest, 1.0);

@@ -28,6 +28,18 @@ struct FieldScale {
 [[nodiscard]] double field_value(ColourField field, const SectionSample& s,
                                  const FieldScale& scale);
 
+// The cable's limit of the field in field_value's units, if the cable has one: max_stress in MPa,
+// 1 for the bend utilisation (with a min_bend_radius; without one its 20 r scale is no limit),
+// max_strain in %, max_contact_force in N/m, max_twist_rate as field_value scales the twist.
+[[nodiscard]] std::optional<double> field_limit(const Job& job, const CableSpec& cable);
+
+// True when every cable has a limit of the field: then the frames colour by utilisation, the
+// field over its cable's limit, one scale for all cables with the limit at 1.
+[[nodiscard]] bool colours_by_utilisation(const Job& job);
+
+// The colour bar's label of the utilisation of the field, e.g. "stress / max_stress [-]".
+[[nodiscard]] std::string utilisation_label(const Job& job);
+
 // The colour bar's label, with the unit.
 [[nodiscard]] std::string field_label(const Job& job);
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -14,8 +15,11 @@
 
 #include "beam/hermite.h"
 #include "job/cable_mesh.h"
+#include "render/annotations.h"
 #include "render/camera.h"
+#include "render/colormap.h"
 #include "render/colour_field.h"
+#include "render/framing.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/video.h"
@@ -31,19 +35,44 @@ constexpr int kSamplesPerElement = 12;  // tube rings per element: the Hermite c
 
 // Everything fixed over the sequence: the world's geometry, the field range, the camera bounds.
 // job: the job as the results tell it (sim/results_json.h results_job), for the colour scales.
+// utilisation: the field is coloured relative to each cable's limit (colour_field.h), the limit
+// at 1; field_limit is +infinity without one. lo, hi: the box the standard views frame.
 struct SequenceContext {
   Job job;
   const WorldRecord* world = nullptr;
   std::vector<WorldPart> parts;
   std::vector<std::vector<double>> node_s;  // per cable: its mesh
+  std::vector<reports::LimitCheck> checks;
+  bool utilisation = false;
   double field_max = 0.0;
+  double field_limit = std::numeric_limits<double>::infinity();
+  double contact_scale_N_m = 0.0;  // the contact colour's top: the limit, else the run's largest
+  bool contact_limited = false;
+  // The close_up view's subject: the worst point of the first failed check, else of the field
+  // over the motion, followed through the motion by its arc length.
+  int focus_cable = 0;
+  double focus_s_m = 0.0;
+  double focus_half_size_m = 0.25;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
 };
 
-std::vector<double> dense_field(const Job& job, const CableSpec& spec,
-                                const std::vector<double>& node_s, const CableStepResult& c,
-                                int samples) {
+// The bodies a cable touches are tinted blue (far from the links' orange and the cable's
+// colours), the contact points coloured from pale to deep red by their line force.
+constexpr Colour kTouchedTint{0.20f, 0.50f, 0.95f};
+constexpr float kTouchedTintShare = 0.55f;
+constexpr float kTranslucentOpacity = 0.35f;
+
+Colour contact_colour(double force_N_m, double scale_N_m, bool limited) {
+  if (limited && force_N_m > scale_N_m) return kOverLimitColour;
+  const double t = scale_N_m > 0.0 ? std::clamp(force_N_m / scale_N_m, 0.0, 1.0) : 1.0;
+  return {static_cast<float>(1.0 - 0.45 * t), static_cast<float>(0.75 * (1.0 - t)),
+          static_cast<float>(0.70 * (1.0 - t))};
+}
+
+std::vector<double> raw_field(const Job& job, const CableSpec& spec,
+                              const std::vector<double>& node_s, const CableStepResult& c,
+                              int samples) {
   std::vector<double> field(static_cast<size_t>(samples), 0.0);
   const ColourField kind = job.render.field;
   if (kind == ColourField::kContactForce) {
@@ -72,9 +101,21 @@ std::vector<double> dense_field(const Job& job, const CableSpec& spec,
   return field;
 }
 
+// The field as drawn: relative to the cable's limit when the frames colour by utilisation.
+std::vector<double> dense_field(const Job& job, const CableSpec& spec,
+                                const std::vector<double>& node_s, const CableStepResult& c,
+                                int samples, bool utilisation) {
+  std::vector<double> field = raw_field(job, spec, node_s, c, samples);
+  if (utilisation) {
+    const double limit = field_limit(job, spec).value_or(1.0);
+    for (double& v : field) v = std::abs(v) / limit;
+  }
+  return field;
+}
+
 // node_s: the cable's mesh (job/cable_mesh.h).
 RenderCable tube(const Job& job, const CableSpec& spec, const std::vector<double>& node_s,
-                 const CableStepResult& c) {
+                 const CableStepResult& c, bool utilisation) {
   RenderCable cable;
   cable.radius_m = spec.radius_m;
   const int elements = static_cast<int>(c.nodes_W.size()) - 1;
@@ -97,7 +138,8 @@ RenderCable tube(const Job& job, const CableSpec& spec, const std::vector<double
   }
   cable.centreline_W.push_back(c.nodes_W.back());
   cable.tangents_W.push_back(c.tangents_W.back().normalized());
-  cable.field = dense_field(job, spec, node_s, c, static_cast<int>(cable.centreline_W.size()));
+  cable.field =
+      dense_field(job, spec, node_s, c, static_cast<int>(cable.centreline_W.size()), utilisation);
   return cable;
 }
 
@@ -105,15 +147,28 @@ Scene scene_at(const StepResult& step, const SequenceContext& context) {
   const Job& job = context.job;
   Scene scene;
   place_world_parts(*context.world, context.parts, step, scene.bodies);
+  const std::vector<bool> touched = touched_parts(*context.world, context.parts, step);
+  for (size_t i = 0; i < scene.bodies.size(); ++i) {
+    RenderBody& b = scene.bodies[i];
+    if (touched[i]) {
+      const float k = kTouchedTintShare;
+      b.colour = {(1.0f - k) * b.colour.r + k * kTouchedTint.r,
+                  (1.0f - k) * b.colour.g + k * kTouchedTint.g,
+                  (1.0f - k) * b.colour.b + k * kTouchedTint.b};
+    }
+    if (job.render.translucent_links) b.opacity = kTranslucentOpacity;
+  }
   double worst = 0.0;
   for (size_t c = 0; c < step.cables.size(); ++c) {
     const CableSpec& spec = job.cables[c];
     const CableStepResult& result = step.cables[c];
     const std::vector<double>& node_s = context.node_s[c];
-    scene.cables.push_back(tube(job, spec, node_s, result));
+    scene.cables.push_back(tube(job, spec, node_s, result, context.utilisation));
     for (double v : scene.cables.back().field) worst = std::max(worst, v);
     for (const ContactResult& k : result.contact) {
       scene.contacts.push_back({k.point_W, k.line_force_N_m, 1.2 * spec.radius_m});
+      scene.contact_colours.push_back(
+          contact_colour(k.line_force_N_m, context.contact_scale_N_m, context.contact_limited));
     }
     for (const int node : attachment_nodes(spec, node_s)) {
       scene.clamps.push_back(
@@ -138,10 +193,13 @@ Scene scene_at(const StepResult& step, const SequenceContext& context) {
     for (double q : step.joints) joints += fmt::format(" {:.1f}", q);
     o.lines.push_back(joints + (job.angles_in_degrees ? " deg" : " rad"));
   }
-  o.lines.push_back(fmt::format("worst in frame: {:.3g} ({})", worst, field_label(job)));
-  o.colour_bar_label = field_label(job);
+  const std::string label = context.utilisation ? utilisation_label(job) : field_label(job);
+  o.lines.push_back(fmt::format("worst in frame: {:.3g} ({})", worst, label));
+  o.colour_bar_label = label;
   o.field_min = 0.0;
   o.field_max = context.field_max;
+  o.field_limit = context.field_limit;
+  scene.callouts = step_callouts(job, context.checks, context.node_s, step);
   return scene;
 }
 
@@ -153,37 +211,87 @@ SequenceContext sequence_context(const ResultsFile& results) {
   context.world = &results.run.world;
   context.parts = world_parts(results.run.world);
   for (const ResultsCable& cable : results.cables) context.node_s.push_back(cable.node_s_m);
+  context.checks = result_checks(results, job);
+  context.utilisation = colours_by_utilisation(job);
+  double largest_contact_N_m = 0.0;
   for (const StepResult& step : results.run.steps) {
     if (step.phase != Phase::kMotion) continue;
     for (size_t c = 0; c < step.cables.size(); ++c) {
-      for (const Eigen::Vector3d& p : step.cables[c].nodes_W) {
-        context.lo = context.lo.cwiseMin(p);
-        context.hi = context.hi.cwiseMax(p);
-      }
-      for (double v : dense_field(job, job.cables[c], context.node_s[c], step.cables[c], 64)) {
+      for (double v : dense_field(job, job.cables[c], context.node_s[c], step.cables[c], 64,
+                                  context.utilisation)) {
         context.field_max = std::max(context.field_max, v);
       }
-    }
-    for (const WorldPart& part : context.parts) {
-      if (part.bounds_B.isEmpty()) continue;
-      const Eigen::Isometry3d X_WB = body_pose(results.run.world.bodies[part.body], step);
-      for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d p_W =
-            X_WB * part.bounds_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
-        context.lo = context.lo.cwiseMin(p_W);
-        context.hi = context.hi.cwiseMax(p_W);
+      for (const ContactResult& k : step.cables[c].contact) {
+        largest_contact_N_m = std::max(largest_contact_N_m, k.line_force_N_m);
       }
     }
   }
-  context.field_max = field_range_max(job, context.field_max);
+  if (context.utilisation) {
+    // The limit sits at 1; over it is one colour, so the bar needs only a little room above.
+    context.field_limit = 1.0;
+    context.field_max = context.field_max > 1.0 ? 1.25 : 1.0;
+  } else {
+    context.field_max = field_range_max(job, context.field_max);
+  }
+  std::optional<double> contact_limit;
+  for (const CableSpec& spec : job.cables) {
+    if (spec.limits.max_contact_force_N_m) {
+      contact_limit = std::min(contact_limit.value_or(*spec.limits.max_contact_force_N_m),
+                               *spec.limits.max_contact_force_N_m);
+    }
+  }
+  context.contact_limited = contact_limit.has_value();
+  context.contact_scale_N_m = contact_limit.value_or(largest_contact_N_m);
+  bool focused = false;
+  for (const reports::LimitCheck& check : context.checks) {
+    if (check.status != reports::CheckStatus::kFailed || focused) continue;
+    for (size_t c = 0; c < results.cables.size(); ++c) {
+      if (results.cables[c].name != check.cable) continue;
+      context.focus_cable = static_cast<int>(c);
+      context.focus_s_m = check.s_m;
+      focused = true;
+    }
+  }
+  if (!focused) {
+    double best = -1.0;
+    for (const StepResult& step : results.run.steps) {
+      if (step.phase != Phase::kMotion) continue;
+      const FieldWorst w = field_worst(job, context.node_s, step);
+      if (w.cable < 0) continue;
+      const double key = w.utilisation;
+      if (key > best) {
+        best = key;
+        context.focus_cable = w.cable;
+        context.focus_s_m = w.s_m;
+      }
+    }
+  }
+  if (!results.cables.empty()) {
+    // A few dozen cable diameters: the bend, the clamp and the link beside them.
+    context.focus_half_size_m =
+        std::max(0.25, 12.0 * results.cables[static_cast<size_t>(context.focus_cable)].radius_m);
+  }
+  const Eigen::AlignedBox3d box = framing_box(results, context.parts);
+  if (!box.isEmpty()) {
+    context.lo = box.min();
+    context.hi = box.max();
+  }
   return context;
 }
 
-Camera make_camera(const CameraSpec& spec, const SequenceContext& context, double aspect) {
+// The camera of a view at step (the close-up follows its subject; the others hold still).
+Camera make_camera(const CameraSpec& spec, const SequenceContext& context, double aspect,
+                   const StepResult& step) {
   if (spec.eye_W && spec.target_W) {
     return Camera::look_at(*spec.eye_W, *spec.target_W, spec.up_W, spec.fov_deg);
   }
   const std::optional<View> view = parse_view(spec.view);
+  if (view == View::kCloseUp && !step.cables.empty()) {
+    const size_t c = static_cast<size_t>(context.focus_cable);
+    const Eigen::Vector3d p_W = cable_point(context.node_s[c], step.cables[c], context.focus_s_m);
+    const Eigen::Vector3d h = Eigen::Vector3d::Constant(context.focus_half_size_m);
+    return Camera::fit(p_W - h, p_W + h, View::kIso, aspect, spec.fov_deg);
+  }
   return Camera::fit(context.lo, context.hi, view.value_or(View::kIso), aspect, spec.fov_deg);
 }
 
@@ -310,15 +418,20 @@ FramesSummary render_frames(const ResultsFile& results, const fs::path& dir,
     for (size_t i = 0; i < result.steps.size(); ++i) {
       if (result.steps[i].phase == Phase::kMotion) motion_steps.push_back(static_cast<int>(i));
     }
+    // The worst step of every limit is drawn whatever `every` says: it is the frame to look at.
+    std::set<int> worst_steps;
+    for (const reports::LimitCheck& check : context.checks) {
+      if (check.step >= 0) worst_steps.insert(check.step);
+    }
     for (const CameraSpec& camera_spec : cameras) {
-      const Camera camera = make_camera(camera_spec, context, aspect);
       const std::string view = camera_spec.eye_W ? "user" : camera_spec.view;
       for (size_t k = 0; k < motion_steps.size(); ++k) {
-        const bool wanted =
-            k % static_cast<size_t>(std::max(spec.every, 1)) == 0 || k + 1 == motion_steps.size();
-        if (!wanted) continue;
         const StepResult& step = result.steps[motion_steps[k]];
+        const bool wanted = k % static_cast<size_t>(std::max(spec.every, 1)) == 0 ||
+                            k + 1 == motion_steps.size() || worst_steps.count(step.index) > 0;
+        if (!wanted) continue;
         const std::string name = fmt::format("frames/{}_{:05d}.png", view, step.index);
+        const Camera camera = make_camera(camera_spec, context, aspect, step);
         pool.submit(renderer.render(scene_at(step, context), camera), (dir / name).string());
         summary.files.push_back(name);
         video_frames[view].push_back({dir / name, step.time_s});
@@ -340,9 +453,10 @@ FramesSummary render_frames(const ResultsFile& results, const fs::path& dir,
     sheet.height = rows * tile_h;
     sheet.rgb.assign(static_cast<size_t>(sheet.width) * sheet.height * 3, 255);
     Renderer small(tile_w, tile_h, render_options);
-    const Camera camera = make_camera(cameras.front(), context, aspect);
     for (size_t i = 0; i < keys.size(); ++i) {
-      Scene scene = scene_at(result.steps[keys[i].second], context);
+      const StepResult& step = result.steps[keys[i].second];
+      const Camera camera = make_camera(cameras.front(), context, aspect, step);
+      Scene scene = scene_at(step, context);
       scene.overlay.lines.insert(scene.overlay.lines.begin(), keys[i].first);
       scene.overlay.lines.resize(std::min<size_t>(scene.overlay.lines.size(), 3));
       const Image tile = small.render(scene, camera);

@@ -80,6 +80,17 @@ std::uint8_t average(unsigned sum, unsigned count) {
   return static_cast<std::uint8_t>((sum + count / 2) / count);
 }
 
+// The scene's overlay with its world callouts projected into the picture.
+Overlay with_callouts(const Scene& scene, const Camera& camera, int width, int height) {
+  Overlay overlay = scene.overlay;
+  for (const Callout& c : scene.callouts) {
+    const Projection p = camera.project(c.p_W, width, height);
+    if (!p.in_front || p.x < 0.0 || p.y < 0.0 || p.x >= width || p.y >= height) continue;
+    overlay.callouts.push_back({p.x, p.y, c.lines, c.violated});
+  }
+  return overlay;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -95,6 +106,7 @@ struct Renderer::Impl {
   const TriMesh& body_mesh(const RenderBody& body);
   void draw_ground(const Ground& ground);
   void draw_scene(const Scene& scene);
+  void draw_body(const RenderBody& body);
   void resolve_into_frame();
 
   int width;
@@ -187,32 +199,20 @@ void Renderer::Impl::draw_scene(const Scene& scene) {
   draw_ground(scene.ground);
 
   for (const RenderBody& body : scene.bodies) {
-    // Meshes may come with inconsistent winding: show both faces, lit from either side.
-    const bool open = body.kind == BodyKind::kMesh;
-    if (open) {
-      glDisable(GL_CULL_FACE);
-      glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-    }
-    glPushMatrix();
-    multiply(body.X_WB);
-    set_colour(body.colour);
-    draw(body_mesh(body));
-    glPopMatrix();
-    if (open) {
-      glEnable(GL_CULL_FACE);
-      glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
-    }
+    if (body.opacity >= 1.0f) draw_body(body);
   }
 
   for (const RenderCable& cable : scene.cables) {
     draw(tessellate_tube(cable, scene.overlay.field_min, scene.overlay.field_max,
-                         options.tube_sides));
+                         options.tube_sides, scene.overlay.field_limit));
   }
 
   double largest = 0.0;
   for (const ContactMarker& c : scene.contacts) largest = std::max(largest, c.magnitude_N);
-  set_colour(options.contact_colour);
-  for (const ContactMarker& c : scene.contacts) {
+  const bool own_colours = scene.contact_colours.size() == scene.contacts.size();
+  for (size_t i = 0; i < scene.contacts.size(); ++i) {
+    const ContactMarker& c = scene.contacts[i];
+    set_colour(own_colours ? scene.contact_colours[i] : options.contact_colour);
     // Size says "how hard" at a glance: from 60 % (light touch) to 100 % (the frame's largest).
     const double share = largest > 0.0 ? std::clamp(c.magnitude_N / largest, 0.0, 1.0) : 1.0;
     const double r = c.radius_m * (0.6 + 0.4 * std::sqrt(share));
@@ -245,6 +245,35 @@ void Renderer::Impl::draw_scene(const Scene& scene) {
       draw(unit_cylinder);
       glPopMatrix();
     }
+  }
+
+  // Translucent bodies last, blended over what they hide; they test depth but write none, so
+  // the cable behind them stays in the picture.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  for (const RenderBody& body : scene.bodies) {
+    if (body.opacity < 1.0f) draw_body(body);
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+void Renderer::Impl::draw_body(const RenderBody& body) {
+  // Meshes may come with inconsistent winding: show both faces, lit from either side.
+  const bool open = body.kind == BodyKind::kMesh;
+  if (open) {
+    glDisable(GL_CULL_FACE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  }
+  glPushMatrix();
+  multiply(body.X_WB);
+  glColor4f(body.colour.r, body.colour.g, body.colour.b, std::clamp(body.opacity, 0.0f, 1.0f));
+  draw(body_mesh(body));
+  glPopMatrix();
+  if (open) {
+    glEnable(GL_CULL_FACE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   }
 }
 
@@ -330,7 +359,8 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
 
   m.target.read_rgba(m.readback);
   m.resolve_into_frame();
-  m.overlay.draw({m.frame.data(), m.width, m.height, m.width * 4}, scene.overlay);
+  m.overlay.draw({m.frame.data(), m.width, m.height, m.width * 4},
+                 with_callouts(scene, camera, m.width, m.height));
 
   Image image;
   image.width = m.width;

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,9 @@ struct RenderBody {
   std::shared_ptr<const RenderMesh> mesh;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   Colour colour{0.62f, 0.66f, 0.72f};
+  // Below 1: drawn blended after everything opaque, without writing depth, so that the cable
+  // behind the body shows through it.
+  float opacity = 1.0f;
 };
 
 // One cable as a tube around a centreline the caller has sampled densely from its Hermite curve.
@@ -84,12 +89,34 @@ struct RenderFrame {
 // 2-D annotations drawn after the 3-D scene. field_min/field_max also scale the cable colours,
 // so the caller should fix them for a whole sequence (a frame-by-frame range would make colours
 // incomparable between frames). field_max <= field_min maps every value to the middle colour.
+// A marker ring around a point of the picture with a box of text beside it (x right, y down
+// from the top-left corner, pixels). violated: a limit's worst point (ring in the over-limit
+// colour) rather than the frame's current worst (black ring).
+struct PixelCallout {
+  double x = 0.0;
+  double y = 0.0;
+  std::vector<std::string> lines;
+  bool violated = false;
+};
+
+// field_limit: values above it are drawn in the over-limit colour (colormap.h) and the colour
+// bar marks it; +infinity: no limit.
 struct Overlay {
   std::vector<std::string> lines;  // top-left, one text line each
   bool show_colour_bar = true;
   std::string colour_bar_label;  // quantity and units, e.g. "bending stress [MPa]"
   double field_min = 0.0;
   double field_max = 1.0;
+  double field_limit = std::numeric_limits<double>::infinity();
+  std::vector<PixelCallout> callouts;
+};
+
+// A callout at a world point: the renderer projects it with the frame's camera into
+// Overlay::callouts (a point behind the camera or outside the picture gets none).
+struct Callout {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  std::vector<std::string> lines;
+  bool violated = false;
 };
 
 // A finite grid on the ground plane z = height_m, centred at centre_W (x, y).
@@ -105,8 +132,11 @@ struct Scene {
   std::vector<RenderBody> bodies;
   std::vector<RenderCable> cables;
   std::vector<ContactMarker> contacts;
+  // One per contact, or empty: all in RenderOptions::contact_colour.
+  std::vector<Colour> contact_colours;
   std::vector<ClampMarker> clamps;
   std::vector<RenderFrame> frames;
+  std::vector<Callout> callouts;
   Overlay overlay;
   Ground ground;
 };

@@ -204,7 +204,8 @@ TriMesh tessellate_body(const RenderBody& body, int slices) {
   return {};
 }
 
-TriMesh tessellate_tube(const RenderCable& cable, double field_lo, double field_hi, int sides) {
+TriMesh tessellate_tube(const RenderCable& cable, double field_lo, double field_hi, int sides,
+                        double field_limit) {
   const std::vector<Eigen::Vector3d>& p = cable.centreline_W;
   const std::size_t n = p.size();
   if (sides < 3) throw std::invalid_argument("tessellate: a tube needs at least 3 sides");
@@ -225,8 +226,9 @@ TriMesh tessellate_tube(const RenderCable& cable, double field_lo, double field_
   }
   std::vector<std::array<std::uint8_t, 4>> ring_colour(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Colour c =
-        cable.field.empty() ? cable.solid_colour : field_colour(cable.field[i], field_lo, field_hi);
+    const Colour c = cable.field.empty()
+                         ? cable.solid_colour
+                         : field_colour(cable.field[i], field_lo, field_hi, field_limit);
     ring_colour[i] = {to_byte(c.r), to_byte(c.g), to_byte(c.b), 255};
   }
   auto add_coloured = [&](const Eigen::Vector3d& pos, const Eigen::Vector3d& normal,

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,10 +42,12 @@ struct TriMesh {
 
 // The cable as a tube of `sides` segments around its centreline, framed by parallel transport
 // (no twist artefacts where the curve bends), capped at both ends, coloured per centreline point
-// by field_colour over [field_lo, field_hi] or in solid_colour without a field. A cable with
+// by field_colour over [field_lo, field_hi] (with field_limit: its over-limit colour above it) or
+// in solid_colour without a field. A cable with
 // fewer than two points gives an empty mesh; field, when given, must have one value per point
 // and tangents_W, when given, one per point (throws std::invalid_argument otherwise).
 [[nodiscard]] TriMesh tessellate_tube(const RenderCable& cable, double field_lo, double field_hi,
-                                      int sides);
+                                      int sides,
+                                      double field_limit = std::numeric_limits<double>::infinity());
 
 }  // namespace wiresim::render

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 
 #include "render/colormap.h"
@@ -63,6 +64,98 @@ void panel(cairo_t* cr, const PixelRect& r) {
   cairo_fill(cr);
 }
 
+bool overlaps(const PixelRect& a, const PixelRect& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+// Each callout: a ring around its point (a white halo under it keeps it visible on any colour)
+// and a text box beside it, joined by a leader line. Boxes go up and to the right of their
+// ring, to the left when that leaves the frame, and move down past the boxes and panels drawn
+// before them, so that none hides another. Returns the rectangles changed.
+std::vector<PixelRect> draw_callouts(cairo_t* cr, const std::vector<PixelCallout>& callouts,
+                                     double size, const cairo_font_extents_t& fe,
+                                     const BgraView& frame, const std::vector<PixelRect>& taken) {
+  std::vector<PixelRect> out;
+  std::vector<PixelRect> occupied = taken;
+  const double ring = std::max(5.0, std::round(0.7 * size));
+  const double pad = std::round(0.4 * size);
+  const double line = std::ceil(fe.ascent + fe.descent);
+  for (const PixelCallout& c : callouts) {
+    double widest = 0.0;
+    for (const std::string& s : c.lines) widest = std::max(widest, text_width(cr, s));
+    const double box_w = widest + 2.0 * pad;
+    const double box_h = static_cast<double>(c.lines.size()) * line + pad;
+    double bx = c.x + 2.0 * ring;
+    if (bx + box_w > frame.width) bx = c.x - 2.0 * ring - box_w;
+    bx = std::clamp(bx, 0.0, std::max(0.0, frame.width - box_w));
+    double by = std::clamp(c.y - 2.0 * ring - box_h, 0.0, std::max(0.0, frame.height - box_h));
+    PixelRect box = to_rect(bx, by, bx + box_w, by + box_h, frame.width, frame.height);
+    for (int tries = 0; tries < 16; ++tries) {
+      const auto hit = std::find_if(occupied.begin(), occupied.end(),
+                                    [&](const PixelRect& r) { return overlaps(r, box); });
+      if (hit == occupied.end()) break;
+      by = std::min(static_cast<double>(hit->y1) + 1.0, std::max(0.0, frame.height - box_h));
+      box = to_rect(bx, by, bx + box_w, by + box_h, frame.width, frame.height);
+    }
+    // The ring, its leader and its box are all the callout changes.
+    const double lx = std::clamp(c.x, bx, bx + box_w);
+    const double ly = std::clamp(c.y, by, by + box_h);
+    const PixelRect ring_rect = to_rect(
+        std::min(c.x - ring, lx) - 3.0, std::min(c.y - ring, ly) - 3.0,
+        std::max(c.x + ring, lx) + 3.0, std::max(c.y + ring, ly) + 3.0, frame.width, frame.height);
+    cairo_reset_clip(cr);
+    cairo_rectangle(cr, ring_rect.x0, ring_rect.y0, ring_rect.x1 - ring_rect.x0,
+                    ring_rect.y1 - ring_rect.y0);
+    cairo_rectangle(cr, box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
+    cairo_clip(cr);
+    const double dx = lx - c.x;
+    const double dy = ly - c.y;
+    const double d = std::hypot(dx, dy);
+    for (const bool halo : {true, false}) {
+      if (halo) {
+        cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+        cairo_set_line_width(cr, 5.0);
+      } else if (c.violated) {
+        cairo_set_source_rgb(cr, kOverLimitColour.r, kOverLimitColour.g, kOverLimitColour.b);
+        cairo_set_line_width(cr, 2.5);
+      } else {
+        cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+        cairo_set_line_width(cr, 2.5);
+      }
+      cairo_new_path(cr);
+      cairo_arc(cr, c.x, c.y, ring, 0.0, 2.0 * std::numbers::pi);
+      cairo_stroke(cr);
+      if (d > ring) {
+        cairo_move_to(cr, c.x + dx / d * ring, c.y + dy / d * ring);
+        cairo_line_to(cr, lx, ly);
+        cairo_stroke(cr);
+      }
+    }
+    cairo_rectangle(cr, box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
+    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.88);
+    cairo_fill_preserve(cr);
+    if (c.violated) {
+      cairo_set_source_rgb(cr, kOverLimitColour.r, kOverLimitColour.g, kOverLimitColour.b);
+    } else {
+      cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
+    }
+    cairo_set_line_width(cr, 2.0);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.08, 0.08, 0.10);
+    double y = box.y0 + 0.5 * pad + fe.ascent;
+    for (const std::string& s : c.lines) {
+      cairo_move_to(cr, box.x0 + pad, y);
+      cairo_show_text(cr, s.c_str());
+      y += line;
+    }
+    occupied.push_back(box);
+    out.push_back(ring_rect);
+    out.push_back(box);
+  }
+  cairo_reset_clip(cr);
+  return out;
+}
+
 }  // namespace
 
 struct TextOverlay::Font {
@@ -97,7 +190,9 @@ TextOverlay::~TextOverlay() = default;
 
 std::vector<PixelRect> TextOverlay::draw(const BgraView& frame, const Overlay& overlay) const {
   std::vector<PixelRect> touched;
-  if (overlay.lines.empty() && !overlay.show_colour_bar) return touched;
+  if (overlay.lines.empty() && !overlay.show_colour_bar && overlay.callouts.empty()) {
+    return touched;
+  }
   cairo_surface_t* surface = cairo_image_surface_create_for_data(
       frame.data, CAIRO_FORMAT_ARGB32, frame.width, frame.height, frame.stride);
   cairo_t* cr = cairo_create(surface);
@@ -147,19 +242,35 @@ std::vector<PixelRect> TextOverlay::draw(const BgraView& frame, const Overlay& o
     const double bar_y0 = std::round(0.5 * (frame.height - bar_h) + line);
     const double bar_y1 = bar_y0 + bar_h;
     const double label_w = text_width(cr, overlay.colour_bar_label);
-    const double left = std::min(bar_x0, right - pad - label_w) - pad;
+    const double limit_w =
+        std::isfinite(overlay.field_limit) && overlay.field_limit < overlay.field_max
+            ? text_width(cr, "limit") + std::round(0.4 * size) + 0.3 * pad
+            : 0.0;
+    const double left = std::min(bar_x0 - limit_w, right - pad - label_w) - pad;
     const double top = bar_y0 - line - pad - 0.5 * line;
     const PixelRect r =
         to_rect(left, top, right, bar_y1 + 0.5 * line + pad, frame.width, frame.height);
     panel(cr, r);
 
-    // Top of the bar is the maximum, as on any plot axis.
+    // Top of the bar is the maximum, as on any plot axis. With a limit the ramp ends at it and
+    // the part above is one flat over-limit colour, with a sharp edge at the limit.
+    const double lo = overlay.field_min;
+    const double hi = overlay.field_max;
+    const double limit = overlay.field_limit;
+    const double span_bar = hi - lo;
+    const bool limit_on_bar = std::isfinite(limit) && span_bar > 0.0 && limit < hi;
+    const double t_limit = limit_on_bar ? std::max(0.0, (limit - lo) / span_bar) : 1.0;
     cairo_pattern_t* ramp = cairo_pattern_create_linear(0.0, bar_y1, 0.0, bar_y0);
     constexpr int kStops = 64;
     for (int k = 0; k <= kStops; ++k) {
-      const double t = static_cast<double>(k) / kStops;
-      const Colour c = viridis(t);
+      const double t = t_limit * k / kStops;
+      const Colour c = viridis(static_cast<double>(k) / kStops);
       cairo_pattern_add_color_stop_rgb(ramp, t, c.r, c.g, c.b);
+    }
+    if (limit_on_bar) {
+      const Colour& m = kOverLimitColour;
+      cairo_pattern_add_color_stop_rgb(ramp, t_limit, m.r, m.g, m.b);
+      cairo_pattern_add_color_stop_rgb(ramp, 1.0, m.r, m.g, m.b);
     }
     cairo_rectangle(cr, bar_x0, bar_y0, bar_w, bar_h);
     cairo_set_source(cr, ramp);
@@ -168,6 +279,19 @@ std::vector<PixelRect> TextOverlay::draw(const BgraView& frame, const Overlay& o
     cairo_set_source_rgb(cr, 0.08, 0.08, 0.10);
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
+    if (limit_on_bar) {
+      // The limit: a heavy line across the bar and out to the left, labelled.
+      const double y = std::round(bar_y1 - t_limit * bar_h) + 0.5;
+      cairo_set_line_width(cr, 2.0);
+      cairo_move_to(cr, bar_x0 - tick_len, y);
+      cairo_line_to(cr, bar_x1, y);
+      cairo_stroke(cr);
+      cairo_set_line_width(cr, 1.0);
+      const std::string word = "limit";
+      cairo_move_to(cr, bar_x0 - tick_len - 0.3 * pad - text_width(cr, word),
+                    y + 0.5 * (fe.ascent - fe.descent));
+      cairo_show_text(cr, word.c_str());
+    }
 
     const double span = overlay.field_max - overlay.field_min;
     for (std::size_t k = 0; k < ticks.size(); ++k) {
@@ -182,6 +306,10 @@ std::vector<PixelRect> TextOverlay::draw(const BgraView& frame, const Overlay& o
     }
     cairo_move_to(cr, right - pad - label_w, bar_y0 - 0.5 * line - fe.descent);
     cairo_show_text(cr, overlay.colour_bar_label.c_str());
+    touched.push_back(r);
+  }
+
+  for (const PixelRect& r : draw_callouts(cr, overlay.callouts, size, fe, frame, touched)) {
     touched.push_back(r);
   }
 

@@ -272,7 +272,8 @@ struct SolverSpec {
 enum class ColourField { kStress, kBendUtilisation, kAxialStrain, kContactForce, kTwist };
 
 struct CameraSpec {
-  std::string view = "iso";  // iso, front, side, top, or "user" when eye/target are given
+  // iso, front, side, top, close_up (following the worst point), or "user" with eye/target
+  std::string view = "iso";
   std::optional<Eigen::Vector3d> eye_W;
   std::optional<Eigen::Vector3d> target_W;
   Eigen::Vector3d up_W = Eigen::Vector3d::UnitZ();
@@ -285,10 +286,13 @@ struct RenderSpec {
   int height = 720;
   int every = 1;        // render every N-th step
   int supersample = 2;  // anti-aliasing factor
+  // Unset in the job: bend_utilisation when a cable has a min_bend_radius, else stress (the
+  // loader decides).
   ColourField field = ColourField::kStress;
   std::vector<CameraSpec> cameras;  // default: one iso camera
   bool show_frames = false;
-  bool vtk = false;  // also write the ParaView files (DIR/vtk/, render/vtk_export.h)
+  bool translucent_links = false;  // draw the bodies see-through, the cable behind them shows
+  bool vtk = false;                // also write the ParaView files (DIR/vtk/, render/vtk_export.h)
 };
 
 struct Job {

@@ -2,6 +2,7 @@
 // order -> the planned motion -> one JobError with everything found, or a complete Job.
 #include "job/load_job.h"
 
+#include <algorithm>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -138,10 +139,19 @@ Job parse_root(Diagnostics& diag, const YAML::Node& root_node, const std::filesy
     }
   }
   if (const auto v = map.get("solver")) job.solver = parse_solver(ctx, *v);
+  bool field_given = false;
   if (const auto v = map.get("render")) {
     job.render = parse_render(ctx, *v);
+    const YAML::Node& render = v->node;
+    field_given = render.IsMap() && render["field"];
   } else {
     job.render.cameras.push_back(CameraSpec{});
+  }
+  // The pictures show what fails most often when nobody chose: the bend against its limit.
+  if (!field_given && std::any_of(job.cables.begin(), job.cables.end(), [](const CableSpec& c) {
+        return c.limits.min_bend_radius_m.has_value();
+      })) {
+    job.render.field = ColourField::kBendUtilisation;
   }
   finish_motion(ctx, trajectory, links.has_robot, job.cables, cables_ok, root);
   job.trajectory = std::move(trajectory.spec);

@@ -88,13 +88,16 @@ RenderSpec parse_render(Context& ctx, const Value& value) {
   RenderSpec r;
   const MapReader map(ctx.diag, value,
                       {"enabled", "width", "height", "every", "supersample", "field", "views",
-                       "camera", "show_frames", "vtk"});
+                       "camera", "show_frames", "vtk", "translucent_links"});
   if (!map.is_map()) return r;
   if (const auto v = map.get("enabled")) {
     if (const auto b = read_bool(ctx.diag, *v)) r.enabled = *b;
   }
   if (const auto v = map.get("show_frames")) {
     if (const auto b = read_bool(ctx.diag, *v)) r.show_frames = *b;
+  }
+  if (const auto v = map.get("translucent_links")) {
+    if (const auto b = read_bool(ctx.diag, *v)) r.translucent_links = *b;
   }
   if (const auto v = map.get("vtk")) {
     if (const auto b = read_bool(ctx.diag, *v)) r.vtk = *b;
@@ -118,7 +121,8 @@ RenderSpec parse_render(Context& ctx, const Value& value) {
   }
   if (const auto v = map.get("views")) {
     for (const Value& item : items(ctx.diag, *v)) {
-      if (const auto view = read_choice(ctx.diag, item, {"iso", "front", "side", "top"})) {
+      if (const auto view =
+              read_choice(ctx.diag, item, {"iso", "front", "side", "top", "close_up"})) {
         CameraSpec cam;
         cam.view = *view;
         r.cameras.push_back(cam);
