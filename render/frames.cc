@@ -392,6 +392,17 @@ std::vector<std::pair<std::string, int>> contact_sheet_steps(const ResultsFile& 
   return keys;
 }
 
+FrameView frame_view(const ResultsFile& results, int step, const CameraSpec& camera,
+                     double aspect) {
+  check_results_fit(results);
+  if (step < 0 || static_cast<size_t>(step) >= results.run.steps.size()) {
+    throw std::invalid_argument(fmt::format("frame_view: no step {}", step));
+  }
+  const SequenceContext context = sequence_context(results);
+  const StepResult& s = results.run.steps[static_cast<size_t>(step)];
+  return {scene_at(s, context), make_camera(camera, context, aspect, s)};
+}
+
 FramesSummary render_frames(const ResultsFile& results, const fs::path& dir,
                             const FramesOptions& options) {
   const auto start = std::chrono::steady_clock::now();

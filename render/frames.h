@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "render/camera.h"
+#include "render/scene.h"
 #include "sim/results_json.h"
 
 namespace wiresim::render {
@@ -35,6 +37,16 @@ struct FramesSummary {
 // checks.
 FramesSummary render_frames(const ResultsFile& results, const std::filesystem::path& dir,
                             const FramesOptions& options = {});
+
+// One frame as render_frames draws it: the scene of results.run.steps[step] and the camera of
+// `camera` (one of results.render's) for pictures of the given aspect (width / height). For
+// tests and tools that look into one frame; checks the results as render_frames does.
+struct FrameView {
+  Scene scene;
+  Camera camera;
+};
+[[nodiscard]] FrameView frame_view(const ResultsFile& results, int step, const CameraSpec& camera,
+                                   double aspect);
 
 // The steps the contact sheet shows, labelled, as indices into result.steps: the first and last
 // motion step and the motion step where each quantity is worst (stress, bend radius, contact

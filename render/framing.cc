@@ -45,16 +45,23 @@ Eigen::AlignedBox3d framing_box(const ResultsFile& results, const std::vector<Wo
     const std::vector<bool> now = touched_parts(world, parts, step);
     for (size_t i = 0; i < parts.size(); ++i) ever[i] = ever[i] || now[i];
   }
+  // The touched bodies count where they are near the cable: a whole robot arm would put the
+  // cable back into a third of the picture.
+  if (box.isEmpty()) return box;
+  const double margin = std::max(0.1, 0.15 * box.diagonal().norm());
+  const Eigen::AlignedBox3d near(box.min().array() - margin, box.max().array() + margin);
   for (const StepResult& step : results.run.steps) {
     if (step.phase != Phase::kMotion) continue;
     for (size_t i = 0; i < parts.size(); ++i) {
       if (!ever[i] || parts[i].bounds_B.isEmpty()) continue;
       const Eigen::Isometry3d X_WB =
           body_pose(world.bodies[static_cast<size_t>(parts[i].body)], step);
+      Eigen::AlignedBox3d placed;
       for (int corner = 0; corner < 8; ++corner) {
-        box.extend(X_WB *
-                   parts[i].bounds_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+        placed.extend(
+            X_WB * parts[i].bounds_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
       }
+      box.extend(placed.intersection(near));
     }
   }
   return box;

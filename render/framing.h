@@ -25,7 +25,8 @@ namespace wiresim::render {
 
 // The box the standard views fit, one for the whole sequence so the camera holds still: the
 // cable nodes and contact points of every motion step, and every part a cable touches at some
-// motion step at each motion step's pose. Empty (lo > hi) without motion steps.
+// motion step at each motion step's pose, as far as it lies within a margin (15 % of the
+// cable's box diagonal, at least 0.1 m) of the cable's box. Empty without motion steps.
 [[nodiscard]] Eigen::AlignedBox3d framing_box(const ResultsFile& results,
                                               const std::vector<WorldPart>& parts);
 

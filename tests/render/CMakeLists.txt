@@ -2,6 +2,7 @@ wiresim_test(test_render
   SOURCES
     camera_test.cc
     colormap_test.cc
+    annotated_frames_test.cc
     colour_field_test.cc
     frames_test.cc
     png_writer_test.cc
