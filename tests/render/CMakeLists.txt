@@ -9,6 +9,7 @@ wiresim_test(test_render
     renderer_test.cc
     results_only_test.cc
     tessellate_test.cc
+    tool_clamp_visible_test.cc
     text_overlay_test.cc
     vtk_export_test.cc
     world_parts_test.cc
