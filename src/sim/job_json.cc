@@ -358,6 +358,7 @@ Json render_json(const RenderSpec& r, const FileUnits& u) {
                          {"fov", written(user->fov_deg * std::numbers::pi / 180.0 / u.angle)}};
   }
   out["show_frames"] = r.show_frames;
+  out["translucent_links"] = r.translucent_links;
   out["vtk"] = r.vtk;
   return out;
 }

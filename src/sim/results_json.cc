@@ -94,6 +94,7 @@ void write_render(JsonWriter& w, const RenderSpec& r) {
   w.begin_object().key("width").value(r.width).key("height").value(r.height);
   w.key("every").value(r.every).key("supersample").value(r.supersample);
   w.key("field").value(colour_field_name(r.field)).key("show_frames").value(r.show_frames);
+  w.key("translucent_links").value(r.translucent_links);
   w.key("vtk").value(r.vtk).key("cameras").begin_array();
   for (const CameraSpec& c : r.cameras) {
     w.begin_object().key("view").value(c.view).key("up").value(c.up_W).key("fov").value(c.fov_deg);

@@ -604,6 +604,10 @@ RenderSpec render_settings(const Reader& r, const json& j, const Loc& loc) {
                found(field.value));
   s.show_frames = r.boolean(r.field(j, loc, "show_frames"));
   s.vtk = r.boolean(r.field(j, loc, "vtk"));
+  // Files written before the key: opaque links.
+  if (r.optional(j, "translucent_links")) {
+    s.translucent_links = r.boolean(r.field(j, loc, "translucent_links"));
+  }
   const Field cameras = r.field(j, loc, "cameras");
   r.array(cameras.value, cameras.loc);
   for (size_t i = 0; i < cameras.value.size(); ++i) {

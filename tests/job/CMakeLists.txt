@@ -9,6 +9,7 @@ wiresim_test(test_job
     diagnostics_test.cc
     files_test.cc
     keys_and_types_test.cc
+    render_keys_test.cc
     motion_test.cc
     planned_motion_test.cc
     plausibility_test.cc
