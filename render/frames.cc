@@ -344,6 +344,42 @@ void check_results_fit(const ResultsFile& results) {
   }
 }
 
+std::string view_of(const CameraSpec& camera) {
+  return camera.eye_W ? "user" : camera.view;
+}
+
+// The first motion step and each check's worst step, one entry per step, labels joined.
+std::vector<reports::KeyFrame> key_frames(const RunResult& result,
+                                          const std::vector<reports::LimitCheck>& checks,
+                                          const std::vector<CameraSpec>& cameras) {
+  std::map<int, std::string> labels;
+  for (const StepResult& step : result.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    labels[step.index] = "first step";
+    break;
+  }
+  const bool many_cables = std::any_of(
+      checks.begin(), checks.end(), [&](const auto& c) { return c.cable != checks.front().cable; });
+  for (const reports::LimitCheck& check : checks) {
+    if (check.step < 0) continue;
+    std::string& label = labels[check.step];
+    label += fmt::format("{}worst {} ({}{})", label.empty() ? "" : ", ", check.limit,
+                         reports::status_label(check.status),
+                         many_cables ? ", cable " + check.cable : "");
+  }
+  std::vector<reports::KeyFrame> out;
+  for (const auto& [step, label] : labels) {
+    reports::KeyFrame k;
+    k.label = label;
+    k.step = step;
+    for (const CameraSpec& camera : cameras) {
+      k.files.push_back(fmt::format("frames/{}_{:05d}.png", view_of(camera), step));
+    }
+    out.push_back(std::move(k));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, int>> contact_sheet_steps(const ResultsFile& results) {
@@ -435,7 +471,7 @@ FramesSummary render_frames(const ResultsFile& results, const fs::path& dir,
       if (check.step >= 0) worst_steps.insert(check.step);
     }
     for (const CameraSpec& camera_spec : cameras) {
-      const std::string view = camera_spec.eye_W ? "user" : camera_spec.view;
+      const std::string view = view_of(camera_spec);
       for (size_t k = 0; k < motion_steps.size(); ++k) {
         const StepResult& step = result.steps[motion_steps[k]];
         const bool wanted = k % static_cast<size_t>(std::max(spec.every, 1)) == 0 ||
@@ -451,6 +487,8 @@ FramesSummary render_frames(const ResultsFile& results, const fs::path& dir,
     }
     pool.wait();
   }
+
+  summary.key_frames = key_frames(result, context.checks, cameras);
 
   // Contact sheet: the key steps at half size in a grid of 3 columns, labelled.
   const std::vector<std::pair<std::string, int>> keys = contact_sheet_steps(results);

@@ -11,6 +11,7 @@
 
 #include "render/camera.h"
 #include "render/scene.h"
+#include "reports/key_frames.h"
 #include "sim/results_json.h"
 
 namespace wiresim::render {
@@ -24,6 +25,9 @@ struct FramesSummary {
   double seconds = 0.0;               // wall time, PNG encoding included
   std::vector<std::string> files;     // relative to the output directory, in step order per view
   std::vector<std::string> warnings;  // optional outputs that could not be written (videos)
+  // The first motion step and the worst step of every limit (merged where they share a step),
+  // in step order, with their frame files per view; png left empty (the caller reads the files).
+  std::vector<reports::KeyFrame> key_frames;
 };
 
 // Writes <dir>/frames/<view>_<step:05d>.png for every render.every-th motion step (the last one

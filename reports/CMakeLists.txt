@@ -3,6 +3,7 @@ add_library(wiresim_reports STATIC
   compare.cc
   documents.cc
   html_parts.cc
+  key_frames.cc
   limit_checks.cc
   metrics.cc
   plot.cc

@@ -375,7 +375,8 @@ Baseline make_baseline(const std::filesystem::path& baseline_dir,
 }
 
 std::string report_html(const Report& report, const std::string& key_frame_png,
-                        const Baseline* baseline) {
+                        const Baseline* baseline, const std::vector<KeyFrame>& key_frames,
+                        bool viewer) {
   const bool passed = all_passed(report.checks) && report.result.summary.ok;
   const std::string counts = describe(count_checks(report.checks));
   std::string html = fmt::format(
@@ -385,7 +386,8 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
       "td,th{{border:1px solid #ccc;padding:4px 8px;text-align:right}}th{{background:#f2f2f2}}"
       ".pass{{color:#1a7f37;font-weight:bold}}.fail{{color:#c62828;font-weight:bold}}"
       ".warn{{color:#9a5b00}}.na{{color:#9a5b00;font-weight:bold}}"
-      "img{{max-width:100%}}</style></head><body>\n<h1>wiresim report: {0}</h1>\n"
+      "img{{max-width:100%}}img.key-frame{{width:100%}}</style></head><body>\n<h1>wiresim report: "
+      "{0}</h1>\n"
       "<p class='{1}'>{2}</p>\n",
       xml_escape(report.job.name), passed ? "pass" : "fail",
       passed ? "PASS: " + counts
@@ -557,10 +559,11 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
       report.job.trajectory.step_count > 0
           ? fmt::format("grid of {} steps", report.job.trajectory.step_count)
           : fmt::format("step size {:.4g} s", report.job.trajectory.step_size_s));
+  if (!key_frame_png.empty() || !key_frames.empty()) html += "<h2>Key frames</h2>\n";
   if (!key_frame_png.empty()) {
-    html += "<h2>Key frames</h2>\n<img alt='contact sheet' src='data:image/png;base64," +
-            base64(key_frame_png) + "'>\n";
+    html += "<img alt='contact sheet' src='data:image/png;base64," + base64(key_frame_png) + "'>\n";
   }
+  html += key_frames_html(key_frames, viewer);
   const RunSummary& s = report.result.summary;
   html += fmt::format(
       "<h2>Run</h2>\n<p>{} steps ({} motion), {:.2f} Newton iterations per motion "

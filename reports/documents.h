@@ -12,6 +12,7 @@
 
 #include "job/job.h"
 #include "reports/compare.h"
+#include "reports/key_frames.h"
 #include "reports/limit_checks.h"
 #include "reports/metrics.h"
 #include "sim/run.h"
@@ -50,8 +51,12 @@ struct Baseline {
 [[nodiscard]] std::string junit_xml(const Report& report);
 // key_frame_png: PNG bytes to embed (the contact sheet), may be empty. baseline: a reference run
 // (`wiresim run --baseline DIR`): its changes as a section, its curves dashed in the plots.
+// key_frames: shown large after the contact sheet (reports/key_frames.h); viewer: the output has
+// a viewer.html to link them to.
 [[nodiscard]] std::string report_html(const Report& report, const std::string& key_frame_png,
-                                      const Baseline* baseline = nullptr);
+                                      const Baseline* baseline = nullptr,
+                                      const std::vector<KeyFrame>& key_frames = {},
+                                      bool viewer = false);
 
 // One line per check for the terminal, e.g.
 // "FAIL cable 'x' min_bend_radius: 0.062 m < 0.4 m at step 576, t = 28.56 s, s = 2.31 m".

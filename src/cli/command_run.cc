@@ -184,6 +184,7 @@ int run_run(const RunOptions& options) {
   staged.write_file("job.json", job_json(job));
   staged.write_file("steps.csv", steps_csv(job, result));
   std::string render_line;
+  std::vector<reports::KeyFrame> key_frame_list;
   // What the frames and exports draw: the results as `wiresim render` reads them back.
   const bool draws = !options.no_render && (job.render.enabled || job.render.vtk);
   const ResultsFile drawn = draws ? results_file(job, result) : ResultsFile{};
@@ -192,6 +193,7 @@ int run_run(const RunOptions& options) {
     // does not cost the user the solve.
     try {
       const render::FramesSummary frames = render::render_frames(drawn, staged.path());
+      key_frame_list = frames.key_frames;
       render_line =
           fmt::format("  frames             {} in {:.2f} s ({:.1f} frames/s)\n", frames.frames,
                       frames.seconds, frames.seconds > 0.0 ? frames.frames / frames.seconds : 0.0);
@@ -230,8 +232,16 @@ int run_run(const RunOptions& options) {
                  baseline->error);
     }
   }
+  // The key frames large in the report, embedded from the files just written.
+  for (reports::KeyFrame& k : key_frame_list) {
+    if (std::ifstream png(staged.path() / k.files.front(), std::ios::binary); png) {
+      k.png.assign(std::istreambuf_iterator<char>(png), {});
+    }
+  }
+  const bool viewer = std::filesystem::exists(staged.path() / "viewer.html");
   staged.write_file("report.html",
-                    reports::report_html(report, key_frames, baseline ? &*baseline : nullptr));
+                    reports::report_html(report, key_frames, baseline ? &*baseline : nullptr,
+                                         key_frame_list, viewer));
   staged.commit();
   print_summary(report, dir);
   fmt::print("{}", render_line);

@@ -3,12 +3,16 @@
 // the pixel the camera projects that point to.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "job/load_job.h"
+#include "render/annotations.h"
 #include "render/colormap.h"
 #include "render/frames.h"
 #include "render/framing.h"
@@ -19,6 +23,8 @@
 
 namespace wiresim::render {
 namespace {
+
+namespace fs = std::filesystem;
 
 // A rope clamped at both ends in the x-z plane: it stays in that plane, so the front view (along
 // +y) sees every point of it without the rope hiding itself. It bends most near the clamps.
@@ -188,6 +194,56 @@ TEST(AnnotatedFrames, TheWorstPointsCalloutRingIsAtItsProjectedPixel) {
     for (int x = 0; x < kW; ++x) changed += same(with.at(x, y), without.at(x, y)) ? 0 : 1;
   }
   EXPECT_GT(changed, 200);
+}
+
+// The worst step of every limit is drawn whatever `every` says, and the key frames name files
+// that were written: the first motion step and each worst step.
+TEST(AnnotatedFrames, EveryLimitsWorstStepIsRenderedAndIsAKeyFrame) {
+  std::string yaml = kPlanarJob;
+  yaml.replace(yaml.find("trajectory: {steps: 2}"), 22,
+               "trajectory: {steps: 6}\nlimits: {min_bend_radius: 0.5, max_clamp_force: 1}");
+  yaml.replace(yaml.find("supersample: 1,"), 15, "supersample: 1, every: 1000,");
+  // There and back: the rope sags most halfway, between the first and the last step.
+  const std::string back = "          - {time: 1, position: [0.9, 0, 0.1], tangent: [1, 0, 0]}\n";
+  yaml.replace(yaml.find(back), back.size(),
+               "          - {time: 0.5, position: [0.8, 0, 0.1], tangent: [1, 0, 0]}\n"
+               "          - {time: 1, position: [1, 0, 0], tangent: [1, 0, 0]}\n");
+  const Job job = parse_job(yaml, "planar.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  const ResultsFile results = results_file(job, run);
+  const fs::path dir =
+      fs::temp_directory_path() / ("wiresim_annotated_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const FramesSummary summary = render_frames(results, dir);
+  std::set<int> expected;
+  for (const StepResult& s : run.steps) {
+    if (s.phase == Phase::kMotion) {
+      if (expected.empty()) expected.insert(s.index);
+    }
+  }
+  expected.insert(run.steps.back().index);
+  std::set<int> key_steps = {*expected.begin()};
+  for (const reports::LimitCheck& c : result_checks(results, results_job(results))) {
+    ASSERT_GE(c.step, 0) << c.limit;
+    expected.insert(c.step);
+    key_steps.insert(c.step);
+  }
+  // Some worst step lies between the first and the last: off the `every` grid.
+  EXPECT_GT(expected.size(), 2u);
+  std::set<int> rendered;
+  for (const std::string& f : summary.files) {
+    if (f.ends_with(".png")) rendered.insert(std::stoi(f.substr(f.size() - 9, 5)));
+  }
+  EXPECT_EQ(rendered, expected);
+  std::set<int> keys;
+  for (const reports::KeyFrame& k : summary.key_frames) {
+    keys.insert(k.step);
+    ASSERT_EQ(k.files.size(), 1u);
+    EXPECT_TRUE(fs::exists(dir / k.files.front())) << k.files.front();
+  }
+  EXPECT_EQ(keys, key_steps);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@ wiresim_test(test_reports
   SOURCES
     compare_test.cc
     documents_test.cc
+    key_frames_test.cc
     metrics_test.cc
     limit_checks_test.cc
     twist_compare_test.cc

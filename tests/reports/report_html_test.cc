@@ -89,6 +89,23 @@ limits: {min_bend_radius: 0.02, max_clamp_force: 1000}
           (dir / "out").string(),
       &code);
   ASSERT_EQ(code, 0);
+  // The key frames large (the first step and each limit's worst), each linked to a frame file
+  // that was written; no viewer.html in this output, so no link to one.
+  std::ifstream in(dir / "out" / "report.html");
+  const std::string html{std::istreambuf_iterator<char>(in), {}};
+  size_t key_frames = 0;
+  for (size_t at = html.find("<img class='key-frame'"); at != std::string::npos;
+       at = html.find("<img class='key-frame'", at + 1)) {
+    ++key_frames;
+    const size_t href = html.rfind("<a href='", at);
+    ASSERT_NE(href, std::string::npos);
+    const std::string file = html.substr(href + 9, html.find('\'', href + 9) - href - 9);
+    EXPECT_TRUE(file.starts_with("frames/iso_")) << file;
+    EXPECT_TRUE(fs::exists(dir / "out" / file)) << file;
+  }
+  EXPECT_GE(key_frames, 2u);
+  EXPECT_NE(html.find(": first step"), std::string::npos);
+  EXPECT_EQ(html.find("viewer.html"), std::string::npos);
   const fs::path shot = dir / "shot.png";
   screenshot(dir / "out" / "report.html", shot);
   EXPECT_GT(distinct_colours(shot), 50u);  // text, tables, plots and the key frames
