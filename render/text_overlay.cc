@@ -69,9 +69,9 @@ bool overlaps(const PixelRect& a, const PixelRect& b) {
 }
 
 // Each callout: a ring around its point (a white halo under it keeps it visible on any colour)
-// and a text box beside it, joined by a leader line. Boxes go up and to the right of their
-// ring, to the left when that leaves the frame, and move down past the boxes and panels drawn
-// before them, so that none hides another. Returns the rectangles changed.
+// and a text box beside it, joined by a leader line. A box goes to the first free corner
+// around its ring (up right, down right, up left, down left: free of the boxes and panels drawn
+// before it), else up right moved down past what it overlaps. Returns the rectangles changed.
 std::vector<PixelRect> draw_callouts(cairo_t* cr, const std::vector<PixelCallout>& callouts,
                                      double size, const cairo_font_extents_t& fe,
                                      const BgraView& frame, const std::vector<PixelRect>& taken) {
@@ -85,17 +85,36 @@ std::vector<PixelRect> draw_callouts(cairo_t* cr, const std::vector<PixelCallout
     for (const std::string& s : c.lines) widest = std::max(widest, text_width(cr, s));
     const double box_w = widest + 2.0 * pad;
     const double box_h = static_cast<double>(c.lines.size()) * line + pad;
-    double bx = c.x + 2.0 * ring;
-    if (bx + box_w > frame.width) bx = c.x - 2.0 * ring - box_w;
-    bx = std::clamp(bx, 0.0, std::max(0.0, frame.width - box_w));
-    double by = std::clamp(c.y - 2.0 * ring - box_h, 0.0, std::max(0.0, frame.height - box_h));
-    PixelRect box = to_rect(bx, by, bx + box_w, by + box_h, frame.width, frame.height);
-    for (int tries = 0; tries < 16; ++tries) {
-      const auto hit = std::find_if(occupied.begin(), occupied.end(),
-                                    [&](const PixelRect& r) { return overlaps(r, box); });
-      if (hit == occupied.end()) break;
-      by = std::min(static_cast<double>(hit->y1) + 1.0, std::max(0.0, frame.height - box_h));
+    // The four corners around the ring first, nearest the point; then down the first side.
+    const double max_x = std::max(0.0, frame.width - box_w);
+    const double max_y = std::max(0.0, frame.height - box_h);
+    const auto free = [&](const PixelRect& b) {
+      return std::none_of(occupied.begin(), occupied.end(),
+                          [&](const PixelRect& r) { return overlaps(r, b); });
+    };
+    double bx = 0.0;
+    double by = 0.0;
+    PixelRect box;
+    bool placed = false;
+    for (const double sx : {1.0, -1.0}) {
+      for (const double sy : {-1.0, 1.0}) {
+        if (placed) continue;
+        bx = std::clamp(sx > 0 ? c.x + 2.0 * ring : c.x - 2.0 * ring - box_w, 0.0, max_x);
+        by = std::clamp(sy < 0 ? c.y - 2.0 * ring - box_h : c.y + 2.0 * ring, 0.0, max_y);
+        box = to_rect(bx, by, bx + box_w, by + box_h, frame.width, frame.height);
+        placed = free(box);
+      }
+    }
+    if (!placed) {
+      bx = std::clamp(c.x + 2.0 * ring, 0.0, max_x);
+      by = std::clamp(c.y - 2.0 * ring - box_h, 0.0, max_y);
       box = to_rect(bx, by, bx + box_w, by + box_h, frame.width, frame.height);
+      for (int tries = 0; tries < 16 && !free(box); ++tries) {
+        const auto hit = std::find_if(occupied.begin(), occupied.end(),
+                                      [&](const PixelRect& r) { return overlaps(r, box); });
+        by = std::min(static_cast<double>(hit->y1) + 1.0, max_y);
+        box = to_rect(bx, by, bx + box_w, by + box_h, frame.width, frame.height);
+      }
     }
     // The ring, its leader and its box are all the callout changes.
     const double lx = std::clamp(c.x, bx, bx + box_w);
