@@ -5,6 +5,7 @@ wiresim_test(test_render
     annotated_frames_test.cc
     colour_field_test.cc
     frames_test.cc
+    framing_test.cc
     png_writer_test.cc
     renderer_test.cc
     results_only_test.cc
