@@ -27,11 +27,13 @@ add_custom_command(
   VERBATIM)
 
 add_library(wiresim_render STATIC
+  annotations.cc
   camera.cc
   colormap.cc
   colour_field.cc
   frames.cc
   framebuffer.cc
+  framing.cc
   gltf_writer.cc
   lighting.cc
   osmesa_context.cc

@@ -9,6 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "render/camera.h"
+#include "render/scene.h"
+#include "reports/key_frames.h"
 #include "sim/results_json.h"
 
 namespace wiresim::render {
@@ -22,6 +25,9 @@ struct FramesSummary {
   double seconds = 0.0;               // wall time, PNG encoding included
   std::vector<std::string> files;     // relative to the output directory, in step order per view
   std::vector<std::string> warnings;  // optional outputs that could not be written (videos)
+  // The first motion step and the worst step of every limit (merged where they share a step),
+  // in step order, with their frame files per view; png left empty (the caller reads the files).
+  std::vector<reports::KeyFrame> key_frames;
 };
 
 // Writes <dir>/frames/<view>_<step:05d>.png for every render.every-th motion step (the last one
@@ -35,6 +41,16 @@ struct FramesSummary {
 // checks.
 FramesSummary render_frames(const ResultsFile& results, const std::filesystem::path& dir,
                             const FramesOptions& options = {});
+
+// One frame as render_frames draws it: the scene of results.run.steps[step] and the camera of
+// `camera` (one of results.render's) for pictures of the given aspect (width / height). For
+// tests and tools that look into one frame; checks the results as render_frames does.
+struct FrameView {
+  Scene scene;
+  Camera camera;
+};
+[[nodiscard]] FrameView frame_view(const ResultsFile& results, int step, const CameraSpec& camera,
+                                   double aspect);
 
 // The steps the contact sheet shows, labelled, as indices into result.steps: the first and last
 // motion step and the motion step where each quantity is worst (stress, bend radius, contact

@@ -606,6 +606,10 @@ RenderSpec render_settings(const Reader& r, const json& j, const Loc& loc) {
   s.vtk = r.boolean(r.field(j, loc, "vtk"));
   // Absent in files from before the viewer: true, the default.
   if (r.optional(j, "viewer")) s.viewer = r.boolean(r.field(j, loc, "viewer"));
+  // Files written before the key: opaque links.
+  if (r.optional(j, "translucent_links")) {
+    s.translucent_links = r.boolean(r.field(j, loc, "translucent_links"));
+  }
   const Field cameras = r.field(j, loc, "cameras");
   r.array(cameras.value, cameras.loc);
   for (size_t i = 0; i < cameras.value.size(); ++i) {

@@ -2,13 +2,16 @@ wiresim_test(test_render
   SOURCES
     camera_test.cc
     colormap_test.cc
+    annotated_frames_test.cc
     colour_field_test.cc
     frames_test.cc
+    framing_test.cc
     gltf_writer_test.cc
     png_writer_test.cc
     renderer_test.cc
     results_only_test.cc
     tessellate_test.cc
+    tool_clamp_visible_test.cc
     text_overlay_test.cc
     viewer_test.cc
     vtk_export_test.cc
