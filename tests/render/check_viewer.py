@@ -57,7 +57,7 @@ cables:
     contact: {bodies: [arm, floor]}
     limits: {min_bend_radius: 100d}
 solver: {init_steps: 4, weight_steps: 2}
-render: {width: 160, height: 120, supersample: 1, every: 3, views: [iso]}
+render: {width: 160, height: 120, supersample: 1, every: 3, views: [iso], field: stress}
 """
 
 CHROMIUM = ["chromium", "--headless=new", "--no-sandbox", "--use-angle=swiftshader",
