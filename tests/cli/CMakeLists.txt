@@ -17,3 +17,10 @@ wiresim_test(test_cli
 )
 add_dependencies(test_cli wiresim)
 target_compile_definitions(test_cli PRIVATE WIRESIM_EXE="$<TARGET_FILE:wiresim>")
+
+# GCC 12 warns of a std::function member "maybe used uninitialized" inside libstdc++'s <regex>
+# when this test is built -O2 with the sanitizers (a false positive in the library's own code).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(sweep_fanout_test.cc PROPERTIES COMPILE_OPTIONS
+                              "-Wno-maybe-uninitialized")
+endif()

@@ -29,3 +29,10 @@ add_test(NAME vtk_export_loads_in_vtk
 add_test(NAME viewer_opens_in_chromium
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer.py $<TARGET_FILE:wiresim>
           ${CMAKE_CURRENT_BINARY_DIR}/viewer_check)
+
+# GCC 12 warns of a std::function member "maybe used uninitialized" inside libstdc++'s <regex>
+# when this test is built -O2 with the sanitizers (a false positive in the library's own code).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(vtk_export_test.cc PROPERTIES COMPILE_OPTIONS
+                              "-Wno-maybe-uninitialized")
+endif()
