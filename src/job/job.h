@@ -105,10 +105,20 @@ struct AttachmentKey {
 //  - pin: position only;
 //  - swivel: position and tangent direction; free to turn about the cable axis (a rotating clamp:
 //    no torque passes).
-enum class AttachmentKind { kClamp, kPin, kSwivel };
+// Sliding attachments (issue "Sliding guides and retraction systems"; solver/sliding.h): the cable
+// passes through them without friction, and the arc length at them is an unknown of the solve:
+//  - guide: the cable passes through the point along the tangent (the guide's axis), free to turn
+//    about its axis;
+//  - ring: the cable passes through the point in any direction.
+enum class AttachmentKind { kClamp, kPin, kSwivel, kGuide, kRing };
+
+// Whether the cable slides through attachments of this kind.
+constexpr bool is_sliding(AttachmentKind kind) {
+  return kind == AttachmentKind::kGuide || kind == AttachmentKind::kRing;
+}
 
 // Where and how the cable is held. `type:` in the file; without it an attachment with a tangent
-// is a clamp and one without a pin. tangent_L is present iff kind is kClamp or kSwivel.
+// is a clamp and one without a pin. tangent_L is present iff kind is kClamp, kSwivel or kGuide.
 struct AttachmentSpec {
   std::string name;
   AttachmentKind kind = AttachmentKind::kPin;
@@ -119,6 +129,13 @@ struct AttachmentSpec {
   Eigen::Vector3d p_L = Eigen::Vector3d::Zero();  // in the link frame, m
   std::optional<Eigen::Vector3d> tangent_L;       // unit, in the link frame
   double s_m = 0.0;                               // arc length along the cable, m
+  // Guides and rings: how far the cable may slide through, as the change of the arc length at the
+  // attachment from s_m (the slip), m: within [travel_min_m, travel_max_m], travel_min_m <= 0 <=
+  // travel_max_m. Unset: up to the neighbouring attachments' arc lengths and the cable's ends (the
+  // cable cannot pass an attachment or leave the guide). At a bound the guide holds the cable (a
+  // stop).
+  std::optional<double> travel_min_m;
+  std::optional<double> travel_max_m;
   // World attachments only: piecewise-linear motion (positions lerped, tangents slerped) over
   // time; empty = fixed at p_L / tangent_L. Times strictly increasing.
   std::vector<AttachmentKey> path;

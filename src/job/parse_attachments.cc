@@ -76,19 +76,25 @@ void parse_kind(Context& ctx, const MapReader& map, std::optional<bool> has_tang
   if (!type_value) {
     // Without a type, the tangent says it (as before types existed).
     if (has_tangent) kind = *has_tangent ? AttachmentKind::kClamp : AttachmentKind::kPin;
-  } else if (const auto word = read_choice(ctx.diag, *type_value, {"clamp", "pin", "swivel"})) {
-    kind = *word == "clamp" ? AttachmentKind::kClamp
-           : *word == "pin" ? AttachmentKind::kPin
-                            : AttachmentKind::kSwivel;
-    if (has_tangent && *kind != AttachmentKind::kPin && !*has_tangent) {
+  } else if (const auto word =
+                 read_choice(ctx.diag, *type_value, {"clamp", "pin", "swivel", "guide", "ring"})) {
+    kind = *word == "clamp"    ? AttachmentKind::kClamp
+           : *word == "pin"    ? AttachmentKind::kPin
+           : *word == "swivel" ? AttachmentKind::kSwivel
+           : *word == "guide"  ? AttachmentKind::kGuide
+                               : AttachmentKind::kRing;
+    const bool positional = *kind == AttachmentKind::kPin || *kind == AttachmentKind::kRing;
+    if (has_tangent && !positional && !*has_tangent) {
       report(ctx.diag, *type_value,
              fmt::format("a {} holds the tangent direction: give 'tangent'{}", *word,
                          path ? " in every path key" : ""));
-    } else if (has_tangent && *kind == AttachmentKind::kPin && *has_tangent) {
+    } else if (has_tangent && positional && *has_tangent) {
       report(ctx.diag, *type_value,
-             fmt::format("a pin holds the position only: remove the tangent{}, or use "
-                         "'type: clamp' or 'type: swivel', which hold it",
-                         path ? "s of the path keys" : ""));
+             fmt::format("a {} holds the position only: remove the tangent{}, or use {}", *word,
+                         path ? "s of the path keys" : "",
+                         *kind == AttachmentKind::kPin
+                             ? "'type: clamp' or 'type: swivel', which hold it"
+                             : "'type: guide', which holds it"));
     }
   }
   if (kind) a.kind = *kind;
@@ -100,9 +106,11 @@ void parse_kind(Context& ctx, const MapReader& map, std::optional<bool> has_tang
     a.roll_rad = *roll;
     return;
   }
-  // Only a clamp grips the cross-section; pins and swivels let it turn freely.
-  const std::string what = *kind == AttachmentKind::kSwivel ? "a swivel"
-                           : type_value                     ? "a pin"
+  // Only a clamp grips the cross-section; the others let it turn freely.
+  const std::string what = *kind == AttachmentKind::kSwivel  ? "a swivel"
+                           : *kind == AttachmentKind::kGuide ? "a guide"
+                           : *kind == AttachmentKind::kRing  ? "a ring"
+                           : type_value                      ? "a pin"
                                         : "an attachment without a tangent (a pin)";
   report(ctx.diag, *roll_value,
          fmt::format("{} lets the cable turn about its axis, so there is nothing to roll: 'roll' "
@@ -110,10 +118,56 @@ void parse_kind(Context& ctx, const MapReader& map, std::optional<bool> has_tang
                      what));
 }
 
+// `travel` and `swivel` of a sliding attachment (after parse_kind).
+void parse_sliding(Context& ctx, const MapReader& map, AttachmentSpec& a) {
+  const auto travel_value = map.get("travel");
+  const auto swivel_value = map.get("swivel");
+  if (!is_sliding(a.kind)) {
+    for (const auto& v : {travel_value, swivel_value}) {
+      if (v) {
+        report(ctx.diag, *v,
+               fmt::format("'{}' is for sliding attachments ('type: guide' or 'type: ring')",
+                           v->path.substr(v->path.rfind('.') + 1)));
+      }
+    }
+    return;
+  }
+  if (swivel_value) {
+    const auto swivel = read_bool(ctx.diag, *swivel_value);
+    if (swivel && a.kind == AttachmentKind::kRing) {
+      report(ctx.diag, *swivel_value, "a ring always lets the cable turn: remove 'swivel'");
+    } else if (swivel && !*swivel) {
+      report(ctx.diag, *swivel_value,
+             "a guide that grips the cable's roll while it slides ('swivel: false') is not "
+             "supported yet: guides let the cable turn about its axis (remove 'swivel', or use "
+             "'type: clamp' where the roll must be held)");
+    }
+  }
+  if (!travel_value) return;
+  const auto travel = read_numbers(ctx.diag, *travel_value, 2, ctx.units.coordinate());
+  if (!travel) return;
+  const double lo = (*travel)[0];
+  const double hi = (*travel)[1];
+  if (lo > hi) {
+    report(ctx.diag, *travel_value,
+           fmt::format("travel [{}, {}]: the minimum is above the maximum",
+                       ctx.units.format_length(lo), ctx.units.format_length(hi)));
+  } else if (lo > 0.0 || hi < 0.0) {
+    report(ctx.diag, *travel_value,
+           fmt::format("travel [{}, {}] is the slip from the mounting arc length 's', so it must "
+                       "contain 0 (min <= 0 <= max)",
+                       ctx.units.format_length(lo), ctx.units.format_length(hi)));
+  } else {
+    a.travel_min_m = lo;
+    a.travel_max_m = hi;
+  }
+}
+
 std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::size_t index,
                                        const CableContext& cc) {
-  const MapReader map(ctx.diag, value,
-                      {"name", "type", "link", "position", "tangent", "roll", "s", "path"});
+  const MapReader map(
+      ctx.diag, value,
+      {"name", "type", "link", "position", "tangent", "roll", "s", "path", "travel", "swivel"});
   if (!map.is_map()) return std::nullopt;
   const std::size_t before = ctx.diag.count();
   Parsed out{AttachmentSpec{}, map.get("s"), value};
@@ -157,6 +211,7 @@ std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::si
     has_tangent = a.tangent_L.has_value();
   }
   parse_kind(ctx, map, has_tangent, a);
+  parse_sliding(ctx, map, a);
   if (ctx.diag.count() != before) return std::nullopt;
   return out;
 }
@@ -166,6 +221,45 @@ std::optional<Eigen::Vector3d> start_position(const AttachmentSpec& a, const Cab
   if (a.link == kWorldLink) return a.p_L;
   if (static_cast<std::size_t>(a.link) >= cc.X_WL_start.size()) return std::nullopt;
   return Eigen::Vector3d(cc.X_WL_start[static_cast<std::size_t>(a.link)] * a.p_L);
+}
+
+// The arc lengths a sliding attachment's travel reaches stay on the cable and short of the
+// previous attachment (its own travel's reach, when it slides too). The next attachment checks
+// against this one. False (reported) when they do not.
+bool check_travel(Context& ctx, const Parsed& p, const Parsed* previous,
+                  std::optional<double> length_m) {
+  const AttachmentSpec& a = p.spec;
+  const auto reach_below = [](const AttachmentSpec& x) {
+    return x.s_m + x.travel_min_m.value_or(0.0);
+  };
+  const auto reach_above = [](const AttachmentSpec& x) {
+    return x.s_m + x.travel_max_m.value_or(0.0);
+  };
+  const Value where = member_or_self(p.where, "travel");
+  if (a.travel_min_m && reach_below(a) < 0.0) {
+    report(ctx.diag, where,
+           fmt::format("travel takes the arc length at '{}' to {}, before the cable's start",
+                       a.name, ctx.units.format_length(reach_below(a))));
+    return false;
+  }
+  if (a.travel_max_m && length_m && reach_above(a) > *length_m) {
+    report(ctx.diag, where,
+           fmt::format("travel takes the arc length at '{}' to {}, beyond the cable's end ({})",
+                       a.name, ctx.units.format_length(reach_above(a)),
+                       ctx.units.format_length(*length_m)));
+    return false;
+  }
+  if (previous && (a.travel_min_m || previous->spec.travel_max_m) &&
+      !(reach_below(a) > reach_above(previous->spec))) {
+    report(ctx.diag, where,
+           fmt::format("the travels of '{}' and '{}' overlap: the arc length at '{}' can reach {}, "
+                       "the one at '{}' {}",
+                       previous->spec.name, a.name, previous->spec.name,
+                       ctx.units.format_length(reach_above(previous->spec)), a.name,
+                       ctx.units.format_length(reach_below(a))));
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -192,11 +286,18 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
   // holds it soundly: about a lone pin the cable could swing freely, and about a lone swivel turn
   // freely about the swivel's axis (with no weight, or along that axis, no position is preferred).
   if (list.size() == 1 && parsed[0] && parsed[0]->spec.kind != AttachmentKind::kClamp) {
+    const AttachmentKind kind = parsed[0]->spec.kind;
+    const char* what = kind == AttachmentKind::kPin      ? "pin"
+                       : kind == AttachmentKind::kSwivel ? "swivel"
+                       : kind == AttachmentKind::kGuide  ? "guide"
+                                                         : "ring";
+    const char* how = kind == AttachmentKind::kPin      ? "swing"
+                      : kind == AttachmentKind::kSwivel ? "turn"
+                                                        : "slide out";
     report(ctx.diag, member_or_self(list[0], "type"),
            fmt::format("a cable with one attachment hangs from it, so it must be a clamp ('type: "
                        "clamp' with a 'tangent'): a lone {} would let the cable {} freely",
-                       parsed[0]->spec.kind == AttachmentKind::kPin ? "pin" : "swivel",
-                       parsed[0]->spec.kind == AttachmentKind::kPin ? "swing" : "turn"));
+                       what, how));
     parsed[0].reset();
   }
   // Arc lengths: ends default to 0 and the length; every other one must be written.
@@ -238,6 +339,7 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
                          ctx.units.format_length(previous->spec.s_m)));
       continue;
     }
+    if (!check_travel(ctx, *p, previous, length_m)) continue;
     if (previous) {
       const auto pa = start_position(previous->spec, cc);
       const auto pb = start_position(p->spec, cc);

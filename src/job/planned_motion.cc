@@ -283,6 +283,7 @@ class PlannedMotionCheck {
     double time_s = 0.0;
     Eigen::VectorXd q;
     double chord_m = 0.0;
+    std::size_t from = 0;  // the attachment the span starts at
   };
 
   // Every planned step: the attachments where the robot and the paths put them (finite, and each
@@ -328,10 +329,19 @@ class PlannedMotionCheck {
                                                 t));
             return;
           }
-          if (i == 0) continue;
-          const double chord = (p_W[i] - p_W[i - 1]).norm();
-          const double ratio = chord / (a.s_m - cable.attachments[i - 1].s_m);
+          // A span runs between two attachments that hold the cable at its arc length; the cable
+          // slides through guides and rings between them, so the chord passes through those.
+          if (i == 0 || is_sliding(a.kind)) continue;
+          std::size_t from = i - 1;
+          double chord = (p_W[i] - p_W[from]).norm();
+          while (from > 0 && is_sliding(cable.attachments[from].kind)) {
+            chord += (p_W[from] - p_W[from - 1]).norm();
+            --from;
+          }
+          if (is_sliding(cable.attachments[from].kind)) continue;  // a cable start that slides
+          const double ratio = chord / (a.s_m - cable.attachments[from].s_m);
           Stretch& w = worst[c][i];
+          w.from = from;
           if (ratio > w.ratio) {
             w.ratio = ratio;
             w.time_s = t;
@@ -346,7 +356,7 @@ class PlannedMotionCheck {
       for (std::size_t i = 1; i < cable.attachments.size(); ++i) {
         const Stretch& w = worst[c][i];
         if (!(w.ratio > kStretchWarningRatio)) continue;
-        const AttachmentSpec& a = cable.attachments[i - 1];
+        const AttachmentSpec& a = cable.attachments[w.from];
         const AttachmentSpec& b = cable.attachments[i];
         const std::string pose =
             job_.robot ? " (" + describe_pose(ctx_, *job_.robot->kinematics, w.q) + ")"
@@ -354,12 +364,13 @@ class PlannedMotionCheck {
         ctx_.diag.warning(
             b.mark,
             fmt::format("at t = {:.4g} s{} attachments '{}' and '{}' of cable '{}' are {} apart, "
-                        "{:.1f} % more than the {} of cable between them: the span would have to "
+                        "{:.1f} % more than the {} of cable between them{}: the span would have to "
                         "stretch that much (the warning starts at {:.0f} %); check the "
                         "attachments' s and positions, or the motion",
                         w.time_s, pose, excerpt(a.name), excerpt(b.name), excerpt(cable.name),
                         ctx_.units.format_length(w.chord_m), 100.0 * (w.ratio - 1.0),
                         ctx_.units.format_length(b.s_m - a.s_m),
+                        w.from + 1 < i ? " (along the path through its guides and rings)" : "",
                         100.0 * (kStretchWarningRatio - 1.0)));
       }
     }

@@ -22,6 +22,36 @@ NewtonSettings newton_settings(const SolverSpec& solver) {
   return settings;
 }
 
+// The arc lengths the cable at sliding attachment i may take: its travel, or by default up to the
+// neighbouring attachments (a cable diameter short of them, so the two never hold one point;
+// halfway to a sliding neighbour without travel) and the cable's ends.
+std::pair<double, double> travel_span(const CableSpec& spec, size_t i) {
+  const std::vector<AttachmentSpec>& all = spec.attachments;
+  const AttachmentSpec& a = all[i];
+  const double margin = 2.0 * spec.radius_m;
+  double lo = 0.0;
+  if (a.travel_min_m) {
+    lo = a.s_m + *a.travel_min_m;
+  } else if (i > 0) {
+    const AttachmentSpec& p = all[i - 1];
+    const double reach = !is_sliding(p.kind) ? p.s_m
+                         : p.travel_max_m    ? p.s_m + *p.travel_max_m
+                                             : 0.5 * (p.s_m + a.s_m);
+    lo = std::min(reach + margin, 0.5 * (reach + a.s_m));
+  }
+  double hi = spec.length_m;
+  if (a.travel_max_m) {
+    hi = a.s_m + *a.travel_max_m;
+  } else if (i + 1 < all.size()) {
+    const AttachmentSpec& n = all[i + 1];
+    const double reach = !is_sliding(n.kind) ? n.s_m
+                         : n.travel_min_m    ? n.s_m + *n.travel_min_m
+                                             : 0.5 * (n.s_m + a.s_m);
+    hi = std::max(reach - margin, 0.5 * (reach + a.s_m));
+  }
+  return {lo, hi};
+}
+
 }  // namespace
 
 CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
@@ -38,6 +68,13 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
   for (const AttachmentSpec& a : spec.attachments) nodes_.push_back(model_->nearest_node(a.s_m));
   targets_.resize(nodes_.size());
   grip_director_A_.resize(nodes_.size());
+  for (size_t i = 0; i < spec.attachments.size(); ++i) {
+    if (!is_sliding(spec.attachments[i].kind)) continue;
+    const auto [lo, hi] = travel_span(spec, i);
+    sliding_attachments_.push_back(i);
+    sliding_s_min_m_.push_back(lo);
+    sliding_s_max_m_.push_back(hi);
+  }
 
   const Eigen::Vector3d weight_N_m = spec.weight_per_length_N_m * job.gravity_W.normalized();
   loads_.line_loads.push_back({[weight_N_m](double) { return weight_N_m; }});
@@ -170,16 +207,60 @@ StepOutcome CableRun::advance(double from, double to, const PhaseSetup& setup) {
     setup.targets(tau, targets_);
     for (size_t i = 0; i < nodes_.size(); ++i) {
       constraints.release(nodes_[i]);
+      if (sliding_ && is_sliding(spec_.attachments[i].kind)) continue;
       if (targets_[i].tangent_W) {
         constraints.clamp(nodes_[i], targets_[i].p_W, *targets_[i].tangent_W);
       } else {
         constraints.pin(nodes_[i], targets_[i].p_W);
       }
     }
+    if (sliding_) {
+      for (size_t k = 0; k < sliding_attachments_.size(); ++k) {
+        set_sliding_constraint(k, constraints.sliding(static_cast<int>(k)));
+      }
+    }
     hold_twist(setup, tau, constraints);
     system_->set_loads(loads_, setup.load_factor ? setup.load_factor(tau) : 1.0);
   };
+  if (setup.sliding && !sliding_ && !sliding_attachments_.empty()) start_sliding();
   return stepper_->advance(u_, from, to, step_setup, constraints_);
+}
+
+void CableRun::set_sliding_constraint(size_t k, SlidingConstraint& c) const {
+  const AttachmentTarget& target = targets_[sliding_attachments_[k]];
+  c.holds_direction = target.tangent_W.has_value();
+  c.p_W = target.p_W;
+  if (target.tangent_W) c.axis_W = target.tangent_W->normalized();
+  c.s_min_m = sliding_s_min_m_[k];
+  c.s_max_m = sliding_s_max_m_[k];
+}
+
+void CableRun::start_sliding() {
+  // The supports' reactions at the converged state are what the multipliers hold at the same
+  // state: -lambda is the support force, and a guide's direction rows carry the tangent rows'
+  // reaction along its normals (solver/sliding.h).
+  std::vector<NodeReaction> reactions;
+  newton_->reactions(u_, constraints_, reactions);
+  const Eigen::VectorXd& residual = newton_->residual();
+  std::vector<SlidingUnknowns> unknowns;
+  for (size_t i : sliding_attachments_) {
+    const int node = nodes_[i];
+    SlidingUnknowns x;
+    x.s_m = model_->node_s(node);
+    for (const NodeReaction& r : reactions) {
+      if (r.node == node) x.multiplier.head<3>() = -r.force_N;
+    }
+    if (targets_[i].tangent_W) {
+      const Mat3 basis = basis_from_direction(*targets_[i].tangent_W);
+      const Vec3 tangent_row = residual.segment<3>(tangent_dof(node));
+      x.multiplier[3] = -basis.col(1).dot(tangent_row);
+      x.multiplier[4] = -basis.col(2).dot(tangent_row);
+    }
+    unknowns.push_back(x);
+  }
+  constraints_.set_sliding_count(static_cast<int>(unknowns.size()));
+  newton_->set_sliding(unknowns);
+  sliding_ = true;
 }
 
 SectionSample CableRun::sample(int e, double xi, double twist_before_rad) const {
@@ -222,14 +303,43 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
   }
   std::vector<NodeReaction> reactions;
   newton_->reactions(u_, constraints_, reactions);
+  size_t slides = 0;  // sliding attachments so far
   for (size_t a = 0; a < nodes_.size(); ++a) {
+    const AttachmentSpec& spec = spec_.attachments[a];
     ReactionResult r;
-    r.attachment = spec_.attachments[a].name;
-    for (const NodeReaction& reaction : reactions) {
-      if (reaction.node != nodes_[a]) continue;
-      r.force_N = reaction.force_N;
-      r.moment_Nm = reaction.moment_Nm;
-      r.torque_Nm = reaction.torque_Nm;
+    r.attachment = spec.name;
+    Vec3 t_hat = u_.segment<3>(tangent_dof(nodes_[a])).normalized();
+    SlidingResult slide;
+    slide.attachment = spec.name;
+    slide.s_m = spec.s_m;
+    if (sliding_ && is_sliding(spec.kind)) {
+      const SlidingTerms& t = newton_->sliding_terms()[slides];
+      const SlidingUnknowns& x = newton_->sliding()[slides];
+      const SlidingConstraint& c = constraints_.sliding(static_cast<int>(slides));
+      r.force_N = -t.multiplier_effective.head<3>();
+      if (c.holds_direction) {
+        const Mat3 basis = basis_from_direction(c.axis_W);
+        const Vec3 tangent_row =
+            -(t.multiplier_effective[3] * basis.col(1) + t.multiplier_effective[4] * basis.col(2));
+        r.moment_Nm = t.tangent_W.cross(tangent_row);
+      }
+      t_hat = t.tangent_W.normalized();
+      slide.s_m = x.s_m;
+      slide.stop = x.stop;
+      slide.stop_force_N = x.stop != 0 ? std::abs(t.residual_sigma) / t.tangent_W.norm() : 0.0;
+    } else {
+      for (const NodeReaction& reaction : reactions) {
+        if (reaction.node != nodes_[a]) continue;
+        r.force_N = reaction.force_N;
+        r.moment_Nm = reaction.moment_Nm;
+        r.torque_Nm = reaction.torque_Nm;
+      }
+    }
+    if (is_sliding(spec.kind)) {
+      slide.slip_m = slide.s_m - spec.s_m;
+      slide.normal_force_N = (r.force_N - r.force_N.dot(t_hat) * t_hat).norm();
+      out.sliding.push_back(slide);
+      ++slides;
     }
     out.reactions.push_back(r);
   }

@@ -30,6 +30,9 @@ struct PhaseSetup {
   std::function<void(double tau, std::vector<AttachmentTarget>& targets)> targets;
   std::function<double(double tau)> load_factor;    // empty = 1
   std::function<double(double tau)> penalty_scale;  // empty = 1
+  // Guides and rings let the cable slide (from the first step with it on; before, they hold it
+  // at its mounting arc length, a guide as a clamp that lets the cable turn, a ring as a pin).
+  bool sliding = false;
   // Clamps hold the cross-section as gripped (grip()) turned by this fraction of their `roll`;
   // empty = they let it turn about the cable axis (the mounting, so the mounted cable is
   // twist-free).
@@ -82,6 +85,11 @@ class CableRun {
  private:
   // The twist constraints of one step: roll-holding clamps, else a gauge at the first node.
   void hold_twist(const PhaseSetup& setup, double tau, Constraints& constraints) const;
+  // Switches the guides and rings from holding the cable at their nodes to sliding, starting
+  // from the last converged state (its support reactions are the multipliers' first guess).
+  void start_sliding();
+  // The sliding constraint of attachment i at its current target.
+  void set_sliding_constraint(size_t i, SlidingConstraint& c) const;
   // Section quantities at xi of element e, twist_before_rad the twist angle at its node 1.
   [[nodiscard]] SectionSample sample(int e, double xi, double twist_before_rad) const;
 
@@ -97,6 +105,12 @@ class CableRun {
   Constraints constraints_;
   Loads loads_;
   std::vector<int> nodes_;  // per attachment
+  // Sliding attachments: their indices among the attachments, and the arc lengths their travel
+  // spans (travel, or the default reach of AttachmentSpec::travel_min_m).
+  std::vector<size_t> sliding_attachments_;
+  std::vector<double> sliding_s_min_m_;
+  std::vector<double> sliding_s_max_m_;
+  bool sliding_ = false;
   std::vector<AttachmentTarget> targets_;
   // Per attachment: the first director of the gripped cross-section in the attachment frame A
   // (clamps of a rod with torsion, once gripped).

@@ -228,6 +228,9 @@ Json attachment_json(const AttachmentSpec& a, const FileUnits& u) {
   }
   if (a.kind == AttachmentKind::kClamp) out["roll"] = angle(a.roll_rad, u);
   out["s"] = length(a.s_m, u);
+  if (a.travel_min_m && a.travel_max_m) {
+    out["travel"] = Json::array({length(*a.travel_min_m, u), length(*a.travel_max_m, u)});
+  }
   return out;
 }
 
@@ -528,6 +531,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
            "radius",
            "length",
            "s",
+           "travel",
            "a",
            "d",
            "half_extents",

@@ -26,6 +26,13 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
     w.key("moment").value(r.moment_Nm).key("torque").value(r.torque_Nm).end_object();
   }
   w.end_array();
+  w.key("sliding").begin_array();
+  for (const SlidingResult& x : c.sliding) {
+    w.begin_object().key("attachment").value(x.attachment).key("s").value(x.s_m);
+    w.key("slip").value(x.slip_m).key("normal_force").value(x.normal_force_N);
+    w.key("stop_force").value(x.stop_force_N).key("stop").value(x.stop).end_object();
+  }
+  w.end_array();
   w.key("contact").begin_array();
   for (const ContactResult& k : c.contact) {
     w.begin_object().key("element").value(k.element).key("gauss_point").value(k.gauss_point);
@@ -175,6 +182,10 @@ const char* attachment_kind_name(AttachmentKind kind) {
       return "pin";
     case AttachmentKind::kSwivel:
       return "swivel";
+    case AttachmentKind::kGuide:
+      return "guide";
+    case AttachmentKind::kRing:
+      return "ring";
   }
   return "pin";
 }

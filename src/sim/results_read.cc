@@ -205,12 +205,18 @@ AttachmentKind attachment_kind(const Reader& r, const Field& f, bool clamp) {
     kind = AttachmentKind::kClamp;
   } else if (name == "swivel") {
     kind = AttachmentKind::kSwivel;
+  } else if (name == "guide") {
+    kind = AttachmentKind::kGuide;
+  } else if (name == "ring") {
+    kind = AttachmentKind::kRing;
   } else if (name != "pin") {
-    r.fail(f.loc, "expected \"clamp\", \"pin\" or \"swivel\", found " + found(f.value));
+    r.fail(f.loc, "expected \"clamp\", \"pin\", \"swivel\", \"guide\" or \"ring\", found " +
+                      found(f.value));
   }
-  if ((kind != AttachmentKind::kPin) != clamp) {
-    r.fail(f.loc, fmt::format("\"{}\" contradicts \"clamp\": {} (a clamp and a swivel hold the "
-                              "tangent, a pin does not)",
+  const bool holds_tangent = kind != AttachmentKind::kPin && kind != AttachmentKind::kRing;
+  if (holds_tangent != clamp) {
+    r.fail(f.loc, fmt::format("\"{}\" contradicts \"clamp\": {} (a clamp, a swivel and a guide "
+                              "hold the tangent, a pin and a ring do not)",
                               name, clamp ? "true" : "false"));
   }
   return kind;
@@ -311,6 +317,40 @@ RunSummary summary(const Reader& r, const json& j, const Loc& loc) {
   return s;
 }
 
+// "sliding": one entry per guide and ring of the cable, in its order (absent in files from before
+// sliding attachments, which have none).
+void read_sliding(const Reader& r, const json& j, const Loc& loc, const ResultsCable& cable,
+                  CableStepResult& c) {
+  std::vector<const ResultsAttachment*> sliding;
+  for (const ResultsAttachment& a : cable.attachments) {
+    if (is_sliding(a.kind)) sliding.push_back(&a);
+  }
+  if (sliding.empty() && !r.optional(j, "sliding")) return;
+  const Field list = r.field(j, loc, "sliding");
+  r.array(list.value, list.loc, sliding.size(),
+          fmt::format("one per guide and ring of cable '{}'", cable.name));
+  for (size_t i = 0; i < sliding.size(); ++i) {
+    const json& x = list.value[i];
+    const Loc at = list.loc[i];
+    r.object(x, at);
+    SlidingResult slide;
+    const Field name = r.field(x, at, "attachment");
+    slide.attachment = r.text(name);
+    if (slide.attachment != sliding[i]->name) {
+      r.fail(name.loc, fmt::format("expected \"{}\" (the cable's guides and rings in order), "
+                                   "found {}",
+                                   sliding[i]->name, found(name.value)));
+    }
+    slide.s_m =
+        r.number(r.field(x, at, "s"), 0.0, cable.length_m, "an arc length within the cable");
+    slide.slip_m = r.number(r.field(x, at, "slip"));
+    slide.normal_force_N = r.non_negative(r.field(x, at, "normal_force"), "a force");
+    slide.stop_force_N = r.non_negative(r.field(x, at, "stop_force"), "a force");
+    slide.stop = r.integer(r.field(x, at, "stop"), -1, 1);
+    c.sliding.push_back(std::move(slide));
+  }
+}
+
 CableStepResult cable_step(const Reader& r, const json& j, const Loc& loc,
                            const ResultsCable& cable) {
   r.object(j, loc);
@@ -345,6 +385,7 @@ CableStepResult cable_step(const Reader& r, const json& j, const Loc& loc,
     if (r.optional(x, "torque")) reaction.torque_Nm = r.number(r.field(x, at, "torque"));
     c.reactions.push_back(std::move(reaction));
   }
+  read_sliding(r, j, loc, cable, c);
 
   const Field contact = r.field(j, loc, "contact");
   r.array(contact.value, contact.loc);

@@ -154,6 +154,7 @@ class Runner {
         PhaseSetup s;
         s.targets = [this, c](double, std::vector<AttachmentTarget>& out) { out = mounted_[c]; };
         s.roll_fraction = [](double tau) { return 2.0 * tau - 1.0; };
+        s.sliding = true;  // mounted: the cable settles through its guides and rings
         if (!contact_from_start_[c]) {
           s.penalty_scale = [](double tau) { return std::max(2.0 * tau - 1.0, 1e-6); };
         }
@@ -177,6 +178,7 @@ class Runner {
         World& world = *worlds_[c];
         s.move_world = [&world](double t) { world.move_to(t); };
         s.roll_fraction = [](double) { return 1.0; };
+        s.sliding = true;
         s.targets = [this, c, &world](double, std::vector<AttachmentTarget>& out) {
           const std::vector<AttachmentSpec>& specs = cables_[c]->spec().attachments;
           for (size_t i = 0; i < out.size(); ++i) out[i] = world.motion.target(specs[i]);

@@ -35,6 +35,18 @@ struct ReactionResult {
   double torque_Nm = 0.0;  // component of moment_Nm along the unit nodal tangent
 };
 
+// Where a sliding attachment (guide, ring) holds its cable at one step.
+struct SlidingResult {
+  std::string attachment;
+  double s_m = 0.0;     // arc length of the cable at the attachment
+  double slip_m = 0.0;  // s_m minus the mounting arc length: cable drawn towards the end (> 0)
+  // The support force on the cable normal to it (a frictionless guide or ring takes no other),
+  // and the force a stop takes along the cable (at a travel bound; 0 while sliding), N.
+  double normal_force_N = 0.0;
+  double stop_force_N = 0.0;
+  int stop = 0;  // -1: at the travel's minimum, +1: at its maximum, 0: sliding
+};
+
 struct ContactResult {
   int element = 0;
   int gauss_point = 0;
@@ -84,6 +96,7 @@ struct CableStepResult {
   std::vector<Eigen::Vector3d> nodes_W;
   std::vector<Eigen::Vector3d> tangents_W;  // nodal tangents (length = local stretch)
   std::vector<ReactionResult> reactions;    // one per attachment, in the cable's order
+  std::vector<SlidingResult> sliding;       // one per guide and ring, in the cable's order
   std::vector<ContactResult> contact;       // Gauss points in contact
   std::vector<BodyClearance> clearance;     // one per contact body of the cable, in job order
   std::vector<SectionSample> sections;      // see kSectionSamplesPerElement

@@ -2,9 +2,11 @@ wiresim_library(wiresim_solver
   SOURCES
     band_matrix.cc
     band_solver.cc
+    bordered_solve.cc
     cable_model.cc
     cable_system.cc
     constraints.cc
+    sliding.cc
     triad_moment.cc
     newton.cc
     step_control.cc

@@ -8,6 +8,7 @@
 
 #include "beam/beam_element.h"
 #include "beam/dof_layout.h"
+#include "solver/sliding.h"
 
 namespace wiresim {
 
@@ -71,8 +72,16 @@ class Constraints {
   // Removes every constraint of the node.
   void release(int node) { nodes_[node] = NodeConstraint{}; }
 
+  // Sliding attachments (solver/sliding.h): the cable passes through these points at arc lengths
+  // that are unknowns of the solve. Their number stays fixed over a run once set.
+  [[nodiscard]] int sliding_count() const { return static_cast<int>(sliding_.size()); }
+  void set_sliding_count(int count) { sliding_.resize(static_cast<size_t>(count)); }
+  [[nodiscard]] const SlidingConstraint& sliding(int k) const { return sliding_[k]; }
+  SlidingConstraint& sliding(int k) { return sliding_[k]; }
+
  private:
   std::vector<NodeConstraint> nodes_;
+  std::vector<SlidingConstraint> sliding_;
 };
 
 // An orthonormal right-handed basis {e, b1, b2} (as matrix columns) with e = direction

@@ -89,7 +89,8 @@ NewtonSolver::NewtonSolver(CableSystem& system, const NewtonSettings& settings)
       prescribed_step_(residual_),
       product_(residual_),
       step_(residual_),
-      trial_(residual_) {
+      trial_(residual_),
+      right_hand_side_(residual_) {
   if (settings.max_iterations < 1 || settings.max_iterations > NewtonSettings::kMaxIterations) {
     throw std::invalid_argument("newton: max_iterations must be in 1..10000");
   }
@@ -348,7 +349,9 @@ bool NewtonSolver::wants_line_search(int iteration, const NewtonReport& report,
   // only far from the solution, where entering and leaving contact makes Newton cycle.
   const bool far = iteration > 0 && report.relative_residual > kLineSearchAbove;
   const bool needs_search = system_.contact() != nullptr || settings_.stabilise;
-  return settings_.line_search && needs_search && far && !any_prescribed_step;
+  // Sliding attachments make the step a saddle point's (the multipliers), which the energy does
+  // not measure.
+  return settings_.line_search && needs_search && far && !any_prescribed_step && sliding_.empty();
 }
 
 double NewtonSolver::increment_size() const {
@@ -359,6 +362,11 @@ double NewtonSolver::increment_size() const {
                          step_.segment<3>(position_dof(a)).cwiseAbs().maxCoeff() / model.length());
     increment = std::max(increment, step_.segment<3>(tangent_dof(a)).cwiseAbs().maxCoeff());
     increment = std::max(increment, std::abs(step_[twist_dof(a)]));
+  }
+  int offset = 0;
+  for (const SlidingTerms& t : sliding_terms_) {
+    increment = std::max(increment, std::abs(border_step_[offset]) / model.length());
+    offset += 1 + t.rows;
   }
   return increment;
 }
@@ -398,7 +406,8 @@ bool NewtonSolver::converged(const Eigen::VectorXd& u, const Constraints& constr
       kRoundoffUlps * std::numeric_limits<double>::epsilon() * std::sqrt(double(model.nodes())) *
       coordinate_scale(u) *
       (section.axial_stiffness_N / h + section.bending_stiffness_Nm2 / (h * h * h));
-  const double free_residual = weighted_norm(local_residual_, constraints, true);
+  const double free_u = weighted_norm(local_residual_, constraints, true);
+  const double free_residual = std::sqrt(free_u * free_u + sliding_residual_squared());
   const double relative_residual = free_residual / report.force_scale_N;
   report.relative_residual = relative_residual;
   const double increment = increment_size();
@@ -408,12 +417,59 @@ bool NewtonSolver::converged(const Eigen::VectorXd& u, const Constraints& constr
   }
   const bool small_residual =
       relative_residual <= settings_.residual_tolerance || free_residual <= roundoff_floor;
-  return small_residual && increment <= settings_.increment_tolerance;
+  return small_residual && increment <= settings_.increment_tolerance && sliding_constraints_hold();
 }
 
 int NewtonSolver::count_negative_eigenvalues(const Constraints& constraints) {
   fix_prescribed_rows(constraints);
-  return solver_.factorize(tangent_) ? solver_.negative_eigenvalues() : -1;
+  if (!solver_.factorize(tangent_)) return -1;
+  if (sliding_.empty() || solver_.negative_eigenvalues() < 0) return solver_.negative_eigenvalues();
+  step_.setZero();
+  if (!solve_border(constraints, 0.0)) return -1;
+  return bordered_negative_eigenvalues();
+}
+
+int NewtonSolver::bordered_negative_eigenvalues() const {
+  // Haynsworth: the bordered matrix has the inertia of A plus that of S. Each multiplier row
+  // brings one negative eigenvalue of its own; the rest belong to the cable and its arc lengths.
+  int multipliers = 0;
+  for (const SlidingTerms& t : sliding_terms_) multipliers += t.rows;
+  return solver_.negative_eigenvalues() + bordered_.schur_negative_eigenvalues() - multipliers;
+}
+
+bool NewtonSolver::solve_bordered(const Constraints& constraints, bool may_shift) {
+  // As factorize() for the band alone, but the stability that decides a shift is that of the
+  // whole system: the band block may be indefinite where the cable would buckle if it could not
+  // slide (a leg pushed into a ring), while sliding lets it settle.
+  const bool shifting = settings_.stabilise && may_shift;
+  right_hand_side_ = step_;
+  const int n = system_.model().dofs();
+  double largest = 0.0;
+  for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(tangent_(i, i)));
+  double applied = 0.0;
+  double mu = 1e-8 * largest;
+  for (int attempt = 0; attempt <= kMaxShifts; ++attempt) {
+    bool solved = solver_.factorize(tangent_);
+    if (solved) {
+      step_ = right_hand_side_;
+      solver_.solve(step_);
+      solved = solve_border(constraints, applied);
+    }
+    if (!shifting) return solved;
+    if (solved && solver_.negative_eigenvalues() >= 0 && bordered_negative_eigenvalues() == 0) {
+      return true;
+    }
+    if (attempt == kMaxShifts) return false;
+    for (int a = 0; a < constraints.nodes(); ++a) {
+      const NodeConstraint& c = constraints.node(a);
+      for (int k = 0; k < kDofsPerNode; ++k) {
+        if (!c.prescribed[k]) tangent_.add(node_dof(a, k), node_dof(a, k), mu - applied);
+      }
+    }
+    applied = mu;
+    mu *= 10.0;
+  }
+  return false;
 }
 
 bool NewtonSolver::assemble_at(const Eigen::VectorXd& u, const Constraints& constraints) {
@@ -423,6 +479,7 @@ bool NewtonSolver::assemble_at(const Eigen::VectorXd& u, const Constraints& cons
   } catch (const std::domain_error&) {
     return false;
   }
+  add_sliding_terms(u, constraints);
   to_local(constraints);
   return true;
 }
@@ -438,6 +495,8 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
   }
   if (constraints.nodes() != system_.model().nodes())
     throw std::invalid_argument("newton: constraints of another cable");
+  if (constraints.sliding_count() != static_cast<int>(sliding_.size()))
+    throw std::invalid_argument("newton: sliding attachments without their unknowns (set_sliding)");
   NewtonReport report;
   const Scales step_scales = scales(constraints);
   turn_clamped_tangents(u, constraints);
@@ -449,17 +508,29 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     const bool any_prescribed_step = prescribe_increments(u, constraints);
     set_right_hand_side(constraints, any_prescribed_step);
     fix_prescribed_rows(constraints);
-    if (!factorize(constraints, !any_prescribed_step)) {
+    bool solved = false;
+    if (sliding_.empty()) {
+      solved = factorize(constraints, !any_prescribed_step);
+      if (solved) solver_.solve(step_);
+    } else {
+      solved = solve_bordered(constraints, !any_prescribed_step);
+    }
+    if (!solved) {
       report.outcome = NewtonOutcome::kSingular;
       return report;
     }
-    solver_.solve(step_);
     step_to_global(constraints);
-    if (limit_increment() < 1.0) ++report.limited_iterations;
+    const double limited = limit_increment();
+    if (limited < 1.0) {
+      ++report.limited_iterations;
+      border_step_ *= limited;
+    }
+    if (!sliding_.empty()) limit_to_travel(constraints);
     if (wants_line_search(iteration, report, any_prescribed_step) && line_search(u) < 1.0) {
       ++report.line_searches;
     }
     u += step_;
+    update_sliding(constraints);
     report.iterations = iteration + 1;
 
     if (!assemble_at(u, constraints)) {
@@ -470,7 +541,9 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       report.outcome = NewtonOutcome::kNonFinite;
       return report;
     }
-    const bool done = converged(u, constraints, step_scales, iteration, report);
+    // A stop that holds the cable the wrong way lets go, and the iterations go on.
+    const bool done = converged(u, constraints, step_scales, iteration, report) &&
+                      !release_stops(report.force_scale_N);
     // Augmented Lagrangian: once the gaps have settled (converged for the multipliers, or the
     // last update moved no node by more than the tolerance), update the multipliers (Uzawa) while
     // the deepest penetration is above the tolerance, and iterate on from here.
@@ -492,6 +565,172 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
     report.negative_eigenvalues = count_negative_eigenvalues(constraints);
   }
   return report;
+}
+
+void NewtonSolver::set_sliding(const std::vector<SlidingUnknowns>& unknowns) {
+  sliding_ = unknowns;
+  saved_sliding_ = unknowns;
+  sliding_terms_.assign(unknowns.size(), SlidingTerms{});
+  border_step_.setZero(0);
+  bordered_.resize(system_.model().dofs(), 0);
+}
+
+void NewtonSolver::add_sliding_terms(const Eigen::VectorXd& u, const Constraints& constraints) {
+  if (sliding_.empty()) return;
+  int m = 0;
+  for (size_t k = 0; k < sliding_.size(); ++k) {
+    const SlidingConstraint& c = constraints.sliding(static_cast<int>(k));
+    SlidingTerms& t = sliding_terms_[k];
+    t = wiresim::sliding_terms(system_.model(), u, c, sliding_[k]);
+    const int e0 = element_first_dof(t.element);
+    residual_.segment<kElementDofs>(e0) += t.residual_u;
+    tangent_.add_block(e0, t.tangent_uu);
+    m += 1 + t.rows;
+  }
+  if (bordered_.border_size() != m) {
+    bordered_.resize(system_.model().dofs(), m);  // once: the rows of a constraint stay
+    border_step_.setZero(m);
+  }
+}
+
+bool NewtonSolver::solve_border(const Constraints& constraints, double shift) {
+  Eigen::MatrixXd& border = bordered_.border();
+  BorderMatrix& corner = bordered_.corner();
+  border.setZero();
+  corner.setZero();
+  border_residual_.setZero(bordered_.border_size());
+  int o = 0;
+  for (size_t k = 0; k < sliding_.size(); ++k) {
+    const SlidingTerms& t = sliding_terms_[k];
+    const int m = t.rows;
+    const int e0 = element_first_dof(t.element);
+    if (sliding_[k].stop == 0) {
+      border.block<kElementDofs, 1>(e0, o) = t.tangent_u_sigma;
+      corner(o, o) = t.tangent_sigma_sigma + shift;
+      corner.block(o + 1, o, m, 1) = t.tangent_sigma_lambda.head(m);
+      corner.block(o, o + 1, 1, m) = t.tangent_sigma_lambda.head(m).transpose();
+      border_residual_[o] = t.residual_sigma;
+    } else {
+      corner(o, o) = 1.0;  // a stop holds sigma: d sigma = 0
+    }
+    border.block(e0, o + 1, kElementDofs, m) = t.tangent_u_lambda.leftCols(m);
+    border_residual_.segment(o + 1, m) = t.g.head(m);
+    o += 1 + m;
+  }
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    if (!has_rotated_basis(c)) continue;
+    const NodeMatrix t = node_transform(c);
+    const int i0 = node_first_dof(a);
+    for (int j = 0; j < border.cols(); ++j) {
+      border.block<kDofsPerNode, 1>(i0, j) = t.transpose() * border.block<kDofsPerNode, 1>(i0, j);
+    }
+  }
+  // y = h - B^T A^-1 f with f the band rows' right-hand side; step_ holds A^-1 f, its prescribed
+  // rows the prescribed increments, which enter the border rows through B.
+  border_step_.noalias() = -border_residual_ - border.transpose() * step_;
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    for (int k = 0; k < kDofsPerNode; ++k) {
+      if (c.prescribed[k]) border.row(node_dof(a, k)).setZero();
+    }
+  }
+  // A cable may slide along at no cost (a straight cable along a guide, pulled along it by its
+  // weight): its arc length's S(o, o) is then round-off of either sign. A floor of 1e-8 of the
+  // arc length's own diagonal gives the long update downhill, which limit_to_travel() shortens;
+  // any real sliding stiffness is far above it and untouched.
+  BorderVector& floor = bordered_.floor();
+  floor.setZero();
+  o = 0;
+  for (size_t k = 0; k < sliding_.size(); ++k) {
+    if (sliding_[k].stop == 0) floor[o] = 1e-8 * std::abs(corner(o, o));
+    o += 1 + sliding_terms_[k].rows;
+  }
+  return bordered_.solve(solver_, step_, border_step_);
+}
+
+void NewtonSolver::limit_to_travel(const Constraints& constraints) {
+  // The whole update is shortened so that no arc length passes its travel, and none moves by
+  // more than an element in one iteration: a cable that slides freely under a load (a straight
+  // cable along a guide) has no stiffness along the slide, and its update may be arbitrarily
+  // long; shortened, it is still a descent along the same line, and at the bound the stop takes
+  // over.
+  const double largest_slide = system_.model().mean_element_length();
+  double scale = 1.0;
+  int o = 0;
+  for (size_t k = 0; k < sliding_.size(); ++k) {
+    const SlidingConstraint& c = constraints.sliding(static_cast<int>(k));
+    const SlidingUnknowns& x = sliding_[k];
+    const double d = border_step_[o];
+    o += 1 + c.rows();
+    if (x.stop != 0 || d == 0.0) continue;
+    const double room = d > 0.0 ? c.s_max_m - x.s_m : c.s_min_m - x.s_m;
+    scale = std::min(scale, std::max(room / d, 0.0));
+    scale = std::min(scale, largest_slide / std::abs(d));
+  }
+  if (scale < 1.0) {
+    step_ *= scale;
+    border_step_ *= scale;
+  }
+}
+
+void NewtonSolver::update_sliding(const Constraints& constraints) {
+  const double reached = 1e-12 * system_.model().length();
+  int o = 0;
+  for (size_t k = 0; k < sliding_.size(); ++k) {
+    const SlidingConstraint& c = constraints.sliding(static_cast<int>(k));
+    SlidingUnknowns& x = sliding_[k];
+    const int m = c.rows();
+    x.multiplier.head(m) += border_step_.segment(o + 1, m);
+    if (x.stop == 0) {
+      x.s_m += border_step_[o];
+      if (x.s_m >= c.s_max_m - reached) {
+        x.s_m = c.s_max_m;
+        x.stop = 1;
+      } else if (x.s_m <= c.s_min_m + reached) {
+        x.s_m = c.s_min_m;
+        x.stop = -1;
+      }
+    }
+    o += 1 + m;
+  }
+}
+
+bool NewtonSolver::release_stops(double force_scale_N) {
+  // dL/dsigma at a stop is minus the stop's force along the cable; of the sign that would move
+  // sigma back into the travel, the stop has nothing to hold.
+  const double slack = settings_.residual_tolerance * force_scale_N;
+  bool released = false;
+  for (size_t k = 0; k < sliding_.size(); ++k) {
+    SlidingUnknowns& x = sliding_[k];
+    const double r = sliding_terms_[k].residual_sigma;
+    if ((x.stop > 0 && r > slack) || (x.stop < 0 && r < -slack)) {
+      x.stop = 0;
+      released = true;
+    }
+  }
+  return released;
+}
+
+double NewtonSolver::sliding_residual_squared() const {
+  double sum = 0.0;
+  for (size_t k = 0; k < sliding_.size(); ++k) {
+    if (sliding_[k].stop != 0) continue;
+    const double r = sliding_terms_[k].residual_sigma;
+    sum += r * r;
+  }
+  return sum;
+}
+
+bool NewtonSolver::sliding_constraints_hold() const {
+  const double position_tolerance = settings_.increment_tolerance * system_.model().length();
+  for (const SlidingTerms& t : sliding_terms_) {
+    if (t.g.head<3>().cwiseAbs().maxCoeff() > position_tolerance) return false;
+    for (int i = 3; i < t.rows; ++i) {
+      if (std::abs(t.g[i]) > settings_.increment_tolerance) return false;
+    }
+  }
+  return true;
 }
 
 void NewtonSolver::reactions(const Eigen::VectorXd& u, const Constraints& constraints,

@@ -8,6 +8,7 @@
 
 #include "solver/band_matrix.h"
 #include "solver/band_solver.h"
+#include "solver/bordered_solve.h"
 #include "solver/cable_system.h"
 #include "solver/constraints.h"
 
@@ -96,10 +97,26 @@ class NewtonSolver {
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints);
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints, int iteration_limit);
 
-  // The history of the state (the system's reference triads): save with a state the caller may
-  // restore, restore with it.
-  void save_history() { system_.save_references(); }
-  void restore_history() { system_.restore_references(); }
+  // The history of the state (the system's reference triads, the sliding unknowns): save with a
+  // state the caller may restore, restore with it.
+  void save_history() {
+    system_.save_references();
+    saved_sliding_ = sliding_;
+  }
+  void restore_history() {
+    system_.restore_references();
+    sliding_ = saved_sliding_;
+  }
+
+  // The unknowns of the sliding attachments (solver/sliding.h), one per
+  // Constraints::sliding(k): set them when the sliding starts (their arc lengths, multipliers
+  // and stops as a first guess); solve() updates them with u.
+  void set_sliding(const std::vector<SlidingUnknowns>& unknowns);
+  [[nodiscard]] const std::vector<SlidingUnknowns>& sliding() const { return sliding_; }
+  // The terms of each sliding attachment at the state of the last solve(): the support force on
+  // the cable is -multiplier_effective.head<3>(); at a stop, -residual_sigma / |tangent_W| is
+  // the stop's force along the cable (residual_sigma is per unit of reference arc length).
+  [[nodiscard]] const std::vector<SlidingTerms>& sliding_terms() const { return sliding_terms_; }
 
   // Global residual at the last state solve() evaluated; at convergence the negated support
   // reactions are its prescribed rows.
@@ -160,6 +177,28 @@ class NewtonSolver {
   // Whether to try an Uzawa update of the contact multipliers after `iteration` (see solve()).
   [[nodiscard]] bool wants_augmentation(int iteration, bool converged,
                                         double relative_residual) const;
+  // Adds the sliding attachments' terms to residual_ and tangent_ (global coordinates).
+  void add_sliding_terms(const Eigen::VectorXd& u, const Constraints& constraints);
+  // The border of the sliding unknowns in the nodes' bases (shift added to the arc lengths'
+  // diagonal), its residual border_residual_ and, after the band solve of step_, the bordered
+  // solution: step_ and border_step_. False when the Schur complement is singular.
+  [[nodiscard]] bool solve_border(const Constraints& constraints, double shift);
+  // With sliding attachments: factorises tangent_ and solves the bordered system from the
+  // right-hand side in step_; with settings().stabilise and may_shift, shifts the primal
+  // diagonal until the whole system is stable. False when no solution could be had.
+  [[nodiscard]] bool solve_bordered(const Constraints& constraints, bool may_shift);
+  // Negative eigenvalues of the bordered system beyond its multipliers' own, after solve_border.
+  [[nodiscard]] int bordered_negative_eigenvalues() const;
+  // Shortens step_ and border_step_ so that no arc length passes its travel or slides by more
+  // than an element.
+  void limit_to_travel(const Constraints& constraints);
+  // Applies border_step_ to the sliding unknowns, stopping at the travel bounds.
+  void update_sliding(const Constraints& constraints);
+  // A stop whose force pulls the cable off it lets go; true when one did.
+  bool release_stops(double force_scale_N);
+  // Sum of squares of the free sliding residuals (N^2), and whether every constraint holds.
+  [[nodiscard]] double sliding_residual_squared() const;
+  [[nodiscard]] bool sliding_constraints_hold() const;
   // Size of step_: max norm, positions relative to the cable length, tangents and twists absolute.
   [[nodiscard]] double increment_size() const;
   // Negative eigenvalues of the free tangent_ (-1 when singular).
@@ -177,6 +216,13 @@ class NewtonSolver {
   Eigen::VectorXd product_;
   Eigen::VectorXd step_;   // the linear solve's right-hand side, then its solution
   Eigen::VectorXd trial_;  // line search trial state
+  std::vector<SlidingUnknowns> sliding_;
+  std::vector<SlidingUnknowns> saved_sliding_;
+  std::vector<SlidingTerms> sliding_terms_;
+  BorderedSolver bordered_;
+  BorderVector border_residual_;  // dL/dsigma and g per sliding attachment
+  BorderVector border_step_;
+  Eigen::VectorXd right_hand_side_;  // step_ before a bordered solve (shifts solve it again)
 };
 
 }  // namespace wiresim

@@ -6,6 +6,7 @@ wiresim_library(wiresim_verify
     case_b2.cc
     case_cantilever.cc
     case_contact.cc
+    case_sliding.cc
     case_t1.cc
     case_t2.cc
     case_t3.cc
@@ -14,6 +15,7 @@ wiresim_library(wiresim_verify
     run_b3.cc
     run_b4.cc
     run_drape.cc
+    run_sliding.cc
     verify_case.cc
   DEPS
     wiresim_solver

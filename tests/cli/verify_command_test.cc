@@ -58,10 +58,15 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
     } else if (name == "t4") {
       EXPECT_TRUE(row.contains("elements") && row.contains("phi_critical"));
       EXPECT_EQ(j["buckled"]["negative_eigenvalues"].get<int>(), 0);
+    } else if (name == "s2") {
+      EXPECT_TRUE(row.contains("normal_error") && row.contains("tension_jump") &&
+                  j.contains("jump_tolerance"));
+    } else if (name == "s3") {
+      EXPECT_TRUE(row.contains("stop_force") && row.contains("slip") && j.contains("tolerance"));
     }
     ++cases;
   }
-  EXPECT_GE(cases, 10);
+  EXPECT_GE(cases, 12);
   EXPECT_EQ(t3_cases, 1);
 }
 

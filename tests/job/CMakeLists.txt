@@ -1,6 +1,7 @@
 wiresim_test(test_job
   SOURCES
     attachment_kinds_test.cc
+    sliding_attachments_test.cc
     bodies_test.cc
     bounds_test.cc
     cable_mesh_test.cc

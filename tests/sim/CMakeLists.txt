@@ -10,6 +10,7 @@ wiresim_test(test_sim
     results_read_test.cc
     run_test.cc
     free_end_test.cc
+    sliding_run_test.cc
     results_torsion_test.cc
     step_finiteness_test.cc
     world_record_test.cc

@@ -119,8 +119,8 @@ TEST_F(TorsionResults, TheTypeMustBeKnownAndAgreeWithClamp) {
       << error_for(j.dump());
   j["cables"][0]["attachments"][0]["type"] = "hinge";
   EXPECT_EQ(error_for(j.dump()),
-            "cables[0].attachments[0].type: expected \"clamp\", \"pin\" or "
-            "\"swivel\", found \"hinge\"");
+            "cables[0].attachments[0].type: expected \"clamp\", \"pin\", \"swivel\", "
+            "\"guide\" or \"ring\", found \"hinge\"");
   j["cables"][0]["attachments"][0]["type"] = "clamp";
   j["steps"][2]["cables"][0]["sections"][3]["stress_shear"] = -1.0;
   EXPECT_EQ(error_for(j.dump()),

@@ -4,6 +4,7 @@ wiresim_test(test_solver
     band_solver_test.cc
     cable_system_test.cc
     long_cable_test.cc
+    sliding_test.cc
     newton_test.cc
     step_control_test.cc
     torsion_solver_test.cc

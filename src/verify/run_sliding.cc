@@ -1,0 +1,149 @@
+// s2 and s3: sliding attachments through the solver (solver/sliding.h).
+#include <algorithm>
+#include <cmath>
+
+#include "beam/dof_layout.h"
+#include "solver/newton.h"
+#include "solver/step_control.h"
+#include "verify/sliding_cases.h"
+
+namespace wiresim {
+
+namespace {
+
+NewtonSettings tight() {
+  NewtonSettings s;
+  s.residual_tolerance = 1e-11;
+  s.increment_tolerance = 1e-11;
+  return s;
+}
+
+// The element and xi of arc length s.
+BeamPoint point_at(const CableModel& model, const Eigen::VectorXd& u, double s) {
+  const int e = sliding_element(model, s);
+  const double xi = 2.0 * (s - model.node_s(e)) / model.element_length(e) - 1.0;
+  return model.element(e).evaluate(CableModel::element_dofs(u, e), xi);
+}
+
+// The elastica's first integral where no load acts, H = n . r' - W_axial + W_bending: constant
+// along an unloaded piece of the cable, and continuous across a frictionless ring (n . t_hat and
+// the moment are).
+double first_integral(const CableModel& model, const Eigen::VectorXd& u, double s) {
+  const BeamPoint p = point_at(model, u, s);
+  const Section& section = model.section();
+  const double kappa = p.curvature_W.norm();
+  return p.axial_force_N * (1.0 + p.axial_strain) -
+         0.5 * section.axial_stiffness_N * p.axial_strain * p.axial_strain +
+         0.5 * section.bending_stiffness_Nm2 * kappa * kappa;
+}
+
+}  // namespace
+
+RingRow run_s2(int elements) {
+  constexpr double kLength = 1.2;
+  const CableModel model(Section::from_stiffness(1e4, 0.05, 0.005), kLength, elements);
+  CableSystem system(model);
+  NewtonSolver newton(system, tight());
+  StepController stepper(newton, model.dofs());
+  Constraints constraints(model.nodes());
+  Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
+  system.reset_references(u);
+  constraints.set_sliding_count(1);
+  SlidingUnknowns start;
+  start.s_m = 0.6;
+  newton.set_sliding({start});
+  const StepSetup setup = [&](double tau, Constraints& c) {
+    c.clamp(0, Vec3::Zero(), Vec3::UnitX());
+    c.clamp(model.nodes() - 1, Vec3(kLength + tau * (1.0 - kLength), 0.0, 0.0), Vec3::UnitX());
+    c.keep_twist(0);
+    SlidingConstraint& ring = c.sliding(0);
+    ring.holds_direction = false;
+    ring.p_W = Vec3(0.6 - 0.25 * tau, 0.0, -0.32 * tau);
+    ring.s_min_m = 0.0;
+    ring.s_max_m = kLength;
+  };
+  RingRow row;
+  row.elements = elements;
+  constexpr int kSteps = 10;
+  for (int k = 1; k <= kSteps; ++k) {
+    const StepOutcome o =
+        stepper.advance(u, double(k - 1) / kSteps, double(k) / kSteps, setup, constraints);
+    row.newton_iterations += o.iterations;
+    row.converged = o.converged;
+    if (!o.converged) return row;
+  }
+  const SlidingTerms& t = newton.sliding_terms()[0];
+  const Vec3 force = -t.multiplier_effective.head<3>();
+  row.s_m = newton.sliding()[0].s_m;
+  row.ring_force_N = force.norm();
+  row.normal_error = std::abs(force.dot(t.tangent_W.normalized())) / force.norm();
+  row.tension_left = first_integral(model, u, 0.5 * row.s_m);
+  row.tension_right = first_integral(model, u, 0.5 * (row.s_m + kLength));
+  row.tension_jump = std::abs(row.tension_left - row.tension_right) / row.tension_left;
+  // Along each leg, away from the clamps and the ring (a quarter of the leg from each end).
+  struct Leg {
+    double from, to, reference;
+  };
+  for (const Leg& leg :
+       {Leg{0.0, row.s_m, row.tension_left}, Leg{row.s_m, kLength, row.tension_right}}) {
+    for (int i = 0; i <= 10; ++i) {
+      const double s = leg.from + (leg.to - leg.from) * (0.25 + 0.05 * i);
+      row.tension_spread =
+          std::max(row.tension_spread,
+                   std::abs(first_integral(model, u, s) - leg.reference) / leg.reference);
+    }
+  }
+  return row;
+}
+
+StopRow run_s3(int elements) {
+  constexpr double kLength = 1.0, kWeight = 2.0, kTip = 0.5, kMount = 0.2;
+  const CableModel model(Section::from_stiffness(1e5, 0.2, 0.005), kLength, elements);
+  CableSystem system(model);
+  NewtonSolver newton(system, tight());
+  StepController stepper(newton, model.dofs());
+  Constraints constraints(model.nodes());
+  // Mounted along the guide's axis, -e3, with s = kMount at the guide.
+  Eigen::VectorXd u = model.straight_state(Vec3(0.0, 0.0, kMount), -Vec3::UnitZ());
+  system.reset_references(u);
+  constraints.set_sliding_count(1);
+  SlidingUnknowns start;
+  start.s_m = kMount;
+  newton.set_sliding({start});
+  Loads loads;
+  loads.line_loads.push_back({[](double) { return Vec3(0.0, 0.0, -kWeight); }});
+  loads.point_forces.push_back({model.nodes() - 1, Vec3(0.0, 0.0, -kTip)});
+  const StepSetup setup = [&](double tau, Constraints& c) {
+    c.keep_twist(0);
+    SlidingConstraint& guide = c.sliding(0);
+    guide.holds_direction = true;
+    guide.p_W = Vec3::Zero();
+    guide.axis_W = -Vec3::UnitZ();
+    guide.s_min_m = kMount - 0.1;
+    guide.s_max_m = kMount + 0.1;
+    system.set_loads(loads, tau);
+  };
+  StopRow row;
+  row.elements = elements;
+  constexpr int kSteps = 4;
+  for (int k = 1; k <= kSteps; ++k) {
+    const StepOutcome o =
+        stepper.advance(u, double(k - 1) / kSteps, double(k) / kSteps, setup, constraints);
+    row.newton_iterations += o.iterations;
+    row.converged = o.converged;
+    if (!o.converged) return row;
+  }
+  const SlidingTerms& t = newton.sliding_terms()[0];
+  const SlidingUnknowns& x = newton.sliding()[0];
+  row.stop = x.stop;
+  row.slip_m = x.s_m - kMount;
+  row.stop_force_N = x.stop != 0 ? std::abs(t.residual_sigma) / t.tangent_W.norm() : 0.0;
+  row.load_N = kWeight * kLength + kTip;
+  row.force_error = std::abs(row.stop_force_N - row.load_N) / row.load_N;
+  const Vec3 force = -t.multiplier_effective.head<3>();
+  const Vec3 t_hat = t.tangent_W.normalized();
+  row.normal_force_N = (force - force.dot(t_hat) * t_hat).norm();
+  return row;
+}
+
+}  // namespace wiresim

@@ -1,0 +1,112 @@
+// Guides and rings through the job loader and the run: the cable slides, the supports balance its
+// weight, a ring's force is normal to the cable, and results.json keeps it all.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "job/load_job.h"
+#include "sim/results_json.h"
+#include "sim/run.h"
+
+namespace wiresim {
+namespace {
+
+// A 1.2 m hose clamped at both ends, through a ring (or a guide along x) that moves off-centre
+// and down over 2 s: the cable slides towards the short leg.
+std::string sliding_job(const std::string& middle) {
+  return R"(
+name: sliding
+units: {length: mm}
+cables:
+  - name: c
+    length: 1200
+    diameter: 16
+    elements: 24
+    axial_stiffness: 1.0e5
+    bending_stiffness: 0.5
+    mass_per_length: 0.3
+    attachments:
+      - {name: a, position: [0, 0, 0], tangent: [1, 0, 0]}
+      - )" +
+         middle + R"(
+      - {name: b, position: [1100, 0, 0], tangent: [1, 0, 0]}
+trajectory: {step_size: 0.25}
+)";
+}
+
+const std::string kRing =
+    "{name: r, type: ring, s: 600, path: [{time: 0, position: [550, 0, -220]}, "
+    "{time: 2, position: [350, 0, -250]}]}";
+const std::string kGuide =
+    "{name: r, type: guide, s: 600, path: [{time: 0, position: [550, 0, -220], tangent: [1, 0, "
+    "0]}, {time: 2, position: [350, 0, -250], tangent: [1, 0, 0]}]}";
+
+class SlidingRun : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SlidingRun, SupportsBalanceTheWeightAndTheCableSlides) {
+  const Job job = parse_job(sliding_job(GetParam()), "sliding.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  const CableStepResult& last = run.steps.back().cables[0];
+  ASSERT_EQ(last.sliding.size(), 1u);
+  const SlidingResult& slide = last.sliding[0];
+  EXPECT_EQ(slide.attachment, "r");
+  // The attachment moved towards the first clamp: cable slides out of the short leg.
+  EXPECT_LT(slide.slip_m, -0.05);
+  EXPECT_NEAR(slide.s_m, 0.6 + slide.slip_m, 1e-15);
+  EXPECT_EQ(slide.stop, 0);
+  EXPECT_EQ(slide.stop_force_N, 0.0);
+  // Global equilibrium: the supports carry the weight.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const ReactionResult& r : last.reactions) sum += r.force_N;
+  const double weight = 0.3 * 1.2 * 9.81;  // mass_per_length takes g = 9.81 m/s^2
+  EXPECT_NEAR(sum.z(), weight, 1e-7 * weight);
+  EXPECT_NEAR(sum.x(), 0.0, 1e-7 * weight);
+  EXPECT_NEAR(sum.y(), 0.0, 1e-7 * weight);
+  if (GetParam() == kRing) {
+    // Frictionless: all of the ring's force is normal to the cable.
+    const double force = last.reactions[1].force_N.norm();
+    EXPECT_GT(force, 1.0);
+    EXPECT_NEAR(slide.normal_force_N, force, 1e-8 * force);
+  }
+  // Before the sliding starts (the weight phase) the attachment holds the cable at s.
+  EXPECT_EQ(run.steps.front().cables[0].sliding[0].slip_m, 0.0);
+}
+
+TEST_P(SlidingRun, ResultsJsonKeepsTheSlidingRecord) {
+  const Job job = parse_job(sliding_job(GetParam()), "sliding.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  const ResultsFile file = results_file(job, run);
+  ASSERT_EQ(file.run.steps.size(), run.steps.size());
+  for (size_t k = 0; k < run.steps.size(); ++k) {
+    const SlidingResult& a = run.steps[k].cables[0].sliding.at(0);
+    const SlidingResult& b = file.run.steps[k].cables[0].sliding.at(0);
+    EXPECT_EQ(a.attachment, b.attachment);
+    EXPECT_EQ(a.s_m, b.s_m);
+    EXPECT_EQ(a.slip_m, b.slip_m);
+    EXPECT_EQ(a.normal_force_N, b.normal_force_N);
+    EXPECT_EQ(a.stop_force_N, b.stop_force_N);
+    EXPECT_EQ(a.stop, b.stop);
+  }
+  EXPECT_EQ(file.cables[0].attachments[1].kind, job.cables[0].attachments[1].kind);
+}
+
+INSTANTIATE_TEST_SUITE_P(RingAndGuide, SlidingRun, ::testing::Values(kRing, kGuide));
+
+// A guide whose travel ends before the cable has slid as far as it would: the stop holds it.
+TEST(SlidingRunStop, TravelEndsTheSlip) {
+  std::string guide = kRing;
+  guide.replace(guide.find("s: 600"), 6, "s: 600, travel: [-40, 40]");
+  const Job job = parse_job(sliding_job(guide), "sliding.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  const SlidingResult& slide = run.steps.back().cables[0].sliding.at(0);
+  EXPECT_EQ(slide.stop, -1);
+  EXPECT_NEAR(slide.slip_m, -0.04, 1e-12);
+  EXPECT_GT(slide.stop_force_N, 1.0);
+}
+
+}  // namespace
+}  // namespace wiresim
