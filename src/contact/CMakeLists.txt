@@ -2,6 +2,7 @@ wiresim_library(wiresim_contact
   SOURCES
     box.cc
     bvh.cc
+    cable_proximity.cc
     capsule.cc
     cylinder.cc
     indexed_mesh.cc
@@ -9,6 +10,7 @@ wiresim_library(wiresim_contact
     mesh_shapes.cc
     penalty_contact.cc
     plane.cc
+    segment_closest_points.cc
     sphere.cc
     stl_reader.cc
     untrusted_file.cc

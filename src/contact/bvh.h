@@ -1,4 +1,5 @@
-// Bounding-volume hierarchy for the nearest-primitive search of a triangle mesh.
+// Bounding-volume hierarchy for the nearest-primitive search of a triangle mesh, and for the
+// near pairs of two sets of primitives (the pieces of two cables' tubes).
 #pragma once
 
 #include <array>
@@ -39,6 +40,14 @@ class Bvh {
   [[nodiscard]] BvhHit nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance,
                                BvhHit start = {}) const;
 
+  // Calls visit(i, j) for every pair of a primitive i of this tree and a primitive j of `other`
+  // in leaves whose boxes are at most sqrt(squared_bound()) apart (0: overlapping). bound() is
+  // read again before every descent, so a visitor that finds nearer pairs shrinks the search.
+  // With &other == this each unordered pair of distinct primitives is visited once (i != j, in
+  // either order). Deterministic order; never allocates.
+  template <typename SquaredBound, typename Visit>
+  void visit_near_pairs(const Bvh& other, SquaredBound&& squared_bound, Visit&& visit) const;
+
   // Whether box overlaps the box of some leaf (the boxes of at most kLeafSize primitives): false
   // means no primitive's box overlaps it. Never allocates.
   [[nodiscard]] bool overlaps_leaf(const Aabb& box) const;
@@ -50,6 +59,10 @@ class Bvh {
   // Squared distance from p to the box (0 inside): the lower bound that prunes a subtree.
   [[nodiscard]] static double squared_distance_to_box(const Eigen::Vector3d& p, const Aabb& box) {
     return (box.lo - p).cwiseMax(p - box.hi).cwiseMax(0.0).squaredNorm();
+  }
+  // Squared distance between two boxes (0 when they overlap).
+  [[nodiscard]] static double squared_distance_between(const Aabb& a, const Aabb& b) {
+    return (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0).squaredNorm();
   }
 
  private:
@@ -102,6 +115,62 @@ BvhHit Bvh::nearest(const Eigen::Vector3d& p, SquaredDistance&& squared_distance
     if (near.bound < best.squared_distance) stack[top++] = near;
   }
   return best;
+}
+
+template <typename SquaredBound, typename Visit>
+void Bvh::visit_near_pairs(const Bvh& other, SquaredBound&& squared_bound, Visit&& visit) const {
+  if (nodes_.empty() || other.nodes_.empty()) return;
+  const bool self = &other == this;
+  struct Entry {
+    std::int32_t a;
+    std::int32_t b;
+  };
+  // Each pop pushes at most three entries and descends one level of one tree (or of both):
+  // 2 (depth + other depth) + 1 entries suffice.
+  std::array<Entry, 4 * kStackSize + 1> stack;
+  int top = 0;
+  stack[top++] = {0, 0};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    const Node& a = nodes_[entry.a];
+    const Node& b = other.nodes_[entry.b];
+    if (squared_distance_between(a.box, b.box) > squared_bound()) continue;
+    if (self && entry.a == entry.b) {
+      if (a.count > 0) {
+        for (int i = a.right_or_first; i < a.right_or_first + a.count; ++i) {
+          for (int j = i + 1; j < a.right_or_first + a.count; ++j) {
+            visit(primitives_[i], primitives_[j]);
+          }
+        }
+        continue;
+      }
+      const std::int32_t left = entry.a + 1;
+      const std::int32_t right = a.right_or_first;
+      stack[top++] = {left, right};
+      stack[top++] = {right, right};
+      stack[top++] = {left, left};
+      continue;
+    }
+    if (a.count > 0 && b.count > 0) {
+      for (int i = a.right_or_first; i < a.right_or_first + a.count; ++i) {
+        for (int j = b.right_or_first; j < b.right_or_first + b.count; ++j) {
+          visit(primitives_[i], other.primitives_[j]);
+        }
+      }
+      continue;
+    }
+    // Descend the larger box (the leaf never), so both trees shrink at the same pace.
+    const bool split_a =
+        b.count > 0 || (a.count == 0 && a.box.extent().sum() >= b.box.extent().sum());
+    Entry near = split_a ? Entry{entry.a + 1, entry.b} : Entry{entry.a, entry.b + 1};
+    Entry far = split_a ? Entry{a.right_or_first, entry.b} : Entry{entry.a, b.right_or_first};
+    const auto distance = [&](const Entry& e) {
+      return squared_distance_between(nodes_[e.a].box, other.nodes_[e.b].box);
+    };
+    if (distance(far) < distance(near)) std::swap(near, far);
+    stack[top++] = far;
+    stack[top++] = near;  // popped first
+  }
 }
 
 }  // namespace wiresim

@@ -2,6 +2,7 @@ wiresim_test(test_contact
   SOURCES
     test_box.cc
     test_bvh.cc
+    test_cable_proximity.cc
     test_capsule.cc
     test_cylinder.cc
     test_indexed_mesh.cc
