@@ -1,5 +1,6 @@
 # wiresim_reports: metrics, limit checks and report documents from a job and its results.
 add_library(wiresim_reports STATIC
+  cable_clearance_summary.cc
   compare.cc
   documents.cc
   html_parts.cc

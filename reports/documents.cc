@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/cable_clearance_summary.h"
 #include "reports/html_parts.h"
 #include "reports/twist_plots.h"
 #include "reports/twist_summary.h"
@@ -246,6 +247,7 @@ json report_json(const Report& report) {
                           {"max_penetration", s.max_penetration.value},
                           {"min_clearance", finite_or_null(s.min_clearance_m.value)},
                           {"max_body_force", s.max_body_force_N.value},
+                          {"min_cable_clearance", finite_or_null(s.min_cable_clearance_m.value)},
                           {"max_line_force_per_body", line_per_body},
                           {"clearance_per_body", clearance_per_body}});
     }
@@ -267,6 +269,7 @@ json report_json(const Report& report) {
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     warnings.push_back(describe(e));
   }
+  for (const std::string& overlap : cable_overlap_warnings(report)) warnings.push_back(overlap);
   const RunSummary& s = report.result.summary;
   const CheckCounts counts = count_checks(report.checks);
   return {{"schema", "wiresim.report/1"},
@@ -322,11 +325,14 @@ std::string report_markdown(const Report& report) {
       motion_snap_through_times(report.result), s.solve_seconds);
   md += twist_markdown(report);
   md += contact_markdown(report);
-  if (!report.result.embedded_attachments.empty()) {
+  md += cable_clearance_markdown(report);
+  const std::vector<std::string> overlaps = cable_overlap_warnings(report);
+  if (!report.result.embedded_attachments.empty() || !overlaps.empty()) {
     md += "\n## Warnings\n\n";
     for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
       md += "- " + describe(e) + "\n";
     }
+    for (const std::string& overlap : overlaps) md += "- " + overlap + "\n";
   }
   return md;
 }
@@ -399,6 +405,9 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     html += fmt::format("<p class='warn'>Warning: {}</p>\n", xml_escape(describe(e)));
   }
+  for (const std::string& overlap : cable_overlap_warnings(report)) {
+    html += fmt::format("<p class='warn'>Warning: {}</p>\n", xml_escape(overlap));
+  }
   if (viewer) {
     html +=
         "<p><a href='viewer.html'>The run in 3-D</a> (viewer.html: orbit, time slider, "
@@ -422,6 +431,7 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
         xml_escape(cells.note));
   }
   html += "</table>\n";
+  html += cable_clearance_html(report);
   const RunComparison* comparison =
       baseline != nullptr && baseline->comparison ? &*baseline->comparison : nullptr;
   if (baseline != nullptr) {
@@ -473,6 +483,17 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
     // A cable with one attachment has no span to pull taut.
     if (report.job.cables[i].attachments.size() >= 2) {
       plot("tautness (chord / length)", "-", curves(8, same), l.max_tautness);
+    }
+    // Against the other cables and itself, when the motion has such a value (two cables or more).
+    bool any_cable_clearance = false;
+    for (const CableStepMetrics& s : m.steps) {
+      any_cable_clearance |= std::isfinite(s.min_cable_clearance_m.value);
+    }
+    if (any_cable_clearance) {
+      const auto milli = [](double x) { return 1e3 * x; };
+      plot("min cable-cable clearance", "mm", curves(15, milli),
+           l.min_cable_clearance_m ? std::optional<double>(1e3 * *l.min_cable_clearance_m)
+                                   : std::nullopt);
     }
     html += twist_over_motion_html(report.job, i, m, old);
   }

@@ -149,6 +149,10 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
     }
     add("min_clearance", "m", l.min_clearance_m, &CableStepMetrics::min_clearance_m);
     add("max_body_force", "N", l.max_body_force_N, &CableStepMetrics::max_body_force_N);
+    // Against every other cable and itself: a pair fails when it violates either cable's limit,
+    // so the stricter one decides.
+    add("min_cable_clearance", "m", l.min_cable_clearance_m,
+        &CableStepMetrics::min_cable_clearance_m);
   }
   return out;
 }

@@ -45,7 +45,7 @@ struct QuantityInfo {
 };
 
 // New quantities go at the end: the report's plots index this table.
-inline constexpr std::array<QuantityInfo, 15> kQuantities = {{
+inline constexpr std::array<QuantityInfo, 16> kQuantities = {{
     {"max_stress", "Pa", false, &CableStepMetrics::max_stress_Pa},
     {"max_axial_stress", "Pa", false, &CableStepMetrics::max_axial_stress_Pa},
     {"max_bending_stress", "Pa", false, &CableStepMetrics::max_bending_stress_Pa},
@@ -61,6 +61,7 @@ inline constexpr std::array<QuantityInfo, 15> kQuantities = {{
     {"max_penetration", "m", false, &CableStepMetrics::max_penetration},
     {"min_clearance", "m", true, &CableStepMetrics::min_clearance_m},
     {"max_body_force", "N", false, &CableStepMetrics::max_body_force_N},
+    {"min_cable_clearance", "m", true, &CableStepMetrics::min_cable_clearance_m},
 }};
 
 }  // namespace wiresim::reports

@@ -21,6 +21,7 @@
 #include "job/load_job.h"
 #include "render/frames.h"
 #include "render/vtk_export.h"
+#include "reports/cable_clearance_summary.h"
 #include "reports/documents.h"
 #include "reports/twist_summary.h"
 #include "sim/attachment_clearance.h"
@@ -109,6 +110,8 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     }
     fmt::print("{}", reports::twist_summary(report, i));
   }
+  // Pairs of cables (and cables with themselves), with a warning line for each that overlaps.
+  fmt::print("{}", reports::cable_clearance_summary(report));
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     fmt::print("  warning            {}\n", describe(e));
   }

@@ -175,6 +175,10 @@ struct LimitsSpec {
   // (a contact of up to that depth is allowed; 0 = touching is allowed, penetration is not).
   std::optional<double> min_clearance_m;
   std::optional<double> max_body_force_N;  // total contact force on one body, N
+  // Smallest clearance between the cable's surface and another cable's, or a part of itself that
+  // turns back to it, m; may be negative (an overlap that deep is allowed). A pair of cables is
+  // judged by both cables' limits, so the stricter (larger) one decides.
+  std::optional<double> min_cable_clearance_m;
 };
 
 // The cable's rod model: the Kirchhoff rod with torsion (default), or the torsion-free rod of the

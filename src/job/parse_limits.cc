@@ -57,10 +57,10 @@ void read_min_bend_radius(Context& ctx, const Value& v, LimitsSpec& limits) {
 
 LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base) {
   LimitsSpec limits = base;
-  const MapReader map(
-      ctx.diag, value,
-      {"min_bend_radius", "max_stress", "max_strain", "max_contact_force", "max_clamp_force",
-       "max_tautness", "max_twist_rate", "max_torque", "min_clearance", "max_body_force"});
+  const MapReader map(ctx.diag, value,
+                      {"min_bend_radius", "max_stress", "max_strain", "max_contact_force",
+                       "max_clamp_force", "max_tautness", "max_twist_rate", "max_torque",
+                       "min_clearance", "max_body_force", "min_cable_clearance"});
   if (!map.is_map()) return limits;
   if (const auto v = map.get("min_bend_radius")) {
     if (clears(*v)) {
@@ -93,16 +93,24 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
   positive("max_torque", limits.max_torque_Nm, bounds::kTorque);
   // The total contact force a body takes, N (max_contact_force is its largest line force).
   positive("max_body_force", limits.max_body_force_N, bounds::kClampForce);
-  // A length of either sign in the file's length unit: negative allows contact that deep.
-  if (const auto v = map.get("min_clearance")) {
+  // Lengths of either sign in the file's length unit: negative allows contact (with a body, with
+  // another cable) that deep.
+  const auto clearance = [&](std::string_view key, std::optional<double>& field,
+                             const char* expected) {
+    const auto v = map.get(key);
+    if (!v) return;
     if (clears(*v)) {
-      limits.min_clearance_m.reset();
+      field.reset();
     } else if (!v->is_number()) {
-      report_expected(ctx.diag, *v, "a length (negative allows contact), or 'off'");
+      report_expected(ctx.diag, *v, expected);
     } else if (const auto x = read_quantity(ctx.diag, *v, ctx.units.coordinate())) {
-      limits.min_clearance_m = *x;
+      field = *x;
     }
-  }
+  };
+  clearance("min_clearance", limits.min_clearance_m,
+            "a length (negative allows contact), or 'off'");
+  clearance("min_cable_clearance", limits.min_cable_clearance_m,
+            "a length (negative allows cables to overlap that deep), or 'off'");
   return limits;
 }
 

@@ -4,6 +4,7 @@ wiresim_library(wiresim_sim
   SOURCES
     attachment_clearance.cc
     bodies.cc
+    cable_clearances.cc
     cable_run.cc
     job_json.cc
     json_writer.cc

@@ -255,7 +255,9 @@ Json limits_json(const LimitsSpec& l, const FileUnits& u) {
                              : Json(nullptr)},
       {"max_torque", optional_number(l.max_torque_Nm)},
       {"min_clearance", l.min_clearance_m ? Json(length(*l.min_clearance_m, u)) : Json(nullptr)},
-      {"max_body_force", optional_number(l.max_body_force_N)}};
+      {"max_body_force", optional_number(l.max_body_force_N)},
+      {"min_cable_clearance",
+       l.min_cable_clearance_m ? Json(length(*l.min_cable_clearance_m, u)) : Json(nullptr)}};
 }
 
 Json cable_json(const CableSpec& c, const FileUnits& u) {
@@ -539,7 +541,8 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
            "tolerance",
            "max_increment",
            "inflate",
-           "min_clearance"},
+           "min_clearance",
+           "min_cable_clearance"},
           key)) {
     return length_unit;
   }

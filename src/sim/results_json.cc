@@ -87,6 +87,7 @@ void write_limits(JsonWriter& w, const LimitsSpec& l) {
   write_optional(w, "max_torque", l.max_torque_Nm);
   write_optional(w, "min_clearance", l.min_clearance_m);
   write_optional(w, "max_body_force", l.max_body_force_N);
+  write_optional(w, "min_cable_clearance", l.min_cable_clearance_m);
   w.end_object();
 }
 
@@ -246,7 +247,18 @@ std::string results_json(const Job& job, const RunResult& result) {
     w.end_array();
     w.key("cables").begin_array();
     for (const CableStepResult& c : step.cables) write_cable_step(w, c);
-    w.end_array().end_object();
+    w.end_array();
+    // Only when there is an entry: a one-cable job's file stays as it was.
+    if (!step.cable_clearances.empty()) {
+      w.key("cable_clearance").begin_array();
+      for (const CableClearance& c : step.cable_clearances) {
+        w.begin_object().key("cable_a").value(c.cable_a).key("cable_b").value(c.cable_b);
+        w.key("clearance").value(c.clearance_m).key("s_a").value(c.s_a_m);
+        w.key("s_b").value(c.s_b_m).end_object();
+      }
+      w.end_array();
+    }
+    w.end_object();
   }
   w.line_break().end_array().line_break();
   w.end_object();
@@ -318,6 +330,11 @@ std::string steps_csv(const Job& job, const RunResult& result) {
   for (const CableSpec& c : job.cables) {
     out += fmt::format(",{0}.max_twist_rate_radpm,{0}.max_torque_Nm", c.name);
   }
+  // Last, for jobs that have pairs of cables or a cable that came back near itself: a one-cable
+  // job's file keeps its columns.
+  bool clearances = job.cables.size() > 1;
+  for (const StepResult& step : result.steps) clearances |= !step.cable_clearances.empty();
+  if (clearances) out += ",min_cable_clearance_m";
   out += "\n";
   std::vector<std::vector<double>> node_s;
   for (const CableSpec& c : job.cables) node_s.push_back(cable_node_s(c));
@@ -332,7 +349,16 @@ std::string steps_csv(const Job& job, const RunResult& result) {
                          m.max_contact_force_N_m.value, m.max_clamp_force_N.value);
       twist += fmt::format(",{:.9g},{:.9g}", m.max_twist_rate_radpm.value, m.max_torque_Nm.value);
     }
-    out += twist + "\n";
+    out += twist;
+    if (clearances) {
+      // The smallest of the step's entries; empty when it has none.
+      const CableClearance* least = nullptr;
+      for (const CableClearance& c : step.cable_clearances) {
+        if (least == nullptr || c.clearance_m < least->clearance_m) least = &c;
+      }
+      out += least == nullptr ? "," : fmt::format(",{:.9g}", least->clearance_m);
+    }
+    out += "\n";
   }
   return out;
 }

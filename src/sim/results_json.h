@@ -112,7 +112,8 @@ inline constexpr int kMaxResultsGaussPoints = 12;
 // One row per step: index, time, phase, iterations, cutbacks, then per cable the worst values of
 // the step (max stress, min bend radius, max axial strain, max contact line force, max clamp
 // force), then per cable the worst twist rate and torque (appended after all cables, so the
-// columns before them keep their positions).
+// columns before them keep their positions), then, for a job with two cables or more (or a
+// cable that came near itself), the step's smallest cable-cable clearance (empty without one).
 [[nodiscard]] std::string steps_csv(const Job& job, const RunResult& result);
 
 }  // namespace wiresim

@@ -443,6 +443,48 @@ Phase phase(const Reader& r, const Field& f) {
 }
 
 // Checks step k (its index, phase and time against the steps before it) and reads it.
+// The step's "cable_clearance" entries (absent in files from before it, and in steps without an
+// entry): cables named in "cables", a pair in job order (a before b, or a cable with itself), its
+// arc lengths within each cable, pairs in increasing order.
+std::vector<CableClearance> cable_clearances(const Reader& r, const json& j, const Loc& loc,
+                                             const std::vector<ResultsCable>& cables) {
+  r.array(j, loc);
+  std::vector<CableClearance> out;
+  std::pair<int, int> previous{-1, -1};
+  for (size_t i = 0; i < j.size(); ++i) {
+    const json& x = j[i];
+    const Loc at = loc[i];
+    r.object(x, at);
+    CableClearance c;
+    const auto cable = [&](const char* key, std::string& name) {
+      const Field f = r.field(x, at, key);
+      name = r.text(f);
+      for (size_t k = 0; k < cables.size(); ++k) {
+        if (cables[k].name == name) return static_cast<int>(k);
+      }
+      r.fail(f.loc, "names no cable in \"cables\": " + found(f.value));
+    };
+    const int a = cable("cable_a", c.cable_a);
+    const int b = cable("cable_b", c.cable_b);
+    if (!(std::pair{a, b} > previous) || b < a) {
+      r.fail(at, fmt::format("cables '{}' and '{}' out of order: pairs run in job order, each "
+                             "once (a before b, or a cable with itself)",
+                             c.cable_a, c.cable_b));
+    }
+    previous = {a, b};
+    c.clearance_m = r.number(r.field(x, at, "clearance"));
+    const auto arc = [&](const char* key, const ResultsCable& on) {
+      return r.number(
+          r.field(x, at, key), 0.0, on.length_m,
+          fmt::format("an arc length from 0 to {} (cable '{}')", on.length_m, on.name).c_str());
+    };
+    c.s_a_m = arc("s_a", cables[a]);
+    c.s_b_m = arc("s_b", cables[b]);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 StepResult step(const Reader& r, const json& j, const Loc& loc, size_t k,
                 const std::vector<ResultsCable>& cables, const StepResult* previous,
                 std::optional<double> previous_motion_time_s) {
@@ -496,6 +538,9 @@ StepResult step(const Reader& r, const json& j, const Loc& loc, size_t k,
   s.cables.reserve(cables.size());
   for (size_t i = 0; i < cables.size(); ++i) {
     s.cables.push_back(cable_step(r, c.value[i], c.loc[i], cables[i]));
+  }
+  if (const json* clearance = r.optional(j, "cable_clearance")) {
+    s.cable_clearances = cable_clearances(r, *clearance, loc["cable_clearance"], cables);
   }
   return s;
 }
@@ -576,6 +621,10 @@ void cable_v2(const Reader& r, const json& j, const Loc& loc, ResultsCable& c) {
   l.max_torque_Nm = optional_number(r, v, at, "max_torque");
   l.min_clearance_m = optional_number(r, v, at, "min_clearance");
   l.max_body_force_N = optional_number(r, v, at, "max_body_force");
+  // Absent in files from before cable-cable clearance: not checked.
+  if (r.optional(v, "min_cable_clearance")) {
+    l.min_cable_clearance_m = optional_number(r, v, at, "min_cable_clearance");
+  }
 }
 
 RenderSpec render_settings(const Reader& r, const json& j, const Loc& loc) {

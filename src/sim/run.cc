@@ -10,8 +10,10 @@
 
 #include <fmt/format.h>
 
+#include "job/cable_mesh.h"
 #include "robot/slerp.h"
 #include "sim/bodies.h"
+#include "sim/cable_clearances.h"
 #include "sim/cable_run.h"
 #include "sim/motion.h"
 #include "sim/step_finiteness.h"
@@ -39,6 +41,7 @@ class Runner {
     for (const CableSpec& cable : job.cables) {
       worlds_.push_back(std::make_unique<World>(job));
       cables_.push_back(std::make_unique<CableRun>(job, cable, worlds_.back()->bodies));
+      node_s_.push_back(cable_node_s(cable));
     }
   }
 
@@ -269,6 +272,8 @@ class Runner {
           bad->location, bad->value);
       return false;
     }
+    // Detection only, on the converged (and finite) centre lines: the cables were solved alone.
+    step.cable_clearances = cable_clearances(job_, node_s_, step.cables);
     RunSummary& s = result_.summary;
     ++s.steps;
     s.newton_iterations += step.iterations;
@@ -292,6 +297,7 @@ class Runner {
   Motion motion_;  // the robot as the steps record it; each cable moves its own World
   std::vector<std::unique_ptr<World>> worlds_;  // per cable
   std::vector<std::unique_ptr<CableRun>> cables_;
+  std::vector<std::vector<double>> node_s_;  // per cable, cable_node_s()
   std::vector<std::vector<AttachmentTarget>> mounted_;
   std::vector<std::vector<AttachmentTarget>> straight_;
   std::vector<bool> contact_from_start_;  // per cable: contact on during weight and mounting

@@ -5,6 +5,8 @@
 #include <limits>
 #include <map>
 
+#include <fmt/format.h>
+
 #include "job/cable_mesh.h"
 
 namespace wiresim {
@@ -93,6 +95,19 @@ CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& ste
     if (!std::isnan(m.min_clearance_m.value) &&
         (k.clearance_m < m.min_clearance_m.value || std::isnan(k.clearance_m))) {
       m.min_clearance_m = {k.clearance_m, k.s_m, k.body};
+    }
+  }
+  m.min_cable_clearance_m.value = std::numeric_limits<double>::infinity();
+  for (const CableClearance& k : step.cable_clearances) {
+    const bool is_a = k.cable_a == spec.name;
+    if (!is_a && k.cable_b != spec.name) continue;
+    if (!std::isnan(m.min_cable_clearance_m.value) &&
+        (k.clearance_m < m.min_cable_clearance_m.value || std::isnan(k.clearance_m))) {
+      const bool self = k.cable_a == k.cable_b;
+      m.min_cable_clearance_m = {
+          k.clearance_m, is_a ? k.s_a_m : k.s_b_m,
+          fmt::format("{} at s = {:.3f} m", self ? "itself" : (is_a ? k.cable_b : k.cable_a),
+                      is_a ? k.s_b_m : k.s_a_m)};
     }
   }
   for (WorstPoint* section_worst :

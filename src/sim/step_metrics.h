@@ -50,6 +50,11 @@ struct CableStepMetrics {
   WorstPoint max_penetration;
   WorstPoint min_clearance_m;
   WorstPoint max_body_force_N;
+  // The smallest clearance of the cable's surface to another cable's or to a part of itself
+  // (StepResult::cable_clearances; negative: overlap); s_m is on this cable, where names the
+  // other cable and its s ("tether at s = 0.800 m", "itself at s = ..."). +infinity when the
+  // step holds none (one cable that does not come back near itself).
+  WorstPoint min_cable_clearance_m;
   // Per body: total contact force (the integral of the line force along the cable, N), largest
   // line force (N/m) and clearance (m), by body name.
   std::vector<std::pair<std::string, double>> contact_force_per_body_N;

@@ -56,6 +56,17 @@ struct BodyClearance {
   double s_m = 0.0;  // where along the cable
 };
 
+// How close two cables' surfaces came at one step, or two parts of one cable that turns back to
+// itself (contact/cable_proximity.h). wiresim solves each cable alone, so cables may pass through
+// each other: this is detection, after the step converged, and changes nothing in the solve.
+struct CableClearance {
+  std::string cable_a;  // cable_a == cable_b: the cable with itself
+  std::string cable_b;
+  double clearance_m = 0.0;  // between the surfaces; negative: they overlap that deep
+  double s_a_m = 0.0;        // where, along each (with itself: s_a_m < s_b_m)
+  double s_b_m = 0.0;
+};
+
 // Section quantities at one point along the cable (thesis eq. 6.11, 6.12).
 struct SectionSample {
   double s_m = 0.0;
@@ -109,6 +120,11 @@ struct StepResult {
   // X_WB of every body of RunResult::world that moves, in its order, and X_WL of every robot link.
   std::vector<RecordedPose> body_poses;
   std::vector<RecordedPose> link_poses;
+  // Every pair of cables in job order (a before b), one entry each: their smallest clearance;
+  // and a cable's approach to itself where it comes within a diameter of itself (or within its
+  // min_cable_clearance limit, if that is larger), before its pairs with later cables. Sorted by
+  // (a, b) in job order.
+  std::vector<CableClearance> cable_clearances;
   int iterations = 0;  // over all cables
   int cutbacks = 0;
   int augmentations = 0;
