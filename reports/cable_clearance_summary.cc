@@ -76,7 +76,7 @@ std::string cable_clearance_markdown(const Report& report) {
   const std::vector<PairClearance> pairs = worst_cable_clearances(report.result);
   if (pairs.empty()) return "";
   std::string md =
-      "## Cable-cable clearance\n\n"
+      "\n## Cable-cable clearance\n\n"
       "| cables | min clearance [mm] | step | t [s] | where |\n|---|---|---|---|---|\n";
   for (const PairClearance& p : pairs) {
     md += fmt::format("| {} | {}{:.3g} | {} | {:.3f} | {} |\n", pair_name(p.worst),

@@ -1,5 +1,6 @@
 wiresim_test(test_cli
   SOURCES
+    cable_clearance_command_test.cc
     help_test.cc
     output_safety_test.cc
     compare_command_test.cc
@@ -14,6 +15,7 @@ wiresim_test(test_cli
   DEPS
     nlohmann_json::nlohmann_json
     yaml-cpp
+    fmt::fmt
 )
 add_dependencies(test_cli wiresim)
 target_compile_definitions(test_cli PRIVATE WIRESIM_EXE="$<TARGET_FILE:wiresim>")

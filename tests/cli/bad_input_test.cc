@@ -229,6 +229,15 @@ std::vector<BadInput> bad_inputs() {
       with(kRobotJob, "      - {name: b, link: 2, position: [0, 0, 0.1], tangent: [0, 0, 1]}\n",
            ""),
       "18:9: cables[0].attachments[0]", "a lone pin would let the cable swing freely");
+  // Cable-cable clearance: a length of either sign, job-wide or per cable.
+  add("cable_clearance_not_a_length",
+      with(kRobotJob, "render: {enabled: false}\n",
+           "limits: {min_cable_clearance: near}\nrender: {enabled: false}\n"),
+      "20:31: limits.min_cable_clearance", "negative allows cables to overlap that deep");
+  add("cable_clearance_of_a_cable_not_a_length",
+      with(kRobotJob, "render: {enabled: false}\n",
+           "    limits: {min_cable_clearance: [1]}\nrender: {enabled: false}\n"),
+      "20:35: cables[0].limits.min_cable_clearance", "a length");
   return cases;
 }
 

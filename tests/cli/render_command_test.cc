@@ -62,6 +62,7 @@ class RenderCommand : public testing::Test {
     for (json& step : j["steps"]) {
       step.erase("bodies");
       step.erase("links");
+      step.erase("cable_clearance");  // added later than version 2, never in a version 1 file
     }
     return j;
   }

@@ -67,5 +67,24 @@ TEST(JobContactLimits, ClearanceMayBeNegativeAndBodyForceIsNewtons) {
                       "limits.min_clearance", "a length");
 }
 
+TEST(JobContactLimits, CableClearanceIsALengthOfEitherSignInTheFileUnit) {
+  const Job job = loaded(in_mm() + "limits: {min_cable_clearance: -3}\n");
+  EXPECT_DOUBLE_EQ(job.limits.min_cable_clearance_m.value_or(1.0), -0.003);
+  EXPECT_EQ(job.cables[0].limits.min_cable_clearance_m, job.limits.min_cable_clearance_m);
+  // A cable's own value overrides the job's; `off` switches it off for that cable.
+  const Job own = loaded(in_mm() + "    limits: {min_cable_clearance: 5}\n" +
+                         "limits: {min_cable_clearance: 0}\n");
+  EXPECT_DOUBLE_EQ(own.limits.min_cable_clearance_m.value_or(1.0), 0.0);
+  EXPECT_DOUBLE_EQ(own.cables[0].limits.min_cable_clearance_m.value_or(1.0), 0.005);
+  const Job cleared = loaded(std::string(kWorldJob) + "    limits: {min_cable_clearance: off}\n" +
+                             "limits: {min_cable_clearance: 0.005}\n");
+  EXPECT_FALSE(cleared.cables[0].limits.min_cable_clearance_m);
+  EXPECT_FALSE(loaded(std::string(kWorldJob)).limits.min_cable_clearance_m);
+  expect_single_error(std::string(kWorldJob) + "limits: {min_cable_clearance: near}\n", 9, 31,
+                      "limits.min_cable_clearance", "a length");
+  expect_single_error(std::string(kWorldJob) + "limits: {min_cable_clearance: 1 m}\n", 9, 31,
+                      "limits.min_cable_clearance", "a length");
+}
+
 }  // namespace
 }  // namespace wiresim

@@ -1,6 +1,7 @@
 wiresim_test(test_sim
   SOURCES
     attachment_clearance_test.cc
+    cable_clearance_test.cc
     configs_run_test.cc
     job_json_test.cc
     json_writer_test.cc
