@@ -10,3 +10,4 @@ wiresim_bench(bench_pipeline SOURCES bench_pipeline.cc DEPS wiresim_sim wiresim_
 target_compile_definitions(bench_pipeline PRIVATE WIRESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 wiresim_bench(bench_torsion_element SOURCES bench_torsion_element.cc DEPS wiresim_beam)
 wiresim_bench(bench_long_cable SOURCES bench_long_cable.cc DEPS wiresim_solver)
+wiresim_bench(bench_cable_proximity SOURCES bench_cable_proximity.cc DEPS wiresim_sim wiresim_job)

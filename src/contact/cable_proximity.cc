@@ -216,41 +216,81 @@ bool is_approach(const TubeCentreline& c, const Closest& x) {
   return normal_or_end(x.a, x.s_a_m) && normal_or_end(x.b, x.s_b_m);
 }
 
+// A pair of pieces that may hold the smallest clearance, by the bound of its chords.
+struct Candidate {
+  double lower_m = 0.0;  // no point of the two curves is closer than this (minus the radii)
+  int i = 0;
+  int j = 0;
+};
+
 // The smallest clearance between tubes a and b (the same tube: its approaches to itself),
 // starting from `below`: only clearances below it are taken.
+//
+// Two different tubes in two passes, so that Newton runs on a handful of piece pairs however
+// much of the two cables lies close: the tree walk bounds each pair by its chords (the curves
+// are within the pieces' deviations of them, so chord distance -/+ both deviations bounds the
+// curves' distance from below and above) and keeps the pairs whose lower bound is below the
+// best upper bound; then the pairs are refined in order of their lower bound until that bound
+// exceeds the best refined clearance. A cable with itself cannot use upper bounds (an approach
+// is only known to be one once refined) and refines every pair that may beat the best.
 void search(const Tube& a, const Tube& b, int index_a, int index_b, double below,
-            std::vector<TubeProximity>& out) {
+            std::vector<Candidate>& candidates, std::vector<TubeProximity>& out) {
   const bool self = &a == &b;
   const double radii = a.line->radius_m + b.line->radius_m;
   const double window_m = kSelfWindowRadii * a.line->radius_m;
-  double best = below;
+  double best = below;  // refined clearance (self), or the best upper bound (pass 1)
   TubeProximity found;
   bool any = false;
   const auto bound = [&] {
     const double gap = std::max(best, 0.0);
     return gap * gap;
   };
+  const auto take = [&](const Closest& x) {
+    best = x.distance_m - radii;
+    any = true;
+    found = {index_a, index_b, best, x.s_a_m, x.s_b_m, x.a.r, x.b.r};
+  };
+  candidates.clear();
   a.bvh.visit_near_pairs(b.bvh, bound, [&](int i, int j) {
-    if (Bvh::squared_distance_between(a.boxes[i], b.boxes[j]) > bound()) return;
     const Piece* pa = &a.pieces[i];
     const Piece* pb = &b.pieces[j];
     if (self) {
       if (pb->s0_m < pa->s0_m) std::swap(pa, pb);
-      // Every pair of points of the two pieces is within the window.
+      // Every pair of points of the two pieces is within the window (the cheapest test first:
+      // each piece's neighbours along the cable always overlap it).
       if (pb->s1_m - pa->s0_m < window_m) return;
     }
+    if (Bvh::squared_distance_between(a.boxes[i], b.boxes[j]) > bound()) return;
     const SegmentClosestPoints chords =
         segment_closest_points(pa->p0_W, pa->p1_W, pb->p0_W, pb->p1_W);
-    const double lower = std::sqrt(chords.squared_distance) - pa->deviation_m - pb->deviation_m;
-    if (lower - radii >= best) return;
+    const double chord_m = std::sqrt(chords.squared_distance);
+    const double deviation_m = pa->deviation_m + pb->deviation_m;
+    if (chord_m - deviation_m - radii >= best) return;
+    if (!self) {
+      candidates.push_back({chord_m - deviation_m - radii, i, j});
+      best = std::min(best, chord_m + deviation_m - radii);
+      return;
+    }
     const Closest x = refine(*a.line, *pa, *b.line, *pb, chords);
-    const double clearance = x.distance_m - radii;
-    if (!(clearance < best)) return;
-    if (self && (std::abs(x.s_b_m - x.s_a_m) < window_m || !is_approach(*a.line, x))) return;
-    best = clearance;
-    any = true;
-    found = {index_a, index_b, clearance, x.s_a_m, x.s_b_m, x.a.r, x.b.r};
+    if (!(x.distance_m - radii < best)) return;
+    if (std::abs(x.s_b_m - x.s_a_m) < window_m || !is_approach(*a.line, x)) return;
+    take(x);
   });
+  if (!self) {
+    // The walk's order decides nothing: ties in the bound go by piece indices.
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return x.lower_m != y.lower_m ? x.lower_m < y.lower_m : (x.i != y.i ? x.i < y.i : x.j < y.j);
+    });
+    best = below;
+    for (const Candidate& c : candidates) {
+      if (c.lower_m >= best) break;
+      const Piece& pa = a.pieces[c.i];
+      const Piece& pb = b.pieces[c.j];
+      const Closest x = refine(*a.line, pa, *b.line, pb,
+                               segment_closest_points(pa.p0_W, pa.p1_W, pb.p0_W, pb.p1_W));
+      if (x.distance_m - radii < best) take(x);
+    }
+  }
   if (!any) return;
   if (self && found.s_b_m < found.s_a_m) {
     std::swap(found.s_a_m, found.s_b_m);
@@ -273,11 +313,12 @@ std::vector<TubeProximity> tube_proximities(std::span<const TubeCentreline> cabl
     tubes.push_back(make_tube(cables[c], settings.pieces_per_element));
   }
   std::vector<TubeProximity> out;
+  std::vector<Candidate> candidates;  // reused by every pair
   const int n = static_cast<int>(tubes.size());
   for (int a = 0; a < n; ++a) {
     const double self_below = cables[a].self_report_below_m;
-    if (self_below > -kInfinity) search(tubes[a], tubes[a], a, a, self_below, out);
-    for (int b = a + 1; b < n; ++b) search(tubes[a], tubes[b], a, b, kInfinity, out);
+    if (self_below > -kInfinity) search(tubes[a], tubes[a], a, a, self_below, candidates, out);
+    for (int b = a + 1; b < n; ++b) search(tubes[a], tubes[b], a, b, kInfinity, candidates, out);
   }
   return out;
 }
