@@ -268,18 +268,23 @@ void diff(const ordered_json& a, const ordered_json& b, const std::string& path,
                    x ? job_value_unit(old_doc, key_path) : "",
                    y ? job_value_unit(new_doc, key_path) : ""});
   };
+  // A limit added to the format later (min_cable_clearance) is absent from older job.json files:
+  // there, absent and null both mean "not checked".
+  const bool limits = path == "limits" || path.ends_with(".limits");
   if (a.is_object() && b.is_object()) {
     for (const auto& [key, x] : a.items()) {
       if (path.empty() && key == "schema") continue;
       const std::string child = path.empty() ? key : path + "." + key;
       if (b.contains(key)) {
         diff(x, b[key], child, old_doc, new_doc, out);
-      } else {
+      } else if (!(limits && x.is_null())) {
         add(child, &x, nullptr);
       }
     }
     for (const auto& [key, y] : b.items()) {
-      if (!a.contains(key)) add(path.empty() ? key : path + "." + key, nullptr, &y);
+      if (!a.contains(key) && !(limits && y.is_null())) {
+        add(path.empty() ? key : path + "." + key, nullptr, &y);
+      }
     }
   } else if (a.is_array() && b.is_array()) {
     for (size_t i = 0; i < std::max(a.size(), b.size()); ++i) {

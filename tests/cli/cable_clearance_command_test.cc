@@ -120,6 +120,18 @@ TEST_F(CableClearanceCommand, APairIsJudgedByTheStricterOfItsCablesLimits) {
   EXPECT_EQ(clear.out.find("overlap"), std::string::npos) << clear.out;
   EXPECT_NE(clear.out.find("'lower' - 'upper'      10 mm (step 10"), std::string::npos)
       << clear.out;
+  // A run from before the limit existed has no such key in its job.json: not an input change.
+  ASSERT_EQ(run("unlimited", crossing_cables_job(0.04)).exit_code, 0);
+  fs::copy(dir_ / "unlimited", dir_ / "older", fs::copy_options::recursive);
+  nlohmann::json job = nlohmann::json::parse(slurp(dir_ / "older" / "job.json"));
+  ASSERT_TRUE(job["limits"].contains("min_cable_clearance"));
+  job["limits"].erase("min_cable_clearance");
+  for (nlohmann::json& cable : job["cables"]) cable["limits"].erase("min_cable_clearance");
+  std::ofstream(dir_ / "older" / "job.json") << job.dump(1);
+  const CommandRun same =
+      wiresim("compare " + (dir_ / "older").string() + " " + (dir_ / "unlimited").string());
+  EXPECT_EQ(same.exit_code, 0) << same.out;
+  EXPECT_NE(same.out.find("no change: the inputs are the same"), std::string::npos) << same.out;
   // From clear to overlapping: compare calls it worse.
   ASSERT_EQ(
       run("overlap", crossing_cables_job(0.02, "limits: {min_cable_clearance: 0.005}\n")).exit_code,
