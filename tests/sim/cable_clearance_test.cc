@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "job/load_job.h"
+#include "sim/cable_clearances.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
 #include "support/crossing_cables_job.h"
@@ -39,6 +40,16 @@ TEST(CableClearances, EveryConvergedStepHoldsTheClearanceOfThePair) {
   }
   // At t = 1 s the upper cable sits 20 mm above the lower one's axis: 10 mm into it.
   EXPECT_NEAR(run.steps.back().cable_clearances[0].clearance_m, -0.01, 1e-9);
+}
+
+TEST(CableClearances, SelfApproachesAreReportedWithinADiameterOrTheLimit) {
+  CableSpec cable;
+  cable.radius_m = 0.01;
+  EXPECT_EQ(self_clearance_reported_below_m(cable), 0.02);
+  cable.limits.min_cable_clearance_m = 0.05;
+  EXPECT_EQ(self_clearance_reported_below_m(cable), 0.05);
+  cable.limits.min_cable_clearance_m = -0.01;
+  EXPECT_EQ(self_clearance_reported_below_m(cable), 0.02);
 }
 
 TEST(CableClearances, AOneCableJobHasNoEntryAndItsFilesNoNewKey) {
