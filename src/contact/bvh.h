@@ -125,8 +125,8 @@ void Bvh::visit_near_pairs(const Bvh& other, SquaredBound&& squared_bound, Visit
     std::int32_t a;
     std::int32_t b;
   };
-  // Each pop pushes at most three entries and descends one level of one tree (or of both):
-  // 2 (depth + other depth) + 1 entries suffice.
+  // A pop pushes two entries one level down one tree, or (a node with itself) three entries one
+  // level down both: depth + other depth + 1 entries suffice (both depths < kStackSize).
   std::array<Entry, 4 * kStackSize + 1> stack;
   int top = 0;
   stack[top++] = {0, 0};

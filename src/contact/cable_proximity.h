@@ -47,6 +47,9 @@ struct ProximitySettings {
   // Each element's curve is cut into this many pieces of equal arc length; a piece is bounded
   // by its chord inflated by the radius and by the chord's largest distance from the curve
   // (h^2/8 max |r''|, exact for a cubic), so the broad phase is conservative whatever the count.
+  // The count matters for the narrow phase: Newton finds the closest points within two pieces,
+  // which are unique when the pieces are short against the curves' bend radius and distance;
+  // over a whole, strongly curved element (one piece) it may settle in a farther local minimum.
   int pieces_per_element = 4;
 };
 

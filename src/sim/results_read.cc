@@ -446,8 +446,8 @@ Phase phase(const Reader& r, const Field& f) {
 // The step's "cable_clearance" entries (absent in files from before it, and in steps without an
 // entry): cables named in "cables", a pair in job order (a before b, or a cable with itself), its
 // arc lengths within each cable, pairs in increasing order.
-std::vector<CableClearance> cable_clearances(const Reader& r, const json& j, const Loc& loc,
-                                             const std::vector<ResultsCable>& cables) {
+std::vector<CableClearance> read_cable_clearances(const Reader& r, const json& j, const Loc& loc,
+                                                  const std::vector<ResultsCable>& cables) {
   r.array(j, loc);
   std::vector<CableClearance> out;
   std::pair<int, int> previous{-1, -1};
@@ -540,7 +540,7 @@ StepResult step(const Reader& r, const json& j, const Loc& loc, size_t k,
     s.cables.push_back(cable_step(r, c.value[i], c.loc[i], cables[i]));
   }
   if (const json* clearance = r.optional(j, "cable_clearance")) {
-    s.cable_clearances = cable_clearances(r, *clearance, loc["cable_clearance"], cables);
+    s.cable_clearances = read_cable_clearances(r, *clearance, loc["cable_clearance"], cables);
   }
   return s;
 }
