@@ -3,7 +3,9 @@
 // 50 elements each, wound round each other at 30 mm from a common bent axis (every part of each
 // near the others: the tree prunes least). BM_ResultsFile: every step of a finished run, read
 // from the results.json named by $WIRESIM_BENCH_RESULTS (skipped without it), e.g.
-//   WIRESIM_BENCH_RESULTS=out/three/results.json build/release/bench/bench_cable_proximity
+//   build/release/bin/wiresim run configs/kr120_three_cables.yaml --no-render
+//   WIRESIM_BENCH_RESULTS=out/kr120_three_cables/results.json \
+//     build/release/bench/bench_cable_proximity
 // The time per iteration is per step; compare it with the run's solve time per step.
 #include <cmath>
 #include <cstdlib>
