@@ -4,7 +4,7 @@
 // near the others: the tree prunes least). BM_ResultsFile: every step of a finished run, read
 // from the results.json named by $WIRESIM_BENCH_RESULTS (skipped without it), e.g.
 //   build/release/bin/wiresim run configs/kr120_three_cables.yaml --no-render
-//   WIRESIM_BENCH_RESULTS=out/kr120_three_cables/results.json
+// then, with WIRESIM_BENCH_RESULTS=out/kr120_three_cables/results.json in the environment,
 //   build/release/bench/bench_cable_proximity
 // The time per iteration is per step; compare it with the run's solve time per step.
 #include <cmath>
