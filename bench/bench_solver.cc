@@ -45,7 +45,7 @@ void BM_AssembleResidualAndTangent(benchmark::State& state) {
   const int elements = static_cast<int>(state.range(0));
   const CableModel model = make_cable(elements, state.range(1) != 0);
   CableSystem system(model);
-  system.set_loads(Loads{{LineLoad{[](double) { return Vec3(0.0, 0.0, -5.0); }}}, {}, {}}, 1.0);
+  system.set_loads(Loads{{LineLoad{[](double) { return Vec3(0.0, 0.0, -5.0); }}}, {}, {}, {}}, 1.0);
   Eigen::VectorXd u = bent_state(model);
   {
     // Reference triads of the untwisted state, then the twist back on.

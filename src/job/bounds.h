@@ -44,6 +44,7 @@ inline const Quantity kMassPerLength{"kg/m", kStandardGravity, 1.0e6, 0.0};  // 
 inline const Quantity kPenalty{"N/m^2", 1.0, 1.0e15, 1.0e-3};
 inline const Quantity kLineLoad{"N/m", 1.0, 1.0e6, 0.0};
 inline const Quantity kForce{"N", 1.0, 1.0e9, 0.0};
+inline const Quantity kSpringRate{"N/m", 1.0, 1.0e9, 0.0};
 // Point moments: a 10^9 N force on a 1 m lever.
 inline const Quantity kMoment{"N m", 1.0, 1.0e9, 0.0};
 inline const Quantity kStress{"Pa", 1.0, 1.0e15, 0.0};

@@ -109,12 +109,16 @@ struct AttachmentKey {
 // passes through them without friction, and the arc length at them is an unknown of the solve:
 //  - guide: the cable passes through the point along the tangent (the guide's axis), free to turn
 //    about its axis;
-//  - ring: the cable passes through the point in any direction.
-enum class AttachmentKind { kClamp, kPin, kSwivel, kGuide, kRing };
+//  - ring: the cable passes through the point in any direction;
+//  - retraction: a retraction device at a cable end: the cable passes through its entrance along
+//    the tangent (a guide) into the device, where its end sits on a carriage that runs on a rail
+//    along the tangent and pulls it in (`pull`, `spring_rate`, `stroke`).
+enum class AttachmentKind { kClamp, kPin, kSwivel, kGuide, kRing, kRetraction };
 
 // Whether the cable slides through attachments of this kind.
 constexpr bool is_sliding(AttachmentKind kind) {
-  return kind == AttachmentKind::kGuide || kind == AttachmentKind::kRing;
+  return kind == AttachmentKind::kGuide || kind == AttachmentKind::kRing ||
+         kind == AttachmentKind::kRetraction;
 }
 
 // Where and how the cable is held. `type:` in the file; without it an attachment with a tangent
@@ -136,6 +140,15 @@ struct AttachmentSpec {
   // stop).
   std::optional<double> travel_min_m;
   std::optional<double> travel_max_m;
+  // Retraction devices (the first or the last attachment): the length of cable inside the device
+  // (from the entrance to the cable's end, the carriage's depth) stays within [stroke_min_m,
+  // stroke_max_m]; at a bound the device holds the cable (a stop). The device pulls the cable in
+  // with pull_N at mid-stroke, more by spring_rate_N_m per metre paid out (less per metre drawn
+  // in). The mounted length inside is the cable's length beyond s (last) or before it (first).
+  double stroke_min_m = 0.0;
+  double stroke_max_m = 0.0;
+  double pull_N = 0.0;
+  double spring_rate_N_m = 0.0;
   // World attachments only: piecewise-linear motion (positions lerped, tangents slerped) over
   // time; empty = fixed at p_L / tangent_L. Times strictly increasing.
   std::vector<AttachmentKey> path;

@@ -77,12 +77,14 @@ void parse_kind(Context& ctx, const MapReader& map, std::optional<bool> has_tang
     // Without a type, the tangent says it (as before types existed).
     if (has_tangent) kind = *has_tangent ? AttachmentKind::kClamp : AttachmentKind::kPin;
   } else if (const auto word =
-                 read_choice(ctx.diag, *type_value, {"clamp", "pin", "swivel", "guide", "ring"})) {
+                 read_choice(ctx.diag, *type_value,
+                             {"clamp", "pin", "swivel", "guide", "ring", "retraction"})) {
     kind = *word == "clamp"    ? AttachmentKind::kClamp
            : *word == "pin"    ? AttachmentKind::kPin
            : *word == "swivel" ? AttachmentKind::kSwivel
            : *word == "guide"  ? AttachmentKind::kGuide
-                               : AttachmentKind::kRing;
+           : *word == "ring"   ? AttachmentKind::kRing
+                               : AttachmentKind::kRetraction;
     const bool positional = *kind == AttachmentKind::kPin || *kind == AttachmentKind::kRing;
     if (has_tangent && !positional && !*has_tangent) {
       report(ctx.diag, *type_value,
@@ -107,10 +109,11 @@ void parse_kind(Context& ctx, const MapReader& map, std::optional<bool> has_tang
     return;
   }
   // Only a clamp grips the cross-section; the others let it turn freely.
-  const std::string what = *kind == AttachmentKind::kSwivel  ? "a swivel"
-                           : *kind == AttachmentKind::kGuide ? "a guide"
-                           : *kind == AttachmentKind::kRing  ? "a ring"
-                           : type_value                      ? "a pin"
+  const std::string what = *kind == AttachmentKind::kSwivel       ? "a swivel"
+                           : *kind == AttachmentKind::kGuide      ? "a guide"
+                           : *kind == AttachmentKind::kRing       ? "a ring"
+                           : *kind == AttachmentKind::kRetraction ? "a retraction device"
+                           : type_value                           ? "a pin"
                                         : "an attachment without a tangent (a pin)";
   report(ctx.diag, *roll_value,
          fmt::format("{} lets the cable turn about its axis, so there is nothing to roll: 'roll' "
@@ -118,15 +121,51 @@ void parse_kind(Context& ctx, const MapReader& map, std::optional<bool> has_tang
                      what));
 }
 
-// `travel` and `swivel` of a sliding attachment (after parse_kind).
+// `pull`, `spring_rate` and `stroke` of a retraction device (after parse_kind).
+void parse_retraction(Context& ctx, const MapReader& map, AttachmentSpec& a) {
+  const auto pull_value = map.get("pull");
+  const auto rate_value = map.get("spring_rate");
+  const auto stroke_value = map.get("stroke");
+  if (a.kind != AttachmentKind::kRetraction) {
+    for (const auto& v : {pull_value, rate_value, stroke_value}) {
+      if (v) {
+        report(ctx.diag, *v,
+               fmt::format("'{}' is for retraction devices ('type: retraction')",
+                           v->path.substr(v->path.rfind('.') + 1)));
+      }
+    }
+    return;
+  }
+  if (const auto pull = non_negative_number(ctx.diag, map.require("pull"), bounds::kForce)) {
+    a.pull_N = *pull;
+  }
+  if (const auto rate = non_negative_number(ctx.diag, rate_value, bounds::kSpringRate)) {
+    a.spring_rate_N_m = *rate;
+  }
+  const auto sv = map.require("stroke");
+  if (!sv) return;
+  const auto stroke = read_numbers(ctx.diag, *sv, 2, ctx.units.coordinate());
+  if (!stroke) return;
+  if ((*stroke)[0] < 0.0 || !((*stroke)[0] < (*stroke)[1])) {
+    report(
+        ctx.diag, *sv,
+        fmt::format("stroke [{}, {}] is the length of cable inside the device: 0 <= min < max",
+                    ctx.units.format_length((*stroke)[0]), ctx.units.format_length((*stroke)[1])));
+    return;
+  }
+  a.stroke_min_m = (*stroke)[0];
+  a.stroke_max_m = (*stroke)[1];
+}
+
+// `travel` and `swivel` of a guide or ring (after parse_kind).
 void parse_sliding(Context& ctx, const MapReader& map, AttachmentSpec& a) {
   const auto travel_value = map.get("travel");
   const auto swivel_value = map.get("swivel");
-  if (!is_sliding(a.kind)) {
+  if (a.kind != AttachmentKind::kGuide && a.kind != AttachmentKind::kRing) {
     for (const auto& v : {travel_value, swivel_value}) {
       if (v) {
         report(ctx.diag, *v,
-               fmt::format("'{}' is for sliding attachments ('type: guide' or 'type: ring')",
+               fmt::format("'{}' is for guides and rings ('type: guide' or 'type: ring')",
                            v->path.substr(v->path.rfind('.') + 1)));
       }
     }
@@ -165,9 +204,9 @@ void parse_sliding(Context& ctx, const MapReader& map, AttachmentSpec& a) {
 
 std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::size_t index,
                                        const CableContext& cc) {
-  const MapReader map(
-      ctx.diag, value,
-      {"name", "type", "link", "position", "tangent", "roll", "s", "path", "travel", "swivel"});
+  const MapReader map(ctx.diag, value,
+                      {"name", "type", "link", "position", "tangent", "roll", "s", "path", "travel",
+                       "swivel", "pull", "spring_rate", "stroke"});
   if (!map.is_map()) return std::nullopt;
   const std::size_t before = ctx.diag.count();
   Parsed out{AttachmentSpec{}, map.get("s"), value};
@@ -212,6 +251,7 @@ std::optional<Parsed> parse_attachment(Context& ctx, const Value& value, std::si
   }
   parse_kind(ctx, map, has_tangent, a);
   parse_sliding(ctx, map, a);
+  parse_retraction(ctx, map, a);
   if (ctx.diag.count() != before) return std::nullopt;
   return out;
 }
@@ -235,7 +275,8 @@ bool check_travel(Context& ctx, const Parsed& p, const Parsed* previous,
   const auto reach_above = [](const AttachmentSpec& x) {
     return x.s_m + x.travel_max_m.value_or(0.0);
   };
-  const Value where = member_or_self(p.where, "travel");
+  const char* key = a.kind == AttachmentKind::kRetraction ? "stroke" : "travel";
+  const Value where = member_or_self(p.where, key);
   if (a.travel_min_m && reach_below(a) < 0.0) {
     report(ctx.diag, where,
            fmt::format("travel takes the arc length at '{}' to {}, before the cable's start",
@@ -259,6 +300,35 @@ bool check_travel(Context& ctx, const Parsed& p, const Parsed* previous,
                        ctx.units.format_length(reach_below(a))));
     return false;
   }
+  return true;
+}
+
+// A retraction device holds a cable end: it is the first or the last attachment, and the cable
+// it holds inside at mounting is within its stroke. Its stroke then gives its travel (the arc
+// length at the entrance is the cable's length less the length inside, or that length), which
+// check_travel() checks against the cable and the neighbour. False (reported) otherwise.
+bool check_retraction(Context& ctx, Parsed& p, bool first, bool last,
+                      std::optional<double> length_m) {
+  AttachmentSpec& a = p.spec;
+  if (a.kind != AttachmentKind::kRetraction || !length_m) return true;
+  if (!first && !last) {
+    report(ctx.diag, member_or_self(p.where, "type"),
+           "a retraction device holds a cable end: it must be the first or the last attachment");
+    return false;
+  }
+  if (first && last) return true;  // a lone attachment: reported as such
+  const double inside = last ? *length_m - a.s_m : a.s_m;
+  if (!(inside >= a.stroke_min_m && inside <= a.stroke_max_m) || !(inside > 0.0)) {
+    report(ctx.diag, member_or_self(p.where, "stroke"),
+           fmt::format("the mounted cable has {} inside the device (its length {} the entrance at "
+                       "s = {}), outside the stroke [{}, {}] (and it must be more than 0)",
+                       ctx.units.format_length(inside), last ? "beyond" : "before",
+                       ctx.units.format_length(a.s_m), ctx.units.format_length(a.stroke_min_m),
+                       ctx.units.format_length(a.stroke_max_m)));
+    return false;
+  }
+  a.travel_min_m = last ? *length_m - a.stroke_max_m - a.s_m : a.stroke_min_m - a.s_m;
+  a.travel_max_m = last ? *length_m - a.stroke_min_m - a.s_m : a.stroke_max_m - a.s_m;
   return true;
 }
 
@@ -290,7 +360,8 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
     const char* what = kind == AttachmentKind::kPin      ? "pin"
                        : kind == AttachmentKind::kSwivel ? "swivel"
                        : kind == AttachmentKind::kGuide  ? "guide"
-                                                         : "ring";
+                       : kind == AttachmentKind::kRing   ? "ring"
+                                                         : "retraction device";
     const char* how = kind == AttachmentKind::kPin      ? "swing"
                       : kind == AttachmentKind::kSwivel ? "turn"
                                                         : "slide out";
@@ -337,6 +408,9 @@ std::optional<std::vector<AttachmentSpec>> parse_attachments(
                          "listed in increasing s, at least 1 µm apart)",
                          ctx.units.format_length(p->spec.s_m),
                          ctx.units.format_length(previous->spec.s_m)));
+      continue;
+    }
+    if (!check_retraction(ctx, *p, &p == &parsed.front(), &p == &parsed.back(), length_m)) {
       continue;
     }
     if (!check_travel(ctx, *p, previous, length_m)) continue;

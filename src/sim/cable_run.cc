@@ -75,6 +75,23 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
     sliding_s_min_m_.push_back(lo);
     sliding_s_max_m_.push_back(hi);
   }
+  for (size_t i = 0; i < spec.attachments.size(); ++i) {
+    const AttachmentSpec& a = spec.attachments[i];
+    if (a.kind != AttachmentKind::kRetraction) continue;
+    const bool last = i + 1 == spec.attachments.size();
+    Retraction r;
+    r.attachment = i;
+    r.carriage_node = last ? model_->nodes() - 1 : 0;
+    r.side = last ? 1.0 : -1.0;
+    r.pull = loads_.pulls.size();
+    RetractionPull pull;
+    pull.node = r.carriage_node;
+    pull.pull_N = a.pull_N;
+    pull.rate_N_m = a.spring_rate_N_m;
+    pull.x_mid_m = 0.5 * (a.stroke_min_m + a.stroke_max_m);
+    loads_.pulls.push_back(pull);
+    retractions_.push_back(r);
+  }
 
   const Eigen::Vector3d weight_N_m = spec.weight_per_length_N_m * job.gravity_W.normalized();
   loads_.line_loads.push_back({[weight_N_m](double) { return weight_N_m; }});
@@ -115,6 +132,12 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
         const bool within = ignore && model_->node_s(e) < s_a + *ignore - slack &&
                             model_->node_s(e + 1) > s_a - *ignore + slack;
         if (ignore ? within : next_to) contact_->set_element_active(e, false);
+      }
+      // Inside a retraction device (as mounted) the cable runs in the device's own channel.
+      for (const Retraction& r : retractions_) {
+        const int entrance = nodes_[r.attachment];
+        const bool inside = r.side > 0.0 ? e >= entrance : e < entrance;
+        if (inside) contact_->set_element_active(e, false);
       }
     }
     system_->set_contact(contact_.get());
@@ -219,8 +242,17 @@ StepOutcome CableRun::advance(double from, double to, const PhaseSetup& setup) {
         set_sliding_constraint(k, constraints.sliding(static_cast<int>(k)));
       }
     }
+    // The carriage runs on the device's rail, the entrance's axis, and the device pulls it in.
+    for (const Retraction& r : retractions_) {
+      const AttachmentTarget& entrance = targets_[r.attachment];
+      const Eigen::Vector3d axis = r.side * entrance.tangent_W->normalized();
+      constraints.rail(r.carriage_node, entrance.p_W, axis);
+      loads_.pulls[r.pull].origin_W = entrance.p_W;
+      loads_.pulls[r.pull].axis_W = axis;
+    }
     hold_twist(setup, tau, constraints);
-    system_->set_loads(loads_, setup.load_factor ? setup.load_factor(tau) : 1.0);
+    load_factor_ = setup.load_factor ? setup.load_factor(tau) : 1.0;
+    system_->set_loads(loads_, load_factor_);
   };
   if (setup.sliding && !sliding_ && !sliding_attachments_.empty()) start_sliding();
   return stepper_->advance(u_, from, to, step_setup, constraints_);
@@ -334,6 +366,13 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
         r.moment_Nm = reaction.moment_Nm;
         r.torque_Nm = reaction.torque_Nm;
       }
+    }
+    for (const Retraction& retraction : retractions_) {
+      if (retraction.attachment != a) continue;
+      const RetractionPull& pull = loads_.pulls[retraction.pull];
+      slide.retraction = true;
+      slide.stroke_m = pull.depth(u_.segment<3>(position_dof(retraction.carriage_node)));
+      slide.pull_N = load_factor_ * pull.force(slide.stroke_m);
     }
     if (is_sliding(spec.kind)) {
       slide.slip_m = slide.s_m - spec.s_m;

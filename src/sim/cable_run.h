@@ -111,6 +111,17 @@ class CableRun {
   std::vector<double> sliding_s_min_m_;
   std::vector<double> sliding_s_max_m_;
   bool sliding_ = false;
+  // Retraction devices: the attachment, its carriage node (the cable end) and which way the
+  // device lies along the entrance's tangent (+1 beyond the last attachment, -1 before the
+  // first), and the pull's index in loads_.pulls.
+  struct Retraction {
+    size_t attachment = 0;
+    int carriage_node = 0;
+    double side = 1.0;
+    size_t pull = 0;
+  };
+  std::vector<Retraction> retractions_;
+  double load_factor_ = 1.0;  // of the last step set up
   std::vector<AttachmentTarget> targets_;
   // Per attachment: the first director of the gripped cross-section in the attachment frame A
   // (clamps of a rod with torsion, once gripped).

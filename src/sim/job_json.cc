@@ -228,7 +228,11 @@ Json attachment_json(const AttachmentSpec& a, const FileUnits& u) {
   }
   if (a.kind == AttachmentKind::kClamp) out["roll"] = angle(a.roll_rad, u);
   out["s"] = length(a.s_m, u);
-  if (a.travel_min_m && a.travel_max_m) {
+  if (a.kind == AttachmentKind::kRetraction) {
+    out["pull"] = a.pull_N;
+    out["spring_rate"] = a.spring_rate_N_m;
+    out["stroke"] = Json::array({length(a.stroke_min_m, u), length(a.stroke_max_m, u)});
+  } else if (a.travel_min_m && a.travel_max_m) {
     out["travel"] = Json::array({length(*a.travel_min_m, u), length(*a.travel_max_m, u)});
   }
   return out;
@@ -534,6 +538,7 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
            "length",
            "s",
            "travel",
+           "stroke",
            "a",
            "d",
            "half_extents",

@@ -30,7 +30,9 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
   for (const SlidingResult& x : c.sliding) {
     w.begin_object().key("attachment").value(x.attachment).key("s").value(x.s_m);
     w.key("slip").value(x.slip_m).key("normal_force").value(x.normal_force_N);
-    w.key("stop_force").value(x.stop_force_N).key("stop").value(x.stop).end_object();
+    w.key("stop_force").value(x.stop_force_N).key("stop").value(x.stop);
+    if (x.retraction) w.key("stroke").value(x.stroke_m).key("pull").value(x.pull_N);
+    w.end_object();
   }
   w.end_array();
   w.key("contact").begin_array();
@@ -187,6 +189,8 @@ const char* attachment_kind_name(AttachmentKind kind) {
       return "guide";
     case AttachmentKind::kRing:
       return "ring";
+    case AttachmentKind::kRetraction:
+      return "retraction";
   }
   return "pin";
 }

@@ -209,14 +209,18 @@ AttachmentKind attachment_kind(const Reader& r, const Field& f, bool clamp) {
     kind = AttachmentKind::kGuide;
   } else if (name == "ring") {
     kind = AttachmentKind::kRing;
+  } else if (name == "retraction") {
+    kind = AttachmentKind::kRetraction;
   } else if (name != "pin") {
-    r.fail(f.loc, "expected \"clamp\", \"pin\", \"swivel\", \"guide\" or \"ring\", found " +
-                      found(f.value));
+    r.fail(f.loc,
+           "expected \"clamp\", \"pin\", \"swivel\", \"guide\", \"ring\" or \"retraction\", "
+           "found " +
+               found(f.value));
   }
   const bool holds_tangent = kind != AttachmentKind::kPin && kind != AttachmentKind::kRing;
   if (holds_tangent != clamp) {
-    r.fail(f.loc, fmt::format("\"{}\" contradicts \"clamp\": {} (a clamp, a swivel and a guide "
-                              "hold the tangent, a pin and a ring do not)",
+    r.fail(f.loc, fmt::format("\"{}\" contradicts \"clamp\": {} (a clamp, a swivel, a guide and "
+                              "a retraction device hold the tangent, a pin and a ring do not)",
                               name, clamp ? "true" : "false"));
   }
   return kind;
@@ -347,6 +351,11 @@ void read_sliding(const Reader& r, const json& j, const Loc& loc, const ResultsC
     slide.normal_force_N = r.non_negative(r.field(x, at, "normal_force"), "a force");
     slide.stop_force_N = r.non_negative(r.field(x, at, "stop_force"), "a force");
     slide.stop = r.integer(r.field(x, at, "stop"), -1, 1);
+    if (sliding[i]->kind == AttachmentKind::kRetraction) {
+      slide.retraction = true;
+      slide.stroke_m = r.number(r.field(x, at, "stroke"));
+      slide.pull_N = r.number(r.field(x, at, "pull"));
+    }
     c.sliding.push_back(std::move(slide));
   }
 }

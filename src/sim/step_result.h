@@ -45,6 +45,11 @@ struct SlidingResult {
   double normal_force_N = 0.0;
   double stop_force_N = 0.0;
   int stop = 0;  // -1: at the travel's minimum, +1: at its maximum, 0: sliding
+  // Retraction devices: the carriage's depth along the rail from the entrance (the length of
+  // cable inside, stretched), m, and the device's pull on the cable there, N.
+  bool retraction = false;
+  double stroke_m = 0.0;
+  double pull_N = 0.0;
 };
 
 struct ContactResult {

@@ -127,6 +127,11 @@ void CableSystem::set_loads(const Loads& loads, double factor) {
   }
   moments_ = loads.point_moments;
   for (PointMoment& m : moments_) m.moment_Nm *= factor;
+  pulls_ = loads.pulls;
+  for (RetractionPull& pull : pulls_) {
+    pull.pull_N *= factor;
+    pull.rate_N_m *= factor;
+  }
   // Triad law: same nodes and directions keep the tracked angles.
   bool same = loads.point_moments.size() == unscaled_moments_.size();
   for (size_t k = 0; same && k < unscaled_moments_.size(); ++k) {
@@ -180,6 +185,14 @@ void CableSystem::assemble(const Eigen::VectorXd& u, Eigen::VectorXd& residual,
       if (tangent != nullptr) tangent->add(twist_dof(i), twist_dof(i), stiffness);
     }
   }
+  for (const RetractionPull& pull : pulls_) {
+    const int x0 = position_dof(pull.node);
+    const double x = pull.depth(u.segment<3>(x0));
+    residual.segment<3>(x0) -= pull.force(x) * pull.axis_W;  // dV/dr = -F(x) axis
+    if (tangent != nullptr) {
+      tangent->add_block(x0, (pull.rate_N_m * pull.axis_W * pull.axis_W.transpose()).eval());
+    }
+  }
   if (torsion) {
     for (size_t k = 0; k < moment_sizes_.size(); ++k) {
       if (moment_sizes_[k] == 0.0) continue;
@@ -218,6 +231,9 @@ double CableSystem::energy(const Eigen::VectorXd& u) const {
       total += 0.5 * stiffness * u[twist_dof(i)] * u[twist_dof(i)];
   }
   if (contact_ != nullptr) total += contact_->energy(u);
+  for (const RetractionPull& pull : pulls_) {
+    total += pull.potential(pull.depth(u.segment<3>(position_dof(pull.node))));
+  }
   if (model_.torsion()) {
     for (size_t k = 0; k < moment_sizes_.size(); ++k) {
       if (moment_sizes_[k] != 0.0) total -= moment_sizes_[k] * moment_angle(u, k);

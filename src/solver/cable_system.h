@@ -80,6 +80,7 @@ class CableSystem {
   const CableModel& model_;
   Eigen::VectorXd dead_load_;
   std::vector<PointMoment> moments_;        // scaled by the load factor
+  std::vector<RetractionPull> pulls_;       // scaled by the load factor
   std::vector<ReferenceTriad> references_;  // per node
   std::vector<ReferenceTriad> saved_references_;
   // Triad law (torsion model): Lambda_0 per node, the unscaled moments, their unit axes and signed

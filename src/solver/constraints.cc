@@ -46,6 +46,20 @@ void Constraints::pin(int node, const Vec3& p_W) {
   }
 }
 
+void Constraints::rail(int node, const Vec3& p_W, const Vec3& direction_W) {
+  NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
+  c = NodeConstraint{};
+  c.tangent_basis = basis_from_direction(direction_W);
+  c.position_basis = c.tangent_basis;
+  // Position components along b1, b2 those of p_W; along e free. Tangent along b1, b2: zero.
+  for (int axis = 1; axis < 3; ++axis) {
+    c.prescribed[local_position_dof(axis)] = true;
+    c.value[local_position_dof(axis)] = c.position_basis.col(axis).dot(p_W);
+    c.prescribed[local_tangent_dof(axis)] = true;
+  }
+  c.clamp_direction = true;
+}
+
 void Constraints::hold_roll(int node, const Vec3& director_W) {
   NodeConstraint& c = nodes_.at(static_cast<size_t>(node));
   const Vec3 axis = c.tangent_basis.col(0);

@@ -59,6 +59,9 @@ class Constraints {
   void clamp(int node, const Vec3& p_W, const Vec3& direction_W);
   // Position prescribed, tangent free.
   void pin(int node, const Vec3& p_W);
+  // On the line through p_W along direction_W, free to move along it, tangent direction along it
+  // (tangent magnitude free): a cable end on a retraction device's rail.
+  void rail(int node, const Vec3& p_W, const Vec3& direction_W);
   // In addition to a clamp (after clamp()): the roll of the cross-section, its first director
   // along director_W (normal to the clamp direction; its tangential part is ignored). Throws
   // std::invalid_argument when director_W is (nearly) along the clamp direction or not finite.

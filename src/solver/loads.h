@@ -27,11 +27,31 @@ struct PointMoment {
   Vec3 moment_Nm = Vec3::Zero();
 };
 
+// The pull of a retraction device on the cable end it holds on its rail (sim/cable_run.h): the
+// force F(x) = pull_N + rate_N_m (x_mid_m - x) along axis_W (unit, into the device), x =
+// (r - origin_W) . axis_W the node's depth along the rail, m. F grows as cable is paid out (x
+// falls), as a spring's does. Conservative: V(x) = -pull_N x + rate_N_m (x_mid_m - x)^2 / 2.
+struct RetractionPull {
+  int node = 0;
+  Vec3 origin_W = Vec3::Zero();
+  Vec3 axis_W = Vec3::UnitX();
+  double pull_N = 0.0;
+  double rate_N_m = 0.0;
+  double x_mid_m = 0.0;
+
+  [[nodiscard]] double depth(const Vec3& p_W) const { return (p_W - origin_W).dot(axis_W); }
+  [[nodiscard]] double force(double x_m) const { return pull_N + rate_N_m * (x_mid_m - x_m); }
+  [[nodiscard]] double potential(double x_m) const {
+    return -pull_N * x_m + 0.5 * rate_N_m * (x_mid_m - x_m) * (x_mid_m - x_m);
+  }
+};
+
 // All loads of a cable at load factor 1; the solver scales them by the step's load factor.
 struct Loads {
   std::vector<LineLoad> line_loads;
   std::vector<PointForce> point_forces;
   std::vector<PointMoment> point_moments;
+  std::vector<RetractionPull> pulls;  // pull_N and rate_N_m scale with the load factor
 };
 
 }  // namespace wiresim

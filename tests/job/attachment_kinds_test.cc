@@ -67,11 +67,12 @@ TEST(JobAttachmentKinds, RollWithinAThousandTurns) {
 TEST(JobAttachmentKinds, UnknownTypeSuggestsTheNearest) {
   expect_single_error(first("{type: clmap, position: [0, 0, 0], tangent: [1, 0, 0]}"), 7, 16,
                       "cables[0].attachments[0].type",
-                      "'clmap' is not one of 'clamp', 'pin', 'swivel', 'guide' or 'ring' (did you "
-                      "mean 'clamp'?)");
+                      "'clmap' is not one of 'clamp', 'pin', 'swivel', 'guide', 'ring' or "
+                      "'retraction' (did you mean 'clamp'?)");
   expect_single_error(first("{type: hinge, position: [0, 0, 0]}"), 7, 16,
                       "cables[0].attachments[0].type",
-                      "'hinge' is not one of 'clamp', 'pin', 'swivel', 'guide' or 'ring'");
+                      "'hinge' is not one of 'clamp', 'pin', 'swivel', 'guide', 'ring' or "
+                      "'retraction'");
 }
 
 TEST(JobAttachmentKinds, ClampAndSwivelNeedATangent) {

@@ -77,7 +77,7 @@ TEST(JobSlidingAttachments, TravelAndSwivelOnlyWhereTheySayAnything) {
   const std::string clamp = "{s: 1, position: [0.7, 0, 0], tangent: [1, 0, 0], travel: [0, 0.1]}";
   expect_single_error(job_with(clamp), 8, column_of(clamp, "[0, 0.1"),
                       "cables[0].attachments[1].travel",
-                      "'travel' is for sliding attachments ('type: guide' or 'type: ring')");
+                      "'travel' is for guides and rings ('type: guide' or 'type: ring')");
   const std::string gripping =
       "{type: guide, s: 1, position: [0.7, 0, 0], tangent: [1, 0, 0], swivel: false}";
   expect_single_error(job_with(gripping), 8, column_of(gripping, "false"),
@@ -119,6 +119,73 @@ TEST(JobSlidingAttachments, NeighbouringTravelsMustNotOverlap) {
       "      - {position: [1.5, 0, 0], tangent: [1, 0, 0]}\n");
   expect_single_error(job, 9, 69, "cables[0].attachments[2].travel",
                       "the travels of 'g1' and 'g2' overlap");
+}
+
+}  // namespace
+}  // namespace wiresim
+
+namespace wiresim {
+namespace {
+
+// kWorldJob whose last attachment (line 8, its mapping from column 9) is `device`.
+std::string device_job(std::string_view device) {
+  return test::with(test::kWorldJob, "      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n",
+                    "      - " + std::string(device) + "\n");
+}
+
+int device_column(std::string_view device, std::string_view what) {
+  return 9 + static_cast<int>(device.find(what));
+}
+
+constexpr std::string_view kDevice =
+    "{type: retraction, s: 1.5, position: [1, 0, 0], tangent: [1, 0, 0], pull: 10, "
+    "spring_rate: 30, stroke: [0.1, 0.8]}";
+
+TEST(JobRetraction, ParsesWithItsStrokeAsTravel) {
+  const AttachmentSpec d =
+      parse_job(device_job(kDevice), "good.yaml").cables.at(0).attachments.at(1);
+  EXPECT_EQ(d.kind, AttachmentKind::kRetraction);
+  EXPECT_TRUE(is_sliding(d.kind));
+  EXPECT_EQ(d.pull_N, 10.0);
+  EXPECT_EQ(d.spring_rate_N_m, 30.0);
+  EXPECT_EQ(d.stroke_min_m, 0.1);
+  EXPECT_EQ(d.stroke_max_m, 0.8);
+  // 0.5 m inside when mounted; the entrance's arc length runs from 2 - 0.8 to 2 - 0.1.
+  ASSERT_TRUE(d.travel_min_m && d.travel_max_m);
+  EXPECT_NEAR(*d.travel_min_m, -0.3, 1e-15);
+  EXPECT_NEAR(*d.travel_max_m, 0.4, 1e-15);
+}
+
+TEST(JobRetraction, BadDevicesAreRejectedAtTheirKey) {
+  const std::string reversed(test::with(kDevice, "stroke: [0.1, 0.8]", "stroke: [0.8, 0.1]"));
+  expect_single_error(device_job(reversed), 8, device_column(reversed, "[0.8"),
+                      "cables[0].attachments[1].stroke", "0 <= min < max");
+  const std::string outside(test::with(kDevice, "stroke: [0.1, 0.8]", "stroke: [0.6, 0.8]"));
+  expect_single_error(device_job(outside), 8, device_column(outside, "[0.6"),
+                      "cables[0].attachments[1].stroke",
+                      "the mounted cable has 0.5 m inside the device");
+  const std::string negative(test::with(kDevice, "pull: 10", "pull: -1"));
+  expect_single_error(device_job(negative), 8, device_column(negative, "-1"),
+                      "cables[0].attachments[1].pull", "");
+  // The longest stroke draws the cable in past the first clamp at s = 0.
+  const std::string past(test::with(kDevice, "stroke: [0.1, 0.8]", "stroke: [0.1, 2.5]"));
+  expect_single_error(device_job(past), 8, device_column(past, "[0.1"),
+                      "cables[0].attachments[1].stroke", "before the cable's start");
+  const std::string without(test::with(kDevice, ", stroke: [0.1, 0.8]", ""));
+  expect_single_error(device_job(without), 8, 9, "cables[0].attachments[1].stroke", "stroke");
+  const std::string on_a_guide =
+      "{type: guide, s: 1.5, position: [1, 0, 0], tangent: [1, 0, 0], pull: 10}";
+  expect_single_error(device_job(on_a_guide), 8, device_column(on_a_guide, "10"),
+                      "cables[0].attachments[1].pull", "'pull' is for retraction devices");
+}
+
+TEST(JobRetraction, HoldsACableEnd) {
+  const std::string job = test::with(
+      test::kWorldJob, "      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n",
+      "      - {type: retraction, s: 1, position: [0.5, 0, 0], tangent: [1, 0, 0], pull: 1, "
+      "stroke: [0, 1]}\n      - {position: [1, 0, 0], tangent: [1, 0, 0]}\n");
+  expect_single_error(job, 8, 16, "cables[0].attachments[1].type",
+                      "a retraction device holds a cable end: it must be the first or the last");
 }
 
 }  // namespace

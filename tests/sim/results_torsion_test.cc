@@ -120,7 +120,7 @@ TEST_F(TorsionResults, TheTypeMustBeKnownAndAgreeWithClamp) {
   j["cables"][0]["attachments"][0]["type"] = "hinge";
   EXPECT_EQ(error_for(j.dump()),
             "cables[0].attachments[0].type: expected \"clamp\", \"pin\", \"swivel\", "
-            "\"guide\" or \"ring\", found \"hinge\"");
+            "\"guide\", \"ring\" or \"retraction\", found \"hinge\"");
   j["cables"][0]["attachments"][0]["type"] = "clamp";
   j["steps"][2]["cables"][0]["sections"][3]["stress_shear"] = -1.0;
   EXPECT_EQ(error_for(j.dump()),

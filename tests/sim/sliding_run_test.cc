@@ -110,3 +110,89 @@ TEST(SlidingRunStop, TravelEndsTheSlip) {
 
 }  // namespace
 }  // namespace wiresim
+
+namespace wiresim {
+namespace {
+
+// A 1.5 m hose from a clamp at the origin to a retraction device whose entrance is at
+// (1, 0, 0), the device beyond it along +x; 0.3 m of cable inside when mounted, stroke `stroke`.
+std::string retraction_job(double pull_N, const std::string& stroke) {
+  return R"(
+name: retraction
+units: {length: mm}
+cables:
+  - name: c
+    length: 1500
+    diameter: 16
+    elements: 30
+    axial_stiffness: 1.0e5
+    bending_stiffness: 0.5
+    mass_per_length: 0.3
+    attachments:
+      - {name: a, position: [0, 0, 0], tangent: [1, 0, 0]}
+      - name: device
+        type: retraction
+        s: 1200
+        pull: )" +
+         std::to_string(pull_N) + R"(
+        spring_rate: 20
+        stroke: )" +
+         stroke + R"(
+        path:
+          - {time: 0, position: [1000, 0, 0], tangent: [1, 0, 0]}
+          - {time: 2, position: [1150, 0, 100], tangent: [1, 0, 0]}
+trajectory: {step_size: 0.25}
+)";
+}
+
+// The device draws the slack cable in, then pays it out as the entrance moves away; its pull
+// follows its spring, and the length inside is the cable beyond the entrance.
+TEST(RetractionRun, DrawsInAndPaysOutAlongItsSpring) {
+  const Job job = parse_job(retraction_job(5.0, "[50, 600]"), "retraction.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  double previous_stroke = 0.0;
+  bool first_motion = true;
+  for (const StepResult& step : run.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    const SlidingResult& d = step.cables[0].sliding.at(0);
+    ASSERT_TRUE(d.retraction);
+    EXPECT_EQ(d.stop, 0);
+    // The pull is the spring's at the carriage's depth: 5 N at mid-stroke 0.325 m, 20 N/m.
+    EXPECT_NEAR(d.pull_N, 5.0 + 20.0 * (0.325 - d.stroke_m), 1e-12);
+    // The cable inside runs straight from the entrance to the carriage under the pull: its
+    // length (stretched) is the cable beyond the entrance's arc length.
+    EXPECT_NEAR(d.stroke_m, 1.5 - d.s_m, 1e-3);
+    if (!first_motion) {
+      EXPECT_LT(d.stroke_m, previous_stroke);  // paid out as it moves away
+    }
+    first_motion = false;
+    previous_stroke = d.stroke_m;
+  }
+  // Drawn in while mounting: more inside than the 0.3 m mounted.
+  EXPECT_GT(run.steps.back().cables[0].sliding[0].stroke_m, 0.3);
+}
+
+// A strong pull draws the cable in to the end of the stroke, where the device holds it, until
+// the entrance has moved so far (the outside span's chord grows from 1 m to 1.154 m) that it
+// must pay out again.
+TEST(RetractionRun, StrokeEndHoldsTheCableUntilTheMotionPullsItOut) {
+  const Job job = parse_job(retraction_job(200.0, "[50, 350]"), "retraction.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  const StepResult* start = nullptr;
+  for (const StepResult& step : run.steps) {
+    if (step.phase == Phase::kMotion && start == nullptr) start = &step;
+  }
+  ASSERT_NE(start, nullptr);
+  const SlidingResult& held = start->cables[0].sliding.at(0);
+  EXPECT_EQ(held.stop, -1);  // the entrance's arc length at its least: the most cable inside
+  EXPECT_NEAR(held.s_m, 1.5 - 0.35, 1e-12);
+  EXPECT_GT(held.stop_force_N, 1.0);
+  const SlidingResult& paid_out = run.steps.back().cables[0].sliding.at(0);
+  EXPECT_EQ(paid_out.stop, 0);
+  EXPECT_GT(paid_out.s_m, 1.15);
+}
+
+}  // namespace
+}  // namespace wiresim
