@@ -37,21 +37,43 @@ double first_integral(const CableModel& model, const Eigen::VectorXd& u, double 
          0.5 * section.bending_stiffness_Nm2 * kappa * kappa;
 }
 
+// One cable with one sliding attachment, mounted straight from start_W along direction_W with
+// the attachment at arc length s_m, solved in `steps` equal steps of tau over [0, 1].
+struct SlidingRig {
+  const CableModel& model;
+  CableSystem system{model};
+  NewtonSolver newton{system, tight()};
+  StepController stepper{newton, model.dofs()};
+  Constraints constraints{model.nodes()};
+  Eigen::VectorXd u;
+
+  SlidingRig(const CableModel& cable, const Vec3& start_W, const Vec3& direction_W, double s_m)
+      : model(cable), u(cable.straight_state(start_W, direction_W)) {
+    system.reset_references(u);
+    constraints.set_sliding_count(1);
+    SlidingUnknowns start;
+    start.s_m = s_m;
+    newton.set_sliding({start});
+  }
+
+  // Whether every step converged; adds the Newton iterations spent to iterations.
+  bool solve(const StepSetup& setup, int steps, int& iterations) {
+    for (int k = 1; k <= steps; ++k) {
+      const StepOutcome o =
+          stepper.advance(u, double(k - 1) / steps, double(k) / steps, setup, constraints);
+      iterations += o.iterations;
+      if (!o.converged) return false;
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 RingRow run_s2(int elements) {
   constexpr double kLength = 1.2;
   const CableModel model(Section::from_stiffness(1e4, 0.05, 0.005), kLength, elements);
-  CableSystem system(model);
-  NewtonSolver newton(system, tight());
-  StepController stepper(newton, model.dofs());
-  Constraints constraints(model.nodes());
-  Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
-  system.reset_references(u);
-  constraints.set_sliding_count(1);
-  SlidingUnknowns start;
-  start.s_m = 0.6;
-  newton.set_sliding({start});
+  SlidingRig rig(model, Vec3::Zero(), Vec3::UnitX(), 0.6);
   const StepSetup setup = [&](double tau, Constraints& c) {
     c.clamp(0, Vec3::Zero(), Vec3::UnitX());
     c.clamp(model.nodes() - 1, Vec3(kLength + tau * (1.0 - kLength), 0.0, 0.0), Vec3::UnitX());
@@ -64,17 +86,12 @@ RingRow run_s2(int elements) {
   };
   RingRow row;
   row.elements = elements;
-  constexpr int kSteps = 10;
-  for (int k = 1; k <= kSteps; ++k) {
-    const StepOutcome o =
-        stepper.advance(u, double(k - 1) / kSteps, double(k) / kSteps, setup, constraints);
-    row.newton_iterations += o.iterations;
-    row.converged = o.converged;
-    if (!o.converged) return row;
-  }
-  const SlidingTerms& t = newton.sliding_terms()[0];
+  row.converged = rig.solve(setup, 10, row.newton_iterations);
+  if (!row.converged) return row;
+  const Eigen::VectorXd& u = rig.u;
+  const SlidingTerms& t = rig.newton.sliding_terms()[0];
   const Vec3 force = -t.multiplier_effective.head<3>();
-  row.s_m = newton.sliding()[0].s_m;
+  row.s_m = rig.newton.sliding()[0].s_m;
   row.ring_force_N = force.norm();
   row.normal_error = std::abs(force.dot(t.tangent_W.normalized())) / force.norm();
   row.tension_left = first_integral(model, u, 0.5 * row.s_m);
@@ -99,17 +116,8 @@ RingRow run_s2(int elements) {
 StopRow run_s3(int elements) {
   constexpr double kLength = 1.0, kWeight = 2.0, kTip = 0.5, kMount = 0.2;
   const CableModel model(Section::from_stiffness(1e5, 0.2, 0.005), kLength, elements);
-  CableSystem system(model);
-  NewtonSolver newton(system, tight());
-  StepController stepper(newton, model.dofs());
-  Constraints constraints(model.nodes());
   // Mounted along the guide's axis, -e3, with s = kMount at the guide.
-  Eigen::VectorXd u = model.straight_state(Vec3(0.0, 0.0, kMount), -Vec3::UnitZ());
-  system.reset_references(u);
-  constraints.set_sliding_count(1);
-  SlidingUnknowns start;
-  start.s_m = kMount;
-  newton.set_sliding({start});
+  SlidingRig rig(model, Vec3(0.0, 0.0, kMount), -Vec3::UnitZ(), kMount);
   Loads loads;
   loads.line_loads.push_back({[](double) { return Vec3(0.0, 0.0, -kWeight); }});
   loads.point_forces.push_back({model.nodes() - 1, Vec3(0.0, 0.0, -kTip)});
@@ -121,20 +129,14 @@ StopRow run_s3(int elements) {
     guide.axis_W = -Vec3::UnitZ();
     guide.s_min_m = kMount - 0.1;
     guide.s_max_m = kMount + 0.1;
-    system.set_loads(loads, tau);
+    rig.system.set_loads(loads, tau);
   };
   StopRow row;
   row.elements = elements;
-  constexpr int kSteps = 4;
-  for (int k = 1; k <= kSteps; ++k) {
-    const StepOutcome o =
-        stepper.advance(u, double(k - 1) / kSteps, double(k) / kSteps, setup, constraints);
-    row.newton_iterations += o.iterations;
-    row.converged = o.converged;
-    if (!o.converged) return row;
-  }
-  const SlidingTerms& t = newton.sliding_terms()[0];
-  const SlidingUnknowns& x = newton.sliding()[0];
+  row.converged = rig.solve(setup, 4, row.newton_iterations);
+  if (!row.converged) return row;
+  const SlidingTerms& t = rig.newton.sliding_terms()[0];
+  const SlidingUnknowns& x = rig.newton.sliding()[0];
   row.stop = x.stop;
   row.slip_m = x.s_m - kMount;
   row.stop_force_N = x.stop != 0 ? std::abs(t.residual_sigma) / t.tangent_W.norm() : 0.0;

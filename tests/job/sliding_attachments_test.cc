@@ -133,10 +133,6 @@ std::string device_job(std::string_view device) {
                     "      - " + std::string(device) + "\n");
 }
 
-int device_column(std::string_view device, std::string_view what) {
-  return 9 + static_cast<int>(device.find(what));
-}
-
 constexpr std::string_view kDevice =
     "{type: retraction, s: 1.5, position: [1, 0, 0], tangent: [1, 0, 0], pull: 10, "
     "spring_rate: 30, stroke: [0.1, 0.8]}";
@@ -158,24 +154,24 @@ TEST(JobRetraction, ParsesWithItsStrokeAsTravel) {
 
 TEST(JobRetraction, BadDevicesAreRejectedAtTheirKey) {
   const std::string reversed(test::with(kDevice, "stroke: [0.1, 0.8]", "stroke: [0.8, 0.1]"));
-  expect_single_error(device_job(reversed), 8, device_column(reversed, "[0.8"),
+  expect_single_error(device_job(reversed), 8, column_of(reversed, "[0.8"),
                       "cables[0].attachments[1].stroke", "0 <= min < max");
   const std::string outside(test::with(kDevice, "stroke: [0.1, 0.8]", "stroke: [0.6, 0.8]"));
-  expect_single_error(device_job(outside), 8, device_column(outside, "[0.6"),
+  expect_single_error(device_job(outside), 8, column_of(outside, "[0.6"),
                       "cables[0].attachments[1].stroke",
                       "the mounted cable has 0.5 m inside the device");
   const std::string negative(test::with(kDevice, "pull: 10", "pull: -1"));
-  expect_single_error(device_job(negative), 8, device_column(negative, "-1"),
+  expect_single_error(device_job(negative), 8, column_of(negative, "-1"),
                       "cables[0].attachments[1].pull", "");
   // The longest stroke draws the cable in past the first clamp at s = 0.
   const std::string past(test::with(kDevice, "stroke: [0.1, 0.8]", "stroke: [0.1, 2.5]"));
-  expect_single_error(device_job(past), 8, device_column(past, "[0.1"),
+  expect_single_error(device_job(past), 8, column_of(past, "[0.1"),
                       "cables[0].attachments[1].stroke", "before the cable's start");
   const std::string without(test::with(kDevice, ", stroke: [0.1, 0.8]", ""));
   expect_single_error(device_job(without), 8, 9, "cables[0].attachments[1].stroke", "stroke");
   const std::string on_a_guide =
       "{type: guide, s: 1.5, position: [1, 0, 0], tangent: [1, 0, 0], pull: 10}";
-  expect_single_error(device_job(on_a_guide), 8, device_column(on_a_guide, "10"),
+  expect_single_error(device_job(on_a_guide), 8, column_of(on_a_guide, "10"),
                       "cables[0].attachments[1].pull", "'pull' is for retraction devices");
 }
 

@@ -1,15 +1,14 @@
 // Sliding attachments (solver/sliding.h): the terms against finite differences of the
-// Lagrangian, and through Newton a cable sliding through a ring and a guide, with stops.
+// Lagrangian. Through Newton they are checked by the verification cases s2 and s3
+// (tests/verify/sliding_cases_test.cc) and through the run by tests/sim/sliding_run_test.cc.
 #include "solver/sliding.h"
 
 #include <cmath>
-#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "beam/dof_layout.h"
-#include "solver/step_control.h"
 
 namespace wiresim {
 namespace {
@@ -129,88 +128,6 @@ TEST_P(SlidingTermsTest, ResidualAndTangentAreDerivativesOfTheLagrangian) {
 INSTANTIATE_TEST_SUITE_P(RingAndGuide, SlidingTermsTest,
                          ::testing::Values(FdCase{false, 0.37}, FdCase{true, 0.37},
                                            FdCase{true, 0.961}, FdCase{false, 0.05}));
-
-// A weightless cable clamped at (0,0,0) and (1,0,0), pulled down through a ring that is moved
-// to (x_r, 0, -d): the ring force must be normal to the cable, and the two legs carry the same
-// tension (the elastica's first integral n . t_hat + M^2 / 2 EI is constant on each unloaded
-// leg, and M and n . t_hat are continuous at a frictionless ring).
-struct RingRig {
-  CableModel model;
-  CableSystem system{model};
-  NewtonSolver newton;
-  StepController stepper{newton, model.dofs()};
-  Constraints constraints{model.nodes()};
-  Eigen::VectorXd u;
-
-  static NewtonSettings settings() {
-    NewtonSettings s;
-    s.residual_tolerance = 1e-11;
-    s.increment_tolerance = 1e-11;
-    return s;
-  }
-
-  RingRig(double length, int elements, double s_ring)
-      : model(Section::from_stiffness(1e4, 0.05, 0.005), length, elements),
-        newton(system, settings()),
-        u(model.straight_state(Vec3::Zero(), Vec3::UnitX())) {
-    system.reset_references(u);
-    constraints.set_sliding_count(1);
-    SlidingUnknowns x;
-    x.s_m = s_ring;
-    newton.set_sliding({x});
-  }
-};
-
-TEST(SlidingRing, ForceIsNormalToTheCableAndTheLegsCarryOneTension) {
-  const double length = 1.2;
-  RingRig rig(length, 96, 0.6);
-  const Vec3 end(1.0, 0.0, 0.0);
-  const StepSetup setup = [&](double tau, Constraints& c) {
-    c.clamp(0, Vec3::Zero(), Vec3::UnitX());
-    // The far end comes in from L to 1 while the ring pulls down off-centre.
-    c.clamp(rig.model.nodes() - 1, Vec3(length + tau * (end.x() - length), 0.0, 0.0),
-            Vec3::UnitX());
-    c.keep_twist(0);
-    SlidingConstraint& ring = c.sliding(0);
-    ring.holds_direction = false;
-    ring.p_W = Vec3(0.6 - 0.25 * tau, 0.0, -0.32 * tau);
-    ring.s_min_m = 0.0;
-    ring.s_max_m = length;
-  };
-  for (int k = 1; k <= 10; ++k) {
-    ASSERT_TRUE(
-        rig.stepper.advance(rig.u, 0.1 * (k - 1), 0.1 * k, setup, rig.constraints).converged)
-        << "step " << k;
-  }
-  const SlidingTerms& t = rig.newton.sliding_terms()[0];
-  const Vec3 force = -t.multiplier_effective.head<3>();
-  const Vec3 t_hat = t.tangent_W.normalized();
-  EXPECT_GT(force.norm(), 1.0);
-  EXPECT_LT(std::abs(force.dot(t_hat)) / force.norm(), 1e-8);
-  // It slid: the short leg (to the ring at x = 0.35) takes less cable than half.
-  const double sigma = rig.newton.sliding()[0].s_m;
-  EXPECT_LT(sigma, 0.55);
-  EXPECT_GT(sigma, 0.3);
-  // The first integral H = n . r' - W_axial + W_bending (no distributed load) at the middle of
-  // each leg: the legs' tensions are H there up to the bending and stretch terms.
-  auto first_integral = [&](double s) {
-    const int e = sliding_element(rig.model, s);
-    const double xi = 2.0 * (s - rig.model.node_s(e)) / rig.model.element_length(e) - 1.0;
-    const BeamPoint p = rig.model.element(e).evaluate(CableModel::element_dofs(rig.u, e), xi);
-    const Section& section = rig.model.section();
-    const double kappa = p.curvature_W.norm();
-    return p.axial_force_N * (1.0 + p.axial_strain) -
-           0.5 * section.axial_stiffness_N * p.axial_strain * p.axial_strain +
-           0.5 * section.bending_stiffness_Nm2 * kappa * kappa;
-  };
-  const double left = first_integral(0.5 * sigma);
-  const double right = first_integral(0.5 * (sigma + length));
-  EXPECT_GT(left, 1.0);
-  // H is constant along each leg to 1e-6; across the ring it jumps by 1.3e-3 of itself: the
-  // ring's point force sits inside an element, whose cubic cannot bend as sharply as the cable
-  // does there (bending length sqrt(EI / N) = 2 elements). Finer meshes keep it at 4e-4 ... 1.3e-3.
-  EXPECT_LT(std::abs(left - right) / left, 2e-3) << left << " " << right << " sigma " << sigma;
-}
 
 }  // namespace
 }  // namespace wiresim
