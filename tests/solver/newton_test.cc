@@ -191,5 +191,43 @@ TEST(Newton, SolveAllocatesNothing) {
   EXPECT_EQ(g_allocations.load(), 0);
 }
 
+// With sliding attachments the bordered solve too: a cable clamped at the origin along x, its
+// free part hanging through a guide along x at (0.8, 0, -0.05) (solver/sliding.h), under its
+// weight.
+TEST(Newton, SolveWithASlidingGuideAllocatesNothing) {
+  const CableModel model(Section::from_stiffness(1e5, 1.0, 0.01), 1.2, 12);
+  CableSystem system(model);
+  NewtonSettings settings;
+  settings.stabilise = true;  // the bordered shifts and the Schur complement's inertia too
+  NewtonSolver newton(system, settings);
+  Constraints constraints(model.nodes());
+  Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
+  constraints.clamp(0, Vec3::Zero(), Vec3::UnitX());
+  constraints.set_sliding_count(1);
+  SlidingConstraint& guide = constraints.sliding(0);
+  guide.holds_direction = true;
+  guide.axis_W = Vec3::UnitX();
+  guide.s_min_m = 0.5;
+  guide.s_max_m = 1.1;
+  SlidingUnknowns start;
+  start.s_m = 0.8;
+  newton.set_sliding({start});
+  Loads loads;
+  loads.line_loads.push_back({[](double) { return Vec3(0.0, 0.0, -20.0); }});
+  guide.p_W = Vec3(0.8, 0.0, -0.02);
+  system.set_loads(loads, 0.5);
+  ASSERT_TRUE(newton.solve(u, constraints).converged());  // warm up
+  guide.p_W = Vec3(0.8, 0.0, -0.05);
+  system.set_loads(loads, 1.0);
+  g_allocations = 0;
+  g_counting = true;
+  const NewtonReport report = newton.solve(u, constraints);
+  g_counting = false;
+  ASSERT_TRUE(report.converged());
+  EXPECT_GT(report.iterations, 1);
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(report.negative_eigenvalues, 0);
+}
+
 }  // namespace
 }  // namespace wiresim
