@@ -245,8 +245,11 @@ StepOutcome CableRun::advance(double from, double to, const PhaseSetup& setup) {
     // The carriage runs on the device's rail, the entrance's axis, and the device pulls it in.
     for (const Retraction& r : retractions_) {
       const AttachmentTarget& entrance = targets_[r.attachment];
-      const Eigen::Vector3d axis = r.side * entrance.tangent_W->normalized();
-      constraints.rail(r.carriage_node, entrance.p_W, axis);
+      // The rail holds the end's tangent along the cable's direction (towards larger s), the
+      // pull acts into the device: beyond the last attachment, before the first.
+      const Eigen::Vector3d along = entrance.tangent_W->normalized();
+      const Eigen::Vector3d axis = r.side * along;
+      constraints.rail(r.carriage_node, entrance.p_W, along);
       loads_.pulls[r.pull].origin_W = entrance.p_W;
       loads_.pulls[r.pull].axis_W = axis;
     }

@@ -196,3 +196,53 @@ TEST(RetractionRun, StrokeEndHoldsTheCableUntilTheMotionPullsItOut) {
 
 }  // namespace
 }  // namespace wiresim
+
+namespace wiresim {
+namespace {
+
+// The same device at the cable's start: it lies before the entrance, against its tangent, and
+// holds the cable before the entrance's arc length.
+TEST(RetractionRun, AtTheCablesStart) {
+  const std::string job_text = R"(
+name: retraction first
+units: {length: mm}
+cables:
+  - name: c
+    length: 1500
+    diameter: 16
+    elements: 30
+    axial_stiffness: 1.0e5
+    bending_stiffness: 0.5
+    mass_per_length: 0.3
+    attachments:
+      - name: device
+        type: retraction
+        s: 300
+        pull: 5
+        spring_rate: 20
+        stroke: [50, 600]
+        path:
+          - {time: 0, position: [0, 0, 0], tangent: [1, 0, 0]}
+          - {time: 2, position: [-150, 0, 100], tangent: [1, 0, 0]}
+      - {name: b, position: [1000, 0, 0], tangent: [1, 0, 0]}
+trajectory: {step_size: 0.25}
+)";
+  const Job job = parse_job(job_text, "first.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  for (const StepResult& step : run.steps) {
+    if (step.phase != Phase::kMotion) continue;
+    const SlidingResult& d = step.cables[0].sliding.at(0);
+    EXPECT_EQ(d.stop, 0);
+    EXPECT_NEAR(d.stroke_m, d.s_m, 1e-3);  // the cable before the entrance is inside
+    EXPECT_NEAR(d.pull_N, 5.0 + 20.0 * (0.325 - d.stroke_m), 1e-12);
+  }
+  // Drawn in while mounting (the outside span was slack), paid out as the entrance moves away.
+  const SlidingResult& start = run.steps.front().cables[0].sliding.at(0);
+  const SlidingResult& end = run.steps.back().cables[0].sliding.at(0);
+  EXPECT_NEAR(start.s_m, 0.3, 1e-15);
+  EXPECT_GT(end.stroke_m, 0.3);
+}
+
+}  // namespace
+}  // namespace wiresim
