@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "beam/hermite.h"
 #include "job/cable_mesh.h"
 
 namespace wiresim {
@@ -33,6 +34,19 @@ std::string place_on_cable(const CableSpec& spec, double s, const std::vector<do
   const std::string before = next == 0 ? "start" : a[next - 1].name;
   const std::string after = next == a.size() ? "end" : a[next].name;
   return before + " - " + after;
+}
+
+// The centreline point at arc length s: the cubic Hermite curve of the nodes and tangents (the
+// element's own interpolation, beam/hermite.h).
+Eigen::Vector3d centreline_at(const CableStepResult& c, const std::vector<double>& node_s,
+                              double s) {
+  const auto above = std::upper_bound(node_s.begin(), node_s.end(), s);
+  const int e = std::clamp(static_cast<int>(above - node_s.begin()) - 1, 0,
+                           static_cast<int>(node_s.size()) - 2);
+  const double h = node_s[e + 1] - node_s[e];
+  const HermiteBasis b = hermite_basis(2.0 * (s - node_s[e]) / h - 1.0, h);
+  return b.value[0] * c.nodes_W[e] + b.value[1] * c.tangents_W[e] + b.value[2] * c.nodes_W[e + 1] +
+         b.value[3] * c.tangents_W[e + 1];
 }
 
 // The twist angle of the section sample nearest to arc length s: attachments sit on nodes, and
@@ -120,13 +134,26 @@ CableStepMetrics cable_step_metrics(const CableSpec& spec, const StepResult& ste
     take_max(m.max_clamp_force_N, c.reactions[a].force_N.norm(), s, c.reactions[a].attachment);
     take_max(m.max_clamp_moment_Nm, c.reactions[a].moment_Nm.norm(), s, c.reactions[a].attachment);
   }
-  // Tautness of each span between consecutive attachments: 1 = pulled straight.
+  // Tautness of each span between consecutive attachments: 1 = pulled straight. The cable
+  // passes a guide, ring or retraction entrance at the arc length it has slid to.
   const std::vector<int> nodes = attachment_nodes(spec, node_s);
+  std::vector<double> held_s(nodes.size());
+  std::vector<Eigen::Vector3d> held_W(nodes.size());
+  for (size_t a = 0, slide = 0; a < nodes.size(); ++a) {
+    held_s[a] = node_s[nodes[a]];
+    held_W[a] = c.nodes_W[nodes[a]];
+    if (!is_sliding(spec.attachments[a].kind)) continue;
+    if (slide < c.sliding.size()) {
+      held_s[a] = c.sliding[slide].s_m;
+      held_W[a] = centreline_at(c, node_s, held_s[a]);
+    }
+    ++slide;
+  }
   for (size_t a = 0; a + 1 < nodes.size(); ++a) {
-    const double length = node_s[nodes[a + 1]] - node_s[nodes[a]];
+    const double length = held_s[a + 1] - held_s[a];
     if (length <= 0.0) continue;
-    const double chord = (c.nodes_W[nodes[a + 1]] - c.nodes_W[nodes[a]]).norm();
-    take_max(m.max_tautness, chord / length, 0.5 * (node_s[nodes[a]] + node_s[nodes[a + 1]]),
+    const double chord = (held_W[a + 1] - held_W[a]).norm();
+    take_max(m.max_tautness, chord / length, 0.5 * (held_s[a] + held_s[a + 1]),
              spec.attachments[a].name + " - " + spec.attachments[a + 1].name);
   }
   if (spec.attachments.size() >= 2 && !c.sections.empty()) {

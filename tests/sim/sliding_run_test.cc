@@ -1,13 +1,16 @@
 // Guides and rings through the job loader and the run: the cable slides, the supports balance its
 // weight, a ring's force is normal to the cable, and results.json keeps it all.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "job/cable_mesh.h"
 #include "job/load_job.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
+#include "sim/step_metrics.h"
 
 namespace wiresim {
 namespace {
@@ -72,6 +75,14 @@ TEST_P(SlidingRun, SupportsBalanceTheWeightAndTheCableSlides) {
   }
   // Before the sliding starts (the weight phase) the attachment holds the cable at s.
   EXPECT_EQ(run.steps.front().cables[0].sliding[0].slip_m, 0.0);
+  // Tautness takes each span from where the cable passes the attachment: the ring at
+  // (0.35, 0, -0.25) and arc length s.
+  const Eigen::Vector3d ring_W(0.35, 0.0, -0.25);
+  const double left = ring_W.norm() / slide.s_m;
+  const double right = (Eigen::Vector3d(1.1, 0.0, 0.0) - ring_W).norm() / (1.2 - slide.s_m);
+  const CableStepMetrics m =
+      cable_step_metrics(job.cables[0], run.steps.back(), last, cable_node_s(job.cables[0]));
+  EXPECT_NEAR(m.max_tautness.value, std::max(left, right), 1e-9);
 }
 
 TEST_P(SlidingRun, ResultsJsonKeepsTheSlidingRecord) {
