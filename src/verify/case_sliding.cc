@@ -1,10 +1,63 @@
-// s2 and s3 of `wiresim verify`: a cable through a frictionless ring, and a guide's stop.
+// s1, s2 and s3 of `wiresim verify`: a retraction device, a cable through a frictionless ring,
+// and a guide's stop.
+#include <cmath>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "verify/sliding_cases.h"
 #include "verify/verify_case.h"
 
 namespace wiresim {
+
+CaseResult verify_s1() {
+  CaseResult result{"s1", true, {}, {}};
+  nlohmann::json rows = nlohmann::json::array();
+  std::string table =
+      "s1 retraction device: L = 1.6, w = 10 N/m, EI = 0.5, EA = 1e5, clamped at the origin, "
+      "entrance at (1, 0, 0), pull F = 20 N; shape against 768 elements\n";
+  table += fmt::format("{:>8} {:>6} {:>10} {:>10} {:>12} {:>10} {:>10} {:>8}\n", "elements",
+                       "iters", "s entr.", "stroke", "carriage F", "H spread", "shape", "sag");
+  const std::vector<int> meshes = {12, 24, 48, 96, 192};
+  std::vector<RetractionRow> runs;
+  for (const int n : meshes) {
+    runs.push_back(run_s1(n));
+    const RetractionRow& row = runs.back();
+    const bool ok = row.converged && row.carriage_force_error <= kS1ForceTolerance &&
+                    row.first_integral_spread <= kS1SpreadTolerance;
+    result.passed = result.passed && ok;
+    rows.push_back({{"elements", n},
+                    {"newton_iterations", row.newton_iterations},
+                    {"converged", row.converged},
+                    {"s", row.s_m},
+                    {"stroke", row.stroke_m},
+                    {"carriage_force_error", row.carriage_force_error},
+                    {"first_integral_spread", row.first_integral_spread},
+                    {"shape_error", row.shape_error},
+                    {"sag", row.sag_m}});
+    table +=
+        fmt::format("{:>8} {:>6} {:>10.6f} {:>10.6f} {:>12.1e} {:>10.1e} {:>10.1e} {:>8.4f}{}\n", n,
+                    row.newton_iterations, row.s_m, row.stroke_m, row.carriage_force_error,
+                    row.first_integral_spread, row.shape_error, row.sag_m, ok ? "" : "  FAIL");
+  }
+  const double order = std::log(runs.front().shape_error / runs.back().shape_error) /
+                       std::log(double(meshes.back()) / meshes.front());
+  const bool converges = order >= kS1MinimumOrder && runs.back().shape_error <= kS1ShapeTolerance;
+  result.passed = result.passed && converges;
+  table +=
+      fmt::format("observed order of the shape error, 12 to 192 elements: {:.2f} (bound {}){}\n",
+                  order, kS1MinimumOrder, converges ? "" : "  FAIL");
+  result.json = {{"case", "s1"},
+                 {"rows", rows},
+                 {"order", order},
+                 {"minimum_order", kS1MinimumOrder},
+                 {"force_tolerance", kS1ForceTolerance},
+                 {"spread_tolerance", kS1SpreadTolerance},
+                 {"shape_tolerance", kS1ShapeTolerance},
+                 {"passed", result.passed}};
+  result.text = table;
+  return result;
+}
 
 CaseResult verify_s2() {
   CaseResult result{"s2", true, {}, {}};

@@ -149,3 +149,95 @@ StopRow run_s3(int elements) {
 }
 
 }  // namespace wiresim
+
+namespace wiresim {
+
+namespace {
+
+struct RetractionRun {
+  RetractionRow row;
+  std::vector<Vec3> samples_W;  // the centreline at kSamples + 1 equally spaced arc lengths
+};
+
+constexpr int kS1Samples = 64;
+
+RetractionRun solve_s1(int elements) {
+  constexpr double kLength = 1.6, kWeight = 10.0, kPull = 20.0;
+  const Vec3 entrance_W(1.0, 0.0, 0.0);
+  const CableModel model(Section::from_stiffness(1e5, 0.5, 0.005), kLength, elements);
+  // Straight along e1 through the entrance, which it passes at s = 1: 0.6 inside.
+  SlidingRig rig(model, Vec3::Zero(), Vec3::UnitX(), 1.0);
+  const int carriage = model.nodes() - 1;
+  Loads loads;
+  loads.line_loads.push_back({[](double) { return Vec3(0.0, 0.0, -kWeight); }});
+  RetractionPull pull;
+  pull.node = carriage;
+  pull.origin_W = entrance_W;
+  pull.axis_W = Vec3::UnitX();
+  pull.pull_N = kPull;
+  loads.pulls.push_back(pull);
+  const StepSetup setup = [&](double tau, Constraints& c) {
+    c.clamp(0, Vec3::Zero(), Vec3::UnitX());
+    c.rail(carriage, entrance_W, Vec3::UnitX());
+    SlidingConstraint& entrance = c.sliding(0);
+    entrance.holds_direction = true;
+    entrance.p_W = entrance_W;
+    entrance.axis_W = Vec3::UnitX();
+    entrance.s_min_m = kLength - 1.0;  // stroke [0.05, 1.0]
+    entrance.s_max_m = kLength - 0.05;
+    rig.system.set_loads(loads, tau);
+  };
+  RetractionRun out;
+  RetractionRow& row = out.row;
+  row.elements = elements;
+  row.converged = rig.solve(setup, 8, row.newton_iterations);
+  if (!row.converged) return out;
+  const Eigen::VectorXd& u = rig.u;
+  row.s_m = rig.newton.sliding()[0].s_m;
+  row.stroke_m = pull.depth(u.segment<3>(position_dof(carriage)));
+  // The cable's force on the carriage: the last element's nodal force at its end node.
+  ElementVector r_e;
+  const int last = model.elements() - 1;
+  model.element(last).internal_force(CableModel::element_dofs(u, last), r_e, nullptr);
+  const double axial = r_e.segment<3>(element_hermite_dof(2)).dot(Vec3::UnitX());
+  row.carriage_force_error = std::abs(axial - kPull) / kPull;
+  // H - w z: an unloaded piece keeps H, the weight changes it by w dz.
+  const auto total = [&](double s) {
+    return first_integral(model, u, s) - kWeight * point_at(model, u, s).position_W.z();
+  };
+  const int e = sliding_element(model, row.s_m);
+  const double skip_from = model.node_s(std::max(e - 1, 0));
+  const double skip_to = model.node_s(std::min(e + 2, model.elements()));
+  const double reference = total(0.5 * row.s_m);
+  for (int i = 0; i <= 200; ++i) {
+    const double s = 0.1 + (kLength - 0.15) * i / 200.0;
+    if (s > skip_from && s < skip_to) continue;
+    row.first_integral_spread =
+        std::max(row.first_integral_spread, std::abs(total(s) - reference) / kPull);
+  }
+  for (int i = 0; i <= kS1Samples; ++i) {
+    const double s = kLength * i / kS1Samples;
+    out.samples_W.push_back(point_at(model, u, s).position_W);
+    if (s < row.s_m) row.sag_m = std::max(row.sag_m, -out.samples_W.back().z());
+  }
+  return out;
+}
+
+}  // namespace
+
+RetractionRow run_s1(int elements) {
+  RetractionRun run = solve_s1(elements);
+  static const RetractionRun reference = solve_s1(kS1ReferenceElements);  // once per process
+  if (!run.row.converged || !reference.row.converged) {
+    run.row.converged = false;
+    return run.row;
+  }
+  double largest = 0.0;
+  for (size_t i = 0; i < run.samples_W.size(); ++i) {
+    largest = std::max(largest, (run.samples_W[i] - reference.samples_W[i]).norm());
+  }
+  run.row.shape_error = largest / reference.row.sag_m;
+  return run.row;
+}
+
+}  // namespace wiresim

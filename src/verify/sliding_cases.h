@@ -45,3 +45,37 @@ StopRow run_s3(int elements);
 inline constexpr double kS3Tolerance = 1e-8;
 
 }  // namespace wiresim
+
+namespace wiresim {
+
+// s1, a retraction device: a heavy cable (L = 1.6, w = 10 N/m, EI = 0.5, EA = 1e5) clamped along
+// e1 at the origin runs to a retraction entrance at (1, 0, 0) along e1, through it into the
+// device, whose carriage pulls its end with F = 20 N (no spring). Weight and pull ramp up in 8
+// steps; the device draws in the cable until the sag's tension balances the pull.
+struct RetractionRow {
+  int elements = 0;
+  int newton_iterations = 0;
+  bool converged = false;
+  double s_m = 0.0;       // arc length at the entrance
+  double stroke_m = 0.0;  // the carriage's depth
+  // |n . axis - F| / F at the carriage: the cable's axial force there is the pull.
+  double carriage_force_error = 0.0;
+  // The first integral H - w z along the whole cable, inside the device too (constant on every
+  // unloaded piece, continuous across the frictionless entrance), away from the clamp, the
+  // entrance's element and the carriage: its largest change relative to F.
+  double first_integral_spread = 0.0;
+  // Centreline against the finest mesh's (kS1ReferenceElements), max distance / sag.
+  double shape_error = 0.0;
+  double sag_m = 0.0;  // the deepest point below the line from the clamp to the entrance
+};
+inline constexpr int kS1ReferenceElements = 768;
+RetractionRow run_s1(int elements);
+inline constexpr double kS1ForceTolerance = 1e-8;
+inline constexpr double kS1SpreadTolerance = 8e-3;  // twice the largest seen (12 ... 192 elements)
+// The entrance's point moment lies inside an element (docs/sliding.md, "Limits of the model"),
+// so the shape converges at first order only: bounds on the order from 12 to 192 elements and on
+// the error at 192, both about half what is seen.
+inline constexpr double kS1MinimumOrder = 0.6;
+inline constexpr double kS1ShapeTolerance = 2.5e-3;
+
+}  // namespace wiresim

@@ -58,6 +58,9 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
     } else if (name == "t4") {
       EXPECT_TRUE(row.contains("elements") && row.contains("phi_critical"));
       EXPECT_EQ(j["buckled"]["negative_eigenvalues"].get<int>(), 0);
+    } else if (name == "s1") {
+      EXPECT_TRUE(row.contains("carriage_force_error") && row.contains("shape_error") &&
+                  j.contains("order"));
     } else if (name == "s2") {
       EXPECT_TRUE(row.contains("normal_error") && row.contains("tension_jump") &&
                   j.contains("jump_tolerance"));
@@ -66,7 +69,7 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
     }
     ++cases;
   }
-  EXPECT_GE(cases, 12);
+  EXPECT_GE(cases, 13);
   EXPECT_EQ(t3_cases, 1);
 }
 

@@ -47,3 +47,28 @@ TEST(S3, StopHoldsAtTheEndOfTheTravel) {
 
 }  // namespace
 }  // namespace wiresim
+
+namespace wiresim {
+namespace {
+
+// s1: the cable's force on the carriage is the pull, H - w z is one number along the whole
+// cable, in the device too, and the shape converges with the mesh.
+TEST(S1, RetractionDevicePullsWithItsForce) {
+  const CaseResult result = verify_s1();
+  ASSERT_EQ(result.json["rows"].size(), 5u);
+  for (const auto& row : result.json["rows"]) {
+    EXPECT_TRUE(row["converged"].get<bool>());
+    EXPECT_LE(row["carriage_force_error"].get<double>(), kS1ForceTolerance) << row["elements"];
+    EXPECT_LE(row["first_integral_spread"].get<double>(), kS1SpreadTolerance) << row["elements"];
+    // The sagging cable takes more than the chord: the device pays out a little, within stroke.
+    EXPECT_GT(row["s"].get<double>(), 1.0);
+    EXPECT_LT(row["stroke"].get<double>(), 0.6);
+    EXPECT_GT(row["sag"].get<double>(), 0.02);
+  }
+  EXPECT_GE(result.json["order"].get<double>(), kS1MinimumOrder);
+  EXPECT_LE(result.json["rows"][4]["shape_error"].get<double>(), kS1ShapeTolerance);
+  EXPECT_TRUE(result.passed);
+}
+
+}  // namespace
+}  // namespace wiresim
