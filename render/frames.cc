@@ -29,6 +29,36 @@
 namespace wiresim::render {
 namespace {
 
+MarkerShape marker_shape(AttachmentKind kind) {
+  switch (kind) {
+    case AttachmentKind::kRing:
+      return MarkerShape::kRing;
+    case AttachmentKind::kGuide:
+      return MarkerShape::kGuide;
+    case AttachmentKind::kRetraction:
+      return MarkerShape::kEntrance;
+    case AttachmentKind::kClamp:
+    case AttachmentKind::kPin:
+    case AttachmentKind::kSwivel:
+      break;
+  }
+  return MarkerShape::kCollar;
+}
+
+// The cable's unit tangent at arc length s_m, linear between the nodes' tangents: enough to
+// orient a marker, which is drawn larger than the cable.
+Eigen::Vector3d cable_direction(const std::vector<double>& node_s, const CableStepResult& cable,
+                                double s_m) {
+  const size_t last = std::min(node_s.size(), cable.tangents_W.size()) - 1;
+  size_t i = 0;
+  while (i + 1 < last && node_s[i + 1] < s_m) ++i;
+  const double span = node_s[i + 1] - node_s[i];
+  const double w = span > 0.0 ? std::clamp((s_m - node_s[i]) / span, 0.0, 1.0) : 0.0;
+  const Eigen::Vector3d t_W = (1.0 - w) * cable.tangents_W[i] + w * cable.tangents_W[i + 1];
+  return t_W.norm() > 0.0 ? t_W.normalized()
+                          : Eigen::Vector3d(cable.nodes_W[i + 1] - cable.nodes_W[i]).normalized();
+}
+
 namespace fs = std::filesystem;
 
 constexpr int kSamplesPerElement = 12;  // tube rings per element: the Hermite curve looks smooth
@@ -170,9 +200,20 @@ Scene scene_at(const StepResult& step, const SequenceContext& context) {
       scene.contact_colours.push_back(
           contact_colour(k.line_force_N_m, context.contact_scale_N_m, context.contact_limited));
     }
-    for (const int node : attachment_nodes(spec, node_s)) {
-      scene.clamps.push_back(
-          {result.nodes_W[node], result.tangents_W[node].normalized(), 1.6 * spec.radius_m});
+    const std::vector<int> nodes = attachment_nodes(spec, node_s);
+    size_t sliding = 0;  // the step's sliding records, in the cable's order of such attachments
+    for (size_t a = 0; a < nodes.size() && a < spec.attachments.size(); ++a) {
+      const AttachmentKind kind = spec.attachments[a].kind;
+      ClampMarker marker{result.nodes_W[nodes[a]], result.tangents_W[nodes[a]].normalized(),
+                         1.6 * spec.radius_m, marker_shape(kind)};
+      if (is_sliding(kind) && sliding < result.sliding.size()) {
+        // Where the cable passes it now: its arc length at the step, between two nodes.
+        const double s_m = result.sliding[sliding].s_m;
+        marker.p_W = cable_point(node_s, result, s_m);
+        marker.direction_W = cable_direction(node_s, result, s_m);
+      }
+      if (is_sliding(kind)) ++sliding;
+      scene.clamps.push_back(marker);
     }
   }
   if (job.render.show_frames) {

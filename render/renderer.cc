@@ -223,13 +223,42 @@ void Renderer::Impl::draw_scene(const Scene& scene) {
     glPopMatrix();
   }
 
-  set_colour(options.clamp_colour);
   for (const ClampMarker& c : scene.clamps) {
+    // Radius and length factors of the unit cylinder per shape: a ring is flat and wide so that
+    // it reads as a ring around the cable, a guide long, a clamp the collar it always was.
+    double radius = 1.0;
+    double length = 2.0;
+    switch (c.shape) {
+      case MarkerShape::kCollar:
+        set_colour(options.clamp_colour);
+        break;
+      case MarkerShape::kRing:
+        set_colour(options.ring_colour);
+        radius = 1.8;
+        length = 0.5;
+        break;
+      case MarkerShape::kGuide:
+        set_colour(options.guide_colour);
+        length = 5.0;
+        break;
+      case MarkerShape::kEntrance:
+        set_colour(options.entrance_colour);
+        radius = 1.4;
+        length = 1.5;
+        break;
+    }
     glPushMatrix();
     multiply(z_to(c.p_W, c.direction_W));
-    glScaled(c.radius_m, c.radius_m, 2.0 * c.radius_m);
+    glScaled(radius * c.radius_m, radius * c.radius_m, length * c.radius_m);
     draw(unit_cylinder);
     glPopMatrix();
+    if (c.shape == MarkerShape::kEntrance) {  // the device's axis, a thin rod into it
+      glPushMatrix();
+      multiply(z_to(c.p_W + 4.0 * c.radius_m * c.direction_W.normalized(), c.direction_W));
+      glScaled(0.25 * c.radius_m, 0.25 * c.radius_m, 8.0 * c.radius_m);
+      draw(unit_cylinder);
+      glPopMatrix();
+    }
   }
 
   for (const RenderFrame& f : scene.frames) {

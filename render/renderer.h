@@ -22,6 +22,9 @@ struct RenderOptions {
   Colour grid_colour{0.68f, 0.70f, 0.74f};
   Colour contact_colour{0.92f, 0.12f, 0.10f};  // red: absent from viridis, so it stands out
   Colour clamp_colour{0.22f, 0.24f, 0.28f};
+  Colour ring_colour{0.95f, 0.60f, 0.10f};      // MarkerShape::kRing
+  Colour guide_colour{0.10f, 0.65f, 0.60f};     // MarkerShape::kGuide
+  Colour entrance_colour{0.55f, 0.25f, 0.75f};  // MarkerShape::kEntrance and its axis
   Lighting lighting;
   int body_slices = 32;  // segments around spheres, cylinders and capsules
   int tube_sides = 16;   // segments around the cable

@@ -73,11 +73,18 @@ struct ContactMarker {
   double radius_m = 0.012;
 };
 
-// An attachment clamp: a collar around the cable end, its axis along direction_W.
+// How an attachment is drawn: a clamp, swivel or pin as a collar; a ring as a flat, wide disc; a
+// guide as a long sleeve; a retraction device's entrance as a sleeve with a rod along its axis
+// (the rail the cable is drawn in along). Each has its own colour (RenderOptions).
+enum class MarkerShape { kCollar, kRing, kGuide, kEntrance };
+
+// An attachment: a marker around the cable, its axis along direction_W. Sliding attachments are
+// drawn where the cable passes them (their arc length at the step).
 struct ClampMarker {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d direction_W = Eigen::Vector3d::UnitX();
   double radius_m = 0.02;
+  MarkerShape shape = MarkerShape::kCollar;
 };
 
 // A coordinate frame drawn as red/green/blue axes along x/y/z.

@@ -8,6 +8,8 @@ add_library(wiresim_reports STATIC
   limit_checks.cc
   metrics.cc
   plot.cc
+  sliding_metrics.cc
+  sliding_summary.cc
   sweep_documents.cc
   twist_plots.cc
   twist_summary.cc

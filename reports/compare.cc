@@ -113,10 +113,18 @@ struct Cable {
   BaselineCable series;
 };
 
+// One guide, ring or retraction device of report.json "sliding".
+struct Sliding {
+  std::string cable;
+  std::string attachment;
+  std::array<std::optional<WorstValue>, kSlidingQuantities.size()> extremes;
+};
+
 // What compare reads of one run's report.json.
 struct Report {
   std::vector<Check> checks;
   std::vector<Cable> cables;
+  std::vector<Sliding> sliding;  // none in reports of jobs without, or from before them
 };
 
 CheckStatus status_from(const Node& check) {
@@ -214,6 +222,23 @@ Report read_report(const std::filesystem::path& path) {
       }
     }
     report.cables.push_back(std::move(cable));
+  }
+  if (root.has("sliding")) {
+    for (const Node& x : root.at("sliding").items()) {
+      Sliding sliding;
+      sliding.cable = x.at("cable").string();
+      sliding.attachment = x.at("attachment").string();
+      for (size_t q = 0; q < kSlidingQuantities.size(); ++q) {
+        // Absent (stroke and pull of a guide) or null (no motion step): not compared.
+        if (!x.has(kSlidingQuantities[q].key) || x.at(kSlidingQuantities[q].key).raw().is_null()) {
+          continue;
+        }
+        const Node e = x.at(kSlidingQuantities[q].key);
+        sliding.extremes[q] = WorstValue{e.at("value").number(), e.at("step").integer(),
+                                         e.at("time").number(), std::nullopt, sliding.attachment};
+      }
+      report.sliding.push_back(std::move(sliding));
+    }
   }
   return report;
 }
@@ -370,7 +395,25 @@ void compare_results(const Report& a, const Report& b, double tolerance, RunComp
       const double rel = relative_change(x->value, y->value);
       if (!(std::abs(rel) > tolerance)) continue;
       const bool worse = kQuantities[q].minimum ? y->value < x->value : y->value > x->value;
-      out.results.push_back({new_cable.name, &kQuantities[q], *x, *y, rel, worse});
+      out.results.push_back({new_cable.name, "", &kQuantities[q], *x, *y, rel, worse});
+    }
+  }
+  // Guides, rings and retraction devices both runs have, matched by cable and attachment.
+  for (const Sliding& y : b.sliding) {
+    const auto x = std::find_if(a.sliding.begin(), a.sliding.end(), [&](const Sliding& s) {
+      return s.cable == y.cable && s.attachment == y.attachment;
+    });
+    if (x == a.sliding.end()) continue;
+    for (size_t q = 0; q < kSlidingQuantities.size(); ++q) {
+      if (!x->extremes[q] || !y.extremes[q]) continue;
+      const double old_value = x->extremes[q]->value;
+      const double new_value = y.extremes[q]->value;
+      const double rel = relative_change(old_value, new_value);
+      if (!(std::abs(rel) > tolerance)) continue;
+      const bool worse =
+          kSlidingQuantities[q].minimum ? new_value < old_value : new_value > old_value;
+      out.results.push_back({y.cable, y.attachment, &kSlidingQuantities[q], *x->extremes[q],
+                             *y.extremes[q], rel, worse});
     }
   }
   std::stable_sort(out.results.begin(), out.results.end(),
@@ -587,7 +630,9 @@ std::vector<std::string> describe(const RunComparison& c) {
     const std::string was = where_text(r.old_worst);
     lines.push_back(fmt::format(
         "{} cable '{}' {}: {} -> {} ({}); worst at {}", label(r.worse, !r.worse), r.cable,
-        r.quantity->key, number_text(r.old_worst.value, unit), number_text(r.new_worst.value, unit),
+        r.attachment.empty() ? std::string(r.quantity->key)
+                             : fmt::format("'{}' {}", r.attachment, r.quantity->key),
+        number_text(r.old_worst.value, unit), number_text(r.new_worst.value, unit),
         relative_text(r.relative), now == was ? now + " in both runs" : now + ", was at " + was));
   }
   for (const std::string& n : c.only_in_old) {

@@ -60,9 +60,20 @@ struct VerdictChange {
   bool better = false;
 };
 
+// The extremes of a guide, ring or retraction device over the motion that compare compares
+// (report.json "sliding"; `member` unused). Stroke and pull only for retraction devices.
+inline constexpr std::array<QuantityInfo, 5> kSlidingQuantities = {{
+    {"max_abs_slip", "m", false, nullptr},
+    {"max_normal_force", "N", false, nullptr},
+    {"min_stroke", "m", true, nullptr},
+    {"max_stroke", "m", false, nullptr},
+    {"max_pull", "N", false, nullptr},
+}};
+
 // A result (an envelope over the motion) that moved by more than the tolerance.
 struct ResultChange {
   std::string cable;
+  std::string attachment;  // a sliding attachment's extreme (kSlidingQuantities); else empty
   const QuantityInfo* quantity = nullptr;
   WorstValue old_worst;
   WorstValue new_worst;

@@ -10,6 +10,7 @@
 
 #include "reports/cable_clearance_summary.h"
 #include "reports/html_parts.h"
+#include "reports/sliding_summary.h"
 #include "reports/twist_plots.h"
 #include "reports/twist_summary.h"
 #include "sim/results_json.h"
@@ -61,6 +62,7 @@ Cells table_cells(const LimitCheck& c) {
   } else if (std::isfinite(c.margin)) {  // a clearance limit of 0 has no relative margin
     cells.margin = fmt::format("{:.1f} %", 100.0 * c.margin);
   }
+  if (c.status != CheckStatus::kNotEvaluated) cells.note = c.note;
   return cells;
 }
 
@@ -164,7 +166,8 @@ std::string worst_label(const LimitCheck& c) {
 }  // namespace
 
 Report make_report(const Job& job, const RunResult& result) {
-  Report report{job, result, compute_metrics(job, result), {}};
+  Report report{
+      job, result, compute_metrics(job, result), {}, compute_sliding_metrics(job, result)};
   report.checks = check_limits(job, report.metrics, result);
   return report;
 }
@@ -183,10 +186,14 @@ std::string describe(const LimitCheck& c) {
     return text;
   }
   const bool passed = c.passed();
-  std::string text = fmt::format("{} cable '{}' {}: {} {} {} limit {}", status_label(c.status),
-                                 c.cable, c.limit, worst_label(c), shown(c, c.worst_value),
-                                 c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
-                                 shown(c, c.limit_value));
+  // An event check (stroke) says what happened rather than a value against a limit.
+  std::string text =
+      !c.note.empty()
+          ? fmt::format("{} cable '{}' {}: {}", status_label(c.status), c.cable, c.limit, c.note)
+          : fmt::format("{} cable '{}' {}: {} {} {} limit {}", status_label(c.status), c.cable,
+                        c.limit, worst_label(c), shown(c, c.worst_value),
+                        c.is_minimum() ? (passed ? ">=" : "<") : (passed ? "<=" : ">"),
+                        shown(c, c.limit_value));
   if (c.step >= 0) {
     text += fmt::format(" at step {}, t = {:.3f} s, s = {:.3f} m", c.step, c.time_s, c.s_m);
   }
@@ -212,6 +219,7 @@ json report_json(const Report& report) {
                       {"time", c.time_s},
                       {"s", c.s_m},
                       {"where", c.where}});
+    if (!c.note.empty()) checks.back()["note"] = c.note;  // event checks only (stroke)
   }
   json cables = json::array();
   for (const CableMetrics& m : report.metrics) {
@@ -272,30 +280,33 @@ json report_json(const Report& report) {
   for (const std::string& overlap : cable_overlap_warnings(report)) warnings.push_back(overlap);
   const RunSummary& s = report.result.summary;
   const CheckCounts counts = count_checks(report.checks);
-  return {{"schema", "wiresim.report/1"},
-          {"job", report.job.name},
-          {"status", s.ok ? "ok" : "failed"},
-          {"failure", s.failure},
-          {"passed", all_passed(report.checks) && s.ok},
-          {"counts",
-           {{"passed", counts.passed},
-            {"failed", counts.failed},
-            {"not_evaluated", counts.not_evaluated}}},
-          {"checks", checks},
-          {"warnings", warnings},
-          {"cables", cables},
-          {"summary",
-           {{"steps", s.steps},
-            {"motion_steps", s.motion_steps},
-            {"newton_iterations", s.newton_iterations},
-            {"motion_newton_iterations", s.motion_newton_iterations},
-            {"cutbacks", s.cutbacks},
-            {"augmentations", s.augmentations},
-            {"motion_augmentations", s.motion_augmentations},
-            {"unstable_steps", s.unstable_steps},
-            {"snap_throughs", s.snap_throughs},
-            {"motion_snap_throughs", s.motion_snap_throughs},
-            {"solve_seconds", s.solve_seconds}}}};
+  json out{{"schema", "wiresim.report/1"},
+           {"job", report.job.name},
+           {"status", s.ok ? "ok" : "failed"},
+           {"failure", s.failure},
+           {"passed", all_passed(report.checks) && s.ok},
+           {"counts",
+            {{"passed", counts.passed},
+             {"failed", counts.failed},
+             {"not_evaluated", counts.not_evaluated}}},
+           {"checks", checks},
+           {"warnings", warnings},
+           {"cables", cables},
+           {"summary",
+            {{"steps", s.steps},
+             {"motion_steps", s.motion_steps},
+             {"newton_iterations", s.newton_iterations},
+             {"motion_newton_iterations", s.motion_newton_iterations},
+             {"cutbacks", s.cutbacks},
+             {"augmentations", s.augmentations},
+             {"motion_augmentations", s.motion_augmentations},
+             {"unstable_steps", s.unstable_steps},
+             {"snap_throughs", s.snap_throughs},
+             {"motion_snap_throughs", s.motion_snap_throughs},
+             {"solve_seconds", s.solve_seconds}}}};
+  // Only for jobs with guides, rings or retraction devices: other reports stay as they were.
+  if (!report.sliding.empty()) out["sliding"] = sliding_json(report);
+  return out;
 }
 
 std::string report_markdown(const Report& report) {
@@ -326,6 +337,7 @@ std::string report_markdown(const Report& report) {
   md += twist_markdown(report);
   md += contact_markdown(report);
   md += cable_clearance_markdown(report);
+  md += sliding_markdown(report);
   const std::vector<std::string> overlaps = cable_overlap_warnings(report);
   if (!report.result.embedded_attachments.empty() || !overlaps.empty()) {
     md += "\n## Warnings\n\n";
@@ -497,6 +509,7 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
     }
     html += twist_over_motion_html(report.job, i, m, old);
   }
+  html += sliding_html(report);  // guides, rings, retraction devices: their own plots
   // Along the cable at the step of its largest stress: where it is worst.
   for (size_t i = 0; i < report.metrics.size(); ++i) {
     const CableMetrics& m = report.metrics[i];

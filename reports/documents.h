@@ -15,6 +15,7 @@
 #include "reports/key_frames.h"
 #include "reports/limit_checks.h"
 #include "reports/metrics.h"
+#include "reports/sliding_metrics.h"
 #include "sim/run.h"
 
 namespace wiresim::reports {
@@ -24,6 +25,7 @@ struct Report {
   const RunResult& result;
   std::vector<CableMetrics> metrics;
   std::vector<LimitCheck> checks;
+  std::vector<SlidingMetrics> sliding;  // guides, rings, retraction devices (none: empty)
 };
 
 [[nodiscard]] Report make_report(const Job& job, const RunResult& result);

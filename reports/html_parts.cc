@@ -60,7 +60,7 @@ std::string base64(const std::string& bytes) {
 
 std::string svg_plot(const std::string& title, const std::string& unit, const Points& points,
                      const std::optional<double>& limit, const std::string& x_label,
-                     const Points& baseline) {
+                     const Points& baseline, const std::optional<double>& lower_limit) {
   if (points.empty() && baseline.empty()) return "";
   PlotSpec plot;
   plot.title = title;
@@ -71,6 +71,7 @@ std::string svg_plot(const std::string& title, const std::string& unit, const Po
   plot.points = points;
   plot.baseline_points = baseline;
   plot.limit = limit;
+  plot.lower_limit = lower_limit;
   // As an image of its own: cairo names its glyphs alike in every SVG, so inline SVGs would
   // borrow each other's letters.
   return "<div><img alt='" + xml_escape(title) + "' src='data:image/svg+xml;base64," +

@@ -18,6 +18,7 @@ using Points = std::vector<std::pair<double, double>>;
 [[nodiscard]] std::string svg_plot(const std::string& title, const std::string& unit,
                                    const Points& points, const std::optional<double>& limit,
                                    const std::string& x_label = "time [s]",
-                                   const Points& baseline = {});
+                                   const Points& baseline = {},
+                                   const std::optional<double>& lower_limit = std::nullopt);
 
 }  // namespace wiresim::reports

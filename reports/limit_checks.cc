@@ -1,5 +1,6 @@
 #include "reports/limit_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -8,6 +9,8 @@
 #include <utility>
 
 #include <fmt/format.h>
+
+#include "reports/sliding_metrics.h"
 
 namespace wiresim::reports {
 namespace {
@@ -73,6 +76,110 @@ LimitCheck check(const CableMetrics& cable, const std::string& name, const std::
   return c;
 }
 
+// A check judged on the motion steps' values alone; the run's state decides a pass as check()
+// does.
+void judge_run(LimitCheck& c, bool has_steps, const RunResult& result) {
+  if (c.status == CheckStatus::kFailed) return;
+  if (!has_steps) {
+    c.status = CheckStatus::kNotEvaluated;
+    c.reason = result.summary.ok ? "no converged motion step"
+                                 : "no converged motion step: " + where_the_run_stopped(result);
+  } else if (!result.summary.ok) {
+    c.status = CheckStatus::kNotEvaluated;
+    c.reason = where_the_run_stopped(result);
+  }
+}
+
+// A check of a length in metres without a value yet. The names are passed as strings, not
+// assigned from literals: GCC 12 warns of such an assignment once inlined here (-Wrestrict, a
+// false positive).
+LimitCheck blank_check(const std::string& cable, const std::string& limit) {
+  LimitCheck c;
+  c.cable = cable;
+  c.limit = limit;
+  c.unit = std::string(1, 'm');
+  return c;
+}
+
+// max_slip over the cable's guides and rings (retraction devices have the stroke check).
+LimitCheck slip_check(const std::string& cable, double limit,
+                      const std::vector<const SlidingMetrics*>& guides, const RunResult& result) {
+  LimitCheck c = blank_check(cable, "max_slip");
+  c.limit_value = limit;
+  c.worst_value = kNaN;
+  c.margin = kNaN;
+  bool has_steps = false;
+  for (const SlidingMetrics* m : guides) {
+    const SlidingExtreme& e = m->max_abs_slip;
+    if (e.step < 0) continue;
+    has_steps = true;
+    if (!(e.value <= c.worst_value)) {  // the first guide of equal ones; NaN: none yet
+      c.worst_value = e.value;
+      c.step = e.step;
+      c.time_s = e.time_s;
+      c.where = m->attachment;
+      for (size_t i = 0; i < m->step.size(); ++i) {
+        if (m->step[i] == e.step) c.s_m = m->s_m[i];
+      }
+    }
+  }
+  if (has_steps) {
+    c.margin = (limit - c.worst_value) / limit;
+    c.status = c.worst_value > limit ? CheckStatus::kFailed : CheckStatus::kPassed;
+  }
+  judge_run(c, has_steps, result);
+  return c;
+}
+
+// The device's own stroke: an end reached in the motion is a failure at its first time.
+LimitCheck stroke_check(const SlidingMetrics& m, const RunResult& result) {
+  LimitCheck c = blank_check(m.cable, "stroke");
+  c.where = m.attachment;
+  c.worst_value = kNaN;
+  c.margin = kNaN;
+  const double length_m = m.stroke_max_m - m.stroke_min_m;
+  const auto at = [&](int step) {
+    for (size_t i = 0; i < m.step.size(); ++i) {
+      if (m.step[i] == step) return i;
+    }
+    return size_t{0};
+  };
+  if (!m.stops.empty()) {
+    const StopInterval& first = m.stops.front();
+    const size_t i = at(first.first_step);
+    c.status = CheckStatus::kFailed;
+    c.step = first.first_step;
+    c.time_s = first.from_s;
+    c.s_m = m.s_m[i];
+    c.worst_value = m.stroke_m[i];
+    c.limit_value = first.side < 0 ? m.stroke_min_m : m.stroke_max_m;
+    c.margin = length_m > 0.0 ? std::min(0.0, first.side < 0 ? c.worst_value - c.limit_value
+                                                             : c.limit_value - c.worst_value) /
+                                    length_m
+                              : kNaN;
+    c.note = describe_stop(m, first);
+    for (size_t k = 1; k < m.stops.size(); ++k) c.note += "; " + describe_stop(m, m.stops[k]);
+  } else if (m.min_stroke.step >= 0) {
+    // Within the stroke all along: the extreme nearer its end.
+    const double to_min = m.min_stroke.value - m.stroke_min_m;
+    const double to_max = m.stroke_max_m - m.max_stroke.value;
+    const bool min_side = to_min <= to_max;
+    const SlidingExtreme& e = min_side ? m.min_stroke : m.max_stroke;
+    c.status = CheckStatus::kPassed;
+    c.step = e.step;
+    c.time_s = e.time_s;
+    c.s_m = m.s_m[at(e.step)];
+    c.worst_value = e.value;
+    c.limit_value = min_side ? m.stroke_min_m : m.stroke_max_m;
+    c.margin = length_m > 0.0 ? (min_side ? to_min : to_max) / length_m : kNaN;
+    c.note = fmt::format("device '{}' within its stroke [{:.4g}, {:.4g}] m: {:.4g} m to {:.4g} m",
+                         m.attachment, m.stroke_min_m, m.stroke_max_m, m.min_stroke.value,
+                         m.max_stroke.value);
+  }
+  judge_run(c, m.min_stroke.step >= 0, result);
+  return c;
+}
+
 void not_evaluated(LimitCheck& c, std::string reason) {
   c.status = CheckStatus::kNotEvaluated;
   c.reason = std::move(reason);
@@ -113,6 +220,7 @@ const char* status_label(CheckStatus status) {
 std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetrics>& metrics,
                                      const RunResult& result) {
   std::vector<LimitCheck> out;
+  const std::vector<SlidingMetrics> sliding = compute_sliding_metrics(job, result);
   for (size_t i = 0; i < job.cables.size() && i < metrics.size(); ++i) {
     const LimitsSpec& l = job.cables[i].limits;
     const CableMetrics& m = metrics[i];
@@ -153,6 +261,17 @@ std::vector<LimitCheck> check_limits(const Job& job, const std::vector<CableMetr
     // so the stricter one decides.
     add("min_cable_clearance", "m", l.min_cable_clearance_m,
         &CableStepMetrics::min_cable_clearance_m);
+    std::vector<const SlidingMetrics*> guides;
+    std::vector<const SlidingMetrics*> devices;
+    for (const SlidingMetrics& x : sliding) {
+      if (x.cable != job.cables[i].name) continue;
+      (x.retraction() ? devices : guides).push_back(&x);
+    }
+    if (l.max_slip_m) {
+      out.push_back(slip_check(job.cables[i].name, *l.max_slip_m, guides, result));
+      if (guides.empty()) not_evaluated(out.back(), "the cable has no guide or ring");
+    }
+    for (const SlidingMetrics* device : devices) out.push_back(stroke_check(*device, result));
   }
   return out;
 }

@@ -40,6 +40,9 @@ struct LimitCheck {
   // in and the factor from SI to it, e.g. deg/m for a twist rate in a job in degrees.
   std::string display_unit;  // empty: unit
   double display_scale = 1.0;
+  // Checks that judge events (stroke): what happened, as a sentence for the terminal and the
+  // tables ("device 'x' at the end of its stroke (max, 0.5 m) from t = ... to ..."); else empty.
+  std::string note;
 
   [[nodiscard]] bool passed() const { return status == CheckStatus::kPassed; }
   [[nodiscard]] bool is_minimum() const { return limit.rfind("min_", 0) == 0; }
@@ -49,6 +52,11 @@ struct LimitCheck {
 // min_bend_radius, max_stress (the combined von Mises stress), max_strain, max_contact_force,
 // max_clamp_force, max_tautness, max_twist_rate, max_torque. The twist limits of a cable with
 // the torsion-free model are not evaluated (it computes no twist).
+// Then per cable max_slip (the largest |slip| of its guides and rings; not evaluated without
+// any) and, always, one "stroke" check per retraction device (where: its name): failed when a
+// motion step holds the device at an end of its stroke (a stop), the first such step and time;
+// worst_value the stroke nearest an end (at the first stop: the stroke there), limit_value that
+// end, margin the distance to it relative to the stroke's length (max - min).
 // A check is failed when a converged motion step violates it (also in a run that stopped
 // early); passed only when the run finished (result.summary.ok) and no step violates it; not
 // evaluated otherwise: no converged motion step, a NaN value, or a run that stopped before the

@@ -46,6 +46,7 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
 
   double x0 = 0.0;
   double x1 = 1.0;
+  double y0 = 0.0;  // below 0 only for series that go negative (a slip)
   double y1 = 0.0;
   bool any = false;
   for (const auto* series : {&plot.points, &plot.baseline_points}) {
@@ -54,17 +55,21 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
       if (!any) x0 = x1 = x;
       x0 = std::min(x0, x);
       x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
       y1 = std::max(y1, y);
       any = true;
     }
   }
   if (plot.limit) y1 = std::max(y1, *plot.limit);
+  if (plot.lower_limit) y0 = std::min(y0, *plot.lower_limit);
   if (!(x1 > x0)) x1 = x0 + 1.0;
-  if (!(y1 > 0.0)) y1 = 1.0;
-  const double y_step = tick_step(y1 * 1.05, 5);
+  if (!(y1 > 0.0) && !(y0 < 0.0)) y1 = 1.0;
+  // With y0 = 0 (every series >= 0) this is the axis of before.
+  const double y_step = tick_step((y1 - y0) * 1.05, 5);
   y1 = std::ceil(y1 * 1.05 / y_step) * y_step;
+  y0 = std::floor(y0 * 1.05 / y_step) * y_step;
   const auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * (right - left); };
-  const auto Y = [&](double y) { return bottom - y / y1 * (bottom - top); };
+  const auto Y = [&](double y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
 
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
@@ -75,7 +80,8 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
   cairo_set_font_size(cr, 11.0);
   // Grid, ticks and tick labels.
   cairo_set_line_width(cr, 1.0);
-  for (double y = 0.0; y <= y1 * (1.0 + 1e-9); y += y_step) {
+  const double y_slack = y0 < 0.0 ? 1e-9 * y_step : 0.0;  // the sum of steps may miss 0
+  for (double y = y0; y <= y1 * (1.0 + 1e-9) + y_slack; y += y_step) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, left, Y(y));
     cairo_line_to(cr, right, Y(y));
@@ -129,12 +135,13 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
   cairo_set_source_rgb(cr, 0.12, 0.37, 0.75);
   cairo_set_line_width(cr, 1.6);
   polyline(plot.points);
-  if (plot.limit) {
+  for (const std::optional<double>& limit : {plot.limit, plot.lower_limit}) {
+    if (!limit) continue;
     const double dash[] = {6.0, 4.0};
     cairo_set_source_rgb(cr, 0.84, 0.15, 0.16);
     cairo_set_dash(cr, dash, 2, 0.0);
-    cairo_move_to(cr, left, Y(*plot.limit));
-    cairo_line_to(cr, right, Y(*plot.limit));
+    cairo_move_to(cr, left, Y(*limit));
+    cairo_line_to(cr, right, Y(*limit));
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
   }
@@ -158,7 +165,7 @@ std::string line_plot_svg(const PlotSpec& plot, int width, int height) {
   entry(0.12, 0.37, 0.75, nullptr, plot.series_name, 110.0);
   if (with_baseline) entry(0.45, 0.55, 0.75, baseline_dash, plot.baseline_name, 100.0);
   const double limit_dash[] = {6.0, 4.0};
-  if (plot.limit) entry(0.84, 0.15, 0.16, limit_dash, "limit", 0.0);
+  if (plot.limit || plot.lower_limit) entry(0.84, 0.15, 0.16, limit_dash, "limit", 0.0);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   cairo_surface_destroy(surface);

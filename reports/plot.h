@@ -18,6 +18,7 @@ struct PlotSpec {
   std::vector<std::pair<double, double>> baseline_points;  // dashed, beneath; empty = none
   std::string baseline_name = "baseline";
   std::optional<double> limit;
+  std::optional<double> lower_limit;  // a second horizontal line (a range: a stroke's minimum)
 };
 
 // The plot as an SVG document (UTF-8 text), width x height points. Deterministic.

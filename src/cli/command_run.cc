@@ -23,6 +23,7 @@
 #include "render/vtk_export.h"
 #include "reports/cable_clearance_summary.h"
 #include "reports/documents.h"
+#include "reports/sliding_summary.h"
 #include "reports/twist_summary.h"
 #include "sim/attachment_clearance.h"
 #include "sim/job_json.h"
@@ -112,6 +113,7 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
   }
   // Pairs of cables (and cables with themselves), with a warning line for each that overlaps.
   fmt::print("{}", reports::cable_clearance_summary(report));
+  fmt::print("{}", reports::sliding_summary(report));  // guides, rings, retraction devices
   for (const EmbeddedAttachment& e : report.result.embedded_attachments) {
     fmt::print("  warning            {}\n", describe(e));
   }

@@ -209,6 +209,10 @@ struct LimitsSpec {
   // turns back to it, m; may be negative (an overlap that deep is allowed). A pair of cables is
   // judged by both cables' limits, so the stricter (larger) one decides.
   std::optional<double> min_cable_clearance_m;
+  // Largest |slip| (the change of the arc length at the attachment since mounting) of any guide
+  // or ring of the cable over the motion, m. A retraction device is judged by its stroke instead
+  // (always: reports/limit_checks.h).
+  std::optional<double> max_slip_m;
 };
 
 // The cable's rod model: the Kirchhoff rod with torsion (default), or the torsion-free rod of the

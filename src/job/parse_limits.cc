@@ -60,7 +60,7 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
   const MapReader map(ctx.diag, value,
                       {"min_bend_radius", "max_stress", "max_strain", "max_contact_force",
                        "max_clamp_force", "max_tautness", "max_twist_rate", "max_torque",
-                       "min_clearance", "max_body_force", "min_cable_clearance"});
+                       "min_clearance", "max_body_force", "min_cable_clearance", "max_slip"});
   if (!map.is_map()) return limits;
   if (const auto v = map.get("min_bend_radius")) {
     if (clears(*v)) {
@@ -93,6 +93,8 @@ LimitsSpec parse_limits(Context& ctx, const Value& value, const LimitsSpec& base
   positive("max_torque", limits.max_torque_Nm, bounds::kTorque);
   // The total contact force a body takes, N (max_contact_force is its largest line force).
   positive("max_body_force", limits.max_body_force_N, bounds::kClampForce);
+  // The slip through a guide or ring, in the file's length unit.
+  positive("max_slip", limits.max_slip_m, ctx.units.size());
   // Lengths of either sign in the file's length unit: negative allows contact (with a body, with
   // another cable) that deep.
   const auto clearance = [&](std::string_view key, std::optional<double>& field,

@@ -250,7 +250,7 @@ Json limits_json(const LimitsSpec& l, const FileUnits& u) {
   } else if (l.min_bend_radius_m) {
     radius = length(*l.min_bend_radius_m, u);
   }
-  return Json{
+  Json out{
       {"min_bend_radius", radius},
       {"max_stress", optional_number(l.max_stress_Pa)},
       {"max_strain", optional_number(l.max_strain)},
@@ -265,6 +265,9 @@ Json limits_json(const LimitsSpec& l, const FileUnits& u) {
       {"max_body_force", optional_number(l.max_body_force_N)},
       {"min_cable_clearance",
        l.min_cable_clearance_m ? Json(length(*l.min_cable_clearance_m, u)) : Json(nullptr)}};
+  // Only when set: the job.json of a job without it stays as it was (`wiresim compare`).
+  if (l.max_slip_m) out["max_slip"] = length(*l.max_slip_m, u);
+  return out;
 }
 
 Json cable_json(const CableSpec& c, const FileUnits& u) {
@@ -551,7 +554,8 @@ std::string job_value_unit(const nlohmann::ordered_json& document, const std::st
            "max_increment",
            "inflate",
            "min_clearance",
-           "min_cable_clearance"},
+           "min_cable_clearance",
+           "max_slip"},
           key)) {
     return length_unit;
   }

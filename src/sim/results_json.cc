@@ -97,6 +97,8 @@ void write_limits(JsonWriter& w, const LimitsSpec& l) {
   write_optional(w, "min_clearance", l.min_clearance_m);
   write_optional(w, "max_body_force", l.max_body_force_N);
   write_optional(w, "min_cable_clearance", l.min_cable_clearance_m);
+  // Only when set: the file of a job without it stays as it was.
+  if (l.max_slip_m) write_optional(w, "max_slip", l.max_slip_m);
   w.end_object();
 }
 
@@ -229,7 +231,12 @@ std::string results_json(const Job& job, const RunResult& result) {
       w.begin_object().key("name").value(a.name).key("s").value(a.s_m).key("link").value(a.link);
       // "clamp" (the tangent is held: clamp or swivel) is kept for readers from before "type".
       w.key("clamp").value(a.tangent_L.has_value());
-      w.key("type").value(attachment_kind_name(a.kind)).end_object();
+      w.key("type").value(attachment_kind_name(a.kind));
+      // The stroke limits the report draws and checks; only retraction devices have them.
+      if (a.kind == AttachmentKind::kRetraction) {
+        w.key("stroke").begin_array().value(a.stroke_min_m).value(a.stroke_max_m).end_array();
+      }
+      w.end_object();
     }
     w.end_array().end_object();
   }
@@ -294,7 +301,8 @@ ResultsFile results_file(const Job& job, RunResult run) {
     r.elements = c.elements;
     r.node_s_m = cable_node_s(c);
     for (const AttachmentSpec& a : c.attachments) {
-      r.attachments.push_back({a.name, a.s_m, a.link, a.tangent_L.has_value(), a.kind});
+      r.attachments.push_back(
+          {a.name, a.s_m, a.link, a.tangent_L.has_value(), a.kind, a.stroke_min_m, a.stroke_max_m});
     }
     r.model = c.model;
     r.limits = c.limits;
@@ -325,6 +333,8 @@ Job results_job(const ResultsFile& results) {
       spec.kind = a.kind;
       spec.link = a.link;
       spec.s_m = a.s_m;
+      spec.stroke_min_m = a.stroke_min_m;
+      spec.stroke_max_m = a.stroke_max_m;
       if (a.clamp) spec.tangent_L = Eigen::Vector3d::UnitX();  // held; its direction is not kept
       c.attachments.push_back(std::move(spec));
     }
@@ -350,6 +360,18 @@ std::string steps_csv(const Job& job, const RunResult& result) {
   bool clearances = job.cables.size() > 1;
   for (const StepResult& step : result.steps) clearances |= !step.cable_clearances.empty();
   if (clearances) out += ",min_cable_clearance_m";
+  // After everything else, per guide, ring and retraction device: a job without any keeps its
+  // columns. The step's sliding records are in the cable's order of these attachments.
+  for (const CableSpec& c : job.cables) {
+    for (const AttachmentSpec& a : c.attachments) {
+      if (!is_sliding(a.kind)) continue;
+      out += fmt::format(",{0}.{1}.s_m,{0}.{1}.slip_m,{0}.{1}.normal_force_N,{0}.{1}.stop", c.name,
+                         a.name);
+      if (a.kind == AttachmentKind::kRetraction) {
+        out += fmt::format(",{0}.{1}.stroke_m,{0}.{1}.pull_N", c.name, a.name);
+      }
+    }
+  }
   out += "\n";
   std::vector<std::vector<double>> node_s;
   for (const CableSpec& c : job.cables) node_s.push_back(cable_node_s(c));
@@ -372,6 +394,23 @@ std::string steps_csv(const Job& job, const RunResult& result) {
         if (least == nullptr || c.clearance_m < least->clearance_m) least = &c;
       }
       out += least == nullptr ? "," : fmt::format(",{:.9g}", least->clearance_m);
+    }
+    for (size_t c = 0; c < job.cables.size(); ++c) {
+      size_t k = 0;
+      for (const AttachmentSpec& a : job.cables[c].attachments) {
+        if (!is_sliding(a.kind)) continue;
+        const bool retraction = a.kind == AttachmentKind::kRetraction;
+        const std::vector<SlidingResult>* sliding =
+            c < step.cables.size() ? &step.cables[c].sliding : nullptr;
+        if (sliding == nullptr || k >= sliding->size()) {  // not recorded: empty cells
+          out += retraction ? ",,,,,," : ",,,,";
+        } else {
+          const SlidingResult& x = (*sliding)[k];
+          out += fmt::format(",{:.9g},{:.9g},{:.9g},{}", x.s_m, x.slip_m, x.normal_force_N, x.stop);
+          if (retraction) out += fmt::format(",{:.9g},{:.9g}", x.stroke_m, x.pull_N);
+        }
+        ++k;
+      }
     }
     out += "\n";
   }

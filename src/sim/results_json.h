@@ -58,6 +58,9 @@ struct ResultsAttachment {
   int link = kWorldLink;
   bool clamp = false;  // true: the tangent is held (a clamp or a swivel), false: a pin
   AttachmentKind kind = AttachmentKind::kPin;  // files from before "type": from `clamp`
+  // Retraction devices: the stroke limits (the length of cable inside the device), m.
+  double stroke_min_m = 0.0;
+  double stroke_max_m = 0.0;
 };
 
 struct ResultsCable {
@@ -113,7 +116,9 @@ inline constexpr int kMaxResultsGaussPoints = 12;
 // the step (max stress, min bend radius, max axial strain, max contact line force, max clamp
 // force), then per cable the worst twist rate and torque (appended after all cables, so the
 // columns before them keep their positions), then, for a job with two cables or more (or a
-// cable that came near itself), the step's smallest cable-cable clearance (empty without one).
+// cable that came near itself), the step's smallest cable-cable clearance (empty without one),
+// then per guide, ring and retraction device of every cable its arc length, slip, normal force
+// and stop, for a retraction device also its stroke and pull (no columns without any).
 [[nodiscard]] std::string steps_csv(const Job& job, const RunResult& result);
 
 }  // namespace wiresim

@@ -285,6 +285,17 @@ ResultsCable cable_record(const Reader& r, const json& j, const Loc& loc) {
     x.clamp = r.boolean(clamp);
     x.kind = x.clamp ? AttachmentKind::kClamp : AttachmentKind::kPin;
     if (r.optional(a, "type")) x.kind = attachment_kind(r, r.field(a, at, "type"), x.clamp);
+    // Retraction devices since the stroke limits were recorded; older files: 0, 0 (unknown).
+    if (x.kind == AttachmentKind::kRetraction && r.optional(a, "stroke")) {
+      const Field stroke = r.field(a, at, "stroke");
+      r.array(stroke.value, stroke.loc, 2, "2 (min, max)");
+      x.stroke_min_m = r.number(stroke.value[size_t{0}], stroke.loc[size_t{0}]);
+      x.stroke_max_m = r.number(stroke.value[size_t{1}], stroke.loc[size_t{1}]);
+      if (!(x.stroke_min_m >= 0.0 && x.stroke_min_m < x.stroke_max_m)) {
+        r.fail(stroke.loc, fmt::format("the stroke [{}, {}] m is not 0 <= min < max",
+                                       x.stroke_min_m, x.stroke_max_m));
+      }
+    }
     c.attachments.push_back(std::move(x));
   }
   return c;
@@ -675,6 +686,7 @@ void cable_v2(const Reader& r, const json& j, const Loc& loc, ResultsCable& c) {
   if (r.optional(v, "min_cable_clearance")) {
     l.min_cable_clearance_m = optional_number(r, v, at, "min_cable_clearance");
   }
+  if (r.optional(v, "max_slip")) l.max_slip_m = optional_number(r, v, at, "max_slip");
 }
 
 RenderSpec render_settings(const Reader& r, const json& j, const Loc& loc) {

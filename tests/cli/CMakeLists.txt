@@ -8,6 +8,7 @@ wiresim_test(test_cli
     render_command_test.cc
     render_without_job_test.cc
     run_command_test.cc
+    sliding_command_test.cc
     sweep_command_test.cc
     sweep_fanout_test.cc
     optimize_command_test.cc

@@ -238,6 +238,15 @@ std::vector<BadInput> bad_inputs() {
       with(kRobotJob, "render: {enabled: false}\n",
            "    limits: {min_cable_clearance: [1]}\nrender: {enabled: false}\n"),
       "20:35: cables[0].limits.min_cable_clearance", "a length");
+  // The slip through guides and rings: a positive length, job-wide or per cable.
+  add("max_slip_negative",
+      with(kRobotJob, "render: {enabled: false}\n",
+           "limits: {max_slip: -5}\nrender: {enabled: false}\n"),
+      "20:20: limits.max_slip", "must be positive");
+  add("max_slip_of_a_cable_not_a_number",
+      with(kRobotJob, "render: {enabled: false}\n",
+           "    limits: {max_slip: far}\nrender: {enabled: false}\n"),
+      "20:24: cables[0].limits.max_slip", "far");
   return cases;
 }
 

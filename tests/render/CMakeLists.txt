@@ -10,6 +10,7 @@ wiresim_test(test_render
     png_writer_test.cc
     renderer_test.cc
     results_only_test.cc
+    sliding_markers_test.cc
     tessellate_test.cc
     tool_clamp_visible_test.cc
     text_overlay_test.cc

@@ -9,6 +9,7 @@ wiresim_test(test_reports
     twist_compare_test.cc
     twist_limits_test.cc
     report_html_test.cc
+    sliding_report_test.cc
     sweep_documents_test.cc
   DEPS
     wiresim_reports

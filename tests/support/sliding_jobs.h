@@ -1,0 +1,66 @@
+// Jobs with sliding attachments whose runs take a fraction of a second: a hose between two clamps
+// through a ring that moves off-centre (the cable slides by about 0.1 m), and a hose from a clamp
+// to a spring retraction device whose entrance moves away (docs/sliding.md). The results tests
+// read their sliding records in steps.csv, the limit checks, the report and compare.
+#pragma once
+
+#include <string>
+
+namespace wiresim::test_support {
+
+// The ring job; `limits` is appended as the job's top-level `limits:` block ("" for none) and
+// `ring_end_x_mm` is where the ring's path ends along x (350: the cable slides about 0.1 m).
+inline std::string ring_job(const std::string& limits = "", int ring_end_x_mm = 350) {
+  return R"(name: ring
+units: {length: mm}
+cables:
+  - name: c
+    length: 1200
+    diameter: 16
+    elements: 24
+    axial_stiffness: 1.0e5
+    bending_stiffness: 0.5
+    mass_per_length: 0.3
+    attachments:
+      - {name: a, position: [0, 0, 0], tangent: [1, 0, 0]}
+      - {name: r, type: ring, s: 600, path: [{time: 0, position: [550, 0, -220]}, {time: 2, position: [)" +
+         std::to_string(ring_end_x_mm) + R"(, 0, -250]}]}
+      - {name: b, position: [1100, 0, 0], tangent: [1, 0, 0]}
+trajectory: {step_size: 0.25}
+render: {width: 160, height: 120, every: 4, views: [front], viewer: false}
+)" + limits;
+}
+
+// The retraction job: pull and stroke (e.g. "[50, 600]") as the device's. With pull 200 and
+// stroke [50, 350] the device draws the cable in to the end of its stroke and holds it there at
+// the start of the motion, until the entrance has moved far enough to pull it out again.
+inline std::string retraction_job(int pull_N, const std::string& stroke) {
+  return R"(name: retraction
+units: {length: mm}
+cables:
+  - name: c
+    length: 1500
+    diameter: 16
+    elements: 30
+    axial_stiffness: 1.0e5
+    bending_stiffness: 0.5
+    mass_per_length: 0.3
+    attachments:
+      - {name: a, position: [0, 0, 0], tangent: [1, 0, 0]}
+      - name: device
+        type: retraction
+        s: 1200
+        pull: )" +
+         std::to_string(pull_N) + R"(
+        spring_rate: 20
+        stroke: )" +
+         stroke + R"(
+        path:
+          - {time: 0, position: [1000, 0, 0], tangent: [1, 0, 0]}
+          - {time: 2, position: [1150, 0, 100], tangent: [1, 0, 0]}
+trajectory: {step_size: 0.25}
+render: {width: 160, height: 120, every: 4, views: [front], viewer: false}
+)";
+}
+
+}  // namespace wiresim::test_support
