@@ -33,10 +33,11 @@ bool has_steps(const SlidingMetrics& m) {
   return m.max_abs_slip.step >= 0;
 }
 
-// The stroke limits as a range in mm, "" when the results do not record them.
+// The stroke limits as a range in mm without the unit ("50 ... 350"), "" when the results do
+// not record them.
 std::string stroke_limits_mm(const SlidingMetrics& m) {
   if (!(m.stroke_max_m > m.stroke_min_m)) return "";
-  return fmt::format("{:.4g} ... {:.4g} mm", 1e3 * m.stroke_min_m, 1e3 * m.stroke_max_m);
+  return fmt::format("{:.4g} ... {:.4g}", 1e3 * m.stroke_min_m, 1e3 * m.stroke_max_m);
 }
 
 }  // namespace
@@ -59,7 +60,7 @@ std::string sliding_summary(const Report& report) {
       const std::string limits = stroke_limits_mm(m);
       out += fmt::format(", stroke {:.4g} ... {:.4g} mm{}, pull {:.4g} ... {:.4g} N",
                          1e3 * m.min_stroke.value, 1e3 * m.max_stroke.value,
-                         limits.empty() ? "" : " (limits " + limits + ")", m.min_pull.value,
+                         limits.empty() ? "" : " (limits " + limits + " mm)", m.min_pull.value,
                          m.max_pull.value);
     }
     out += "\n";
@@ -124,7 +125,7 @@ std::string sliding_markdown(const Report& report) {
         m.retraction()
             ? fmt::format("{:.4g} ... {:.4g}", 1e3 * m.min_stroke.value, 1e3 * m.max_stroke.value)
             : "—",
-        m.retraction() && !limits.empty() ? limits.substr(0, limits.size() - 3) : "—",
+        m.retraction() && !limits.empty() ? limits : "—",
         m.retraction() ? fmt::format("{:.4g} ... {:.4g}", m.min_pull.value, m.max_pull.value) : "—",
         time_at_stops_s(m));
     for (const StopInterval& stop : m.stops) events += "- " + describe_stop(m, stop) + "\n";
@@ -153,7 +154,7 @@ std::string sliding_html(const Report& report) {
         m.retraction()
             ? fmt::format("{:.4g} ... {:.4g}", 1e3 * m.min_stroke.value, 1e3 * m.max_stroke.value)
             : "—",
-        m.retraction() && !limits.empty() ? limits.substr(0, limits.size() - 3) : "—",
+        m.retraction() && !limits.empty() ? limits : "—",
         m.retraction() ? fmt::format("{:.4g} ... {:.4g}", m.min_pull.value, m.max_pull.value) : "—",
         time_at_stops_s(m));
     for (const StopInterval& stop : m.stops) {
