@@ -3,16 +3,20 @@
 // against the runs' own sliding records.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "job/load_job.h"
 #include "reports/documents.h"
 #include "reports/sliding_metrics.h"
+#include "reports/sliding_summary.h"
 #include "sim/results_json.h"
 #include "sim/run.h"
 #include "support/sliding_jobs.h"
@@ -247,6 +251,60 @@ TEST(SlidingReport, ReportJsonHoldsTheExtremesOfTheRecords) {
       << md;
   // The HTML report plots the stroke.
   EXPECT_NE(report_html(report, "").find("alt='stroke'"), std::string::npos);
+}
+
+// A ring held at the end of its travel is an event of the summary and report.md, not a check.
+TEST(SlidingReport, RingAtItsTravelEndIsAnEventNotAFailure) {
+  const Job job = parse_job(ring_job("", 350, ", travel: [-50, 50]"), "ring.yaml");
+  const RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  const StepResult* first = nullptr;
+  for (const StepResult& s : run.steps) {
+    if (s.phase == Phase::kMotion && s.cables[0].sliding[0].stop != 0 && first == nullptr) {
+      first = &s;
+    }
+  }
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(first->cables[0].sliding[0].stop, -1);  // slid towards the first clamp, to -50 mm
+  const Report report = make_report(job, run);
+  EXPECT_TRUE(report.checks.empty());
+  ASSERT_EQ(report.sliding.at(0).stops.size(), 1u);
+  EXPECT_EQ(report.sliding[0].stops[0].first_step, first->index);
+  EXPECT_EQ(report.sliding[0].stops[0].to_s, run.steps.back().time_s);
+  EXPECT_NE(sliding_summary(report).find(fmt::format(
+                "  event              ring 'r' at the end of its travel (min) from t = {:.3f} s",
+                first->time_s)),
+            std::string::npos)
+      << sliding_summary(report);
+  EXPECT_NE(report_markdown(report).find("- ring 'r' at the end of its travel (min)"),
+            std::string::npos);
+}
+
+// The results file keeps the stroke limits: what `wiresim render` and the viewer judge from the
+// file alone gives the run's own stroke verdict.
+TEST(SlidingReport, StrokeCheckFromTheResultsFileEqualsTheRunsCheck) {
+  const Job job = parse_job(retraction_job(200, "[50, 350]"), "retraction.yaml");
+  RunResult run = run_job(job);
+  ASSERT_TRUE(run.summary.ok) << run.summary.failure;
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("wiresim_sliding_" + std::to_string(getpid()));
+  std::filesystem::create_directories(path);
+  std::ofstream(path / "results.json") << results_json(job, run);
+  const ResultsFile file = read_results(path / "results.json");
+  std::filesystem::remove_all(path);
+  ASSERT_EQ(file.cables.at(0).attachments.size(), 2u);
+  EXPECT_DOUBLE_EQ(file.cables[0].attachments[1].stroke_min_m, 0.05);
+  EXPECT_DOUBLE_EQ(file.cables[0].attachments[1].stroke_max_m, 0.35);
+  const Job from_file = results_job(file);
+  const std::vector<LimitCheck> read =
+      check_limits(from_file, compute_metrics(from_file, file.run), file.run);
+  const std::vector<LimitCheck> own = check_limits(job, compute_metrics(job, run), run);
+  const LimitCheck* a = find_check(read, "stroke");
+  const LimitCheck* b = find_check(own, "stroke");
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(a->status, CheckStatus::kFailed);
+  EXPECT_EQ(describe(*a), describe(*b));
 }
 
 TEST(SlidingReport, AJobWithoutSlidingHasNoSlidingKeyOrCheck) {

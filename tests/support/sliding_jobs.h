@@ -9,8 +9,10 @@
 namespace wiresim::test_support {
 
 // The ring job; `limits` is appended as the job's top-level `limits:` block ("" for none) and
-// `ring_end_x_mm` is where the ring's path ends along x (350: the cable slides about 0.1 m).
-inline std::string ring_job(const std::string& limits = "", int ring_end_x_mm = 350) {
+// `ring_end_x_mm` is where the ring's path ends along x (350: the cable slides about 0.1 m);
+// `ring_extra` goes into the ring's own map (e.g. ", travel: [-50, 50]").
+inline std::string ring_job(const std::string& limits = "", int ring_end_x_mm = 350,
+                            const std::string& ring_extra = "") {
   return R"(name: ring
 units: {length: mm}
 cables:
@@ -24,7 +26,7 @@ cables:
     attachments:
       - {name: a, position: [0, 0, 0], tangent: [1, 0, 0]}
       - {name: r, type: ring, s: 600, path: [{time: 0, position: [550, 0, -220]}, {time: 2, position: [)" +
-         std::to_string(ring_end_x_mm) + R"(, 0, -250]}]}
+         std::to_string(ring_end_x_mm) + R"(, 0, -250]}])" + ring_extra + R"(}
       - {name: b, position: [1100, 0, 0], tangent: [1, 0, 0]}
 trajectory: {step_size: 0.25}
 render: {width: 160, height: 120, every: 4, views: [front], viewer: false}
