@@ -1,6 +1,7 @@
 # wiresim_reports: metrics, limit checks and report documents from a job and its results.
 add_library(wiresim_reports STATIC
   cable_clearance_summary.cc
+  critical_points.cc
   compare.cc
   documents.cc
   html_parts.cc

@@ -433,6 +433,8 @@ void compare_solver(const RunSummary& a, const RunSummary& b, RunComparison& out
   add("snap-throughs", "", a.snap_throughs, b.snap_throughs);
   add("snap-throughs in the motion", "", a.motion_snap_throughs, b.motion_snap_throughs);
   add("unstable steps", "", a.unstable_steps, b.unstable_steps);
+  add("steps near a critical point", "", a.critical_steps, b.critical_steps);
+  add("bifurcations", "", a.bifurcations, b.bifurcations);
   add("motion steps", "", a.motion_steps, b.motion_steps);
   // Wall time varies from run to run on the same machine: only a real change is worth a line.
   const double dt = std::abs(b.solve_seconds - a.solve_seconds);

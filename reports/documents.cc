@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "reports/cable_clearance_summary.h"
+#include "reports/critical_points.h"
 #include "reports/html_parts.h"
 #include "reports/sliding_summary.h"
 #include "reports/twist_plots.h"
@@ -303,6 +304,8 @@ json report_json(const Report& report) {
              {"unstable_steps", s.unstable_steps},
              {"snap_throughs", s.snap_throughs},
              {"motion_snap_throughs", s.motion_snap_throughs},
+             {"critical_steps", s.critical_steps},
+             {"bifurcations", s.bifurcations},
              {"solve_seconds", s.solve_seconds}}}};
   // Only for jobs with guides, rings or retraction devices: other reports stay as they were.
   if (!report.sliding.empty()) out["sliding"] = sliding_json(report);
@@ -334,6 +337,8 @@ std::string report_markdown(const Report& report) {
       s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0,
       s.motion_augmentations, s.cutbacks, s.unstable_steps, s.snap_throughs,
       motion_snap_through_times(report.result), s.solve_seconds);
+  const std::string critical = describe_critical_points(report.result, report.job);
+  if (!critical.empty()) md += "\nCritical points: " + critical + ".\n";
   md += twist_markdown(report);
   md += contact_markdown(report);
   md += cable_clearance_markdown(report);
@@ -612,6 +617,8 @@ std::string report_html(const Report& report, const std::string& key_frame_png,
       s.motion_steps > 0 ? double(s.motion_newton_iterations) / s.motion_steps : 0.0, s.cutbacks,
       s.unstable_steps, s.snap_throughs, motion_snap_through_times(report.result), s.solve_seconds,
       xml_escape(report.job.path.string()));
+  const std::string critical = describe_critical_points(report.result, report.job);
+  if (!critical.empty()) html += "<p>Critical points: " + xml_escape(critical) + ".</p>\n";
   return html + "</body></html>\n";
 }
 

@@ -23,6 +23,7 @@
 #include "render/frames.h"
 #include "render/vtk_export.h"
 #include "reports/cable_clearance_summary.h"
+#include "reports/critical_points.h"
 #include "reports/documents.h"
 #include "reports/sliding_summary.h"
 #include "reports/twist_summary.h"
@@ -82,6 +83,8 @@ void print_summary(const reports::Report& report, const std::filesystem::path& d
     fmt::print("  snap-throughs      {} ({} in the motion)\n", s.snap_throughs,
                s.motion_snap_throughs);
   }
+  const std::string critical = reports::describe_critical_points(report.result, report.job);
+  if (!critical.empty()) fmt::print("  critical points    {}\n", critical);
   if (s.augmentations > 0) {
     fmt::print("  contact updates    {} ({} in the motion; among the Newton iterations)\n",
                s.augmentations, s.motion_augmentations);

@@ -94,7 +94,7 @@ void PenaltyContact::set_bodies(const std::vector<const ContactBody*>& bodies) {
   const size_t points = static_cast<size_t>(elements_) * static_cast<size_t>(rule_.count);
   if (augmented() && multipliers_.size() != points * bodies_.size()) {
     multipliers_.assign(points * bodies_.size(), 0.0);
-    saved_multipliers_ = multipliers_;
+    saved_multipliers_ = {multipliers_, multipliers_};
     assembled_gaps_.assign(points * bodies_.size(), 0.0);
     element_multiplier_.assign(static_cast<size_t>(elements_), 0.0);
   }
@@ -117,9 +117,9 @@ void PenaltyContact::update_element_reach() {
   }
 }
 
-void PenaltyContact::restore_multipliers() {
+void PenaltyContact::restore_multipliers(size_t slot) {
   if (multipliers_.empty()) return;
-  multipliers_ = saved_multipliers_;
+  multipliers_ = saved_multipliers_.at(slot);
   update_element_reach();
 }
 

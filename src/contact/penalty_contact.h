@@ -1,6 +1,7 @@
 // Penalty contact of a cable's Gauss points with rigid bodies (GPTAS, thesis ch. 5).
 #pragma once
 
+#include <array>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -100,8 +101,9 @@ class PenaltyContact {
   // it updated. Never allocates. The multipliers stay from step to step (a warm start).
   bool augment(const Eigen::VectorXd& u);
   // Multipliers as history data: a step that is cut back restores those of the converged state.
-  void save_multipliers() { saved_multipliers_ = multipliers_; }
-  void restore_multipliers();
+  // Two copies (slot 0 or 1), for the solver's nested saves (HistorySlot, solver/cable_system.h).
+  void save_multipliers(size_t slot) { saved_multipliers_.at(slot) = multipliers_; }
+  void restore_multipliers(size_t slot);
   void clear_multipliers();
   // Largest multiplier, N/m (0 for pure penalty).
   [[nodiscard]] double largest_multiplier() const;
@@ -197,7 +199,7 @@ class PenaltyContact {
   // Augmented Lagrangian: elements_ x points x bodies_ multipliers (N/m), their saved copy, and
   // per element the largest of them (the broad phase grows the element by it over eps).
   std::vector<double> multipliers_;
-  std::vector<double> saved_multipliers_;
+  std::array<std::vector<double>, 2> saved_multipliers_;  // per slot
   std::vector<double> element_multiplier_;
   // The last assembly: its state, how many elements were added, the true gap (without the
   // multiplier's shift) of every candidate point, as multipliers_, and the deepest penetration.

@@ -300,6 +300,9 @@ struct SolverSpec {
   int max_cutbacks = 10;    // bisection levels per step
   // Newton iterations for a sub-step that fails at the finest level (a snap-through); 0 = off.
   int snap_iterations = 1000;
+  // Load steps that fail are followed along the equilibrium path by arc-length continuation,
+  // through bifurcations (solver/newton_path.cc); false: cutbacks and snap-throughs only.
+  bool follow_path = true;
   double residual_tolerance = 1.0e-8;   // relative to the force scale (see solver/newton.h)
   double increment_tolerance = 1.0e-6;  // relative to the cable length
   // Largest element-midpoint displacement per Newton iteration, m; +infinity = "off". Unset

@@ -13,7 +13,7 @@ SolverSpec parse_solver(Context& ctx, const Value& value) {
   const MapReader map(
       ctx.diag, value,
       {"init_steps", "weight_steps", "max_iterations", "max_cutbacks", "snap_iterations",
-       "residual_tolerance", "increment_tolerance", "max_increment"});
+       "follow_path", "residual_tolerance", "increment_tolerance", "max_increment"});
   if (!map.is_map()) return s;
   constexpr int kMany = 1'000'000;
   if (const auto n = int_in_range(ctx.diag, map.get("init_steps"), 1, kMany)) s.init_steps = *n;
@@ -25,6 +25,9 @@ SolverSpec parse_solver(Context& ctx, const Value& value) {
   if (const auto n = int_in_range(ctx.diag, map.get("max_cutbacks"), 0, 30)) s.max_cutbacks = *n;
   if (const auto n = int_in_range(ctx.diag, map.get("snap_iterations"), 0, 10'000)) {
     s.snap_iterations = *n;
+  }
+  if (const auto v = map.get("follow_path")) {
+    if (const auto b = read_bool(ctx.diag, *v)) s.follow_path = *b;
   }
   if (const auto x = positive_number(ctx.diag, map.get("residual_tolerance"), bounds::kTolerance)) {
     s.residual_tolerance = *x;

@@ -178,6 +178,7 @@ CableRun::CableRun(const Job& job, const CableSpec& spec, const Bodies& bodies)
   StepControlSettings step_settings;
   step_settings.max_cutbacks = job.solver.max_cutbacks;
   step_settings.snap_iterations = job.solver.snap_iterations;
+  if (!job.solver.follow_path) step_settings.follow_path_after_cutbacks = -1;
   stepper_ = std::make_unique<StepController>(*newton_, model_->dofs(), step_settings);
 }
 
@@ -495,6 +496,11 @@ CableStepResult CableRun::snapshot(const StepOutcome& outcome) const {
   out.augmentations = outcome.augmentations;
   out.snap_throughs = outcome.snap_throughs;
   out.negative_eigenvalues = outcome.last.negative_eigenvalues;
+  out.indefinite_iterations = outcome.indefinite_iterations;
+  out.followed_paths = outcome.followed_paths;
+  out.bifurcations = outcome.bifurcations;
+  out.bifurcation_from = outcome.critical_from;
+  out.bifurcation_to = outcome.critical_to;
   return out;
 }
 

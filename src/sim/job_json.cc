@@ -323,6 +323,7 @@ Json solver_json(const SolverSpec& s, const FileUnits& u) {
       {"max_iterations", s.max_iterations},
       {"max_cutbacks", s.max_cutbacks},
       {"snap_iterations", s.snap_iterations},
+      {"follow_path", s.follow_path},
       {"residual_tolerance", s.residual_tolerance},
       {"increment_tolerance", s.increment_tolerance},
       {"max_increment", !s.max_increment_m               ? Json("auto")

@@ -65,6 +65,12 @@ void write_cable_step(JsonWriter& w, const CableStepResult& c) {
   w.key("augmentations").value(c.augmentations);
   w.key("snap_throughs").value(c.snap_throughs);
   w.key("negative_eigenvalues").value(c.negative_eigenvalues);
+  w.key("indefinite_iterations").value(c.indefinite_iterations);
+  w.key("followed_paths").value(c.followed_paths).key("bifurcations").value(c.bifurcations);
+  if (c.bifurcations > 0) {
+    w.key("bifurcation").begin_array().value(c.bifurcation_from).value(c.bifurcation_to);
+    w.end_array();
+  }
   w.end_object();
 }
 
@@ -221,6 +227,7 @@ void write_results_json(const Job& job, const RunResult& result, const JsonWrite
   w.key("motion_augmentations").value(s.motion_augmentations);
   w.key("snap_throughs").value(s.snap_throughs);
   w.key("motion_snap_throughs").value(s.motion_snap_throughs);
+  w.key("critical_steps").value(s.critical_steps).key("bifurcations").value(s.bifurcations);
   w.key("solve_seconds").value(s.solve_seconds);
   if (!s.ok) w.key("failure").value(s.failure);
   w.end_object().line_break();

@@ -328,6 +328,10 @@ RunSummary summary(const Reader& r, const json& j, const Loc& loc) {
   if (r.optional(j, "motion_snap_throughs")) {
     s.motion_snap_throughs = r.count(r.field(j, loc, "motion_snap_throughs"));
   }
+  if (r.optional(j, "critical_steps")) {
+    s.critical_steps = r.count(r.field(j, loc, "critical_steps"));
+  }
+  if (r.optional(j, "bifurcations")) s.bifurcations = r.count(r.field(j, loc, "bifurcations"));
   s.solve_seconds = r.non_negative(r.field(j, loc, "solve_seconds"), "a time");
   return s;
 }
@@ -492,6 +496,19 @@ CableStepResult cable_step(const Reader& r, const json& j, const Loc& loc,
   if (r.optional(j, "augmentations")) c.augmentations = r.count(r.field(j, loc, "augmentations"));
   if (r.optional(j, "snap_throughs")) c.snap_throughs = r.count(r.field(j, loc, "snap_throughs"));
   c.negative_eigenvalues = r.integer(r.field(j, loc, "negative_eigenvalues"), -1, kIntMax);
+  // Added with path following: 0 in files from before.
+  if (r.optional(j, "indefinite_iterations")) {
+    c.indefinite_iterations = r.count(r.field(j, loc, "indefinite_iterations"));
+  }
+  if (r.optional(j, "followed_paths"))
+    c.followed_paths = r.count(r.field(j, loc, "followed_paths"));
+  if (r.optional(j, "bifurcations")) c.bifurcations = r.count(r.field(j, loc, "bifurcations"));
+  if (c.bifurcations > 0) {
+    const Field f = r.field(j, loc, "bifurcation");
+    r.array(f.value, f.loc, 2, "from, to");
+    c.bifurcation_from = r.number(f.value[0], f.loc[size_t{0}]);
+    c.bifurcation_to = r.number(f.value[1], f.loc[size_t{1}]);
+  }
   return c;
 }
 

@@ -292,6 +292,8 @@ class Runner {
     if (phase == Phase::kMotion) motion_.evaluate(time_s);
     step.joints = motion_.joints_in_job_units();
     bool unstable = false;
+    bool critical = false;
+    int bifurcations = 0;
     for (size_t c = 0; c < cables_.size(); ++c) {
       const StepOutcome outcome = c < outcomes.size() ? outcomes[c] : StepOutcome{};
       CableStepResult cable = snapshots.size() == cables_.size() ? std::move(snapshots[c])
@@ -302,6 +304,8 @@ class Runner {
       step.augmentations += cable.augmentations;
       step.snap_throughs += cable.snap_throughs;
       unstable = unstable || cable.negative_eigenvalues > 0;
+      critical = critical || cable.indefinite_iterations > 0;
+      bifurcations += cable.bifurcations;
       step.cables.push_back(std::move(cable));
     }
     if (const std::optional<NonFiniteValue> bad = first_non_finite(step)) {
@@ -323,6 +327,8 @@ class Runner {
     s.augmentations += step.augmentations;
     s.snap_throughs += step.snap_throughs;
     if (unstable) ++s.unstable_steps;
+    if (critical) ++s.critical_steps;
+    s.bifurcations += bifurcations;
     if (phase == Phase::kMotion && !outcomes.empty()) {
       ++s.motion_steps;
       s.motion_newton_iterations += step.iterations;

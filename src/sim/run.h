@@ -31,6 +31,10 @@ struct RunSummary {
   // the construction of the mounted shape.
   int snap_throughs = 0;
   int motion_snap_throughs = 0;
+  // Steps whose Newton iterations met an indefinite tangent (a critical point nearby), and the
+  // bifurcations the path following crossed (reports/critical_points.h says where).
+  int critical_steps = 0;
+  int bifurcations = 0;
   double solve_seconds = 0.0;
 };
 

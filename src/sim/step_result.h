@@ -2,6 +2,7 @@
 // Plain data in SI units and the world frame W; no solver types.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,16 @@ struct CableStepResult {
   int augmentations = 0;         // Uzawa updates of the contact multipliers (in `iterations`)
   int snap_throughs = 0;         // sub-steps past a limit point (see StepControlSettings)
   int negative_eigenvalues = 0;  // of the free tangent; > 0: unstable equilibrium, -1 unknown
+  // Critical points (solver/newton_path.cc): Newton iterations whose tangent had a negative
+  // eigenvalue before any stabilising shift; sub-steps taken along the path by arc-length
+  // continuation; bifurcations the path crossed, the first between the phase progress values
+  // (the load factor in the weight phase; time in s in the motion) bifurcation_from and
+  // bifurcation_to (NaN without one).
+  int indefinite_iterations = 0;
+  int followed_paths = 0;
+  int bifurcations = 0;
+  double bifurcation_from = std::numeric_limits<double>::quiet_NaN();
+  double bifurcation_to = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Section quantities are sampled at xi = -1, -0.5, 0, 0.5 of every element and once more at the

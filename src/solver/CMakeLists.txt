@@ -9,6 +9,7 @@ wiresim_library(wiresim_solver
     sliding.cc
     triad_moment.cc
     newton.cc
+    newton_path.cc
     step_control.cc
   DEPS
     wiresim_beam

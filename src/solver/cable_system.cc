@@ -48,7 +48,7 @@ CableSystem::CableSystem(const CableModel& model)
     : model_(model),
       dead_load_(Eigen::VectorXd::Zero(model.dofs())),
       references_(static_cast<size_t>(model.nodes()), ReferenceTriad{Vec3::UnitX(), Vec3::UnitY()}),
-      saved_references_(references_),
+      saved_references_{references_, references_},
       initial_triads_(static_cast<size_t>(model.nodes()), Mat3::Identity()) {}
 
 double CableSystem::decoupled_twist_stiffness() const {
@@ -68,21 +68,23 @@ void CableSystem::reset_references(Eigen::VectorXd& u) {
     u[twist_dof(i)] = 0.0;
     initial_triads_[i] = triad_matrix(references_[i]);
   }
-  saved_references_ = references_;
+  saved_references_ = {references_, references_};
   moment_angles_.assign(moment_angles_.size(), std::numeric_limits<double>::quiet_NaN());
-  saved_moment_angles_ = moment_angles_;
+  saved_moment_angles_ = {moment_angles_, moment_angles_};
 }
 
-void CableSystem::save_references() {
-  saved_references_ = references_;
-  saved_moment_angles_ = moment_angles_;
-  if (contact_ != nullptr) contact_->save_multipliers();
+void CableSystem::save_references(HistorySlot slot) {
+  const auto k = static_cast<size_t>(slot);
+  saved_references_[k] = references_;
+  saved_moment_angles_[k] = moment_angles_;
+  if (contact_ != nullptr) contact_->save_multipliers(k);
 }
 
-void CableSystem::restore_references() {
-  references_ = saved_references_;
-  moment_angles_ = saved_moment_angles_;
-  if (contact_ != nullptr) contact_->restore_multipliers();
+void CableSystem::restore_references(HistorySlot slot) {
+  const auto k = static_cast<size_t>(slot);
+  references_ = saved_references_[k];
+  moment_angles_ = saved_moment_angles_[k];
+  if (contact_ != nullptr) contact_->restore_multipliers(k);
 }
 
 void CableSystem::update_references(const Eigen::VectorXd& u) {
@@ -151,7 +153,7 @@ void CableSystem::set_loads(const Loads& loads, double factor) {
       moment_axes_.push_back(size > 0.0 ? Vec3(m.moment_Nm / size) : Vec3::UnitX());
     }
     moment_angles_.assign(unscaled_moments_.size(), std::numeric_limits<double>::quiet_NaN());
-    saved_moment_angles_ = moment_angles_;
+    saved_moment_angles_ = {moment_angles_, moment_angles_};
   }
   moment_sizes_.clear();
   for (const PointMoment& m : loads.point_moments)

@@ -1,6 +1,7 @@
 // The discrete equilibrium equations of one cable: residual and tangent of its total energy.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +14,10 @@
 namespace wiresim {
 
 class PenaltyContact;
+
+// Where save_references() keeps a copy of the history: the step controller's (the state a failed
+// sub-step returns to) and, nested inside a step, the path follower's (its last path point).
+enum class HistorySlot { kStep = 0, kPath = 1 };
 
 // Residual r(u) = F_internal(u) + F_contact(u) + F_moment(u) - F_dead, the gradient of the total
 // potential energy() of the cable at the current loads and body poses; tangent K(u) = dr/du,
@@ -48,8 +53,8 @@ class CableSystem {
   // std::domain_error for a tangent that turned antiparallel to its reference since the last call.
   void update_references(const Eigen::VectorXd& u);
   // Also the contact's augmented-Lagrangian multipliers, history data like the triads.
-  void save_references();
-  void restore_references();
+  void save_references(HistorySlot slot = HistorySlot::kStep);
+  void restore_references(HistorySlot slot = HistorySlot::kStep);
   [[nodiscard]] const std::vector<ReferenceTriad>& references() const { return references_; }
   // The physical cross-section triad of node i (columns: unit tangent, directors d1, d2), for the
   // torsion model; the twist-free frame of reset_references for the torsion-free one.
@@ -79,10 +84,10 @@ class CableSystem {
 
   const CableModel& model_;
   Eigen::VectorXd dead_load_;
-  std::vector<PointMoment> moments_;        // scaled by the load factor
-  std::vector<RetractionPull> pulls_;       // scaled by the load factor
-  std::vector<ReferenceTriad> references_;  // per node
-  std::vector<ReferenceTriad> saved_references_;
+  std::vector<PointMoment> moments_;                             // scaled by the load factor
+  std::vector<RetractionPull> pulls_;                            // scaled by the load factor
+  std::vector<ReferenceTriad> references_;                       // per node
+  std::array<std::vector<ReferenceTriad>, 2> saved_references_;  // per HistorySlot
   // Triad law (torsion model): Lambda_0 per node, the unscaled moments, their unit axes and signed
   // sizes at the current factor, and the tracked psi per moment (NaN: not yet tracked).
   std::vector<Mat3> initial_triads_;
@@ -90,7 +95,7 @@ class CableSystem {
   std::vector<Vec3> moment_axes_;
   std::vector<double> moment_sizes_;
   std::vector<double> moment_angles_;
-  std::vector<double> saved_moment_angles_;
+  std::array<std::vector<double>, 2> saved_moment_angles_;
   PenaltyContact* contact_ = nullptr;
 };
 

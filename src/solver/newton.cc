@@ -14,7 +14,14 @@ namespace wiresim {
 
 namespace {
 constexpr int kMaxBacktracks = 8;
-constexpr int kMaxShifts = 12;
+// The stabilising shift's search (stabilising_shift()): the first rung, relative to the largest
+// diagonal entry (a few hundred ulps of it, above the factorisation's round-off); the number of
+// tenfold rungs (up to 10^3 of that entry); the ratio to which the bracket of -lambda_min is
+// narrowed; and the factor on the bracket's top that is applied.
+constexpr double kShiftFloor = 1e-13;
+constexpr int kShiftRungs = 17;
+constexpr double kShiftBracket = 1.25;
+constexpr double kShiftMargin = 1.6;
 constexpr double kArmijo = 1e-4;
 constexpr double kLineSearchAbove = 1e-4;  // relative residual
 // Uzawa updates of the contact multipliers start once the relative residual is below this.
@@ -90,7 +97,12 @@ NewtonSolver::NewtonSolver(CableSystem& system, const NewtonSettings& settings)
       product_(residual_),
       step_(residual_),
       trial_(residual_),
-      right_hand_side_(residual_) {
+      right_hand_side_(residual_),
+      load_rate_(residual_),
+      rate_solution_(residual_),
+      path_tangent_u_(residual_),
+      previous_tangent_u_(residual_),
+      path_start_(residual_) {
   if (settings.max_iterations < 1 || settings.max_iterations > NewtonSettings::kMaxIterations) {
     throw std::invalid_argument("newton: max_iterations must be in 1..10000");
   }
@@ -156,60 +168,107 @@ double NewtonSolver::weighted_norm(const Eigen::VectorXd& v, const Constraints& 
   return std::sqrt(sum);
 }
 
-double NewtonSolver::limit_increment() {
-  double limit = settings_.max_increment_m;
-  if (limit < 0.0) {
-    // A Gauss point is in contact within the cable radius of a surface, so the region it must
-    // not jump across is the body grown by the radius: a slab of half thickness h is 2 (h + r)
-    // thick, and a step below h + r cannot carry a point past its middle. (The body's feature
-    // size alone made a 23 mm flange disc hold a 40 mm cable to 11.5 mm steps.)
-    const PenaltyContact* contact = system_.contact();
-    limit = contact != nullptr
-                ? contact->smallest_feature_size() + contact->settings().cable_radius_m
-                : std::numeric_limits<double>::infinity();
-  }
-  if (!std::isfinite(limit)) return 1.0;
+double NewtonSolver::increment_limit() const {
+  if (settings_.max_increment_m >= 0.0) return settings_.max_increment_m;
+  // A Gauss point is in contact within the cable radius of a surface, so the region it must
+  // not jump across is the body grown by the radius: a slab of half thickness h is 2 (h + r)
+  // thick, and a step below h + r cannot carry a point past its middle. (The body's feature
+  // size alone made a 23 mm flange disc hold a 40 mm cable to 11.5 mm steps.)
+  const PenaltyContact* contact = system_.contact();
+  return contact != nullptr ? contact->smallest_feature_size() + contact->settings().cable_radius_m
+                            : std::numeric_limits<double>::infinity();
+}
+
+double NewtonSolver::largest_midpoint_move(const Eigen::VectorXd& v) const {
   const CableModel& model = system_.model();
   double largest = 0.0;
   for (int i = 0; i < model.nodes(); ++i) {
-    largest = std::max(largest, step_.segment<3>(position_dof(i)).norm());
+    largest = std::max(largest, v.segment<3>(position_dof(i)).norm());
   }
   for (int e = 0; e < model.elements(); ++e) {
     // r(xi = 0) = (x1 + x2) / 2 + l (t1 - t2) / 8
-    const Vec3 mid =
-        0.5 * (step_.segment<3>(position_dof(e)) + step_.segment<3>(position_dof(e + 1))) +
-        (model.element_length(e) / 8.0) *
-            (step_.segment<3>(tangent_dof(e)) - step_.segment<3>(tangent_dof(e + 1)));
+    const Vec3 mid = 0.5 * (v.segment<3>(position_dof(e)) + v.segment<3>(position_dof(e + 1))) +
+                     (model.element_length(e) / 8.0) *
+                         (v.segment<3>(tangent_dof(e)) - v.segment<3>(tangent_dof(e + 1)));
     largest = std::max(largest, mid.norm());
   }
+  return largest;
+}
+
+double NewtonSolver::limit_increment() {
+  const double limit = increment_limit();
+  if (!std::isfinite(limit)) return 1.0;
+  const double largest = largest_midpoint_move(step_);
   if (largest <= limit) return 1.0;
   const double scale = limit / largest;
   step_ *= scale;
   return scale;
 }
 
-bool NewtonSolver::shift_to_positive_definite(const Constraints& constraints) {
-  // K + mu I on the free DOFs, mu growing tenfold from 1e-8 of the largest diagonal entry until
-  // the factorisation has no negative pivot: a descent direction of the energy (Levenberg-
-  // Marquardt). Past a limit point -- a loop snapping through -- plain Newton has no nearby
-  // equilibrium to go to; the shifted steps with the line search walk the energy down to the
-  // stable one instead.
-  const int n = system_.model().dofs();
-  double largest = 0.0;
-  for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(tangent_(i, i)));
-  double applied = 0.0;
-  double mu = 1e-8 * largest;
-  for (int attempt = 0; attempt < kMaxShifts; ++attempt, mu *= 10.0) {
-    for (int a = 0; a < constraints.nodes(); ++a) {
-      const NodeConstraint& c = constraints.node(a);
-      for (int k = 0; k < kDofsPerNode; ++k) {
-        if (!c.prescribed[k]) tangent_.add(node_dof(a, k), node_dof(a, k), mu - applied);
-      }
+void NewtonSolver::shift_free_diagonal(const Constraints& constraints, double delta) {
+  for (int a = 0; a < constraints.nodes(); ++a) {
+    const NodeConstraint& c = constraints.node(a);
+    for (int k = 0; k < kDofsPerNode; ++k) {
+      if (!c.prescribed[k]) tangent_.add(node_dof(a, k), node_dof(a, k), delta);
     }
-    applied = mu;
-    if (solver_.factorize(tangent_) && solver_.negative_eigenvalues() == 0) return true;
   }
-  return false;
+}
+
+double NewtonSolver::largest_diagonal() const {
+  double largest = 0.0;
+  for (int i = 0; i < system_.model().dofs(); ++i) {
+    largest = std::max(largest, std::abs(tangent_(i, i)));
+  }
+  return largest;
+}
+
+template <class ShiftIsStable>
+bool NewtonSolver::stabilising_shift(const Constraints& constraints, ShiftIsStable&& is_stable) {
+  // K + mu I on the free DOFs with mu just above -lambda_min (Levenberg-Marquardt scaled to the
+  // lowest eigenvalue). Sylvester's law makes the search cheap: K + mu I is positive definite
+  // exactly when its LDL^T has no negative pivot, so a ladder of tenfold shifts brackets
+  // -lambda_min and a geometric bisection narrows the bracket to kShiftBracket. The step with
+  // mu = kShiftMargin times the bracket's top then sees the unstable mode with a curvature of
+  // 0.2 ... 0.5 |lambda_min| and grows it two- to fivefold per iteration, away from the saddle and
+  // down to the stable branch, while the stiff modes take nearly Newton steps. (A shift tied to
+  // the largest diagonal, EA/h, is orders above a buckling mode's |lambda| near its critical load:
+  // the updates then crawl like gradient descent and a column past its Euler load never buckles.)
+  const double largest = largest_diagonal();
+  tangent_shift_ = 0.0;
+  const auto try_shift = [&](double mu) {
+    shift_free_diagonal(constraints, mu - tangent_shift_);
+    tangent_shift_ = mu;
+    return is_stable();
+  };
+  double unstable = 0.0;
+  double stable = -1.0;
+  double mu = kShiftFloor * largest;
+  for (int rung = 0; rung < kShiftRungs; ++rung, mu *= 10.0) {
+    if (try_shift(mu)) {
+      stable = mu;
+      break;
+    }
+    unstable = mu;
+  }
+  if (stable < 0.0) return false;
+  while (unstable > 0.0 && stable > kShiftBracket * unstable) {
+    const double middle = std::sqrt(unstable * stable);
+    if (try_shift(middle)) {
+      stable = middle;
+    } else {
+      unstable = middle;
+    }
+  }
+  return try_shift(kShiftMargin * stable);
+}
+
+bool NewtonSolver::shift_to_positive_definite(const Constraints& constraints) {
+  // Past a limit point -- a loop snapping through, a column past its buckling load -- plain
+  // Newton has no nearby equilibrium to go to, or heads for the unstable one; the shifted steps
+  // with the line search walk the energy down to a stable one instead.
+  return stabilising_shift(constraints, [this] {
+    return solver_.factorize(tangent_) && solver_.negative_eigenvalues() == 0;
+  });
 }
 
 double NewtonSolver::line_search(const Eigen::VectorXd& u) {
@@ -324,21 +383,23 @@ void NewtonSolver::fix_prescribed_rows(const Constraints& constraints) {
 }
 
 bool NewtonSolver::factorize(const Constraints& constraints, bool may_shift) {
+  tangent_shift_ = 0.0;
   const bool factorized = solver_.factorize(tangent_);
+  indefinite_ = factorized && solver_.negative_eigenvalues() > 0;
   if (settings_.stabilise && may_shift && (!factorized || solver_.negative_eigenvalues() != 0)) {
     return shift_to_positive_definite(constraints);
   }
   return factorized;
 }
 
-void NewtonSolver::step_to_global(const Constraints& constraints) {
+void NewtonSolver::to_global(const Constraints& constraints, Eigen::VectorXd& v) {
   for (int a = 0; a < constraints.nodes(); ++a) {
     const NodeConstraint& c = constraints.node(a);
     if (!has_rotated_basis(c)) continue;
     const int x0 = position_dof(a);
     const int t0 = tangent_dof(a);
-    step_.segment<3>(x0) = c.position_basis * step_.segment<3>(x0);
-    step_.segment<3>(t0) = c.tangent_basis * step_.segment<3>(t0);
+    v.segment<3>(x0) = c.position_basis * v.segment<3>(x0);
+    v.segment<3>(t0) = c.tangent_basis * v.segment<3>(t0);
   }
 }
 
@@ -441,35 +502,28 @@ bool NewtonSolver::solve_bordered(const Constraints& constraints, bool may_shift
   // As factorize() for the band alone, but the stability that decides a shift is that of the
   // whole system: the band block may be indefinite where the cable would buckle if it could not
   // slide (a leg pushed into a ring), while sliding lets it settle.
-  const bool shifting = settings_.stabilise && may_shift;
   right_hand_side_ = step_;
-  const int n = system_.model().dofs();
-  double largest = 0.0;
-  for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(tangent_(i, i)));
-  double applied = 0.0;
-  double mu = 1e-8 * largest;
-  for (int attempt = 0; attempt <= kMaxShifts; ++attempt) {
-    bool solved = solver_.factorize(tangent_);
-    if (solved) {
-      step_ = right_hand_side_;
-      solver_.solve(step_);
-      solved = solve_border(constraints, applied);
-    }
-    if (!shifting) return solved;
-    if (solved && solver_.negative_eigenvalues() >= 0 && bordered_negative_eigenvalues() == 0) {
-      return true;
-    }
-    if (attempt == kMaxShifts) return false;
-    for (int a = 0; a < constraints.nodes(); ++a) {
-      const NodeConstraint& c = constraints.node(a);
-      for (int k = 0; k < kDofsPerNode; ++k) {
-        if (!c.prescribed[k]) tangent_.add(node_dof(a, k), node_dof(a, k), mu - applied);
-      }
-    }
-    applied = mu;
-    mu *= 10.0;
+  double shift = 0.0;
+  const auto solve_with_shift = [&] {
+    if (!solver_.factorize(tangent_)) return false;
+    step_ = right_hand_side_;
+    solver_.solve(step_);
+    return solve_border(constraints, shift);
+  };
+  tangent_shift_ = 0.0;
+  const bool solved = solve_with_shift();
+  indefinite_ =
+      solved && (solver_.negative_eigenvalues() > 0 || bordered_negative_eigenvalues() > 0);
+  if (!settings_.stabilise || !may_shift) return solved;
+  if (solved && solver_.negative_eigenvalues() >= 0 && bordered_negative_eigenvalues() == 0) {
+    return true;
   }
-  return false;
+  // The arc lengths' diagonal in the border takes the same shift as the band's.
+  return stabilising_shift(constraints, [&] {
+    shift = tangent_shift_;
+    return solve_with_shift() && solver_.negative_eigenvalues() >= 0 &&
+           bordered_negative_eigenvalues() == 0;
+  });
 }
 
 bool NewtonSolver::assemble_at(const Eigen::VectorXd& u, const Constraints& constraints) {
@@ -519,6 +573,7 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       report.outcome = NewtonOutcome::kSingular;
       return report;
     }
+    if (indefinite_) ++report.indefinite_iterations;
     step_to_global(constraints);
     const double limited = limit_increment();
     if (limited < 1.0) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <limits>
 
 #include <Eigen/Core>
@@ -57,6 +58,8 @@ struct NewtonReport {
   // iterations from the converged state; `iterations` counts those that follow it too.
   int augmentations = 0;
   int negative_eigenvalues = 0;  // at the converged state; -1 unknown, 0 stable
+  // Iterations whose tangent had a negative eigenvalue before any stabilising shift.
+  int indefinite_iterations = 0;
   double force_scale_N = 0.0;
   // Relative free residual after each of the first kHistory updates: history[0] after the
   // predictor.
@@ -66,6 +69,30 @@ struct NewtonReport {
   std::array<double, kHistory> increments{};
   double relative_residual = 0.0;  // after the last update
   [[nodiscard]] bool converged() const { return outcome == NewtonOutcome::kConverged; }
+};
+
+// Sets up the problem at path parameter tau (time, or load factor): the constraints, and through
+// the caller's own objects the loads and body poses (see solver/step_control.h).
+using StepSetup = std::function<void(double tau, Constraints& constraints)>;
+
+// The outcome of follow_path().
+struct PathReport {
+  // False when the path cannot be followed by continuation here: tau moves a prescribed DOF (a
+  // displacement-controlled phase), the cable has sliding attachments, or the start is not a
+  // stable equilibrium.
+  bool applicable = true;
+  bool converged = false;         // reached the target and converged there
+  int iterations = 0;             // linear solves along the path and at the target
+  int path_steps = 0;             // converged arc-length steps
+  int limit_points = 0;           // where tau turned back (the load passed a maximum or minimum)
+  int indefinite_iterations = 0;  // as NewtonReport's, over the path and the final solve
+  // Bifurcations the path crossed (the count of negative eigenvalues grew between two points
+  // without a turn in tau), each followed by a switch onto the branch the loads push towards;
+  // the first one lies between the load factors critical_from and critical_to.
+  int bifurcations = 0;
+  double critical_from = std::numeric_limits<double>::quiet_NaN();
+  double critical_to = std::numeric_limits<double>::quiet_NaN();
+  NewtonReport last;  // the final solve at the target (or the last corrector's)
 };
 
 // Reaction of the supports on the cable at a constrained node, global frame.
@@ -97,14 +124,27 @@ class NewtonSolver {
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints);
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints, int iteration_limit);
 
+  // Arc-length continuation (solver/newton_path.cc) of a load-controlled path: from u, converged
+  // at tau, along the equilibrium path r(u, tau) = 0 in steps of the arc length
+  // sqrt(|du|^2 + dtau^2) (positions relative to the cable length, tangents and twists absolute),
+  // each a predictor along the path's tangent and Newton corrections in the plane normal to it,
+  // until tau reaches target; there it solves by load control. Where load control has no nearby
+  // equilibrium -- a column just past its buckling load, whose deflection grows like the square
+  // root of the excess load, or a load that passes a maximum -- the path goes around. first_arc
+  // is the first step's arc length. setup(tau) must change only loads and contact (no prescribed
+  // motion). Uses the history's path slot; on failure the caller restores u and its history
+  // (restore_history()), as after a failed solve().
+  PathReport follow_path(Eigen::VectorXd& u, double tau, double target, double first_arc,
+                         const StepSetup& setup, Constraints& constraints);
+
   // The history of the state (the system's reference triads, the sliding unknowns): save with a
   // state the caller may restore, restore with it.
   void save_history() {
-    system_.save_references();
+    system_.save_references(HistorySlot::kStep);
     saved_sliding_ = sliding_;
   }
   void restore_history() {
-    system_.restore_references();
+    system_.restore_references(HistorySlot::kStep);
     sliding_ = saved_sliding_;
   }
 
@@ -159,8 +199,32 @@ class NewtonSolver {
   // when it is singular or indefinite. False when no factorisation could be had.
   bool factorize(const Constraints& constraints, bool may_shift);
   bool shift_to_positive_definite(const Constraints& constraints);
+  // Adds mu - tangent_shift_ to the free diagonal of tangent_ for growing and shrinking trial
+  // shifts mu until is_stable() holds for one just above -lambda_min (see newton.cc); leaves
+  // tangent_ shifted by tangent_shift_ and factorised. False when no shift up to 10^3 of the
+  // largest diagonal entry is stable.
+  template <class ShiftIsStable>
+  bool stabilising_shift(const Constraints& constraints, ShiftIsStable&& is_stable);
+  void shift_free_diagonal(const Constraints& constraints, double delta);
+  [[nodiscard]] double largest_diagonal() const;
   // Rotates the solved step_ from the nodes' bases back to global coordinates.
-  void step_to_global(const Constraints& constraints);
+  void step_to_global(const Constraints& constraints) { to_global(constraints, step_); }
+  static void to_global(const Constraints& constraints, Eigen::VectorXd& v);
+  // The largest node or element-midpoint move an update may make, m (+infinity: no limit).
+  [[nodiscard]] double increment_limit() const;
+  // Largest move of a node or element midpoint in the update v (global), m.
+  [[nodiscard]] double largest_midpoint_move(const Eigen::VectorXd& v) const;
+  // Path following (newton_path.cc): the metric of the arc length, dq = -dr/dtau at (u, tau)
+  // in the nodes' bases (prescribed rows 0), the path tangent there, and one corrector solve.
+  [[nodiscard]] double path_dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  void load_rate(const Eigen::VectorXd& u, double tau, const StepSetup& setup,
+                 Constraints& constraints);
+  [[nodiscard]] bool path_tangent(const Constraints& constraints);
+  // At a point past a bifurcation: the unstable mode as the path tangent (tau part 0).
+  [[nodiscard]] bool unstable_mode(const Constraints& constraints);
+  [[nodiscard]] bool correct_on_path(Eigen::VectorXd& u, double& tau, const Scales& scales,
+                                     const StepSetup& setup, Constraints& constraints,
+                                     NewtonReport& report);
   // Scales step_ down to the increment limit; returns the factor (1 when not limited).
   double limit_increment();
   // Whether this iteration's update goes through line_search().
@@ -223,6 +287,17 @@ class NewtonSolver {
   BorderVector border_residual_;  // dL/dsigma and g per sliding attachment
   BorderVector border_step_;
   Eigen::VectorXd right_hand_side_;  // step_ before a bordered solve (shifts solve it again)
+  double tangent_shift_ = 0.0;       // on the free diagonal of tangent_ (stabilising_shift())
+  bool indefinite_ = false;          // the last factorize()'s tangent before any shift
+  // Path following: -dr/dtau and K^-1 of it (global), the unit path tangent (u part, tau part),
+  // the previous one, and the state at the last converged path point.
+  Eigen::VectorXd load_rate_;
+  Eigen::VectorXd rate_solution_;
+  Eigen::VectorXd path_tangent_u_;
+  double path_tangent_tau_ = 0.0;
+  Eigen::VectorXd previous_tangent_u_;
+  double previous_tangent_tau_ = 0.0;
+  Eigen::VectorXd path_start_;
 };
 
 }  // namespace wiresim

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -24,12 +25,16 @@ struct StepControlSettings {
   // travelling tens of centimetres), so that sub-step gets this many iterations. 0 turns this
   // off, as does a Newton solver without stabilise (its iterates need not descend).
   int snap_iterations = 0;
+  // A sub-step of a load-controlled path (one whose setup moves no prescribed DOF) that failed
+  // after this many halvings is taken along the equilibrium path by arc-length continuation
+  // (NewtonSolver::follow_path) instead: past a critical point load control finds the stable
+  // branch only in tiny steps, or not at all. -1 turns it off.
+  int follow_path_after_cutbacks = 1;
 };
 
-// Sets up the problem at path parameter tau (time, or load factor): the constraints, and through
-// the caller's own objects the loads and body poses. Called with tau increasing, except after a
-// cut, when it is called again with a smaller tau than the failed one.
-using StepSetup = std::function<void(double tau, Constraints& constraints)>;
+// StepSetup (solver/newton.h) is called with tau increasing, except after a cut, when it is
+// called again with a smaller tau than the failed one, and along a followed path, where tau may
+// turn back.
 
 struct StepOutcome {
   bool converged = false;
@@ -40,8 +45,21 @@ struct StepOutcome {
   // one's iterations are in `iterations`).
   int augmentations = 0;
   int snap_throughs = 0;  // sub-steps that converged only with the snap-through iteration budget
-  double reached = 0.0;   // tau of the last converged sub-step
-  NewtonReport last;      // the last Newton report (the failing one on failure)
+  // Sub-steps taken by arc-length continuation, their path steps and the limit points the path
+  // passed (where the load turned back).
+  int followed_paths = 0;
+  int path_steps = 0;
+  int limit_points = 0;
+  // Bifurcations the paths crossed; the first lies between the path parameters critical_from
+  // and critical_to (NaN: none).
+  int bifurcations = 0;
+  double critical_from = std::numeric_limits<double>::quiet_NaN();
+  double critical_to = std::numeric_limits<double>::quiet_NaN();
+  // Newton iterations whose tangent (before any stabilising shift) had a negative eigenvalue:
+  // the step passed a critical point, or started from one.
+  int indefinite_iterations = 0;
+  double reached = 0.0;  // tau of the last converged sub-step
+  NewtonReport last;     // the last Newton report (the failing one on failure)
 };
 
 // Advances a converged state u from tau = from to tau = to. When Newton fails on a sub-step, u

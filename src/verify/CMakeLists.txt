@@ -5,12 +5,14 @@ wiresim_library(wiresim_verify
     case_b1.cc
     case_b2.cc
     case_cantilever.cc
+    case_e1.cc
     case_contact.cc
     case_sliding.cc
     case_t1.cc
     case_t2.cc
     case_t3.cc
     case_t4.cc
+    column_elastica.cc
     elastica.cc
     heavy_elastica.cc
     run_b3.cc

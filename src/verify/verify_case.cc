@@ -20,6 +20,8 @@ const std::vector<VerifyCase>& verify_cases() {
        &verify_t3},
       {"t4", "Greenhill twist buckling: first negative pivot vs tan(mu/2) = mu/2, buckled past it",
        &verify_t4},
+      {"e1", "Euler column past its buckling load: bifurcation next to P_E, tip vs the elastica",
+       &verify_e1},
       {"s1", "retraction device: the cable's force on the carriage is the pull, H along the cable",
        &verify_s1},
       {"s2", "cable through a frictionless ring: force normal to the cable, one tension",

@@ -37,6 +37,7 @@ CaseResult verify_t1();
 CaseResult verify_t2();
 CaseResult verify_t3();
 CaseResult verify_t4();
+CaseResult verify_e1();
 CaseResult verify_s1();
 CaseResult verify_s2();
 CaseResult verify_s3();

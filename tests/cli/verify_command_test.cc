@@ -58,6 +58,11 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
     } else if (name == "t4") {
       EXPECT_TRUE(row.contains("elements") && row.contains("phi_critical"));
       EXPECT_EQ(j["buckled"]["negative_eigenvalues"].get<int>(), 0);
+    } else if (name == "e1") {
+      EXPECT_TRUE(row.contains("factor") && row.contains("first_indefinite_step") &&
+                  j.contains("euler_load"));
+      EXPECT_EQ(row["bifurcation_load"].size(), 2u);
+      EXPECT_EQ(row["tip"].size(), 2u);
     } else if (name == "s1") {
       EXPECT_TRUE(row.contains("carriage_force_error") && row.contains("shape_error") &&
                   j.contains("order"));
@@ -69,7 +74,7 @@ TEST(VerifyCommand, JsonHasTheDocumentedShape) {
     }
     ++cases;
   }
-  EXPECT_GE(cases, 13);
+  EXPECT_GE(cases, 14);
   EXPECT_EQ(t3_cases, 1);
 }
 

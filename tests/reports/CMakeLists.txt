@@ -2,6 +2,7 @@ find_package(PNG REQUIRED)
 wiresim_test(test_reports
   SOURCES
     compare_test.cc
+    critical_points_test.cc
     default_job_test.cc
     documents_test.cc
     key_frames_test.cc

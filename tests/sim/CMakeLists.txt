@@ -10,6 +10,7 @@ wiresim_test(test_sim
     robot_bodies_test.cc
     results_read_test.cc
     idle_phases_test.cc
+    buckling_run_test.cc
     run_test.cc
     free_end_test.cc
     guide_sleeve_test.cc

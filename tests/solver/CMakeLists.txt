@@ -6,6 +6,7 @@ wiresim_test(test_solver
     long_cable_test.cc
     sliding_test.cc
     newton_test.cc
+    path_test.cc
     step_control_test.cc
     torsion_solver_test.cc
     triad_moment_test.cc

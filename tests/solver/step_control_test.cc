@@ -20,7 +20,9 @@ TEST(StepControl, CutsBackAndReachesTheEnd) {
   NewtonSettings settings;
   settings.max_iterations = 6;
   NewtonSolver newton(system, settings);
-  StepController stepper(newton, model.dofs());
+  StepControlSettings control;
+  control.follow_path_after_cutbacks = -1;  // cutbacks only (path following: path_test.cc)
+  StepController stepper(newton, model.dofs(), control);
   Constraints constraints(model.nodes());
   constraints.clamp(0, Vec3::Zero(), Vec3::UnitX());
   Eigen::VectorXd u = model.straight_state(Vec3::Zero(), Vec3::UnitX());
@@ -47,6 +49,7 @@ TEST(StepControl, FailureRestoresTheLastConvergedState) {
   NewtonSolver newton(system, settings);
   StepControlSettings control;
   control.max_cutbacks = 1;
+  control.follow_path_after_cutbacks = -1;
   StepController stepper(newton, model.dofs(), control);
   Constraints constraints(model.nodes());
   constraints.clamp(0, Vec3::Zero(), Vec3::UnitX());

@@ -3,6 +3,7 @@ wiresim_test(test_verify
     b1_test.cc
     b2_test.cc
     cantilever_test.cc
+    column_test.cc
     contact_cases_test.cc
     elastica_test.cc
     heavy_elastica_test.cc
