@@ -82,6 +82,8 @@ const char* describe(NewtonOutcome outcome) {
       return "the tangent matrix is singular";
     case NewtonOutcome::kOutOfDomain:
       return "a nodal tangent turned by half a turn within one iteration (element domain left)";
+    case NewtonOutcome::kIndefinite:
+      return "the tangent stayed indefinite (a critical point: the step is taken along the path)";
   }
   return "unknown";
 }
@@ -544,6 +546,15 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
 
 NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints,
                                  int iteration_limit) {
+  return solve(u, constraints, iteration_limit, NewtonSettings::kMaxIterations);
+}
+
+bool NewtonSolver::load_controlled(const Eigen::VectorXd& u, const Constraints& constraints) {
+  return sliding_.empty() && !prescribe_increments(u, constraints);
+}
+
+NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constraints,
+                                 int iteration_limit, int indefinite_limit) {
   if (iteration_limit < 1 || iteration_limit > NewtonSettings::kMaxIterations) {
     throw std::invalid_argument("newton: iteration limit must be in 1..10000");
   }
@@ -573,7 +584,10 @@ NewtonReport NewtonSolver::solve(Eigen::VectorXd& u, const Constraints& constrai
       report.outcome = NewtonOutcome::kSingular;
       return report;
     }
-    if (indefinite_) ++report.indefinite_iterations;
+    if (indefinite_ && ++report.indefinite_iterations >= indefinite_limit) {
+      report.outcome = NewtonOutcome::kIndefinite;
+      return report;
+    }
     step_to_global(constraints);
     const double limited = limit_increment();
     if (limited < 1.0) {

@@ -45,7 +45,14 @@ struct NewtonSettings {
   bool check_stability = true;
 };
 
-enum class NewtonOutcome { kConverged, kMaxIterations, kNonFinite, kSingular, kOutOfDomain };
+enum class NewtonOutcome {
+  kConverged,
+  kMaxIterations,
+  kNonFinite,
+  kSingular,
+  kOutOfDomain,
+  kIndefinite  // the tangent stayed indefinite for the iterations allowed (see solve())
+};
 
 const char* describe(NewtonOutcome outcome);
 
@@ -123,6 +130,14 @@ class NewtonSolver {
   // last iterate; the caller restores it (the step controller does).
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints);
   NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints, int iteration_limit);
+  // As above, but gives up (kIndefinite) once indefinite_limit iterations met a tangent with a
+  // negative eigenvalue: a load step whose path the caller can follow instead
+  // (load_controlled()) need not spend its whole budget where no equilibrium is near.
+  NewtonReport solve(Eigen::VectorXd& u, const Constraints& constraints, int iteration_limit,
+                     int indefinite_limit);
+  // Whether the step set up in constraints only changes loads from u: no prescribed DOF moves
+  // and no attachment slides, so follow_path() can take it.
+  [[nodiscard]] bool load_controlled(const Eigen::VectorXd& u, const Constraints& constraints);
 
   // Arc-length continuation (solver/newton_path.cc) of a load-controlled path: from u, converged
   // at tau, along the equilibrium path r(u, tau) = 0 in steps of the arc length
@@ -214,11 +229,12 @@ class NewtonSolver {
   [[nodiscard]] double increment_limit() const;
   // Largest move of a node or element midpoint in the update v (global), m.
   [[nodiscard]] double largest_midpoint_move(const Eigen::VectorXd& v) const;
-  // Path following (newton_path.cc): the metric of the arc length, dq = -dr/dtau at (u, tau)
-  // in the nodes' bases (prescribed rows 0), the path tangent there, and one corrector solve.
+  // Path following (newton_path.cc): the metric of the arc length, q = -dr/dtau at (u, tau)
+  // in the nodes' bases (prescribed rows 0; false outside the elements' domain), the path
+  // tangent there, and the corrector of one path step.
   [[nodiscard]] double path_dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
-  void load_rate(const Eigen::VectorXd& u, double tau, const StepSetup& setup,
-                 Constraints& constraints);
+  [[nodiscard]] bool load_rate(const Eigen::VectorXd& u, double tau, const StepSetup& setup,
+                               Constraints& constraints);
   [[nodiscard]] bool path_tangent(const Constraints& constraints);
   // At a point past a bifurcation: the unstable mode as the path tangent (tau part 0).
   [[nodiscard]] bool unstable_mode(const Constraints& constraints);

@@ -3,6 +3,7 @@
 // tangent (two back substitutions per iteration, the band kept).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "beam/dof_layout.h"
 #include "solver/newton.h"
@@ -29,7 +30,8 @@ constexpr int kBifurcations = 4;
 }  // namespace
 
 double NewtonSolver::path_dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-  // Positions relative to the cable length, as increment_size() measures them.
+  // Positions relative to the cable length, as increment_size() measures them, and the mean over
+  // the nodes, so that an arc length means the same move on a coarse and a fine mesh.
   const double inv_length_sq = 1.0 / (system_.model().length() * system_.model().length());
   double sum = 0.0;
   for (int n = 0; n < system_.model().nodes(); ++n) {
@@ -38,16 +40,21 @@ double NewtonSolver::path_dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b
     sum += a.segment<3>(tangent_dof(n)).dot(b.segment<3>(tangent_dof(n)));
     sum += a[twist_dof(n)] * b[twist_dof(n)];
   }
-  return sum;
+  return sum / system_.model().nodes();
 }
 
-void NewtonSolver::load_rate(const Eigen::VectorXd& u, double tau, const StepSetup& setup,
+bool NewtonSolver::load_rate(const Eigen::VectorXd& u, double tau, const StepSetup& setup,
                              Constraints& constraints) {
   // q = -dr/dtau = (r(tau) - r(tau + d)) / d; residual_ is left at tau.
-  setup(tau + kRateStep, constraints);
-  system_.assemble(u, load_rate_, nullptr);
-  setup(tau, constraints);
-  system_.assemble(u, residual_, nullptr);
+  try {
+    setup(tau + kRateStep, constraints);
+    system_.assemble(u, load_rate_, nullptr);
+    setup(tau, constraints);
+    system_.assemble(u, residual_, nullptr);
+  } catch (const std::domain_error&) {
+    setup(tau, constraints);
+    return false;
+  }
   load_rate_ = (residual_ - load_rate_) / kRateStep;
   for (int a = 0; a < constraints.nodes(); ++a) {
     const NodeConstraint& c = constraints.node(a);
@@ -59,6 +66,7 @@ void NewtonSolver::load_rate(const Eigen::VectorXd& u, double tau, const StepSet
       if (c.prescribed[k]) load_rate_[node_dof(a, k)] = 0.0;
     }
   }
+  return load_rate_.allFinite();
 }
 
 bool NewtonSolver::path_tangent(const Constraints& constraints) {
@@ -85,13 +93,15 @@ bool NewtonSolver::correct_on_path(Eigen::VectorXd& u, double& tau, const Scales
                                    const StepSetup& setup, Constraints& constraints,
                                    NewtonReport& report) {
   // Newton on r(u, tau) = 0 with the update (du, dtau) normal to the path tangent:
-  // du = du_r + dtau du_q with K du_r = -r, K du_q = q, and t_u . du + t_tau dtau = 0.
+  // du = du_r + dtau du_q with K du_r = -r, K du_q = q, and t_u . du + t_tau dtau = 0; q from
+  // load_rate() at the path point.
   for (int iteration = 0; iteration < kCorrections; ++iteration) {
     setup(tau, constraints);
     if (!assemble_at(u, constraints)) return false;
     if (!residual_.allFinite()) return false;
     if (iteration > 0 && converged(u, constraints, scales, iteration, report)) return true;
-    load_rate(u, tau, setup, constraints);
+    // q stays the path point's: the loads are linear in tau and, but for point moments and
+    // contact, independent of u, so the corrector converges as fast and assembles half as often.
     fix_prescribed_rows(constraints);
     if (!solver_.factorize(tangent_)) return false;
     if (solver_.negative_eigenvalues() > 0) ++report.indefinite_iterations;
@@ -176,7 +186,7 @@ PathReport NewtonSolver::follow_path(Eigen::VectorXd& u, double tau, double targ
     // The tangent at the last converged point.
     setup(start_tau, constraints);
     if (!assemble_at(path_start_, constraints)) break;
-    load_rate(path_start_, start_tau, setup, constraints);
+    if (!load_rate(path_start_, start_tau, setup, constraints)) break;
     fix_prescribed_rows(constraints);
     if (!solver_.factorize(tangent_)) break;
     const int negative = solver_.negative_eigenvalues();

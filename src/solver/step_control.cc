@@ -27,10 +27,15 @@ StepOutcome StepController::advance(Eigen::VectorXd& u, double from, double to,
     setup(next, constraints);
     backup_ = u;
     newton_.save_history();
+    // Asked before the extrapolation, which moves the prescribed DOFs along too.
+    const bool followable = settings_.follow_path_after_cutbacks >= 0 && !path_tried &&
+                            newton_.load_controlled(u, constraints);
     if (settings_.extrapolate && has_history_)
       u += ((next - tau) / previous_size_) * previous_change_;
     const int snaps_before = outcome.snap_throughs;
-    NewtonReport report = newton_.solve(u, constraints);
+    NewtonReport report = newton_.solve(
+        u, constraints, newton_.settings().max_iterations,
+        followable ? settings_.indefinite_iterations_before_path : NewtonSettings::kMaxIterations);
     outcome.iterations += report.iterations;
     outcome.augmentations += report.augmentations;
     outcome.indefinite_iterations += report.indefinite_iterations;

@@ -30,6 +30,9 @@ struct StepControlSettings {
   // (NewtonSolver::follow_path) instead: past a critical point load control finds the stable
   // branch only in tiny steps, or not at all. -1 turns it off.
   int follow_path_after_cutbacks = 1;
+  // On such a path, an attempt whose tangent was indefinite in this many iterations stops there
+  // and the path is followed at once (load control heads for no equilibrium past a critical point).
+  int indefinite_iterations_before_path = 5;
 };
 
 // StepSetup (solver/newton.h) is called with tau increasing, except after a cut, when it is
