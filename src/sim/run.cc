@@ -105,8 +105,9 @@ class Runner {
   bool weigh() {
     mount();
     const int steps = std::max(job_.solver.weight_steps, 1);
-    planned_ += steps + (mounting_travels() ? std::max(job_.solver.init_steps, 1) : 0) +
-                (mounting_settles() ? steps : 0);
+    travel_steps_ = mounting_travels() ? std::max(job_.solver.init_steps, 1) : 0;
+    ramp_steps_ = mounting_settles() ? steps : 0;
+    planned_ += steps + travel_steps_ + ramp_steps_;
     for (int k = 1; k <= steps; ++k) {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
@@ -127,7 +128,7 @@ class Runner {
   // still overlaps a body is pushed out to the nearest surface gradually.
   bool initialise() {
     for (auto& cable : cables_) cable->reset_history();
-    const int steps = mounting_travels() ? std::max(job_.solver.init_steps, 1) : 0;
+    const int steps = travel_steps_;
     for (int k = 1; k <= steps; ++k) {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
@@ -153,7 +154,7 @@ class Runner {
       cables_[c]->set_contact_enabled(true);
       cables_[c]->reset_history();
     }
-    const int ramp = mounting_settles() ? std::max(job_.solver.weight_steps, 1) : 0;
+    const int ramp = ramp_steps_;
     for (int k = 1; k <= ramp; ++k) {
       const auto setup = [&](size_t c) {
         PhaseSetup s;
@@ -349,6 +350,10 @@ class Runner {
   std::vector<std::vector<AttachmentTarget>> mounted_;
   std::vector<std::vector<AttachmentTarget>> straight_;
   std::vector<bool> contact_from_start_;  // per cable: contact on during weight and mounting
+  // The mounting's steps, decided once the attachments' straight and mounted poses are known
+  // (weigh()): the travel from the straight cable and the contact ramp, 0 when idle.
+  int travel_steps_ = 0;
+  int ramp_steps_ = 0;
   RunResult result_;
   int planned_ = 0;
 };
