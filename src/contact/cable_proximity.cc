@@ -223,6 +223,31 @@ struct Candidate {
   int j = 0;
 };
 
+// Whether, for pieces a and b of one cable with b further along it, the distance between their
+// curves grows away from the pieces' near ends everywhere on them (d/ds_a < 0, d/ds_b > 0): then
+// the pair holds no critical point of the distance, so no approach, and its smallest distance is
+// the near corner, which the pair next to it towards the other piece has too. On a bent cable
+// just beyond the neighbour window, that is nearly every pair the walk meets, and refining them
+// grew with the square of the mesh. Bounds: a point of a piece lies within its chord's length
+// plus its deviation of either chord end; the unit tangent stays within sin(theta) <= 8 dev /
+// |chord| of the chord's direction (r' varies by h max|r''| = 8 dev / h over the piece).
+bool grows_away_from_near_ends(const Piece& a, const Piece& b) {
+  const Vector3d chord_a = a.p1_W - a.p0_W;
+  const Vector3d chord_b = b.p1_W - b.p0_W;
+  const double length_a = chord_a.norm(), length_b = chord_b.norm();
+  if (!(length_a > 0.0) || !(length_b > 0.0)) return false;
+  const Vector3d d = b.p0_W - a.p1_W;  // near end of a to near end of b
+  const double reach = length_a + a.deviation_m + length_b + b.deviation_m;
+  const double far = d.norm() + reach;
+  const auto grows = [&](const Vector3d& chord, double length, double deviation) {
+    const double sin_turn = 8.0 * deviation / length;
+    if (!(sin_turn < 1.0)) return false;
+    const double cos_turn = std::sqrt(1.0 - sin_turn * sin_turn);
+    return cos_turn * (d.dot(chord) / length - reach) - sin_turn * far > 0.0;
+  };
+  return grows(chord_a, length_a, a.deviation_m) && grows(chord_b, length_b, b.deviation_m);
+}
+
 // The smallest clearance between tubes a and b (the same tube: its approaches to itself),
 // starting from `below`: only clearances below it are taken.
 //
@@ -271,6 +296,7 @@ void search(const Tube& a, const Tube& b, int index_a, int index_b, double below
       best = std::min(best, chord_m + deviation_m - radii);
       return;
     }
+    if (grows_away_from_near_ends(*pa, *pb)) return;
     const Closest x = refine(*a.line, *pa, *b.line, *pb, chords);
     if (!(x.distance_m - radii < best)) return;
     if (std::abs(x.s_b_m - x.s_a_m) < window_m || !is_approach(*a.line, x)) return;

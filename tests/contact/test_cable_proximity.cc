@@ -258,6 +258,38 @@ double brute_force_distance(const TestCable& a, const TestCable& b, int samples)
   return std::sqrt(best);
 }
 
+// A helix of radius 0.1 m and pitch 0.05 m, three turns, sampled exactly at `elements` nodes.
+TestCable helix(int elements) {
+  const double radius = 0.1, pitch = 0.05,
+               turn = std::hypot(2.0 * std::numbers::pi * radius, pitch);
+  const double k = 2.0 * std::numbers::pi / turn;  // angle per unit arc length
+  return sampled(
+      uniform(3.0 * turn, elements), 0.01,
+      [&](double s) -> Vector3d {
+        return {radius * std::cos(k * s), radius * std::sin(k * s), pitch * s / turn};
+      },
+      [&](double s) -> Vector3d {
+        return {-radius * k * std::sin(k * s), radius * k * std::cos(k * s), pitch / turn};
+      });
+}
+
+TEST(CableProximity, AFineMeshFindsTheSameApproachAsACoarseOne) {
+  // On a fine mesh nearly every pair the tree meets beyond the neighbour window is bent away
+  // from the window (the distance grows away from its near ends) and is skipped unrefined; the
+  // approach of one coil to the next must still be found, as on the coarse mesh.
+  TestCable coarse = helix(60);
+  TestCable fine = helix(1200);
+  coarse.self_below = fine.self_below = 1.0;
+  const std::vector<TubeProximity> a = proximities({coarse});
+  const std::vector<TubeProximity> b = proximities({fine});
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  // Coils 0.05 m apart along the axis, tubes 0.02 m thick: about 0.03 m of clearance.
+  EXPECT_GT(b[0].clearance_m, 0.02);
+  EXPECT_LT(b[0].clearance_m, 0.05 - 0.02 + 1e-9);
+  EXPECT_NEAR(b[0].clearance_m, a[0].clearance_m, 1e-6);
+}
+
 TEST(CableProximity, TreeSearchEqualsBruteForceOnRandomCables) {
   std::mt19937 rng(18);
   for (int trial = 0; trial < 12; ++trial) {
