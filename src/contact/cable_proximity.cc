@@ -92,11 +92,14 @@ Tube make_tube(const TubeCentreline& c, int pieces_per_element) {
   for (int e = 0; e < elements; ++e) {
     const double s0 = c.node_s_m[e];
     const double l = c.node_s_m[e + 1] - s0;
+    // An element shorter than the radius is already short against every bend the tube can make
+    // without overlapping itself: one piece (a fine mesh would otherwise make the tree walk meet
+    // sixteen times the pairs for nothing).
+    const int pieces = l < c.radius_m ? 1 : pieces_per_element;
     CurvePoint a = curve_at(c, e, s0);
     double from_m = s0;
-    for (int k = 1; k <= pieces_per_element; ++k) {
-      const double s1 =
-          k == pieces_per_element ? c.node_s_m[e + 1] : s0 + l * k / pieces_per_element;
+    for (int k = 1; k <= pieces; ++k) {
+      const double s1 = k == pieces ? c.node_s_m[e + 1] : s0 + l * k / pieces;
       const CurvePoint b = curve_at(c, e, s1);
       Piece piece;
       piece.p0_W = a.r;

@@ -50,6 +50,7 @@ struct ProximitySettings {
   // The count matters for the narrow phase: Newton finds the closest points within two pieces,
   // which are unique when the pieces are short against the curves' bend radius and distance;
   // over a whole, strongly curved element (one piece) it may settle in a farther local minimum.
+  // An element shorter than its cable's radius is one piece whatever this says.
   int pieces_per_element = 4;
 };
 
