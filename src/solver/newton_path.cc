@@ -196,12 +196,16 @@ PathReport NewtonSolver::follow_path(Eigen::VectorXd& u, double tau, double targ
       path.applicable = false;
       break;
     }
+    // The tangent here, continuing the last one: where its tau part changed sign the path
+    // passed a limit point (one eigenvalue crosses zero there too, but the path goes on).
+    if (!branch_switch && !path_tangent(constraints)) break;
     if (!branch_switch && previous_negative >= 0 && negative > previous_negative &&
-        path_tangent_tau_ * previous_tangent_tau_ >= 0.0 && path.bifurcations < kBifurcations) {
-      // The path crossed a bifurcation since the last point: it went on along the branch that
-      // turned unstable there (the straight column past its buckling load), as load control
-      // would. Switch to the other branch: predict along the unstable mode, and correct with its
-      // amplitude held and the load free (the branch's load at that amplitude).
+        path_tangent_tau_ * previous_tangent_tau_ > 0.0 && path.bifurcations < kBifurcations) {
+      // The path crossed a bifurcation since the last point, without turning back: it went on
+      // along the branch that turned unstable there (the straight column past its buckling
+      // load), as load control would. Switch to the other branch: predict along the unstable
+      // mode, and correct with its amplitude held and the load free (the branch's load at that
+      // amplitude).
       if (path.bifurcations == 0) {
         path.critical_from = previous_tau;
         path.critical_to = start_tau;
@@ -211,7 +215,6 @@ PathReport NewtonSolver::follow_path(Eigen::VectorXd& u, double tau, double targ
       branch_switch = true;
       continue;
     }
-    if (!branch_switch && !path_tangent(constraints)) break;
     // No predictor may carry the cable through a body (increment_limit()).
     const double move = largest_midpoint_move(path_tangent_u_);
     const double step_arc = std::isfinite(limit) && move * arc > limit ? limit / move : arc;
